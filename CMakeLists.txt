@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.25)
+project(sculptkit VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SK_WERROR "Treat warnings as errors (CI)" OFF)
+option(SK_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
+option(SK_BUILD_GUI "Build the OpenGL app" ON)
+option(SK_BUILD_BENCH "Build the benchmarks" ON)
+option(SK_BUILD_FUZZERS "Build libFuzzer harnesses (needs clang)" OFF)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_compile_options(-Wall -Wextra)
+if(SK_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(SK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(third_party)
+find_package(Threads REQUIRED)
+
+# ---- core: geometry, IO, solvers. No OpenGL, no UI. ----
+file(GLOB SK_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.cpp)
+add_library(sculptkit_core STATIC ${SK_CORE_SOURCES})
+target_include_directories(sculptkit_core PUBLIC ${CMAKE_SOURCE_DIR}/core)
+target_link_libraries(sculptkit_core PUBLIC sk::eigen sk::openmesh sk::tinygltf sk::cholmod Threads::Threads ${CMAKE_DL_LIBS})
+
+# ---- UI logic without a window (document, tools, undo, dialogs): testable headless ----
+file(GLOB SK_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/ui/*.cpp)
+add_library(sculptkit_ui STATIC ${SK_UI_SOURCES})
+target_include_directories(sculptkit_ui PUBLIC ${CMAKE_SOURCE_DIR}/app/ui)
+target_link_libraries(sculptkit_ui PUBLIC sculptkit_core)
+
+# ---- batch tool: links only the core ----
+file(GLOB SK_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/cli/*.cpp)
+add_executable(sculptkit-cli ${SK_CLI_SOURCES})
+target_link_libraries(sculptkit-cli PRIVATE sculptkit_core)
+
+if(SK_BUILD_GUI)
+  file(GLOB SK_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/render/*.cpp)
+  add_library(sculptkit_render STATIC ${SK_RENDER_SOURCES})
+  target_include_directories(sculptkit_render PUBLIC ${CMAKE_SOURCE_DIR}/render)
+  target_link_libraries(sculptkit_render PUBLIC sculptkit_core sk::opengl sk::glm)
+  target_compile_definitions(sculptkit_render PUBLIC SK_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
+
+  file(GLOB SK_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/gui/*.cpp)
+  add_executable(sculptkit ${SK_GUI_SOURCES})
+  target_link_libraries(sculptkit PRIVATE sculptkit_ui sculptkit_render sk::imgui_glfw_gl3)
+endif()
+
+if(SK_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB SK_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+  add_executable(sculptkit-bench ${SK_BENCH_SOURCES})
+  target_link_libraries(sculptkit-bench PRIVATE sculptkit_core benchmark::benchmark)
+  target_compile_definitions(sculptkit-bench PRIVATE
+    SK_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
+endif()
+
+enable_testing()
+add_subdirectory(tests)

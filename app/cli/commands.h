@@ -1,0 +1,35 @@
+// The sculptkit-cli subcommands. Each lives in its own cmd_<name>.cpp and returns the exit code;
+// it throws UsageError for wrong usage (exit 2) and sk::Error for bad input (exit 1).
+#pragma once
+#include <string>
+
+#include "args.h"
+
+namespace sk::cli {
+
+struct Command {
+  const char* name;
+  const char* summary;
+  const char* usage;  // full --help text
+  int (*run)(Args& args);
+};
+
+// Every subcommand, in the order `sculptkit-cli --help` lists them (defined in main.cpp).
+extern const Command kCommands[];
+extern const int kNumCommands;
+
+int run_info(Args& args);
+int run_make_sample(Args& args);
+int run_transfer(Args& args);
+int run_compare(Args& args);
+int run_bandage(Args& args);
+int run_relax(Args& args);
+
+extern const char* const kInfoUsage;
+extern const char* const kMakeSampleUsage;
+extern const char* const kTransferUsage;
+extern const char* const kCompareUsage;
+extern const char* const kBandageUsage;
+extern const char* const kRelaxUsage;
+
+}  // namespace sk::cli

@@ -1,0 +1,76 @@
+// sculptkit-cli: the headless front end of the sculptkit core, for pipelines and tests.
+#include <cstring>
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "error.h"
+
+namespace sk::cli {
+
+const Command kCommands[] = {
+    {"info", "print mesh, sculpt and BLAS facts about a file", kInfoUsage, run_info},
+    {"make-sample", "generate the bundled sample characters", kMakeSampleUsage, run_make_sample},
+    {"transfer", "refit a source character's sculpts onto a target", kTransferUsage, run_transfer},
+    {"compare", "RMS and max vertex distance between two shapes", kCompareUsage, run_compare},
+    {"bandage", "replace a selected region by a smooth surface", kBandageUsage, run_bandage},
+    {"relax", "rest-aware relaxation inside a selection", kRelaxUsage, run_relax},
+};
+const int kNumCommands = sizeof(kCommands) / sizeof(kCommands[0]);
+
+namespace {
+
+void print_overview(std::ostream& out) {
+  out << "usage: sculptkit-cli <command> [options]   (sculptkit-cli <command> --help)\n\ncommands:\n";
+  for (int i = 0; i < kNumCommands; ++i) {
+    std::string name = kCommands[i].name;
+    out << "  " << name << std::string(14 - name.size(), ' ') << kCommands[i].summary << '\n';
+  }
+}
+
+}  // namespace
+}  // namespace sk::cli
+
+int main(int argc, char** argv) {
+  using namespace sk::cli;
+  if (argc < 2) {
+    print_overview(std::cerr);
+    return 2;
+  }
+  const std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    print_overview(std::cout);
+    return 0;
+  }
+  const Command* command = nullptr;
+  for (int i = 0; i < kNumCommands; ++i)
+    if (name == kCommands[i].name) command = &kCommands[i];
+  if (!command) {
+    std::cerr << "sculptkit-cli: error: unknown command '" << name << "'\n";
+    print_overview(std::cerr);
+    return 2;
+  }
+  Args args(std::vector<std::string>(argv + 2, argv + argc));
+  if (args.help_requested()) {
+    std::cout << command->usage;
+    return 0;
+  }
+  try {
+    return command->run(args);
+  } catch (const UsageError& e) {
+    std::cerr << "sculptkit-cli " << command->name << ": usage error: " << e.what() << "\n\n"
+              << command->usage;
+    return 2;
+  } catch (const sk::Error& e) {
+    std::cerr << "sculptkit-cli: error: " << e.what() << '\n';
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "sculptkit-cli: error: out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "sculptkit-cli: error: " << e.what() << '\n';
+    return 1;
+  }
+}

@@ -1,0 +1,2 @@
+// PLACEHOLDER owned by the app helper.
+int main() { return 1; }

@@ -1,0 +1,2 @@
+// PLACEHOLDER owned by the app helper.
+#include "app_state.h"

@@ -1,0 +1,31 @@
+# One test executable per module: tests/test_<module>.cpp → test_<module>.
+# test_ui_*.cpp link the headless UI library as well.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB SK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+file(GLOB SK_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(sk_test_support STATIC ${SK_TEST_SUPPORT})
+target_include_directories(sk_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(sk_test_support PUBLIC sculptkit_core GTest::gtest)
+target_compile_definitions(sk_test_support PUBLIC
+  SK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  SK_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data"
+  SK_CLI_PATH="$<TARGET_FILE:sculptkit-cli>")
+
+foreach(src ${SK_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE sk_test_support GTest::gtest_main)
+  if(name MATCHES "^test_ui_")
+    target_link_libraries(${name} PRIVATE sculptkit_ui)
+  endif()
+  if(name MATCHES "^test_cli")
+    add_dependencies(${name} sculptkit-cli)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endforeach()
+
+# Script-driven tests (Blender round trips, GUI under Xvfb, fuzz smoke runs) register themselves
+# from tests/scripts.cmake so this file stays the one place that lists test kinds.
+include(${CMAKE_CURRENT_SOURCE_DIR}/scripts.cmake OPTIONAL)
