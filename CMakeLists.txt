@@ -17,6 +17,11 @@ option(SK_BUILD_FUZZERS "Build libFuzzer harnesses (needs clang)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
 add_compile_options(-Wall -Wextra)
 if(SK_WERROR)
   add_compile_options(-Werror)

@@ -14,6 +14,7 @@ packages=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # GUI tests, Blender round trips, malformed-file corpus
+  ccache
   xvfb xauth xdotool x11-utils imagemagick blender python3-numpy assimp-testmodels
 )
 

@@ -27,5 +27,8 @@ foreach(src ${SK_TEST_SOURCES})
 endforeach()
 
 # Script-driven tests (Blender round trips, GUI under Xvfb, fuzz smoke runs) register themselves
-# from tests/scripts.cmake so this file stays the one place that lists test kinds.
-include(${CMAKE_CURRENT_SOURCE_DIR}/scripts.cmake OPTIONAL)
+# from tests/scripts_<area>.cmake (one file per area, each owned by that area).
+file(GLOB SK_TEST_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts_*.cmake)
+foreach(script ${SK_TEST_SCRIPTS})
+  include(${script})
+endforeach()

@@ -1,0 +1,32 @@
+// Loading and saving documents: OBJ (lossless quads) and glTF 2.0 (.gltf/.glb, morph targets).
+// Every failure throws sk::Error naming the file; writes are atomic (temp file + rename).
+#pragma once
+#include <string>
+
+#include "document.h"
+
+namespace sk {
+
+// Inputs: path ending in .obj, .gltf or .glb (case-insensitive). Output: document with welded
+// vertices (glTF), quads recovered where unambiguous, morph targets as named full-position
+// sculpts. Non-fatal problems go to Document::warnings.
+Document load_document(const std::string& path);
+
+struct SaveOptions {
+  bool normal_deltas = false;      // glTF: also write NORMAL morph deltas
+  bool sparse = false;             // glTF: sparse accessors for targets that move few vertices
+  bool allow_overwrite_input = false;  // refuse to replace doc.path unless set
+};
+
+// Writes the document to `path`; the format follows the extension (.obj writes the rest shape
+// with the input's side lines preserved; .gltf/.glb write rest + sculpts as morph targets and keep
+// the rest of the input scene). Throws sk::Error when path is the input file and
+// allow_overwrite_input is false.
+void save_document(const Document& doc, const std::string& path, const SaveOptions& options = {});
+
+// Writes one shape as an OBJ in the document's own layout: for an OBJ-loaded document only the
+// `v` lines change (vt/vn/g/o/usemtl/mtllib/f preserved byte for byte); otherwise a plain OBJ of
+// the document's polygons.
+void write_obj_shape(const Document& doc, const Positions& positions, const std::string& path);
+
+}  // namespace sk
