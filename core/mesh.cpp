@@ -219,6 +219,18 @@ Positions vertex_normals(const Topology& topology, const Positions& x) {
   return normals;
 }
 
+double enclosed_volume(const Topology& topology, const Positions& x) {
+  double six_volume = 0;
+  for (int f = 0; f < topology.num_faces(); ++f) {
+    auto fv = topology.face(f);
+    const Eigen::Vector3d a = x.row(fv[0]).transpose();
+    for (size_t k = 1; k + 1 < fv.size(); ++k)
+      six_volume += a.dot(Eigen::Vector3d(x.row(fv[k]).transpose()).cross(
+          Eigen::Vector3d(x.row(fv[k + 1]).transpose())));
+  }
+  return six_volume / 6.0;
+}
+
 double bounding_box_diagonal(const Positions& x) {
   if (x.rows() == 0) return 0.0;
   return (x.colwise().maxCoeff() - x.colwise().minCoeff()).norm();

@@ -118,6 +118,10 @@ Eigen::Vector3d face_vector_area(const Topology& topology, const Positions& x, i
 // Per-vertex area-weighted unit normals (zero for isolated or fully degenerate vertices).
 Positions vertex_normals(const Topology& topology, const Positions& x);
 
+// Signed volume enclosed by a closed, consistently oriented mesh (positive for outward faces),
+// polygons fan-triangulated from their first vertex.
+double enclosed_volume(const Topology& topology, const Positions& x);
+
 // Length of the bounding-box diagonal of the positions (0 for empty input).
 double bounding_box_diagonal(const Positions& x);
 
