@@ -138,4 +138,21 @@ Document make_sample_document(const ArmParams& params) {
   return doc;
 }
 
+ArmParams sample_target_params(const ArmParams& source) {
+  ArmParams target = source;
+  target.upper_length *= 0.85;
+  target.fore_length *= 0.9;
+  target.thickness = 1.35;
+  target.orientation = Eigen::AngleAxisd(-kPi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  return target;
+}
+
+Document make_sample_target_document(const ArmParams& source) {
+  const Arm arm = make_arm(sample_target_params(source));
+  Document doc;
+  doc.topology = arm.rest.topology;
+  doc.rest = arm.rest.positions;
+  return doc;
+}
+
 }  // namespace sk

@@ -46,4 +46,10 @@ Positions pose_arm(const Arm& arm, double elbow_degrees, double shoulder_degrees
 // "elbow_bend_90_shoulder_45" (all LBS, so they show the collapse riggers fix with Bandage).
 Document make_sample_document(const ArmParams& params);
 
+// The transfer demo's target character for a source made with `source`: same connectivity,
+// other proportions (shorter, 1.35× thicker) and another world orientation (lying along +Z).
+ArmParams sample_target_params(const ArmParams& source);
+// Rest-only document of that target.
+Document make_sample_target_document(const ArmParams& source);
+
 }  // namespace sk
