@@ -74,3 +74,6 @@ endif()
 
 enable_testing()
 add_subdirectory(tests)
+if(SK_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -2,7 +2,7 @@
 # Installs dependencies, builds sculptkit (Release, warnings as errors) and runs the whole test
 # suite with ctest; then builds the tests again under AddressSanitizer + UBSan and runs them.
 # Usage: scripts/run-tests.sh            (everything; what CI runs)
-#        SK_SKIP_SANITIZERS=1 scripts/run-tests.sh   (quick local run)
+#        SK_SKIP_SANITIZERS=1 SK_SKIP_FUZZ=1 scripts/run-tests.sh   (quick local run)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -23,4 +23,9 @@ if [ "${SK_SKIP_SANITIZERS:-0}" != "1" ]; then
   echo "== Tests (ASan + UBSan)"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs" --timeout 1800 -L unit
+fi
+
+if [ "${SK_SKIP_FUZZ:-0}" != "1" ] && [ -x scripts/run-fuzzers.sh ]; then
+  echo "== Fuzzing (bounded smoke run)"
+  bash scripts/run-fuzzers.sh "${SK_FUZZ_SECONDS:-60}"
 fi
