@@ -2,6 +2,8 @@
 
 #include <cholmod.h>
 
+#include <algorithm>
+#include <numeric>
 #include <stdexcept>
 
 #include "sparse_cholesky_impl.h"
@@ -24,6 +26,9 @@ SparseCholesky::Impl::Impl(CholeskyOptions opts) : options(opts) {
 
 SparseCholesky::Impl::~Impl() {
   if (factor) cholmod_free_factor(&factor, &common);
+  cholmod_free_dense(&solution, &common);
+  cholmod_free_dense(&workspace_y, &common);
+  cholmod_free_dense(&workspace_e, &common);
   cholmod_finish(&common);
 }
 
@@ -46,6 +51,22 @@ cholmod_sparse SparseCholesky::Impl::view_lower(const Eigen::SparseMatrix<double
   return s;
 }
 
+bool SparseCholesky::Impl::same_pattern(const Eigen::SparseMatrix<double>& lower) const {
+  const size_t cols = static_cast<size_t>(lower.cols()) + 1;
+  const size_t nnz = static_cast<size_t>(lower.nonZeros());
+  return factor && analyzed_outer.size() == cols && analyzed_inner.size() == nnz &&
+         std::equal(analyzed_outer.begin(), analyzed_outer.end(), lower.outerIndexPtr()) &&
+         std::equal(analyzed_inner.begin(), analyzed_inner.end(), lower.innerIndexPtr());
+}
+
+void SparseCholesky::Impl::remember_pattern(const Eigen::SparseMatrix<double>& lower) {
+  analyzed_outer.assign(lower.outerIndexPtr(), lower.outerIndexPtr() + lower.cols() + 1);
+  analyzed_inner.assign(lower.innerIndexPtr(), lower.innerIndexPtr() + lower.nonZeros());
+  const int* perm = static_cast<const int*>(factor->Perm);
+  inverse_perm.assign(factor->n, 0);
+  for (size_t k = 0; k < factor->n; ++k) inverse_perm[static_cast<size_t>(perm[k])] = static_cast<int>(k);
+}
+
 SparseCholesky::SparseCholesky(CholeskyOptions options)
     : impl_(std::make_unique<Impl>(options)) {}
 SparseCholesky::~SparseCholesky() = default;
@@ -59,29 +80,29 @@ bool SparseCholesky::factor(const Eigen::SparseMatrix<double>& A_in) {
   lower.makeCompressed();
   cholmod_sparse view = Impl::view_lower(lower);
   auto& c = impl_->common;
-  bool same_pattern = impl_->factor && impl_->analyzed_rows == lower.rows() &&
-                      impl_->analyzed_nnz == lower.nonZeros();
-  if (!same_pattern) {
+  impl_->factored = false;
+  // A factor converted for row modifications is simplicial; a supernodal request re-analyzes.
+  const bool kind_matches =
+      impl_->factor && (impl_->factor->is_super != 0) == impl_->options.supernodal;
+  if (!kind_matches || !impl_->same_pattern(lower)) {
     if (impl_->factor) cholmod_free_factor(&impl_->factor, &c);
     impl_->factor = cholmod_analyze(&view, &c);
     ++analyses_;
     if (!impl_->factor) {
       failure_ = "symbolic analysis failed (CHOLMOD status " + std::to_string(c.status) + ")";
+      impl_->analyzed_outer.clear();
       return false;
     }
-    impl_->analyzed_rows = lower.rows();
-    impl_->analyzed_nnz = lower.nonZeros();
+    impl_->remember_pattern(lower);
   }
   cholmod_factorize(&view, impl_->factor, &c);
   if (c.status == CHOLMOD_NOT_POSDEF || impl_->factor->minor < impl_->factor->n) {
     failure_ = "matrix is not positive definite (pivot " + std::to_string(impl_->factor->minor) +
                " of " + std::to_string(impl_->factor->n) + ")";
-    impl_->factored = false;
     return false;
   }
   if (c.status < CHOLMOD_OK) {
     failure_ = "numeric factorization failed (CHOLMOD status " + std::to_string(c.status) + ")";
-    impl_->factored = false;
     return false;
   }
   impl_->factored = true;
@@ -103,16 +124,89 @@ Eigen::MatrixXd SparseCholesky::Impl::solve_dense(const Eigen::MatrixXd& B) {
   b.x = const_cast<double*>(B.data());
   b.xtype = CHOLMOD_REAL;
   b.dtype = CHOLMOD_DOUBLE;
-  cholmod_dense* x = cholmod_solve(CHOLMOD_A, factor, &b, &common);
-  if (!x) throw std::runtime_error("CHOLMOD solve failed");
-  Eigen::MatrixXd X = Eigen::Map<Eigen::MatrixXd>(static_cast<double*>(x->x), B.rows(), B.cols());
-  cholmod_free_dense(&x, &common);
-  return X;
+  // solve2 reuses the solution and workspace buffers between calls (no allocation per solve).
+  if (!cholmod_solve2(CHOLMOD_A, factor, &b, nullptr, &solution, nullptr, &workspace_y,
+                      &workspace_e, &common))
+    throw std::runtime_error("CHOLMOD solve failed (status " + std::to_string(common.status) + ")");
+  return Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(solution->x), B.rows(),
+                                           B.cols());
+}
+
+void SparseCholesky::make_modifiable() {
+  if (!factored()) throw std::logic_error("SparseCholesky::make_modifiable before factor()");
+  auto* L = impl_->factor;
+  if (!L->is_super && !L->is_ll) return;
+  // to simplicial LDLᵀ, packed, monotonic: the pattern already covers every later modification.
+  if (!cholmod_change_factor(CHOLMOD_REAL, false, false, true, true, L, &impl_->common))
+    throw std::runtime_error("CHOLMOD change_factor failed (status " +
+                             std::to_string(impl_->common.status) + ")");
+}
+
+bool SparseCholesky::delete_row(int k) {
+  auto* L = impl_->factor;
+  if (!factored() || L->is_super || L->is_ll)
+    throw std::logic_error("SparseCholesky::delete_row needs make_modifiable()");
+  const size_t position = static_cast<size_t>(impl_->inverse_perm.at(static_cast<size_t>(k)));
+  if (!cholmod_rowdel(position, nullptr, L, &impl_->common)) {
+    failure_ = "row delete failed (CHOLMOD status " + std::to_string(impl_->common.status) + ")";
+    impl_->factored = false;
+    return false;
+  }
+  return true;
+}
+
+bool SparseCholesky::add_row(int k, std::span<const int> rows, std::span<const double> values) {
+  auto* L = impl_->factor;
+  if (!factored() || L->is_super || L->is_ll)
+    throw std::logic_error("SparseCholesky::add_row needs make_modifiable()");
+  if (rows.size() != values.size()) throw std::invalid_argument("add_row: size mismatch");
+  const auto& iperm = impl_->inverse_perm;
+  // CHOLMOD works on the permuted matrix PAPᵀ: column `position`, rows in factor order, sorted.
+  std::vector<std::pair<int, double>> entries(rows.size());
+  for (size_t e = 0; e < rows.size(); ++e)
+    entries[e] = {iperm.at(static_cast<size_t>(rows[e])), values[e]};
+  std::sort(entries.begin(), entries.end());
+  std::vector<int> column_start = {0, static_cast<int>(entries.size())};
+  std::vector<int> row_index(entries.size());
+  std::vector<double> value(entries.size());
+  for (size_t e = 0; e < entries.size(); ++e) std::tie(row_index[e], value[e]) = entries[e];
+  cholmod_sparse R{};
+  R.nrow = L->n;
+  R.ncol = 1;
+  R.nzmax = entries.size();
+  R.p = column_start.data();
+  R.i = row_index.data();
+  R.x = value.data();
+  R.stype = 0;
+  R.itype = CHOLMOD_INT;
+  R.xtype = CHOLMOD_REAL;
+  R.dtype = CHOLMOD_DOUBLE;
+  R.sorted = 1;
+  R.packed = 1;
+  const size_t position = static_cast<size_t>(iperm.at(static_cast<size_t>(k)));
+  if (!cholmod_rowadd(position, &R, L, &impl_->common) ||
+      impl_->common.status == CHOLMOD_NOT_POSDEF) {
+    failure_ = "row add failed: matrix not positive definite (CHOLMOD status " +
+               std::to_string(impl_->common.status) + ")";
+    impl_->factored = false;
+    return false;
+  }
+  return true;
 }
 
 bool SparseCholesky::factored() const { return impl_ && impl_->factored; }
 int SparseCholesky::rows() const {
   return impl_ && impl_->factor ? static_cast<int>(impl_->factor->n) : 0;
+}
+
+long SparseCholesky::factor_entries() const {
+  if (!impl_ || !impl_->factor) return 0;
+  const auto* L = impl_->factor;
+  if (L->is_super) return static_cast<long>(L->xsize);
+  long total = 0;
+  const int* nz = static_cast<const int*>(L->nz);
+  for (size_t j = 0; j < L->n; ++j) total += nz[j];
+  return total;
 }
 
 }  // namespace sk

@@ -1,7 +1,9 @@
-// Internal: the CHOLMOD state behind SparseCholesky, for core modules that modify factors
-// in place (row add/delete). Not part of the public core API.
+// Internal: the CHOLMOD state behind SparseCholesky, for core modules that need raw access.
+// Not part of the public core API.
 #pragma once
 #include <cholmod.h>
+
+#include <vector>
 
 #include "sparse_cholesky.h"
 
@@ -15,13 +17,19 @@ struct SparseCholesky::Impl {
 
   // A non-owning CHOLMOD view of the lower triangle of a compressed column-major matrix.
   static cholmod_sparse view_lower(const Eigen::SparseMatrix<double>& lower);
+  bool same_pattern(const Eigen::SparseMatrix<double>& lower) const;
+  void remember_pattern(const Eigen::SparseMatrix<double>& lower);
   Eigen::MatrixXd solve_dense(const Eigen::MatrixXd& B);
 
   CholeskyOptions options;
   cholmod_common common{};
   cholmod_factor* factor = nullptr;
-  long analyzed_rows = -1;
-  long analyzed_nnz = -1;
+  std::vector<int> analyzed_outer, analyzed_inner;  // pattern the symbolic analysis belongs to
+  std::vector<int> inverse_perm;                    // original index → position in the factor
+  // Workspace reused by cholmod_solve2 across calls.
+  cholmod_dense* solution = nullptr;
+  cholmod_dense* workspace_y = nullptr;
+  cholmod_dense* workspace_e = nullptr;
   bool factored = false;
 };
 

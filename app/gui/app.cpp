@@ -1,0 +1,497 @@
+#include "app.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "error.h"
+#include "procedural_arm.h"
+#include "primitives.h"
+
+namespace sk::gui {
+
+namespace {
+
+constexpr float kPanelWidth = 300.f;
+constexpr float kStatusHeight = 26.f;
+
+std::array<float, 16> to_gl(const Eigen::Matrix4d& m) {
+  std::array<float, 16> out;
+  Eigen::Map<Eigen::Matrix4f>(out.data()) = m.cast<float>();  // column-major, as GL wants
+  return out;
+}
+
+void drop_callback(GLFWwindow* window, int count, const char** paths) {
+  std::vector<std::string> list(paths, paths + count);
+  static_cast<App*>(glfwGetWindowUserPointer(window))->on_drop(list);
+}
+
+void key_callback(GLFWwindow* window, int key, int scancode, int action, int mods) {
+  (void)scancode;
+  static_cast<App*>(glfwGetWindowUserPointer(window))->on_key(key, action, mods);
+}
+
+void glfw_error(int code, const char* message) { std::fprintf(stderr, "sculptkit: GLFW error %d: %s\n", code, message); }
+
+Document sample_document(const std::string& sample) {
+  if (sample.rfind("sphere:", 0) == 0) {
+    const int n = std::max(2, std::atoi(sample.c_str() + 7));
+    Mesh m = make_quad_sphere(n, 10.0);
+    Document doc;
+    doc.topology = m.topology;
+    doc.rest = m.positions;
+    Positions squashed = m.positions;
+    for (int i = 0; i < squashed.rows(); ++i)
+      if (squashed(i, 1) > 3) squashed(i, 1) = 3 + 0.3 * (squashed(i, 1) - 3);  // a dent to fix
+    doc.sculpts.push_back({"squashed", squashed});
+    return doc;
+  }
+  return make_sample_document(ArmParams{});
+}
+
+}  // namespace
+
+App::App(AppOptions options) : options_(std::move(options)) {
+  start_time_ = std::chrono::steady_clock::now();
+  recovery_path_ = ui::default_recovery_path();
+  try {
+    recent_.load(ui::config_dir() + "/recent.txt");
+  } catch (const std::exception& e) {
+    status(e.what());
+  }
+  init_window();
+  Document doc;
+  bool loaded = false;
+  if (!options_.file.empty()) {
+    try {
+      doc = load_document(options_.file);
+      recent_.add(options_.file);
+      loaded = true;
+    } catch (const std::exception& e) {
+      show_error(e.what());
+    }
+  }
+  if (!loaded) {
+    const std::string bundled = std::string(SK_SHADER_DIR) + "/../assets/sample_arm.gltf";
+    if (options_.sample.empty() && std::filesystem::exists(bundled)) {
+      try {
+        doc = load_document(bundled);
+        doc.path.clear();  // the bundled sample is never overwritten: Save asks for a name
+        loaded = true;
+      } catch (const std::exception& e) {
+        status(e.what());
+      }
+    }
+    if (!loaded) doc = sample_document(options_.sample);
+  }
+  set_document(std::move(doc), "");
+  offer_recovery_ = options_.screenshot.empty() && std::filesystem::exists(recovery_path_);
+}
+
+App::~App() {
+  tool_.cancel();
+  transfer_.reset();
+  transfer_source_view_.reset();
+  transfer_target_view_.reset();
+  view_.reset();
+  programs_.reset();
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  if (window_) glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+void App::init_window() {
+  glfwSetErrorCallback(glfw_error);
+  if (!glfwInit()) throw Error("display", "cannot initialise GLFW (is DISPLAY set?)");
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_SAMPLES, 4);
+  window_ = glfwCreateWindow(options_.width, options_.height, "sculptkit", nullptr, nullptr);
+  if (!window_) throw Error("display", "cannot create an OpenGL 3.3 core window");
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(1);
+  glfwSetWindowUserPointer(window_, this);
+  glfwSetDropCallback(window_, drop_callback);
+  glfwSetKeyCallback(window_, key_callback);  // installed first: the ImGui backend chains it
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // fixed layout, no imgui.ini next to the user's files
+  ImGui::StyleColorsDark();
+  ImGuiStyle& style = ImGui::GetStyle();
+  style.WindowRounding = 0.f;
+  style.FrameRounding = 3.f;
+  style.GrabRounding = 3.f;
+  style.Colors[ImGuiCol_WindowBg] = ImVec4(0.13f, 0.135f, 0.145f, 0.97f);
+  style.Colors[ImGuiCol_Header] = ImVec4(0.85f, 0.45f, 0.15f, 0.45f);
+  style.Colors[ImGuiCol_HeaderHovered] = ImVec4(0.85f, 0.45f, 0.15f, 0.65f);
+  ImGui_ImplGlfw_InitForOpenGL(window_, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+
+  shader_dir_ = render::find_shader_dir(options_.executable);
+  programs_ = std::make_unique<render::MeshPrograms>(shader_dir_);
+  view_ = std::make_unique<GlMeshView>();
+}
+
+double App::now_s() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time_).count();
+}
+
+int App::run() {
+  while (!quit_) {
+    if (glfwWindowShouldClose(window_)) {
+      glfwSetWindowShouldClose(window_, GLFW_FALSE);
+      request({ui::PendingAction::quit, ""});
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    frame();
+    const auto t1 = std::chrono::steady_clock::now();
+    glfwSwapBuffers(window_);
+    frame_work_ms_ = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    frame_history_.push_back(frame_work_ms_);
+    ++frame_index_;
+    if (!options_.screenshot.empty()) {
+      // Let a few frames settle (fonts, layout) and wait for queued solves, then capture.
+      if (frame_index_ >= 6 && !tool_.busy()) {
+        quit_ = true;
+      }
+    }
+  }
+  std::error_code ec;
+  std::filesystem::remove(recovery_path_, ec);  // clean exit: nothing to recover
+  try {
+    recent_.save(ui::config_dir() + "/recent.txt");
+  } catch (const std::exception&) {
+  }
+  if (options_.print_stats && !frame_history_.empty()) {
+    auto median = [](std::vector<double> v) {
+      if (v.empty()) return 0.0;
+      std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+      return v[v.size() / 2];
+    };
+    std::printf("stats: vertices %d, frames %zu, median frame work %.2f ms, median solve %.2f ms, "
+                "median live latency %.2f ms (%zu solves)\n",
+                session_->num_vertices(), frame_history_.size(), median(frame_history_),
+                median({solve_ms_history_.begin(), solve_ms_history_.end()}),
+                median({latency_ms_history_.begin(), latency_ms_history_.end()}),
+                latency_ms_history_.size());
+  }
+  return 0;
+}
+
+void App::frame() {
+  glfwPollEvents();
+  frame_keys_.clear();
+  frame_keys_.swap(key_presses_);
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  const ImGuiIO& io = ImGui::GetIO();
+  frame_ms_ = 1000.0 * io.DeltaTime;
+
+  int fb_w = 0, fb_h = 0;
+  glfwGetFramebufferSize(window_, &fb_w, &fb_h);
+  const float menu_h = ImGui::GetFrameHeight();
+  vp_x_ = kPanelWidth;
+  vp_y_ = menu_h;
+  vp_w_ = std::max(1.0, double(io.DisplaySize.x) - kPanelWidth);
+  vp_h_ = std::max(1.0, double(io.DisplaySize.y) - menu_h - kStatusHeight);
+
+  if (tool_.poll()) {
+    ++preview_version_;
+    solve_ms_history_.push_back(tool_.last_solve_ms());
+    if (request_pending_latency_) {
+      latency_ms_history_.push_back(std::chrono::duration<double, std::milli>(
+                                        std::chrono::steady_clock::now() - last_request_time_)
+                                        .count());
+      if (!tool_.busy()) request_pending_latency_ = false;
+    }
+    char line[160];
+    std::snprintf(line, sizeof line, "%s solved in %.1f ms (%s)", ui::tool_name(tool_.kind()),
+                  tool_.last_solve_ms(), tool_.last_note().c_str());
+    status(line);
+  }
+  if (!tool_.last_error().empty()) {
+    show_error(tool_.last_error());
+    tool_.cancel();
+    ++preview_version_;
+  }
+  if (transfer_) transfer_->poll();
+
+  const bool transfer_preview = transfer_open_ && transfer_ &&
+                                transfer_->state() == ui::TransferDialog::State::preview;
+  if (!transfer_preview) {
+    camera_.width = vp_w_;
+    camera_.height = vp_h_;
+    update_picking();
+    handle_viewport_input();
+  } else {
+    camera_.width = vp_w_ / 2;
+    camera_.height = vp_h_;
+    handle_viewport_input();
+  }
+  handle_shortcuts();
+  draw_ui();
+  autosave_tick(false);
+
+  ImGui::Render();
+  glViewport(0, 0, fb_w, fb_h);
+  glClearColor(0.12f, 0.12f, 0.13f, 1.f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (transfer_preview) draw_transfer_viewports();
+  else render_viewports();
+  if (!options_.screenshot.empty() && frame_index_ >= 5 && !tool_.busy()) {
+    // The whole window, as a person sees it.
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    try {
+      render::write_framebuffer_png(options_.screenshot, 0, 0, fb_w, fb_h);
+      std::printf("sculptkit: wrote %s\n", options_.screenshot.c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "sculptkit: error: %s\n", e.what());
+    }
+    options_.screenshot.clear();
+    quit_ = true;
+    return;
+  }
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+Positions App::shown_positions() const {
+  if (tool_.preview()) return *tool_.preview();
+  return session_->display_positions();
+}
+
+void App::render_viewports() {
+  int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
+  glfwGetFramebufferSize(window_, &fb_w, &fb_h);
+  glfwGetWindowSize(window_, &win_w, &win_h);
+  const double s = win_w > 0 ? double(fb_w) / win_w : 1.0;
+  const int x = static_cast<int>(vp_x_ * s);
+  const int y = static_cast<int>((win_h - vp_y_ - vp_h_) * s);
+  const int w = static_cast<int>(vp_w_ * s), h = static_cast<int>(vp_h_ * s);
+  glViewport(x, y, w, h);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(x, y, w, h);
+  programs_->draw_background();
+  ui::sync_view(*session_, tool_.preview() ? &*tool_.preview() : nullptr, preview_version_, heat_map_,
+                view_->sync, *view_);
+  const auto view = to_gl(camera_.view());
+  const auto projection = to_gl(camera_.projection());
+  render::DrawOptions options = draw_;
+  options.show_heat = heat_map_;
+  view_->renderer.draw(*programs_, view.data(), projection.data(), options);
+  glDisable(GL_SCISSOR_TEST);
+  glViewport(0, 0, fb_w, fb_h);
+}
+
+void App::update_picking() {
+  const std::uint64_t shape = session_->shape_version();
+  if (!picker_) {
+    picker_ = std::make_unique<RayCaster>(session_->document().topology, shown_positions());
+  } else if (shape != picker_shape_version_ || preview_version_ != picker_preview_version_) {
+    picker_->refit(shown_positions());
+  } else {
+    return;
+  }
+  picker_shape_version_ = shape;
+  picker_preview_version_ = preview_version_;
+}
+
+void App::frame_view() {
+  const Positions p = shown_positions();
+  const VertexWeights& sel = session_->selection();
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  bool any = false;
+  for (int i = 0; i < p.rows(); ++i) {
+    if (sel[i] > 0) {
+      lo = lo.cwiseMin(p.row(i).transpose());
+      hi = hi.cwiseMax(p.row(i).transpose());
+      any = true;
+    }
+  }
+  if (!any) {
+    lo = p.colwise().minCoeff().transpose();
+    hi = p.colwise().maxCoeff().transpose();
+  }
+  camera_.width = vp_w_;
+  camera_.height = vp_h_;
+  camera_.frame(0.5 * (lo + hi), std::max(0.5 * (hi - lo).norm(), 1e-3));
+}
+
+void App::handle_viewport_input() {
+  ImGuiIO& io = ImGui::GetIO();
+  const double mx = io.MousePos.x, my = io.MousePos.y;
+  const double lx = mx - vp_x_, ly = my - vp_y_;
+  const bool in_viewport = lx >= 0 && ly >= 0 && lx < vp_w_ && ly < vp_h_ && !io.WantCaptureMouse;
+  const bool transfer_preview = transfer_open_ && transfer_ &&
+                                transfer_->state() == ui::TransferDialog::State::preview;
+  // In the side-by-side preview both halves share one camera: map the cursor into its half.
+  const double cx = transfer_preview ? std::fmod(lx, vp_w_ / 2) : lx;
+
+  hover_hit_.reset();
+  if (in_viewport && !transfer_preview && picker_ && !navigating_) {
+    const ui::Ray ray = camera_.ray_through(cx, ly);
+    hover_hit_ = picker_->cast(ray.origin, ray.direction);
+  }
+
+  const double dx = mx - last_mouse_x_, dy = my - last_mouse_y_;
+  last_mouse_x_ = mx;
+  last_mouse_y_ = my;
+
+  // Start of a gesture.
+  for (int button = 0; button < 3; ++button) {
+    if (!ImGui::IsMouseClicked(button) || !in_viewport || painting_ || navigating_) continue;
+    const bool alt = io.KeyAlt;
+    if (button == 0 && !alt && hover_hit_ && !transfer_preview) {
+      painting_ = true;
+      session_->begin_stroke();
+      paint_dab(cx, ly, true);
+    } else {
+      navigating_ = true;
+      nav_button_ = button;
+      nav_alt_ = alt;
+    }
+  }
+  if (painting_) {
+    if (ImGui::IsMouseDown(0)) {
+      paint_dab(cx, ly, false);
+    } else {
+      painting_ = false;
+      session_->end_stroke();
+    }
+  }
+  if (navigating_) {
+    if (!ImGui::IsMouseDown(nav_button_)) {
+      navigating_ = false;
+    } else if (dx != 0 || dy != 0) {
+      if (nav_button_ == 0) camera_.orbit(dx, dy);
+      else if (nav_button_ == 2 && nav_alt_) camera_.dolly(std::exp(-(dx + dy) * 0.005));
+      else camera_.pan(dx, dy);  // MMB (with or without Alt), plain RMB drag
+    }
+  }
+  if (in_viewport && io.MouseWheel != 0) {
+    const double factor = std::pow(0.85, io.MouseWheel);
+    if (hover_hit_) camera_.zoom_to(factor, hover_hit_->point);
+    else camera_.dolly(factor);
+  }
+}
+
+void App::paint_dab(double mx, double my, bool first) {
+  const double spacing = std::max(2.0, brush_radius_px_ * 0.25);
+  if (!first && std::hypot(mx - last_dab_x_, my - last_dab_y_) < spacing) return;
+  const ui::Ray ray = camera_.ray_through(mx, my);
+  const auto hit = picker_ ? picker_->cast(ray.origin, ray.direction) : std::nullopt;
+  if (!hit) return;
+  last_dab_x_ = mx;
+  last_dab_y_ = my;
+  const ImGuiIO& io = ImGui::GetIO();
+  BrushDab dab;
+  dab.centre = hit->point;
+  dab.radius = brush_radius_px_ * camera_.world_per_pixel(camera_.project(hit->point).z());
+  dab.strength = brush_strength_;
+  dab.falloff = brush_falloff_;
+  dab.mode = io.KeyCtrl ? BrushMode::subtract : io.KeyShift ? BrushMode::smooth : BrushMode::add;
+  if (symmetry_ && mirror_axis_built_ != symmetry_axis_) {
+    mirror_ = mirror_map(session_->document().rest, symmetry_axis_,
+                         1e-4 * bounding_box_diagonal(session_->document().rest));
+    mirror_axis_built_ = symmetry_axis_;
+  }
+  const Positions shape = shown_positions();
+  const auto changed = apply_dab(session_->selection_for_stroke(), *session_->document().topology,
+                                 shape, dab, symmetry_ ? &mirror_ : nullptr);
+  if (!changed.empty() && tool_.kind() != ui::ToolKind::none && settings_.live) request_live_solve();
+}
+
+void App::on_key(int key, int action, int mods) {
+  if (action == GLFW_PRESS || action == GLFW_REPEAT) key_presses_.emplace_back(key, mods);
+}
+
+bool App::key_tapped(int key) const {
+  for (const auto& press : frame_keys_)
+    if (press.first == key) return true;
+  return false;
+}
+
+void App::handle_shortcuts() {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
+  for (const auto& [key, mods] : frame_keys_) {
+    const bool ctrl = mods & GLFW_MOD_CONTROL, shift = mods & GLFW_MOD_SHIFT;
+    if (ctrl) {
+      switch (key) {
+        case GLFW_KEY_Z: shift ? redo() : undo(); break;
+        case GLFW_KEY_Y: redo(); break;
+        case GLFW_KEY_O: request({ui::PendingAction::open_file, ""}); break;
+        case GLFW_KEY_S: save(); break;
+        case GLFW_KEY_E:
+          browse_for_ = BrowseFor::save_as;
+          browser_popup_pending_ = true;
+          break;
+        case GLFW_KEY_T: open_transfer_dialog(); break;
+        case GLFW_KEY_Q: request({ui::PendingAction::quit, ""}); break;
+        case GLFW_KEY_I: invert(); break;
+        case GLFW_KEY_D: select_all(false); break;
+        case GLFW_KEY_A: select_all(true); break;
+        default: break;
+      }
+      continue;
+    }
+    switch (key) {
+      case GLFW_KEY_LEFT_BRACKET: brush_radius_px_ = std::max(3.0, brush_radius_px_ / 1.2); break;
+      case GLFW_KEY_RIGHT_BRACKET: brush_radius_px_ = std::min(600.0, brush_radius_px_ * 1.2); break;
+      case GLFW_KEY_X: symmetry_ = !symmetry_; break;
+      case GLFW_KEY_F: frame_view(); break;
+      case GLFW_KEY_1: case GLFW_KEY_KP_1: camera_.set_preset(ui::ViewPreset::front); break;
+      case GLFW_KEY_3: case GLFW_KEY_KP_3: camera_.set_preset(ui::ViewPreset::right); break;
+      case GLFW_KEY_7: case GLFW_KEY_KP_7: camera_.set_preset(ui::ViewPreset::top); break;
+      case GLFW_KEY_W: draw_.wireframe = !draw_.wireframe; break;
+      case GLFW_KEY_H: heat_map_ = !heat_map_; break;
+      case GLFW_KEY_B: start_tool(ui::ToolKind::bandage); break;
+      case GLFW_KEY_R: start_tool(ui::ToolKind::relax); break;
+      case GLFW_KEY_ENTER: case GLFW_KEY_KP_ENTER: apply_tool(); break;
+      case GLFW_KEY_ESCAPE: cancel_tool(); break;
+      case GLFW_KEY_G: grow(!shift); break;
+      case GLFW_KEY_L: select_connected_under_cursor(); break;
+      default: break;
+    }
+  }
+}
+
+void App::autosave_tick(bool force) {
+  if (!options_.screenshot.empty() || offer_recovery_) return;
+  const double t = now_s();
+  const std::uint64_t state = session_->history().state_id();
+  if (!force && !autosave_.due(t, state)) return;
+  if (!session_->modified()) return;
+  try {
+    ui::write_recovery_file(recovery_path_, session_->document(), session_->selection(),
+                            session_->active_sculpt());
+    autosave_.mark_written(t, state);
+  } catch (const std::exception& e) {
+    status(std::string("autosave failed: ") + e.what());
+    autosave_.mark_written(t, state);  // retry at the next interval, not every frame
+  }
+}
+
+void App::on_drop(const std::vector<std::string>& paths) {
+  if (paths.empty()) return;
+  if (transfer_open_ && transfer_ && transfer_->state() == ui::TransferDialog::State::choosing) {
+    // Dropped on the transfer dialog: first file is the source, a second the target.
+    transfer_->source_path = paths[0];
+    if (paths.size() > 1) transfer_->target_path = paths[1];
+    return;
+  }
+  request({ui::PendingAction::open_file, paths[0]});
+}
+
+}  // namespace sk::gui

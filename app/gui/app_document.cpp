@@ -1,0 +1,229 @@
+// Documents, files, tools and selection commands of the app.
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "app.h"
+#include "error.h"
+#include "io.h"
+
+namespace sk::gui {
+
+void App::status(const std::string& message) {
+  status_ = message;
+  std::printf("sculptkit: %s\n", message.c_str());
+  std::fflush(stdout);
+}
+
+void App::show_error(const std::string& message) {
+  error_message_ = message;
+  error_popup_pending_ = true;
+  std::fprintf(stderr, "sculptkit: error: %s\n", message.c_str());
+}
+
+void App::set_document(Document doc, const std::string& note) {
+  tool_.cancel();
+  tool_.set_document(doc.topology, doc.rest);
+  for (const std::string& w : doc.warnings) status("warning: " + w);
+  session_ = std::make_unique<ui::DocumentSession>(std::move(doc));
+  picker_.reset();
+  mirror_axis_built_ = -1;
+  view_->sync = {};
+  ++preview_version_;
+  scene_radius_ = 0.5 * bounding_box_diagonal(session_->document().rest);
+  camera_.set_preset(ui::ViewPreset::front);
+  frame_view();
+  autosave_.mark_clean(now_s(), session_->history().state_id());
+  const Topology& t = *session_->document().topology;
+  char line[256];
+  std::snprintf(line, sizeof line, "%s%s: %d vertices, %d polygons, %zu sculpts", note.c_str(),
+                session_->document().path.empty() ? "sample" : session_->document().path.c_str(),
+                t.num_vertices(), t.num_faces(), session_->document().sculpts.size());
+  status(line);
+}
+
+void App::open_file(const std::string& path) {
+  try {
+    Document doc = load_document(path);
+    recent_.add(path);
+    set_document(std::move(doc), "opened ");
+  } catch (const std::exception& e) {
+    recent_.remove(path);
+    show_error(e.what());
+  }
+}
+
+bool App::save_to(const std::string& path, bool overwrite_ok) {
+  try {
+    SaveOptions options = export_options_;
+    options.allow_overwrite_input = overwrite_ok;
+    save_document(session_->document(), path, options);
+  } catch (const std::exception& e) {
+    show_error(e.what());
+    return false;
+  }
+  session_->mark_saved(path);
+  recent_.add(path);
+  autosave_.mark_clean(now_s(), session_->history().state_id());
+  std::error_code ec;
+  std::filesystem::remove(recovery_path_, ec);
+  status("saved " + path);
+  return true;
+}
+
+void App::save() {
+  const Document& doc = session_->document();
+  // OBJ holds only one shape: a document with sculpts is saved as glTF (Save As).
+  const bool obj_loses_sculpts = doc.format == FileFormat::obj && !doc.sculpts.empty();
+  if (doc.path.empty() || obj_loses_sculpts) {
+    browse_for_ = BrowseFor::save_as;
+    browser_popup_pending_ = true;
+    return;
+  }
+  save_to(doc.path, true);
+}
+
+void App::request(const ui::PendingAction& action) {
+  if (unsaved_.request(action, session_ && session_->modified())) perform(action);
+  else prompt_popup_pending_ = true;
+}
+
+void App::perform(const ui::PendingAction& action) {
+  switch (action.kind) {
+    case ui::PendingAction::quit: quit_ = true; break;
+    case ui::PendingAction::open_file:
+      if (action.path.empty()) {
+        browse_for_ = BrowseFor::open;
+        browser_popup_pending_ = true;
+      } else {
+        open_file(action.path);
+      }
+      break;
+    case ui::PendingAction::new_document:
+      if (accepted_transfer_) {
+        auto [target, sculpts] = std::move(*accepted_transfer_);
+        accepted_transfer_.reset();
+        set_document(std::move(target), "transfer target ");
+        const std::string m = session_->add_sculpts(std::move(sculpts), "Transfer sculpts");
+        if (!m.empty()) show_error(m);
+        autosave_tick(true);
+      }
+      break;
+    case ui::PendingAction::restore_recovery:
+      try {
+        ui::RecoveredSession r = ui::read_recovery_file(recovery_path_);
+        const std::string origin = r.document.path;
+        set_document(std::move(r.document), "restored ");
+        // The recovered state is unsaved work: Save must ask where (the original may differ).
+        session_->set_selection(r.selection, "Restore selection");
+        session_->set_active_sculpt(r.active_sculpt);
+        status("restored unsaved work of " + (origin.empty() ? std::string("the sample") : origin));
+      } catch (const std::exception& e) {
+        show_error(e.what());
+      }
+      break;
+  }
+}
+
+void App::start_tool(ui::ToolKind kind) {
+  if (session_->active_sculpt() < 0) {
+    show_error("choose a sculpt first: " + std::string(ui::tool_name(kind)) +
+               " edits the active sculpt, never the rest shape");
+    return;
+  }
+  if (session_->selection().maxCoeff() <= 0) {
+    show_error("paint a selection first: " + std::string(ui::tool_name(kind)) +
+               " changes only the selected vertices");
+    return;
+  }
+  if (tool_.kind() != kind) tool_.cancel();
+  tool_.request(kind, session_->active_positions(), session_->selection(), settings_);
+  last_request_time_ = std::chrono::steady_clock::now();
+  request_pending_latency_ = true;
+  status(std::string(ui::tool_name(kind)) + " solving…");
+}
+
+void App::request_live_solve() {
+  if (tool_.kind() == ui::ToolKind::none) return;
+  tool_.request(tool_.kind(), session_->active_positions(), session_->selection(), settings_);
+  last_request_time_ = std::chrono::steady_clock::now();
+  request_pending_latency_ = true;
+}
+
+void App::apply_tool() {
+  if (tool_.kind() == ui::ToolKind::none) return;
+  // Commit the newest result: wait for the solve of the last dab if it is still running.
+  tool_.wait();
+  if (tool_.poll()) ++preview_version_;
+  if (!tool_.preview()) {
+    tool_.cancel();
+    return;
+  }
+  const std::string label = std::string(ui::tool_name(tool_.kind()));
+  const std::string m = session_->set_sculpt_positions(session_->active_sculpt(), *tool_.preview(), label);
+  tool_.cancel();
+  ++preview_version_;
+  if (!m.empty()) {
+    show_error(m);
+    return;
+  }
+  status(label + " applied to " + session_->document().sculpts[session_->active_sculpt()].name);
+  autosave_tick(true);
+}
+
+void App::cancel_tool() {
+  if (tool_.kind() == ui::ToolKind::none) return;
+  tool_.cancel();
+  ++preview_version_;
+  status("tool cancelled");
+}
+
+void App::undo() {
+  if (tool_.kind() != ui::ToolKind::none) cancel_tool();
+  if (!session_->history().can_undo()) return;
+  status("undo " + session_->history().undo_label());
+  session_->undo();
+}
+
+void App::redo() {
+  if (tool_.kind() != ui::ToolKind::none) cancel_tool();
+  if (!session_->history().can_redo()) return;
+  status("redo " + session_->history().redo_label());
+  session_->redo();
+}
+
+void App::select_all(bool on) {
+  session_->set_selection(on ? VertexWeights::Ones(session_->num_vertices())
+                             : VertexWeights::Zero(session_->num_vertices()),
+                          on ? "Select all" : "Clear selection");
+  if (tool_.kind() != ui::ToolKind::none && settings_.live && on) request_live_solve();
+}
+
+void App::grow(bool grow_it) {
+  VertexWeights w = session_->selection();
+  if (grow_it) grow_selection(w, *session_->document().topology);
+  else shrink_selection(w, *session_->document().topology);
+  session_->set_selection(std::move(w), grow_it ? "Grow selection" : "Shrink selection");
+  if (tool_.kind() != ui::ToolKind::none && settings_.live) request_live_solve();
+}
+
+void App::invert() {
+  VertexWeights w = session_->selection();
+  invert_selection(w);
+  session_->set_selection(std::move(w), "Invert selection");
+  if (tool_.kind() != ui::ToolKind::none && settings_.live) request_live_solve();
+}
+
+void App::select_connected_under_cursor() {
+  if (!hover_hit_) {
+    status("select connected: hover over the part first");
+    return;
+  }
+  VertexWeights w = session_->selection();
+  select_connected(w, *session_->document().topology, hover_hit_->vertex);
+  session_->set_selection(std::move(w), "Select connected");
+}
+
+}  // namespace sk::gui

@@ -1,0 +1,242 @@
+// Sculpt Transfer dialog and its side-by-side preview (source left, target right, linked cameras).
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <filesystem>
+
+#include "app.h"
+#include "error.h"
+#include "io.h"
+#include "transfer.h"
+
+namespace sk::gui {
+
+namespace {
+
+Document load_transfer_source(const std::string& path, const std::vector<std::string>& sculpt_objs) {
+  Document doc = load_document(path);
+  // OBJ rest + one OBJ per sculpt: each extra file's shape becomes a sculpt named after the file.
+  for (const std::string& obj : sculpt_objs) {
+    Document shape = load_document(obj);
+    if (shape.num_vertices() != doc.num_vertices())
+      throw Error(obj, "has " + std::to_string(shape.num_vertices()) + " vertices, the source rest " +
+                           path + " has " + std::to_string(doc.num_vertices()));
+    doc.sculpts.push_back({std::filesystem::path(obj).stem().string(), shape.rest});
+  }
+  return doc;
+}
+
+std::vector<Positions> run_transfer(const ui::TransferRequest& request, const ui::TransferProgress& progress) {
+  if (!progress(0.0)) return {};
+  const TransferTarget target =
+      precompute_transfer_target(request.target->topology, request.target->rest,
+                                 request.target->path.empty() ? "target" : request.target->path);
+  std::vector<const Positions*> shapes;
+  for (int i : request.sculpts) shapes.push_back(&request.source->sculpts[static_cast<std::size_t>(i)].positions);
+  TransferOptions options;
+  options.method = request.method;
+  options.mask = request.mask;
+  TransferResult result = transfer_sculpts(target, request.source->rest, shapes, options, progress);
+  if (result.cancelled) return {};
+  return std::move(result.sculpts);
+}
+
+struct Sphere {
+  Eigen::Vector3d centre;
+  double radius;
+};
+Sphere bounds(const Positions& p) {
+  const Eigen::Vector3d lo = p.colwise().minCoeff().transpose(), hi = p.colwise().maxCoeff().transpose();
+  return {0.5 * (lo + hi), std::max(0.5 * (hi - lo).norm(), 1e-6)};
+}
+
+std::array<float, 16> to_gl(const Eigen::Matrix4d& m) {
+  std::array<float, 16> out;
+  Eigen::Map<Eigen::Matrix4f>(out.data()) = m.cast<float>();
+  return out;
+}
+
+}  // namespace
+
+void App::open_transfer_dialog() {
+  transfer_ = std::make_unique<ui::TransferDialog>(load_transfer_source, load_document, run_transfer);
+  transfer_open_ = true;
+  transfer_view_step_ = -1;
+}
+
+void App::draw_transfer_dialog() {
+  using State = ui::TransferDialog::State;
+  ui::TransferDialog& d = *transfer_;
+  const bool preview = d.state() == State::preview;
+  const ImGuiIO& io = ImGui::GetIO();
+  if (preview) {
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 330, ImGui::GetFrameHeight() + 8), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(320, 0), ImGuiCond_Always);
+  } else {
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.45f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowSize(ImVec2(620, 0), ImGuiCond_Appearing);
+  }
+  if (!ImGui::Begin("Sculpt Transfer", &transfer_open_, ImGuiWindowFlags_NoCollapse)) {
+    ImGui::End();
+    return;
+  }
+  switch (d.state()) {
+    case State::choosing: {
+      ImGui::TextWrapped("Source: glTF/GLB with morph targets, or an OBJ rest plus one OBJ per sculpt. "
+                         "Target: a character with the same connectivity. Files can be dropped here.");
+      ImGui::InputText("Source", &d.source_path);
+      ImGui::SameLine();
+      if (ImGui::Button("...##source")) { browse_for_ = BrowseFor::transfer_source; browser_popup_pending_ = true; }
+      for (std::size_t k = 0; k < d.source_sculpt_objs.size(); ++k)
+        ImGui::BulletText("sculpt OBJ: %s", d.source_sculpt_objs[k].c_str());
+      if (ImGui::SmallButton("Add sculpt OBJ...")) { browse_for_ = BrowseFor::transfer_sculpt_obj; browser_popup_pending_ = true; }
+      ImGui::InputText("Target", &d.target_path);
+      ImGui::SameLine();
+      if (ImGui::Button("...##target")) { browse_for_ = BrowseFor::transfer_target; browser_popup_pending_ = true; }
+      if (ImGui::Button("Use the open document as target")) {
+        d.set_target_document(std::make_shared<Document>(session_->document()));
+      }
+      if (ImGui::Button("Load and check connectivity")) d.load();
+      break;
+    }
+    case State::ready: {
+      ImGui::Text("Source %s: %zu sculpts, %d vertices", d.source_path.c_str(), d.source()->sculpts.size(),
+                  d.source()->num_vertices());
+      ImGui::TextColored(ImVec4(0.5f, 0.9f, 0.5f, 1), "Connectivity matches the target.");
+      ImGui::BeginChild("sculpts", ImVec2(0, 150), true);
+      for (std::size_t k = 0; k < d.chosen.size(); ++k) {
+        bool on = d.chosen[k];
+        if (ImGui::Checkbox(d.source()->sculpts[k].name.c_str(), &on)) d.chosen[k] = on;
+      }
+      ImGui::EndChild();
+      if (ImGui::SmallButton("All")) d.chosen.assign(d.chosen.size(), true);
+      ImGui::SameLine();
+      if (ImGui::SmallButton("None")) d.chosen.assign(d.chosen.size(), false);
+      int method = d.method == TransferMethod::pixar ? 0 : 1;
+      if (ImGui::Combo("Method", &method, "pixar (rotation-aware)\0sp04 (deformation transfer)\0"))
+        d.method = method == 0 ? TransferMethod::pixar : TransferMethod::sp04;
+      const bool target_is_open = d.target() && d.target()->num_vertices() == session_->num_vertices() &&
+                                  d.target()->topology == session_->document().topology;
+      ImGui::BeginDisabled(!target_is_open);
+      if (ImGui::Checkbox("Mask with the painted selection", &d.use_mask) && d.use_mask)
+        d.mask = session_->selection();
+      ImGui::EndDisabled();
+      if (ImGui::Button("Run")) d.run();
+      ImGui::SameLine();
+      if (ImGui::Button("Back")) d.back_to_choosing();
+      break;
+    }
+    case State::running:
+      ImGui::ProgressBar(static_cast<float>(d.progress()));
+      if (ImGui::Button("Cancel")) d.cancel_run();
+      break;
+    case State::preview: {
+      ImGui::Text("Sculpt %d / %zu: %s", d.step + 1, d.results().size(), d.results()[static_cast<std::size_t>(d.step)].name.c_str());
+      if (ImGui::Button("< Prev") || key_tapped(GLFW_KEY_LEFT)) d.previous();
+      ImGui::SameLine();
+      if (ImGui::Button("Next >") || key_tapped(GLFW_KEY_RIGHT)) d.next();
+      ImGui::Checkbox("Displacement heat map", &d.show_difference);
+      ImGui::TextDisabled("left: source   right: transferred target");
+      if (ImGui::Button("Accept")) {
+        auto accepted = d.accept();
+        if (accepted) {
+          if (accepted->first.topology == session_->document().topology &&
+              accepted->first.rest == session_->document().rest) {
+            if (auto m = session_->add_sculpts(std::move(accepted->second), "Transfer sculpts"); !m.empty()) show_error(m);
+            else autosave_tick(true);
+          } else {
+            accepted_transfer_ = std::move(accepted);
+            request({ui::PendingAction::new_document, ""});
+          }
+        }
+        transfer_open_ = false;
+      }
+      ImGui::SameLine();
+      if (ImGui::Button("Run again")) d.run();
+      ImGui::SameLine();
+      if (ImGui::Button("Back")) d.back_to_choosing();
+      break;
+    }
+    case State::done: transfer_open_ = false; break;
+  }
+  if (!d.message().empty()) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextColored(ImVec4(1, 0.45f, 0.35f, 1), "%s", d.message().c_str());
+    ImGui::PopTextWrapPos();
+  }
+  ImGui::End();
+  if (!transfer_open_) {
+    transfer_->close();
+    transfer_source_view_.reset();
+    transfer_target_view_.reset();
+    transfer_view_step_ = -1;
+  }
+}
+
+void App::sync_transfer_preview() {
+  ui::TransferDialog& d = *transfer_;
+  if (!transfer_source_view_) {
+    transfer_source_view_ = std::make_unique<GlMeshView>();
+    transfer_target_view_ = std::make_unique<GlMeshView>();
+    transfer_source_view_->set_mesh(*d.source()->topology, d.source()->rest);
+    transfer_target_view_->set_mesh(*d.target()->topology, d.target()->rest);
+    const Sphere t = bounds(d.target()->rest);
+    camera_.width = vp_w_ / 2;
+    camera_.height = vp_h_;
+    camera_.frame(t.centre, t.radius);
+    transfer_view_step_ = -1;
+  }
+  if (transfer_view_step_ == d.step && transfer_view_heat_ == d.show_difference) return;
+  const Positions& source_shape = d.source()->sculpts[static_cast<std::size_t>(d.source_index_of_step())].positions;
+  const Positions& target_shape = d.results()[static_cast<std::size_t>(d.step)].positions;
+  transfer_source_view_->update_positions(source_shape);
+  transfer_target_view_->update_positions(target_shape);
+  if (d.show_difference) {
+    // One scale for both sides, relative to each character's size, so the colours compare.
+    const double rs = bounds(d.source()->rest).radius, rt = bounds(d.target()->rest).radius;
+    Eigen::VectorXf hs = ((source_shape - d.source()->rest).rowwise().norm() / rs).cast<float>();
+    Eigen::VectorXf ht = ((target_shape - d.target()->rest).rowwise().norm() / rt).cast<float>();
+    const float peak = std::max({hs.size() ? hs.maxCoeff() : 0.f, ht.size() ? ht.maxCoeff() : 0.f, 1e-12f});
+    transfer_source_view_->update_heat(hs / peak);
+    transfer_target_view_->update_heat(ht / peak);
+  }
+  transfer_view_step_ = d.step;
+  transfer_view_heat_ = d.show_difference;
+}
+
+void App::draw_transfer_viewports() {
+  sync_transfer_preview();
+  ui::TransferDialog& d = *transfer_;
+  int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
+  glfwGetFramebufferSize(window_, &fb_w, &fb_h);
+  glfwGetWindowSize(window_, &win_w, &win_h);
+  const double s = win_w > 0 ? double(fb_w) / win_w : 1.0;
+  const Sphere st = bounds(d.target()->rest), ss = bounds(d.source()->rest);
+  // Linked cameras: the source camera is the target camera moved and scaled onto the source.
+  ui::OrbitCamera source_camera = camera_;
+  const double k = ss.radius / st.radius;
+  source_camera.target = ss.centre + k * (camera_.target - st.centre);
+  source_camera.distance = camera_.distance * k;
+  render::DrawOptions options = draw_;
+  options.show_selection = false;
+  options.show_heat = d.show_difference;
+  for (int side = 0; side < 2; ++side) {
+    const double half = vp_w_ / 2;
+    const int x = static_cast<int>((vp_x_ + side * half) * s);
+    const int y = static_cast<int>((win_h - vp_y_ - vp_h_) * s);
+    const int w = static_cast<int>(half * s) - (side == 0 ? 2 : 0), h = static_cast<int>(vp_h_ * s);
+    glViewport(x, y, w, h);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x, y, w, h);
+    programs_->draw_background();
+    const ui::OrbitCamera& cam = side == 0 ? source_camera : camera_;
+    const auto view = to_gl(cam.view());
+    const auto projection = to_gl(cam.projection());
+    (side == 0 ? transfer_source_view_ : transfer_target_view_)->renderer.draw(*programs_, view.data(), projection.data(), options);
+    glDisable(GL_SCISSOR_TEST);
+  }
+  glViewport(0, 0, fb_w, fb_h);
+}
+
+}  // namespace sk::gui

@@ -1,2 +1,0 @@
-// PLACEHOLDER owned by the app helper.
-#include "app_state.h"

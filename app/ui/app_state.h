@@ -1,2 +1,0 @@
-// PLACEHOLDER owned by the app helper: replace with the headless UI logic.
-#pragma once

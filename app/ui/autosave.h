@@ -1,0 +1,48 @@
+// Crash safety: the open document is written to a recovery file every minute (when it changed)
+// and on every Apply; the next start offers to restore it. A clean quit or save removes it.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "document.h"
+#include "selection.h"
+
+namespace sk::ui {
+
+struct RecoveredSession {
+  Document document;         // topology, rest, sculpts; path = the file it came from
+  VertexWeights selection;
+  int active_sculpt = -1;
+};
+
+// Inputs: session parts. Writes atomically (never a half-written recovery file).
+void write_recovery_file(const std::string& path, const Document& doc,
+                         const VertexWeights& selection, int active_sculpt);
+// Throws sk::Error naming `path` when the file is missing, truncated or not a recovery file.
+RecoveredSession read_recovery_file(const std::string& path);
+
+// $XDG_STATE_HOME/sculptkit/recovery.skr (or ~/.local/state/..., or /tmp/sculptkit/...).
+std::string default_recovery_path();
+
+// When to autosave: `interval_s` after the last write, and only if the state changed since.
+class AutosaveClock {
+ public:
+  explicit AutosaveClock(double interval_s = 60.0) : interval_s_(interval_s) {}
+  bool due(double now_s, std::uint64_t state_id) const {
+    return state_id != written_state_ && now_s - written_at_s_ >= interval_s_;
+  }
+  void mark_written(double now_s, std::uint64_t state_id) {
+    written_at_s_ = now_s;
+    written_state_ = state_id;
+  }
+  // The session was saved or loaded: that state needs no recovery copy.
+  void mark_clean(double now_s, std::uint64_t state_id) { mark_written(now_s, state_id); }
+
+ private:
+  double interval_s_;
+  double written_at_s_ = 0;
+  std::uint64_t written_state_ = 0;
+};
+
+}  // namespace sk::ui

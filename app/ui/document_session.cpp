@@ -1,0 +1,258 @@
+#include "document_session.h"
+
+#include <algorithm>
+#include <memory>
+
+namespace sk::ui {
+
+namespace {
+
+// Changed entries of a selection edit, so a stroke on a 100k mesh stores only what it touched.
+struct WeightDiff {
+  std::vector<int> index;
+  std::vector<double> before, after;
+};
+
+WeightDiff diff_weights(const VertexWeights& before, const VertexWeights& after) {
+  WeightDiff d;
+  for (int i = 0; i < before.size(); ++i) {
+    if (before[i] != after[i]) {
+      d.index.push_back(i);
+      d.before.push_back(before[i]);
+      d.after.push_back(after[i]);
+    }
+  }
+  return d;
+}
+
+// Changed rows of a shape edit.
+struct RowDiff {
+  std::vector<int> row;
+  Positions before, after;
+};
+
+RowDiff diff_rows(const Positions& before, const Positions& after) {
+  RowDiff d;
+  for (int i = 0; i < before.rows(); ++i)
+    if (before.row(i) != after.row(i)) d.row.push_back(i);
+  d.before.resize(static_cast<int>(d.row.size()), 3);
+  d.after.resize(static_cast<int>(d.row.size()), 3);
+  for (int k = 0; k < static_cast<int>(d.row.size()); ++k) {
+    d.before.row(k) = before.row(d.row[k]);
+    d.after.row(k) = after.row(d.row[k]);
+  }
+  return d;
+}
+
+std::size_t shape_bytes(const Positions& p) { return static_cast<std::size_t>(p.size()) * 8; }
+
+// base_k (built by appending: GCC 12 misreports "lit" + std::string&& under -Wrestrict).
+std::string suffixed(const std::string& base, int k) {
+  std::string s = base;
+  s += '_';
+  s += std::to_string(k);
+  return s;
+}
+
+}  // namespace
+
+DocumentSession::DocumentSession(Document doc) : doc_(std::move(doc)) {
+  selection_ = VertexWeights::Zero(doc_.num_vertices());
+  active_ = doc_.sculpts.empty() ? -1 : 0;
+  saved_state_ = history_.state_id();
+}
+
+void DocumentSession::set_active_sculpt(int index) {
+  int clamped = std::clamp(index, -1, static_cast<int>(doc_.sculpts.size()) - 1);
+  if (clamped == active_) return;
+  active_ = clamped;
+  touch_shape();
+}
+
+const Positions& DocumentSession::active_positions() const {
+  return active_ < 0 ? doc_.rest : doc_.sculpts[active_].positions;
+}
+
+Positions DocumentSession::display_positions() const {
+  if (active_ < 0 || preview_weight_ == 1.0) return active_positions();
+  return doc_.rest + preview_weight_ * (doc_.sculpts[active_].positions - doc_.rest);
+}
+
+void DocumentSession::set_preview_weight(double w) {
+  w = std::clamp(w, 0.0, 1.0);
+  if (w == preview_weight_) return;
+  preview_weight_ = w;
+  touch_shape();
+}
+
+void DocumentSession::begin_stroke() {
+  stroke_start_ = selection_;
+  in_stroke_ = true;
+}
+
+VertexWeights& DocumentSession::selection_for_stroke() {
+  ++selection_version_;
+  return selection_;
+}
+
+void DocumentSession::end_stroke(const std::string& label) {
+  if (!in_stroke_) return;
+  in_stroke_ = false;
+  auto d = std::make_shared<WeightDiff>(diff_weights(stroke_start_, selection_));
+  stroke_start_.resize(0);
+  if (d->index.empty()) return;
+  auto apply = [this, d](const std::vector<double>& values) {
+    for (std::size_t k = 0; k < d->index.size(); ++k) selection_[d->index[k]] = values[k];
+    ++selection_version_;
+  };
+  history_.push({label, [apply, d] { apply(d->before); }, [apply, d] { apply(d->after); },
+                 d->index.size() * 24});
+}
+
+void DocumentSession::set_selection(VertexWeights weights, const std::string& label) {
+  if (weights.size() != selection_.size()) return;
+  begin_stroke();
+  selection_ = std::move(weights);
+  ++selection_version_;
+  end_stroke(label);
+}
+
+std::string DocumentSession::set_sculpt_positions(int index, const Positions& positions,
+                                                  const std::string& label) {
+  if (index < 0 || index >= static_cast<int>(doc_.sculpts.size())) return "no sculpt is active";
+  if (positions.rows() != doc_.rest.rows()) return "shape has the wrong number of vertices";
+  auto d = std::make_shared<RowDiff>(diff_rows(doc_.sculpts[index].positions, positions));
+  if (d->row.empty()) return "";
+  auto apply = [this, d, index](const Positions& rows) {
+    Positions& p = doc_.sculpts[index].positions;
+    for (std::size_t k = 0; k < d->row.size(); ++k) p.row(d->row[k]) = rows.row(static_cast<int>(k));
+    touch_shape();
+  };
+  apply(d->after);
+  history_.push({label, [apply, d] { apply(d->before); }, [apply, d] { apply(d->after); },
+                 shape_bytes(d->before) * 2 + d->row.size() * 4});
+  return "";
+}
+
+std::string DocumentSession::reset_sculpt_to_rest(int index) {
+  if (index < 0 || index >= static_cast<int>(doc_.sculpts.size())) return "no sculpt is active";
+  return set_sculpt_positions(index, doc_.rest, "Reset " + doc_.sculpts[index].name + " to rest");
+}
+
+void DocumentSession::insert_sculpt_at(int index, Sculpt sculpt) {
+  doc_.sculpts.insert(doc_.sculpts.begin() + index, std::move(sculpt));
+  ++sculpt_list_version_;
+  touch_shape();
+}
+
+void DocumentSession::erase_sculpt_at(int index) {
+  doc_.sculpts.erase(doc_.sculpts.begin() + index);
+  if (active_ >= static_cast<int>(doc_.sculpts.size())) active_ = static_cast<int>(doc_.sculpts.size()) - 1;
+  ++sculpt_list_version_;
+  touch_shape();
+}
+
+std::string DocumentSession::add_sculpt(Sculpt sculpt, const std::string& label) {
+  std::vector<Sculpt> one;
+  one.push_back(std::move(sculpt));
+  return add_sculpts(std::move(one), label);
+}
+
+std::string DocumentSession::add_sculpts(std::vector<Sculpt> sculpts, const std::string& label) {
+  if (sculpts.empty()) return "nothing to add";
+  for (Sculpt& s : sculpts) {
+    if (s.positions.rows() != doc_.rest.rows())
+      return "sculpt \"" + s.name + "\" has " + std::to_string(s.positions.rows()) +
+             " vertices, the document has " + std::to_string(doc_.rest.rows());
+  }
+  // Names must stay unique: rename clashes in order (the later ones see the earlier additions).
+  auto added = std::make_shared<std::vector<Sculpt>>();
+  auto taken = [&](const std::string& n) {
+    return doc_.find_sculpt(n) >= 0 ||
+           std::any_of(added->begin(), added->end(), [&](const Sculpt& a) { return a.name == n; });
+  };
+  for (Sculpt& s : sculpts) {
+    std::string name = s.name.empty() ? "sculpt" : s.name;
+    if (taken(name)) {
+      int k = 2;
+      while (taken(suffixed(name, k))) ++k;
+      name = suffixed(name, k);
+    }
+    s.name = name;
+    added->push_back(std::move(s));
+  }
+  const int first = static_cast<int>(doc_.sculpts.size());
+  auto redo = [this, added, first] {
+    for (std::size_t k = 0; k < added->size(); ++k) insert_sculpt_at(first + static_cast<int>(k), (*added)[k]);
+    active_ = first;
+  };
+  auto undo = [this, added, first] {
+    for (std::size_t k = added->size(); k-- > 0;) erase_sculpt_at(first + static_cast<int>(k));
+  };
+  redo();
+  std::size_t bytes = 0;
+  for (const Sculpt& s : *added) bytes += shape_bytes(s.positions);
+  history_.push({label, undo, redo, bytes});
+  return "";
+}
+
+std::string DocumentSession::copy_sculpt(int index) {
+  if (index < 0 || index >= static_cast<int>(doc_.sculpts.size())) return "no sculpt is active";
+  Sculpt copy = doc_.sculpts[index];
+  copy.name = unique_name(copy.name + "_copy");
+  return add_sculpt(std::move(copy), "Copy " + doc_.sculpts[index].name);
+}
+
+std::string DocumentSession::delete_sculpt(int index) {
+  if (index < 0 || index >= static_cast<int>(doc_.sculpts.size())) return "no sculpt is active";
+  auto removed = std::make_shared<Sculpt>(doc_.sculpts[index]);
+  const int previous_active = active_;
+  auto redo = [this, index] { erase_sculpt_at(index); };
+  auto undo = [this, removed, index, previous_active] {
+    insert_sculpt_at(index, *removed);
+    active_ = previous_active;
+  };
+  redo();
+  history_.push({"Delete " + removed->name, undo, redo, shape_bytes(removed->positions)});
+  return "";
+}
+
+std::string DocumentSession::rename_sculpt(int index, const std::string& name) {
+  if (index < 0 || index >= static_cast<int>(doc_.sculpts.size())) return "no sculpt is active";
+  if (name.empty()) return "a sculpt name cannot be empty";
+  const std::string old_name = doc_.sculpts[index].name;
+  if (name == old_name) return "";
+  if (doc_.find_sculpt(name) >= 0) return "a sculpt named \"" + name + "\" already exists";
+  auto set = [this, index](const std::string& n) {
+    doc_.sculpts[index].name = n;
+    ++sculpt_list_version_;
+  };
+  set(name);
+  history_.push({"Rename " + old_name + " to " + name, [set, old_name] { set(old_name); },
+                 [set, name] { set(name); }, name.size() + old_name.size()});
+  return "";
+}
+
+std::string DocumentSession::unique_name(const std::string& base) const {
+  if (doc_.find_sculpt(base) < 0) return base;
+  int k = 2;
+  while (doc_.find_sculpt(suffixed(base, k)) >= 0) ++k;
+  return suffixed(base, k);
+}
+
+void DocumentSession::undo() {
+  if (in_stroke_) end_stroke();
+  history_.undo();
+}
+
+void DocumentSession::redo() {
+  if (in_stroke_) end_stroke();
+  history_.redo();
+}
+
+void DocumentSession::mark_saved(const std::string& path) {
+  doc_.path = path;
+  saved_state_ = history_.state_id();
+}
+
+}  // namespace sk::ui

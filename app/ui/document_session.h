@@ -1,0 +1,83 @@
+// One open document in the app: the loaded sk::Document, which sculpt is active, the selection
+// (per document, so it survives switching sculpts), the preview weight of the active sculpt and
+// the undo history of every edit. Plain state + operations; no window, no OpenGL.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "document.h"
+#include "selection.h"
+#include "undo_stack.h"
+
+namespace sk::ui {
+
+class DocumentSession {
+ public:
+  explicit DocumentSession(Document doc);
+
+  const Document& document() const { return doc_; }
+  int num_vertices() const { return doc_.num_vertices(); }
+
+  // -1 means the rest shape.
+  int active_sculpt() const { return active_; }
+  void set_active_sculpt(int index);  // clamps to [-1, sculpts-1]; not an edit
+  // Shape the tools work on: the active sculpt at full strength, or rest.
+  const Positions& active_positions() const;
+  // What the viewport shows: rest + preview_weight · (active − rest).
+  Positions display_positions() const;
+  double preview_weight() const { return preview_weight_; }
+  void set_preview_weight(double w);
+
+  const VertexWeights& selection() const { return selection_; }
+  // A brush stroke: begin snapshots the selection, the brush edits selection_for_stroke(), end
+  // records one undo entry (nothing when the stroke changed no weight).
+  void begin_stroke();
+  VertexWeights& selection_for_stroke();
+  void end_stroke(const std::string& label = "Paint selection");
+  bool in_stroke() const { return in_stroke_; }
+  // Whole-selection edits (grow, shrink, invert, clear, select connected).
+  void set_selection(VertexWeights weights, const std::string& label);
+
+  // Sculpt edits; each is one undo entry. Return "" on success, else a message (no change made).
+  std::string set_sculpt_positions(int index, const Positions& positions, const std::string& label);
+  std::string reset_sculpt_to_rest(int index);
+  std::string add_sculpt(Sculpt sculpt, const std::string& label = "Add sculpt");
+  std::string add_sculpts(std::vector<Sculpt> sculpts, const std::string& label);
+  std::string copy_sculpt(int index);
+  std::string delete_sculpt(int index);
+  std::string rename_sculpt(int index, const std::string& name);
+  // A name not used by any sculpt, derived from `base` (base, base_2, base_3, …).
+  std::string unique_name(const std::string& base) const;
+
+  UndoStack& history() { return history_; }
+  const UndoStack& history() const { return history_; }
+  void undo();
+  void redo();
+
+  // Unsaved changes: the current state differs from the one last saved/loaded.
+  bool modified() const { return history_.state_id() != saved_state_; }
+  void mark_saved(const std::string& path);
+
+  // Counters the view compares to decide what to re-upload (positions vs selection).
+  std::uint64_t shape_version() const { return shape_version_; }
+  std::uint64_t selection_version() const { return selection_version_; }
+  std::uint64_t sculpt_list_version() const { return sculpt_list_version_; }
+
+ private:
+  void insert_sculpt_at(int index, Sculpt sculpt);
+  void erase_sculpt_at(int index);
+  void touch_shape() { ++shape_version_; }
+
+  Document doc_;
+  int active_ = -1;
+  double preview_weight_ = 1.0;
+  VertexWeights selection_;
+  VertexWeights stroke_start_;
+  bool in_stroke_ = false;
+  UndoStack history_;
+  std::uint64_t saved_state_ = 0;
+  std::uint64_t shape_version_ = 1, selection_version_ = 1, sculpt_list_version_ = 1;
+};
+
+}  // namespace sk::ui

@@ -1,0 +1,38 @@
+#include "mesh_view.h"
+
+namespace sk::ui {
+
+Eigen::VectorXf displacement_heat(const Positions& a, const Positions& b) {
+  Eigen::VectorXf heat = (a - b).rowwise().norm().cast<float>();
+  const float peak = heat.size() ? heat.maxCoeff() : 0.f;
+  if (peak > 0) heat /= peak;
+  return heat;
+}
+
+}  // namespace sk::ui
+
+#include "document_session.h"
+
+namespace sk::ui {
+
+void sync_view(const DocumentSession& session, const Positions* preview,
+               std::uint64_t preview_version, bool heat, ViewSyncState& state, MeshView& view) {
+  const Topology* topology = session.document().topology.get();
+  const bool new_mesh = topology != state.topology;
+  const bool new_shape = new_mesh || session.shape_version() != state.shape_version ||
+                         preview_version != state.preview_version || heat != state.heat;
+  if (!new_shape && session.selection_version() == state.selection_version) return;
+  Positions shown;
+  if (new_shape) shown = preview ? *preview : session.display_positions();
+  if (new_mesh) view.set_mesh(*topology, shown);
+  else if (new_shape) view.update_positions(shown);
+  if (new_shape) {
+    if (heat) view.update_heat(displacement_heat(shown, session.document().rest));
+    else if (state.heat || new_mesh) view.update_heat(Eigen::VectorXf());
+  }
+  if (new_mesh || session.selection_version() != state.selection_version)
+    view.update_selection(session.selection());
+  state = {topology, session.shape_version(), session.selection_version(), preview_version, heat};
+}
+
+}  // namespace sk::ui

@@ -1,0 +1,161 @@
+#include "transfer_dialog.h"
+
+#include <exception>
+
+#include "error.h"
+
+namespace sk::ui {
+
+std::string connectivity_message(const Document& source, const Document& target) {
+  const Topology& s = *source.topology;
+  const Topology& t = *target.topology;
+  if (s.same_connectivity(t)) return "";
+  if (s.num_vertices() != t.num_vertices())
+    return "different connectivity: the source has " + std::to_string(s.num_vertices()) +
+           " vertices, the target " + std::to_string(t.num_vertices());
+  if (s.num_faces() != t.num_faces())
+    return "different connectivity: the source has " + std::to_string(s.num_faces()) +
+           " polygons, the target " + std::to_string(t.num_faces());
+  return "different connectivity: polygon " + std::to_string(s.first_differing_face(t)) +
+         " uses other vertices in the source than in the target";
+}
+
+TransferDialog::TransferDialog(SourceLoader load_source, TargetLoader load_target,
+                               TransferRunner runner)
+    : load_source_(std::move(load_source)),
+      load_target_(std::move(load_target)),
+      runner_(std::move(runner)) {}
+
+TransferDialog::~TransferDialog() {
+  cancel_ = true;
+  join();
+}
+
+void TransferDialog::join() {
+  if (thread_.joinable()) thread_.join();
+}
+
+void TransferDialog::set_target_document(std::shared_ptr<const Document> target) {
+  target_ = std::move(target);
+  target_is_open_document_ = target_ != nullptr;
+  if (target_) target_path = target_->path;
+}
+
+bool TransferDialog::load() {
+  if (state_ != State::choosing) return false;
+  message_.clear();
+  try {
+    if (source_path.empty()) throw Error("source", "choose a source file");
+    auto source = std::make_shared<Document>(load_source_(source_path, source_sculpt_objs));
+    if (source->sculpts.empty()) throw Error(source_path, "has no sculpts (morph targets) to transfer");
+    if (!target_is_open_document_) {
+      if (target_path.empty()) throw Error("target", "choose a target file");
+      target_ = std::make_shared<Document>(load_target_(target_path));
+    }
+    if (std::string m = connectivity_message(*source, *target_); !m.empty())
+      throw Error(source_path + " → " + target_path, m);
+    source_ = std::move(source);
+  } catch (const std::exception& e) {
+    message_ = e.what();
+    return false;
+  }
+  chosen.assign(source_->sculpts.size(), true);
+  mask = VertexWeights();
+  use_mask = false;
+  state_ = State::ready;
+  return true;
+}
+
+void TransferDialog::back_to_choosing() {
+  if (state_ != State::ready && state_ != State::preview) return;
+  state_ = State::choosing;
+  message_.clear();
+  results_.clear();
+}
+
+bool TransferDialog::run() {
+  if (state_ != State::ready && state_ != State::preview) return false;
+  std::vector<int> indices;
+  for (int i = 0; i < static_cast<int>(chosen.size()); ++i)
+    if (chosen[i]) indices.push_back(i);
+  if (indices.empty()) {
+    message_ = "choose at least one sculpt to transfer";
+    return false;
+  }
+  TransferRequest request{source_, target_, indices, method,
+                          use_mask ? mask : VertexWeights()};
+  join();
+  results_.clear();
+  run_output_.clear();
+  run_error_.clear();
+  run_sculpts_ = indices;
+  message_.clear();
+  progress_ = 0;
+  cancel_ = false;
+  finished_ = false;
+  state_ = State::running;
+  thread_ = std::thread([this, request] {
+    std::vector<Positions> output;
+    std::string error;
+    try {
+      output = runner_(request, [this](double f) {
+        progress_ = f;
+        return !cancel_.load();
+      });
+      if (!cancel_ && output.size() != request.sculpts.size())
+        error = "transfer returned " + std::to_string(output.size()) + " shapes for " +
+                std::to_string(request.sculpts.size()) + " sculpts";
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    std::lock_guard lock(result_mutex_);
+    run_output_ = std::move(output);
+    run_error_ = std::move(error);
+    finished_ = true;
+  });
+  return true;
+}
+
+void TransferDialog::cancel_run() {
+  if (state_ == State::running) cancel_ = true;
+}
+
+void TransferDialog::poll() {
+  if (state_ != State::running || !finished_) return;
+  join();
+  std::lock_guard lock(result_mutex_);
+  if (cancel_) {
+    state_ = State::ready;
+    message_ = "transfer cancelled";
+    return;
+  }
+  if (!run_error_.empty()) {
+    state_ = State::ready;
+    message_ = run_error_;
+    return;
+  }
+  for (std::size_t k = 0; k < run_output_.size(); ++k)
+    results_.push_back({source_->sculpts[run_sculpts_[k]].name, std::move(run_output_[k])});
+  run_output_.clear();
+  step = 0;
+  state_ = State::preview;
+}
+
+int TransferDialog::source_index_of_step() const {
+  if (results_.empty()) return -1;
+  return run_sculpts_[static_cast<std::size_t>(step)];
+}
+
+std::optional<std::pair<Document, std::vector<Sculpt>>> TransferDialog::accept() {
+  if (state_ != State::preview || results_.empty()) return std::nullopt;
+  state_ = State::done;
+  return std::make_pair(*target_, std::move(results_));
+}
+
+void TransferDialog::close() {
+  cancel_ = true;
+  join();
+  state_ = State::done;
+}
+
+}  // namespace sk::ui

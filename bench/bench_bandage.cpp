@@ -1,0 +1,215 @@
+// Bandage benchmarks (issue 4): per-dab latency in a 200k-vertex quad sphere (make_quad_sphere(183))
+// with a BFS-grown free disk of k vertices growing by 64 per dab, for
+//   naive     — libigl-style: extract A_FF and −A_FC X_C, Eigen SimplicialLDLT analyze + factor,
+//               solve the 3 columns (refactor on every dab);
+//   sculptkit — BandageSolver (cached region factor, CHOLMOD rowadd/rowdel, refactor when needed),
+// plus Bandage/SolveOnly/<k> (same free set, new positions). Every dab is timed on its own
+// (manual time); counters p50_ms / p95_ms are per-dab medians and 95th percentiles, refactors is
+// how many dabs of the run refactored.
+#include <benchmark/benchmark.h>
+
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <memory>
+#include <queue>
+
+#include "bandage.h"
+#include "primitives.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Scene {
+  sk::Mesh sphere;
+  sk::Positions current;        // the "sculpt" to bandage: a wavy version of the sphere
+  std::vector<int> bfs_order;   // vertices in BFS order from one seed (geodesic disk growth)
+  Eigen::SparseMatrix<double> A;  // k = 2 polygon energy matrix (for the naive baseline)
+  std::unique_ptr<sk::BandageSolver> solver;
+};
+
+Scene& scene() {
+  static Scene* s = [] {
+    auto* sc = new Scene;
+    sc->sphere = sk::make_quad_sphere(183);
+    const sk::Topology& t = *sc->sphere.topology;
+    sc->current = sc->sphere.positions;
+    for (int v = 0; v < sc->current.rows(); ++v)
+      sc->current.row(v) *= 1.0 + 0.05 * std::sin(40 * sc->current(v, 0)) *
+                                       std::cos(30 * sc->current(v, 1));
+    std::vector<char> seen(static_cast<size_t>(t.num_vertices()), 0);
+    std::queue<int> queue;
+    queue.push(0);
+    seen[0] = 1;
+    while (!queue.empty()) {
+      const int v = queue.front();
+      queue.pop();
+      sc->bfs_order.push_back(v);
+      for (int w : t.ring(v))
+        if (!seen[static_cast<size_t>(w)]) {
+          seen[static_cast<size_t>(w)] = 1;
+          queue.push(w);
+        }
+    }
+    sc->A = sk::bandage_energy_matrix(
+        sk::build_laplacian(t, sc->sphere.positions, sk::LaplacianKind::polygon), 2);
+    sc->solver = std::make_unique<sk::BandageSolver>(sc->sphere.topology, sc->sphere.positions);
+    return sc;
+  }();
+  return *s;
+}
+
+sk::VertexWeights disk(const Scene& s, int k) {
+  sk::VertexWeights w = sk::VertexWeights::Zero(s.current.rows());
+  for (int i = 0; i < k; ++i) w(s.bfs_order[static_cast<size_t>(i)]) = 1.0;
+  return w;
+}
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Process CPU time (all threads, BLAS included): robust when other jobs share the 2 cores.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Per-dab wall and CPU times of one run.
+struct DabTimes {
+  std::vector<double> wall_ms, cpu_ms;
+  Clock::time_point wall_start;
+  double cpu_start = 0;
+  void start() {
+    wall_start = Clock::now();
+    cpu_start = cpu_seconds();
+  }
+  void stop(benchmark::State& state) {
+    const double wall = seconds_since(wall_start);
+    cpu_ms.push_back(1e3 * (cpu_seconds() - cpu_start));
+    wall_ms.push_back(1e3 * wall);
+    state.SetIterationTime(wall);
+  }
+};
+
+double percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
+}
+
+void report(benchmark::State& state, const DabTimes& times, int refactors) {
+  state.counters["p50_ms"] = percentile(times.wall_ms, 0.5);
+  state.counters["p95_ms"] = percentile(times.wall_ms, 0.95);
+  state.counters["cpu_p50_ms"] = percentile(times.cpu_ms, 0.5);
+  state.counters["cpu_p95_ms"] = percentile(times.cpu_ms, 0.95);
+  state.counters["refactors"] = refactors;
+}
+
+// libigl min_quad_with_fixed-style: slice, factor from scratch, solve each column.
+sk::Positions naive_solve(const Scene& s, const std::vector<int>& free) {
+  const int n = static_cast<int>(s.A.rows());
+  std::vector<int> local(static_cast<size_t>(n), -1);
+  for (size_t i = 0; i < free.size(); ++i) local[static_cast<size_t>(free[i])] = static_cast<int>(i);
+  std::vector<Eigen::Triplet<double>> triplets;
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(free.size()), 3);
+  for (size_t j = 0; j < free.size(); ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(s.A, free[j]); it; ++it) {
+      const int l = local[static_cast<size_t>(it.row())];
+      if (l >= 0)
+        triplets.emplace_back(l, static_cast<int>(j), it.value());
+      else
+        rhs.row(static_cast<Eigen::Index>(j)) -= it.value() * s.current.row(it.row());
+    }
+  Eigen::SparseMatrix<double> Aff(static_cast<Eigen::Index>(free.size()),
+                                  static_cast<Eigen::Index>(free.size()));
+  Aff.setFromTriplets(triplets.begin(), triplets.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(Aff);
+  const Eigen::MatrixXd x = ldlt.solve(rhs);
+  sk::Positions out = s.current;
+  for (size_t j = 0; j < free.size(); ++j) out.row(free[j]) = x.row(static_cast<Eigen::Index>(j));
+  return out;
+}
+
+void BM_DabNaive(benchmark::State& state, int k) {
+  Scene& s = scene();
+  std::vector<int> free(s.bfs_order.begin(), s.bfs_order.begin() + k);
+  DabTimes times;
+  for (auto _ : state) {
+    free.insert(free.end(), s.bfs_order.begin() + static_cast<long>(free.size()),
+                s.bfs_order.begin() + static_cast<long>(free.size()) + 64);
+    std::vector<int> sorted = free;
+    std::sort(sorted.begin(), sorted.end());
+    times.start();
+    benchmark::DoNotOptimize(naive_solve(s, sorted));
+    times.stop(state);
+  }
+  report(state, times, static_cast<int>(times.wall_ms.size()));
+}
+
+void BM_DabSculptkit(benchmark::State& state, int k) {
+  Scene& s = scene();
+  sk::VertexWeights selection = disk(s, k);
+  s.solver->solve(s.current, selection);  // the stroke so far (a jump: refactor, untimed)
+  int grown = k, refactors = 0;
+  DabTimes times;
+  std::vector<double> factor_ms, solve_ms;
+  sk::Positions out;
+  for (auto _ : state) {
+    for (int i = grown; i < grown + 64; ++i) selection(s.bfs_order[static_cast<size_t>(i)]) = 1.0;
+    grown += 64;
+    sk::BandageStats stats;
+    times.start();
+    s.solver->solve(s.current, selection, out, &stats);
+    times.stop(state);
+    refactors += stats.update == sk::DirichletUpdate::refactor;
+    factor_ms.push_back(stats.factor_ms);
+    solve_ms.push_back(stats.solve_ms);
+  }
+  report(state, times, refactors);
+  state.counters["update_p50_ms"] = percentile(factor_ms, 0.5);  // factor change (rowadd/refactor)
+  state.counters["solve_p50_ms"] = percentile(solve_ms, 0.5);    // RHS + back-substitution
+}
+
+void BM_SolveOnly(benchmark::State& state, int k) {
+  Scene& s = scene();
+  const sk::VertexWeights selection = disk(s, k);
+  s.solver->solve(s.current, selection);
+  const sk::Positions other = s.current * 1.01;  // scrubbing to another sculpt
+  DabTimes times;
+  sk::Positions out;
+  int refactors = 0;
+  bool flip = false;
+  for (auto _ : state) {
+    sk::BandageStats stats;
+    times.start();
+    s.solver->solve(flip ? other : s.current, selection, out, &stats);
+    times.stop(state);
+    refactors += stats.update != sk::DirichletUpdate::solve_only;
+    flip = !flip;
+  }
+  report(state, times, refactors);
+}
+
+// Dabs per run: enough for stable medians, few enough that the disk stays near k and the naive
+// 100k case (seconds per dab) finishes.
+int naive_dabs(int k) { return k >= 100000 ? 2 : k >= 20000 ? 4 : k >= 10000 ? 8 : 16; }
+int sculptkit_dabs(int k) { return k >= 5000 ? 40 : 12; }
+
+void register_all() {
+  for (int k : {1000, 5000, 10000, 20000, 100000}) {
+    benchmark::RegisterBenchmark(("Bandage/Dab/naive/" + std::to_string(k)).c_str(), BM_DabNaive, k)
+        ->Iterations(naive_dabs(k))->UseManualTime()->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("Bandage/Dab/sculptkit/" + std::to_string(k)).c_str(),
+                                 BM_DabSculptkit, k)
+        ->Iterations(sculptkit_dabs(k))->UseManualTime()->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("Bandage/SolveOnly/" + std::to_string(k)).c_str(), BM_SolveOnly, k)
+        ->Iterations(30)->UseManualTime()->Unit(benchmark::kMillisecond);
+  }
+}
+
+const bool registered = (register_all(), true);
+
+}  // namespace

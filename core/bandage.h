@@ -1,0 +1,80 @@
+// Bandage (§3 of "Sculpt Processing for Character Rigging"): replaces a painted region of a
+// collapsed or entangled pose with the smooth surface that minimises the Laplacian energy of the
+// WHOLE mesh, ‖L X‖²_M summed over every vertex, with every unpainted vertex fixed. For power k
+// the system is A_FF X_F = −A_FC X_C with A = K (M⁻¹K)^(k−1) (K, M: stiffness and lumped mass of
+// the Laplacian, built on the REST mesh); the result is C^(k−1) across the selection border.
+//
+// Selection semantics: weight > 0 = free. The bandaged positions are blended with the input by the
+// weight (soft brush falloff); unselected vertices are copied bit for bit.
+//
+// Threading contract: a BandageSolver is self-contained (it owns its matrices and factor; the
+// topology it shares is immutable) and NOT thread-safe. Keep one per document, call it from one
+// thread at a time — typically the app's bandage worker, which always takes the newest request
+// and drops older ones. Passing a free set that differs from the previous call by any amount is
+// always valid; only the cost changes (solve-only < update < refactor, see bandage_solver.h).
+#pragma once
+#include <string>
+
+#include "bandage_solver.h"
+#include "laplacian.h"
+#include "mesh.h"
+#include "selection.h"
+
+namespace sk {
+
+struct BandageOptions {
+  int power = 2;  // 1 membrane, 2 thin plate (default), 3 minimal variation
+  LaplacianKind laplacian = LaplacianKind::polygon;
+};
+
+struct BandageStats {
+  DirichletUpdate update = DirichletUpdate::none;  // none = nothing solved (empty selection)
+  int free_vertices = 0;
+  int added = 0, removed = 0;  // free-set change handled by this call
+  double factor_ms = 0, solve_ms = 0, total_ms = 0;
+  std::string message;  // human-readable note (e.g. why nothing was done)
+};
+
+// Inputs: Laplacian, power k ≥ 1. Output: the symmetric energy matrix K (M⁻¹K)^(k−1).
+Eigen::SparseMatrix<double> bandage_energy_matrix(const Laplacian& laplacian, int power);
+
+class BandageSolver {
+ public:
+  // Inputs: shared connectivity, rest positions (the Laplacian's geometry), options.
+  // Precomputes L, M and A once (O(n)); throws sk::Error("bandage", …) for a bad power.
+  BandageSolver(TopologyPtr topology, const Positions& rest, BandageOptions options = {});
+
+  // Inputs: current positions (the pose or sculpt to fix, n×3) and selection weights (n, in
+  // [0, 1]). Output: the bandaged positions. An empty selection returns `current` unchanged
+  // with stats->message set. Throws sk::Error naming "selection" when a selection covers a
+  // whole connected component (nothing would anchor the fill there) or has bad weights, naming
+  // "positions" for non-finite or mis-sized input, and "bandage" if the result is not finite.
+  Positions solve(const Positions& current, const VertexWeights& selection,
+                  BandageStats* stats = nullptr);
+  // Same, writing into `out` (resized to n×3 if needed). Interactive callers keep `out` alive
+  // between calls so a 200k-vertex result does not cost a fresh 4.8 MB allocation per dab.
+  void solve(const Positions& current, const VertexWeights& selection, Positions& out,
+             BandageStats* stats = nullptr);
+
+  // Cache key: true when this solver was built for exactly this topology, rest and options.
+  bool matches(const TopologyPtr& topology, const Positions& rest,
+               const BandageOptions& options) const;
+
+  const BandageOptions& options() const { return options_; }
+
+ private:
+  void check_components(std::span<const int> free) const;
+
+  TopologyPtr topology_;
+  Positions rest_;
+  BandageOptions options_;
+  std::vector<int> component_size_;
+  DirichletSolver solver_;
+};
+
+// One-shot convenience (the CLI): builds a solver and solves once.
+Positions bandage(TopologyPtr topology, const Positions& rest, const Positions& current,
+                  const VertexWeights& selection, const BandageOptions& options,
+                  BandageStats* stats = nullptr);
+
+}  // namespace sk

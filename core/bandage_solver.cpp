@@ -1,0 +1,198 @@
+#include "bandage_solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <iterator>
+#include <stdexcept>
+
+namespace sk {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Row modifications beyond this many (deletions weigh 1.5×, they cost 1.5× an add) are slower
+// than refactoring: measured break-even ≈ 250 rows at 1k–20k free, ≈ 900 at 100k (notes §3.4).
+bool change_too_large(int added, int removed, int free_count) {
+  return added + 1.5 * removed > 200.0 + free_count / 150.0;
+}
+
+}  // namespace
+
+const char* dirichlet_update_name(DirichletUpdate update) {
+  switch (update) {
+    case DirichletUpdate::none: return "none";
+    case DirichletUpdate::solve_only: return "solve-only";
+    case DirichletUpdate::update: return "update";
+    case DirichletUpdate::refactor: return "refactor";
+  }
+  return "?";
+}
+
+DirichletSolver::DirichletSolver(Eigen::SparseMatrix<double> A, DirichletOptions options)
+    : A_(std::move(A)), options_(options), cholesky_(CholeskyOptions{true, true}) {
+  if (A_.rows() != A_.cols()) throw std::invalid_argument("DirichletSolver: A not square");
+  A_.makeCompressed();
+  local_.assign(static_cast<size_t>(A_.rows()), -1);
+  options_.margin_rings = std::max(options_.margin_rings, 1);
+}
+
+void DirichletSolver::grow_region(std::span<const int> free) {
+  for (int v : region_) local_[static_cast<size_t>(v)] = -1;
+  region_.assign(free.begin(), free.end());
+  for (int v : region_) local_[static_cast<size_t>(v)] = 0;
+  size_t frontier_begin = 0;
+  for (int ring = 0; ring < options_.margin_rings; ++ring) {
+    const size_t frontier_end = region_.size();
+    for (size_t i = frontier_begin; i < frontier_end; ++i)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(A_, region_[i]); it; ++it)
+        if (local_[static_cast<size_t>(it.row())] < 0) {
+          local_[static_cast<size_t>(it.row())] = 0;
+          region_.push_back(static_cast<int>(it.row()));
+        }
+    frontier_begin = frontier_end;
+  }
+  std::sort(region_.begin(), region_.end());
+  const int m = static_cast<int>(region_.size());
+  for (int l = 0; l < m; ++l) local_[static_cast<size_t>(region_[l])] = l;
+  local_free_.assign(static_cast<size_t>(m), 0);
+  for (int v : free) local_free_[static_cast<size_t>(local_[static_cast<size_t>(v)])] = 1;
+  local_core_.assign(static_cast<size_t>(m), 1);
+  for (int l = 0; l < m; ++l)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A_, region_[l]); it; ++it)
+      if (local_[static_cast<size_t>(it.row())] < 0) {
+        local_core_[static_cast<size_t>(l)] = 0;
+        break;
+      }
+}
+
+// A_S(F): A on free×free, identity on the fixed diagonal, explicit zeros elsewhere in the
+// pattern of A_SS so that later row adds stay inside the analysed pattern.
+Eigen::SparseMatrix<double> DirichletSolver::embedded_region_matrix() const {
+  const int m = static_cast<int>(region_.size());
+  Eigen::SparseMatrix<double> E(m, m);
+  std::vector<int> outer(static_cast<size_t>(m) + 1, 0);
+  std::vector<int> inner;
+  std::vector<double> values;
+  for (int j = 0; j < m; ++j) {
+    const bool free_j = local_free_[static_cast<size_t>(j)] != 0;
+    // Lower triangle only (local numbering is monotone in the global one, so rows stay sorted).
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A_, region_[j]); it; ++it) {
+      const int l = local_[static_cast<size_t>(it.row())];
+      if (l < j) continue;
+      const bool both_free = free_j && local_free_[static_cast<size_t>(l)] != 0;
+      inner.push_back(l);
+      values.push_back(both_free ? it.value() : (l == j ? 1.0 : 0.0));
+    }
+    outer[static_cast<size_t>(j) + 1] = static_cast<int>(inner.size());
+  }
+  E.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), E.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), E.innerIndexPtr());
+  std::copy(values.begin(), values.end(), E.valuePtr());
+  return E;
+}
+
+void DirichletSolver::refactor(std::span<const int> free) {
+  have_factor_ = false;
+  grow_region(free);
+  const Eigen::SparseMatrix<double> E = embedded_region_matrix();
+  if (!cholesky_.factor(E))
+    throw std::runtime_error("Bandage system of " + std::to_string(free.size()) +
+                             " free vertices: " + cholesky_.failure());
+  cholesky_.make_modifiable();
+  free_.assign(free.begin(), free.end());
+  free_at_refactor_ = static_cast<int>(free.size());
+  have_factor_ = true;
+}
+
+bool DirichletSolver::try_update(std::span<const int> free, int& added, int& removed) {
+  std::vector<int> to_add, to_remove;
+  std::set_difference(free.begin(), free.end(), free_.begin(), free_.end(),
+                      std::back_inserter(to_add));
+  std::set_difference(free_.begin(), free_.end(), free.begin(), free.end(),
+                      std::back_inserter(to_remove));
+  added = static_cast<int>(to_add.size());
+  removed = static_cast<int>(to_remove.size());
+  const int n_free = static_cast<int>(free.size());
+  if (change_too_large(added, removed, n_free) ||
+      2 * n_free < free_at_refactor_)
+    return false;
+  for (int v : to_add) {
+    const int l = local_[static_cast<size_t>(v)];
+    if (l < 0 || !local_core_[static_cast<size_t>(l)]) return false;  // grew past the region
+  }
+  for (int v : to_remove) {
+    const int l = local_[static_cast<size_t>(v)];
+    local_free_[static_cast<size_t>(l)] = 0;
+    if (!cholesky_.delete_row(l)) return false;
+  }
+  std::vector<int> rows;
+  std::vector<double> values;
+  for (int v : to_add) {
+    const int l = local_[static_cast<size_t>(v)];
+    local_free_[static_cast<size_t>(l)] = 1;
+    rows.clear();
+    values.clear();
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A_, v); it; ++it) {
+      const int r = local_[static_cast<size_t>(it.row())];
+      if (r >= 0 && local_free_[static_cast<size_t>(r)]) {
+        rows.push_back(r);
+        values.push_back(it.value());
+      }
+    }
+    if (!cholesky_.add_row(l, rows, values)) return false;
+  }
+  free_.assign(free.begin(), free.end());
+  return true;
+}
+
+// RHS −A_FC X_C: only fixed region vertices can couple to F (F lies in the region's core), so
+// the loop runs over S∖F — a band around the free set, not the whole free set.
+void DirichletSolver::solve_region(const Positions& current, Positions& out) {
+  const int m = static_cast<int>(region_.size());
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(m, 3);
+  for (int c = 0; c < m; ++c) {
+    if (local_free_[static_cast<size_t>(c)]) continue;
+    const Eigen::RowVector3d x = current.row(region_[c]);
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A_, region_[c]); it; ++it) {
+      const int l = local_[static_cast<size_t>(it.row())];
+      if (l >= 0 && local_free_[static_cast<size_t>(l)]) rhs.row(l) -= it.value() * x;
+    }
+  }
+  const Eigen::MatrixXd solution = cholesky_.solve(rhs);
+  for (int v : free_) out.row(v) = solution.row(local_[static_cast<size_t>(v)]);
+}
+
+void DirichletSolver::solve(std::span<const int> free, const Positions& current, Positions& out,
+                            DirichletStats* stats) {
+  if (free.empty()) throw std::invalid_argument("DirichletSolver::solve: empty free set");
+  if (current.rows() != A_.rows() || out.rows() != A_.rows())
+    throw std::invalid_argument("DirichletSolver::solve: position count differs from A");
+  DirichletStats local_stats;
+  DirichletStats& s = stats ? *stats : local_stats;
+  s = DirichletStats{};
+  const auto start = Clock::now();
+  const bool same_set = have_factor_ && std::equal(free.begin(), free.end(), free_.begin(),
+                                                   free_.end());
+  if (same_set) {
+    s.update = DirichletUpdate::solve_only;
+  } else if (have_factor_ && try_update(free, s.added, s.removed)) {
+    s.update = DirichletUpdate::update;
+  } else {
+    if (!have_factor_) s.added = static_cast<int>(free.size());
+    refactor(free);
+    s.update = DirichletUpdate::refactor;
+  }
+  s.factor_ms = ms_since(start);
+  const auto solve_start = Clock::now();
+  solve_region(current, out);
+  s.solve_ms = ms_since(solve_start);
+  s.free_vertices = static_cast<int>(free_.size());
+  s.region_vertices = static_cast<int>(region_.size());
+  s.factor_entries = cholesky_.factor_entries();
+}
+
+}  // namespace sk

@@ -1,0 +1,443 @@
+#include "relax.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <barrier>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <thread>
+
+#include "decal_map.h"
+#include "error.h"
+#include "relax_rotation.h"
+#include "rotation.h"
+#include "sparse_cholesky.h"
+
+namespace sk {
+
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+// Moving vertices first (local 0..moving−1), then the fixed 1-ring halo; CSR rows only for moving.
+struct Relaxer::Region {
+  VertexWeights selection;  // the cache key, with pin_border
+  bool pin_border = true;
+  int pinned_border = 0;
+  std::vector<int> vertices;  // local → global
+  int moving = 0;
+  std::vector<int> row_start, col;
+  std::vector<double> weight;
+  std::vector<Vector3d> weighted_rest_edge;
+  std::vector<Vector2d> rest_spoke;
+  std::vector<Vector3d> rest_delta, rest_normal;
+  std::vector<Vector2d> rest_chart_delta;
+  std::vector<double> normal_weight, strength;
+  std::vector<char> closed;
+};
+
+struct Relaxer::ImplicitCache {
+  std::vector<int> moving;  // the key: global ids of the moving vertices
+  Eigen::SparseMatrix<double> A;  // rows δ_i over moving columns (A_ii = −Σ w)
+  SparseCholesky cholesky;
+};
+
+namespace {
+
+constexpr int kMinVerticesPerThread = 2048;
+constexpr int kFirstFitSteps = 40;   // first rotation fit, from the tangent-frame guess
+constexpr int kWarmFitSteps = 1;     // later fits start from the previous sweep's rotation
+constexpr double kImplicitRegularization = 1e-8;
+
+Vector3d ring_normal(const Vector3d* edges, int n, bool closed) {
+  Vector3d normal = Vector3d::Zero();
+  for (int k = 0; k + 1 < n; ++k) normal += edges[k].cross(edges[k + 1]);
+  if (closed && n > 2) normal += edges[n - 1].cross(edges[0]);
+  const double length = normal.norm();
+  return length > 0 && std::isfinite(length) ? Vector3d(normal / length) : Vector3d::Zero();
+}
+
+// Barycentric (b1, b2) of the point of triangle (0, a, b) closest to t, with squared distance.
+struct FanPoint {
+  double distance2, b1, b2;
+};
+
+FanPoint closest_on_segment(const Vector2d& t, const Vector2d& p, const Vector2d& q, bool p_is_a,
+                            bool segment_ab) {
+  const Vector2d d = q - p;
+  const double length2 = d.squaredNorm();
+  const double s = length2 > 0 ? std::clamp((t - p).dot(d) / length2, 0.0, 1.0) : 0.0;
+  const double distance2 = (p + s * d - t).squaredNorm();
+  if (segment_ab) return {distance2, 1.0 - s, s};
+  return p_is_a ? FanPoint{distance2, s, 0.0} : FanPoint{distance2, 0.0, s};
+}
+
+FanPoint closest_in_fan_triangle(const Vector2d& t, const Vector2d& a, const Vector2d& b) {
+  const double det = a.x() * b.y() - a.y() * b.x();
+  if (std::abs(det) > 1e-300) {
+    const double b1 = (t.x() * b.y() - t.y() * b.x()) / det;
+    const double b2 = (a.x() * t.y() - a.y() * t.x()) / det;
+    if (b1 >= 0 && b2 >= 0 && b1 + b2 <= 1) return {0.0, b1, b2};
+  }
+  FanPoint best = closest_on_segment(t, Vector2d::Zero(), a, true, false);
+  for (FanPoint c : {closest_on_segment(t, Vector2d::Zero(), b, false, false),
+                     closest_on_segment(t, a, b, false, true)})
+    if (c.distance2 < best.distance2) best = c;
+  return best;
+}
+
+// The volume-preserving candidate offset: step in the current decal chart, lifted onto the fan.
+Vector3d surface_step(const Vector3d* edges, int n, bool closed, const double* weight,
+                      const Vector2d* rest_spoke, const Vector2d& rest_chart_delta, double alpha,
+                      double step, Vector2d* chart) {
+  const int gaps = closed ? n : n - 1;
+  double total = 0.0;
+  for (int k = 0; k < gaps; ++k) {
+    const Vector3d& a = edges[k];
+    const Vector3d& b = edges[(k + 1) % n];
+    total += std::atan2(a.cross(b).norm(), a.dot(b));
+  }
+  if (!(total > 1e-12) || n < 2) return Vector3d::Zero();
+  const double scale = (closed ? 2.0 : 1.0) * std::numbers::pi / total;
+  double phi = 0.0;
+  Vector2d offset = Vector2d::Zero();
+  double cross = 0.0, dot = 0.0;
+  for (int k = 0; k < n; ++k) {
+    chart[k] = edges[k].norm() * Vector2d(std::cos(phi), std::sin(phi));
+    if (k < gaps) {
+      const Vector3d& a = edges[k];
+      const Vector3d& b = edges[(k + 1) % n];
+      phi += std::atan2(a.cross(b).norm(), a.dot(b)) * scale;
+    }
+    offset += weight[k] * chart[k];
+    cross += weight[k] * (rest_spoke[k].x() * chart[k].y() - rest_spoke[k].y() * chart[k].x());
+    dot += weight[k] * rest_spoke[k].dot(chart[k]);
+  }
+  const double angle = std::atan2(cross, dot);
+  const Vector2d rotated(std::cos(angle) * rest_chart_delta.x() - std::sin(angle) * rest_chart_delta.y(),
+                         std::sin(angle) * rest_chart_delta.x() + std::cos(angle) * rest_chart_delta.y());
+  const Vector2d target = step * (offset - alpha * rotated);
+  FanPoint best{std::numeric_limits<double>::infinity(), 0.0, 0.0};
+  int best_k = 0;
+  for (int k = 0; k < gaps; ++k) {
+    const FanPoint c = closest_in_fan_triangle(target, chart[k], chart[(k + 1) % n]);
+    if (c.distance2 < best.distance2) best = c, best_k = k;
+  }
+  return best.b1 * edges[best_k] + best.b2 * edges[(best_k + 1) % n];
+}
+
+// A cheap starting rotation: the one taking the rest tangent frame (normal, strongest spoke) to
+// the current one. Identity when either frame is degenerate.
+Eigen::Quaterniond frame_guess(const Vector3d& rest_normal, const Vector3d& rest_spoke,
+                               const Vector3d& normal, const Vector3d& spoke) {
+  const Vector3d rest_t = rest_spoke - rest_spoke.dot(rest_normal) * rest_normal;
+  const Vector3d t = spoke - spoke.dot(normal) * normal;
+  if (rest_normal.isZero(0.0) || normal.isZero(0.0) || !(rest_t.norm() > 0) || !(t.norm() > 0))
+    return Eigen::Quaterniond::Identity();
+  Eigen::Matrix3d rest_frame, frame;
+  rest_frame << rest_t.normalized(), rest_normal.cross(rest_t.normalized()), rest_normal;
+  frame << t.normalized(), normal.cross(t.normalized()), normal;
+  return Eigen::Quaterniond(frame * rest_frame.transpose()).normalized();
+}
+
+void check_finite(const Positions& x, const std::string& where) {
+  if (!x.allFinite()) throw Error(where, "positions contain NaN or infinite values");
+}
+
+}  // namespace
+
+Relaxer::~Relaxer() = default;
+
+Relaxer::Relaxer(TopologyPtr topology, const Positions& rest) : topology_(std::move(topology)) {
+  const Topology& t = *topology_;
+  const int n = t.num_vertices();
+  if (rest.rows() != n)
+    throw Error("relax rest", "has " + std::to_string(rest.rows()) + " vertices, topology has " +
+                                  std::to_string(n));
+  check_finite(rest, "relax rest");
+  row_start_ = t.ring_start();
+  neighbour_ = t.ring_vertices();
+  const size_t entries = neighbour_.size();
+  weight_.resize(entries);
+  weighted_rest_edge_.resize(entries);
+  rest_spoke_.resize(entries);
+  rest_delta_.assign(n, Vector3d::Zero());
+  rest_normal_.assign(n, Vector3d::Zero());
+  rest_chart_delta_.assign(n, Vector2d::Zero());
+  normal_weight_.assign(n, 0.0);
+  closed_ring_.assign(n, 0);
+  local_index_.assign(n, -1);
+  std::vector<Vector3d> edges;
+  for (int v = 0; v < n; ++v) {
+    const DecalMap map = decal_map(t, rest, v);
+    bool uniform = false;
+    const std::vector<double> w = span_aware_weights(map, &uniform);
+    const auto ring = t.ring(v);
+    const int valence = static_cast<int>(ring.size());
+    closed_ring_[v] = !t.is_boundary_vertex(v);
+    uniform_fallbacks_ += uniform;
+    edges.resize(valence);
+    double spread = 0.0;
+    for (int k = 0; k < valence; ++k) {
+      const int e = row_start_[v] + k;
+      edges[k] = (rest.row(ring[k]) - rest.row(v)).transpose();
+      weight_[e] = w[k];
+      weighted_rest_edge_[e] = w[k] * edges[k];
+      rest_spoke_[e] = map.spokes[k];
+      rest_delta_[v] += weighted_rest_edge_[e];
+      rest_chart_delta_[v] += w[k] * map.spokes[k];
+      spread += w[k] * edges[k].squaredNorm();
+    }
+    rest_normal_[v] = ring_normal(edges.data(), valence, closed_ring_[v]);
+    // λ_i equal to the in-plane covariance scale keeps C_i well conditioned; on degenerate rings
+    // (no normal) a tiny isotropic term still gives a unique rotation.
+    normal_weight_[v] = 0.5 * spread;
+  }
+}
+
+const Relaxer::Region& Relaxer::region_for(const VertexWeights& selection, bool pin_border) {
+  if (region_ && region_->pin_border == pin_border && region_->selection.size() == selection.size() &&
+      std::equal(selection.begin(), selection.end(), region_->selection.begin()))
+    return *region_;
+  const Topology& t = *topology_;
+  const int n = t.num_vertices();
+  region_ = std::make_unique<Region>();
+  Region& r = *region_;
+  r.selection = selection;
+  r.pin_border = pin_border;
+  for (int v = 0; v < n; ++v) {
+    if (!(selection[v] > 0) || row_start_[v + 1] == row_start_[v]) continue;
+    bool border = false;
+    for (int j : t.ring(v)) border |= !(selection[j] > 0);
+    if (border && pin_border) {
+      ++r.pinned_border;
+      continue;
+    }
+    local_index_[v] = static_cast<int>(r.vertices.size());
+    r.vertices.push_back(v);
+  }
+  r.moving = static_cast<int>(r.vertices.size());
+  r.row_start.reserve(r.moving + 1);
+  r.row_start.push_back(0);
+  for (int li = 0; li < r.moving; ++li) {
+    const int v = r.vertices[li];
+    for (int e = row_start_[v]; e < row_start_[v + 1]; ++e) {
+      const int j = neighbour_[e];
+      if (local_index_[j] < 0) {
+        local_index_[j] = static_cast<int>(r.vertices.size());
+        r.vertices.push_back(j);
+      }
+      r.col.push_back(local_index_[j]);
+      r.weight.push_back(weight_[e]);
+      r.weighted_rest_edge.push_back(weighted_rest_edge_[e]);
+      r.rest_spoke.push_back(rest_spoke_[e]);
+    }
+    r.row_start.push_back(static_cast<int>(r.col.size()));
+    r.rest_delta.push_back(rest_delta_[v]);
+    r.rest_normal.push_back(rest_normal_[v]);
+    r.rest_chart_delta.push_back(rest_chart_delta_[v]);
+    r.normal_weight.push_back(normal_weight_[v]);
+    r.strength.push_back(std::min(selection[v], 1.0));
+    r.closed.push_back(closed_ring_[v]);
+  }
+  for (int v : r.vertices) local_index_[v] = -1;
+  return r;
+}
+
+namespace {
+
+// The sweeps between rotation refits: only δ_i and the update, one pass over the CSR.
+void plain_sweep(const Relaxer::Region& r, const double* in, double* out, int begin, int end,
+                 const Vector3d* target, double step) {
+  for (int i = begin; i < end; ++i) {
+    const Eigen::Map<const Vector3d> xi(in + 3 * i);
+    Vector3d delta = Vector3d::Zero();
+    for (int e = r.row_start[i]; e < r.row_start[i + 1]; ++e)
+      delta += r.weight[e] * (Eigen::Map<const Vector3d>(in + 3 * r.col[e]) - xi);
+    Eigen::Map<Vector3d>(out + 3 * i) = xi + (r.strength[i] * step) * (delta - target[i]);
+  }
+}
+
+}  // namespace
+
+void Relaxer::run_explicit(const Region& r, Buffers& x, const RelaxOptions& o,
+                           RelaxStats& stats) {
+  std::vector<Eigen::Quaterniond>& rotation = rotation_;
+  std::vector<Vector3d>& target = target_;
+  rotation.resize(r.moving);
+  target.assign(r.moving, Vector3d::Zero());
+  const int threads =
+      std::clamp(std::min(o.threads, r.moving / kMinVerticesPerThread), 1, std::max(o.threads, 1));
+  std::vector<int> steps(threads, 0);
+  std::barrier sync(threads);
+  const bool volume = o.volume > 0;
+
+  auto sweep_range = [&](int begin, int end, int sweep, int& step_count) {
+    const double* in = x[sweep & 1].data();
+    double* out = x[(sweep + 1) & 1].data();
+    // With α = 0 the rotations do not enter the update (target stays 0).
+    const bool refit = o.alpha > 0 && sweep % std::max(o.rotation_interval, 1) == 0;
+    if (!refit && !volume) return plain_sweep(r, in, out, begin, end, target.data(), o.step);
+    const int max_fit_steps = sweep == 0 ? kFirstFitSteps : kWarmFitSteps;
+    std::vector<Vector3d> edges;
+    std::vector<Vector2d> chart;
+    for (int i = begin; i < end; ++i) {
+      const Eigen::Map<const Vector3d> xi(in + 3 * i);
+      const int row = r.row_start[i], valence = r.row_start[i + 1] - row;
+      Vector3d delta = Vector3d::Zero();
+      Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+      edges.resize(valence);
+      for (int k = 0; k < valence; ++k) {
+        const int e = row + k;
+        edges[k] = Eigen::Map<const Vector3d>(in + 3 * r.col[e]) - xi;
+        delta += r.weight[e] * edges[k];
+        if (refit) C.noalias() += edges[k] * r.weighted_rest_edge[e].transpose();
+      }
+      if (refit) {
+        const Vector3d normal = ring_normal(edges.data(), valence, r.closed[i]);
+        C.noalias() += r.normal_weight[i] * normal * r.rest_normal[i].transpose();
+        if (r.rest_normal[i].isZero(0.0) || normal.isZero(0.0))
+          C += 1e-9 * r.normal_weight[i] * Eigen::Matrix3d::Identity();
+        if (sweep == 0) {
+          int strongest = 0;
+          for (int k = 1; k < valence; ++k)
+            if (r.weight[row + k] > r.weight[row + strongest]) strongest = k;
+          rotation[i] = frame_guess(r.rest_normal[i], r.weighted_rest_edge[row + strongest], normal,
+                                    edges[strongest]);
+        }
+        step_count += refine_rotation(C, rotation[i], max_fit_steps);
+        target[i] = o.alpha * (rotation[i] * r.rest_delta[i]);
+      }
+      Vector3d move = o.step * (delta - target[i]);
+      if (volume) {
+        chart.resize(valence);
+        const Vector3d lifted =
+            surface_step(edges.data(), valence, r.closed[i], &r.weight[row], &r.rest_spoke[row],
+                         r.rest_chart_delta[i], o.alpha, o.step, chart.data());
+        move = (1.0 - o.volume) * move + o.volume * lifted;
+      }
+      Eigen::Map<Vector3d>(out + 3 * i) = xi + r.strength[i] * move;
+    }
+  };
+  auto work = [&](int t) {
+    const int begin = static_cast<int>(static_cast<long>(r.moving) * t / threads);
+    const int end = static_cast<int>(static_cast<long>(r.moving) * (t + 1) / threads);
+    for (int sweep = 0; sweep < o.iterations; ++sweep) {
+      sweep_range(begin, end, sweep, steps[t]);
+      sync.arrive_and_wait();
+    }
+  };
+  {
+    std::vector<std::jthread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
+    work(0);
+  }
+  for (int s : steps) stats.rotation_steps += s;
+  if (o.iterations % 2 == 1) std::swap(x[0], x[1]);
+}
+
+void Relaxer::run_implicit(const Region& r, Buffers& buffers, const RelaxOptions& o,
+                           RelaxStats& stats) {
+  const int m = r.moving;
+  const std::vector<int> key(r.vertices.begin(), r.vertices.begin() + m);
+  if (!implicit_ || implicit_->moving != key) {
+    auto cache = std::make_unique<ImplicitCache>();
+    cache->moving = key;
+    std::vector<Eigen::Triplet<double>> triplets;
+    for (int i = 0; i < m; ++i) {
+      double diagonal = 0.0;
+      for (int e = r.row_start[i]; e < r.row_start[i + 1]; ++e) {
+        diagonal -= r.weight[e];
+        if (r.col[e] < m) triplets.emplace_back(i, r.col[e], r.weight[e]);
+      }
+      triplets.emplace_back(i, i, diagonal);
+    }
+    cache->A.resize(m, m);
+    cache->A.setFromTriplets(triplets.begin(), triplets.end());
+    Eigen::SparseMatrix<double> normal = cache->A.transpose() * cache->A;
+    Eigen::SparseMatrix<double> identity(m, m);
+    identity.setIdentity();
+    normal += kImplicitRegularization * identity;
+    if (!cache->cholesky.factor(normal))
+      throw Error("relax implicit", "factorization failed: " + cache->cholesky.failure());
+    implicit_ = std::move(cache);
+    stats.factorizations = 1;
+  }
+  std::vector<double>& x = buffers[0];
+  std::vector<double> start(x.begin(), x.begin() + 3 * m);
+  Eigen::MatrixXd residual(m, 3);
+  for (int round = 0; round < o.implicit_steps; ++round) {
+    for (int i = 0; i < m; ++i) {
+      const Eigen::Map<const Vector3d> xi(&x[3 * i]);
+      const int row = r.row_start[i], valence = r.row_start[i + 1] - row;
+      std::vector<Vector3d> edges(valence);
+      Vector3d delta = Vector3d::Zero();
+      Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+      for (int k = 0; k < valence; ++k) {
+        edges[k] = Eigen::Map<const Vector3d>(&x[3 * r.col[row + k]]) - xi;
+        delta += r.weight[row + k] * edges[k];
+        C += edges[k] * r.weighted_rest_edge[row + k].transpose();
+      }
+      C += r.normal_weight[i] * ring_normal(edges.data(), valence, r.closed[i]) *
+           r.rest_normal[i].transpose();
+      residual.row(i) = (o.alpha * (closest_rotation(C) * r.rest_delta[i]) - delta).transpose();
+    }
+    const Eigen::MatrixXd correction =
+        implicit_->cholesky.solve(implicit_->A.transpose() * residual);
+    for (int i = 0; i < m; ++i)
+      for (int c = 0; c < 3; ++c) x[3 * i + c] += correction(i, c);
+  }
+  for (int i = 0; i < m; ++i)
+    for (int c = 0; c < 3; ++c)
+      x[3 * i + c] = start[3 * i + c] + r.strength[i] * (x[3 * i + c] - start[3 * i + c]);
+}
+
+void Relaxer::relax_in_place(Positions& shape, const VertexWeights& selection,
+                             const RelaxOptions& o, RelaxStats* stats_out) {
+  const int n = topology_->num_vertices();
+  if (shape.rows() != n)
+    throw Error("relax mesh", "has " + std::to_string(shape.rows()) +
+                                  " vertices, the rest has " + std::to_string(n));
+  if (selection.size() != n)
+    throw Error("relax selection", "has " + std::to_string(selection.size()) +
+                                       " weights for " + std::to_string(n) + " vertices");
+  if (!selection.allFinite()) throw Error("relax selection", "contains NaN or infinite weights");
+  if (o.iterations < 0 || o.implicit_steps < 0 || !(o.step > 0 && o.step <= 1) ||
+      !(o.alpha >= 0 && o.alpha <= 1) || !(o.volume >= 0 && o.volume <= 1))
+    throw Error("relax options",
+                "need iterations >= 0, 0 < step <= 1, alpha and volume in [0, 1]");
+  const Region& region = region_for(selection, o.pin_border);
+  RelaxStats stats;
+  stats.moving_vertices = region.moving;
+  stats.pinned_border_vertices = region.pinned_border;
+  const size_t local = region.vertices.size();
+  for (auto& b : positions_) {
+    b.resize(3 * local);
+    for (size_t li = 0; li < local; ++li)
+      for (int c = 0; c < 3; ++c) b[3 * li + c] = shape(region.vertices[li], c);
+  }
+  for (double x : positions_[0])
+    if (!std::isfinite(x)) throw Error("relax mesh", "positions contain NaN or infinite values");
+  if (region.moving > 0) {
+    if (o.solver == RelaxSolver::implicit_local_global)
+      run_implicit(region, positions_, o, stats);
+    else
+      run_explicit(region, positions_, o, stats);
+    const std::vector<double>& x = positions_[0];
+    for (double xi : x)
+      if (!std::isfinite(xi)) throw Error("relax", "numerical failure (non-finite result)");
+    for (int i = 0; i < region.moving; ++i)
+      shape.row(region.vertices[i]) << x[3 * i], x[3 * i + 1], x[3 * i + 2];
+  }
+  if (stats_out) *stats_out = stats;
+}
+
+Positions Relaxer::relax(const Positions& current, const VertexWeights& selection,
+                         const RelaxOptions& options, RelaxStats* stats) {
+  Positions result = current;
+  relax_in_place(result, selection, options, stats);
+  return result;
+}
+
+}  // namespace sk

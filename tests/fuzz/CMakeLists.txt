@@ -1,0 +1,41 @@
+# libFuzzer harnesses (clang only): fuzz_obj, fuzz_gltf, fuzz_selection.
+# The core is compiled a second time here with coverage + ASan + UBSan instrumentation, so the
+# regular targets of this build tree stay uninstrumented. tinygltf is compiled from the system
+# header as well (Debian ships it as an uninstrumented shared library, which would hide its JSON
+# and accessor parsing from both the fuzzer's coverage and the sanitizers).
+# Run them with scripts/run-fuzzers.sh.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "SK_BUILD_FUZZERS needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+endif()
+
+set(SK_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+
+# Does a core source already compile the tinygltf implementation itself?
+set(SK_CORE_HAS_TINYGLTF_IMPL OFF)
+foreach(src ${SK_CORE_SOURCES})
+  file(STRINGS ${src} impl_lines REGEX "#define TINYGLTF_IMPLEMENTATION")
+  if(impl_lines)
+    set(SK_CORE_HAS_TINYGLTF_IMPL ON)
+  endif()
+endforeach()
+
+set(SK_FUZZ_CORE_SOURCES ${SK_CORE_SOURCES})
+if(NOT SK_CORE_HAS_TINYGLTF_IMPL)
+  list(APPEND SK_FUZZ_CORE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tinygltf_impl.cpp)
+endif()
+
+add_library(sk_core_fuzz STATIC ${SK_FUZZ_CORE_SOURCES})
+target_include_directories(sk_core_fuzz PUBLIC ${CMAKE_SOURCE_DIR}/core /usr/include/stb)
+target_compile_options(sk_core_fuzz PUBLIC ${SK_FUZZ_FLAGS} PRIVATE -fsanitize=fuzzer-no-link)
+target_link_options(sk_core_fuzz PUBLIC -fsanitize=address,undefined)
+target_link_libraries(sk_core_fuzz PUBLIC sk::eigen sk::openmesh sk::cholmod stb Threads::Threads
+                      ${CMAKE_DL_LIBS})
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/tinygltf_impl.cpp PROPERTIES
+                            COMPILE_OPTIONS "-w")
+
+foreach(harness fuzz_obj fuzz_gltf fuzz_selection)
+  add_executable(${harness} ${harness}.cpp fuzz_support.cpp)
+  target_compile_options(${harness} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${harness} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(${harness} PRIVATE sk_core_fuzz)
+endforeach()

@@ -1,0 +1,56 @@
+#include "fuzz_support.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace sk::fuzz {
+namespace {
+
+const std::string& scratch_folder() {
+  static const std::string folder = [] {
+    // /dev/shm when present: creating and truncating files there costs microseconds, on an
+    // overlay /tmp it can cost milliseconds per input.
+    std::error_code ec;
+    const std::filesystem::path base = std::filesystem::is_directory("/dev/shm", ec)
+                                           ? std::filesystem::path("/dev/shm")
+                                           : std::filesystem::temp_directory_path();
+    const auto path = base / ("sculptkit-fuzz-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(path);
+    return path.string();
+  }();
+  return folder;
+}
+
+}  // namespace
+
+std::string write_scratch_file(const std::string& file_name, const uint8_t* data, size_t size) {
+  const std::string path = scratch_folder() + "/" + file_name;
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  if (!out) fail("cannot write scratch file " + path);
+  return path;
+}
+
+void fail(const std::string& what) {
+  std::fprintf(stderr, "sculptkit fuzz invariant broken: %s\n", what.c_str());
+  std::abort();
+}
+
+void check_document(const Document& doc) {
+  if (!doc.topology) fail("loaded document without topology");
+  const Eigen::Index n = doc.topology->num_vertices();
+  if (doc.rest.rows() != n) fail("rest rows differ from topology vertex count");
+  if (!doc.rest.allFinite()) fail("rest shape has NaN/Inf coordinates");
+  for (const Sculpt& sculpt : doc.sculpts) {
+    if (sculpt.positions.rows() != n) fail("sculpt '" + sculpt.name + "' has wrong row count");
+    if (!sculpt.positions.allFinite()) fail("sculpt '" + sculpt.name + "' has NaN/Inf");
+  }
+  for (int v : doc.topology->face_vertices())
+    if (v < 0 || v >= n) fail("face index out of range");
+}
+
+}  // namespace sk::fuzz

@@ -1,0 +1,71 @@
+# Shared helpers of the GUI tests: a private Xvfb display, the app under Mesa's software GL,
+# image measurements with ImageMagick. Every process started here is ended by its own PID.
+set -euo pipefail
+
+start_display() {
+  local n
+  for n in $(seq 91 140); do
+    if [ ! -e "/tmp/.X${n}-lock" ] && [ ! -e "/tmp/.X11-unix/X${n}" ]; then
+      Xvfb ":${n}" -screen 0 1280x800x24 -nolisten tcp >/dev/null 2>&1 &
+      XVFB_PID=$!
+      export DISPLAY=":${n}"
+      for _ in $(seq 1 50); do
+        xdpyinfo >/dev/null 2>&1 && return 0
+        xdotool getmouselocation >/dev/null 2>&1 && return 0
+        sleep 0.1
+      done
+      echo "Xvfb :${n} did not start" >&2
+      return 1
+    fi
+  done
+  echo "no free X display number" >&2
+  return 1
+}
+
+cleanup() {
+  if [ -n "${APP_PID:-}" ]; then kill "${APP_PID}" 2>/dev/null || true; wait "${APP_PID}" 2>/dev/null || true; fi
+  if [ -n "${XVFB_PID:-}" ]; then kill "${XVFB_PID}" 2>/dev/null || true; wait "${XVFB_PID}" 2>/dev/null || true; fi
+}
+
+fail() {
+  echo "FAIL: $*" >&2
+  exit 1
+}
+
+# Waits until FILE contains PATTERN (grep -E), at most SECONDS.
+wait_for_log() {
+  local file=$1 pattern=$2 seconds=$3
+  for _ in $(seq 1 $((seconds * 10))); do
+    grep -Eq "$pattern" "$file" 2>/dev/null && return 0
+    sleep 0.1
+  done
+  return 1
+}
+
+# Mean brightness (0–1) of a region WxH+X+Y of an image.
+region_mean() {
+  convert "$1" -crop "$2" +repage -colorspace Gray -format '%[fx:mean]' info:
+}
+
+# Standard deviation of brightness of a region (0 for a blank picture).
+region_stddev() {
+  convert "$1" -crop "$2" +repage -colorspace Gray -format '%[fx:standard_deviation]' info:
+}
+
+# Number of pixels that differ by more than 8 % between two images in a region.
+region_changed_pixels() {
+  local a b
+  a=$(mktemp --suffix=.png) b=$(mktemp --suffix=.png)
+  convert "$1" -crop "$3" +repage "$a"
+  convert "$2" -crop "$3" +repage "$b"
+  compare -metric AE -fuzz 8% "$a" "$b" null: 2>&1 | awk '{ printf "%d\n", $1 }' || true
+  rm -f "$a" "$b"
+}
+
+# Centroid "x y" (in pixels of the region) of pixels brighter than THRESHOLD (0–1), measured on a
+# 1/4-scale copy.
+bright_centroid() {
+  convert "$1" -crop "$2" +repage -scale 25% -colorspace Gray -depth 8 txt:- |
+    awk -v t="$3" -F'[,: ()]+' 'NR > 1 { g = $4 / 255.0; if (g > t) { sx += $1; sy += $2; n++ } }
+      END { if (n == 0) print "none"; else printf "%.1f %.1f %d\n", 4 * sx / n, 4 * sy / n, n }'
+}

@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# A person's session in the real window under Xvfb: paint a stroke over the elbow of the sample
+# arm with the mouse, press B (Bandage), check the elbow changed on screen while the shoulder did
+# not and the app reported the solve, press Enter (Apply), export with Ctrl+E, check the export
+# with sculptkit-cli info, then quit with Ctrl+Q (no unsaved changes after the export).
+# Usage: paint_bandage_export.sh SCULPTKIT SCULPTKIT_CLI WORKDIR
+source "$(dirname "$0")/lib.sh"
+APP=$1
+CLI=$2
+WORK=$3
+rm -rf "$WORK" && mkdir -p "$WORK/home"
+export HOME="$WORK/home" XDG_CONFIG_HOME="$WORK/home/config" XDG_STATE_HOME="$WORK/home/state"
+export LIBGL_ALWAYS_SOFTWARE=1
+trap cleanup EXIT
+start_display
+
+shot() { import -window root "$1"; }
+settle() { sleep "${1:-0.7}"; }
+
+"$APP" --window 1280x800 >"$WORK/log.txt" 2>&1 &
+APP_PID=$!
+wait_for_log "$WORK/log.txt" "vertices" 30 || fail "app did not start: $(cat "$WORK/log.txt")"
+settle 2
+shot "$WORK/0_start.png"
+
+# Stroke across the inside of the elbow (sample arm, front view: the elbow is right of centre).
+xdotool mousemove 960 505
+settle 0.3
+xdotool mousedown 1
+for x in 965 975 985 995 1005 1015 1025 1035 1045; do
+  xdotool mousemove "$x" 518
+  sleep 0.08
+done
+xdotool mouseup 1
+xdotool mousemove 700 300  # brush cursor away from the elbow
+settle
+shot "$WORK/1_painted.png"
+ELBOW=140x110+930+460
+SHOULDER=120x100+540+470
+painted=$(region_changed_pixels "$WORK/0_start.png" "$WORK/1_painted.png" "$ELBOW")
+echo "pixels changed by painting: $painted"
+[ "$painted" -gt 500 ] || fail "the stroke did not paint the elbow ($painted pixels changed)"
+
+xdotool key b
+wait_for_log "$WORK/log.txt" "Bandage solved in [0-9.]+ ms" 60 || fail "no Bandage solve reported: $(cat "$WORK/log.txt")"
+settle
+shot "$WORK/2_bandaged.png"
+solved=$(region_changed_pixels "$WORK/1_painted.png" "$WORK/2_bandaged.png" "$ELBOW")
+untouched=$(region_changed_pixels "$WORK/1_painted.png" "$WORK/2_bandaged.png" "$SHOULDER")
+echo "elbow pixels changed by Bandage: $solved, shoulder pixels changed: $untouched"
+[ "$solved" -gt 200 ] || fail "Bandage did not change the elbow on screen ($solved pixels)"
+[ "$untouched" -lt 20 ] || fail "Bandage changed the unpainted shoulder ($untouched pixels)"
+
+xdotool key Return
+wait_for_log "$WORK/log.txt" "Bandage applied to" 30 || fail "Apply not reported: $(cat "$WORK/log.txt")"
+
+xdotool key ctrl+e
+settle
+xdotool key ctrl+a
+xdotool type --delay 20 "$WORK/export.glb"
+xdotool key Return
+wait_for_log "$WORK/log.txt" "saved $WORK/export.glb" 60 || fail "export not reported: $(cat "$WORK/log.txt")"
+"$CLI" info "$WORK/export.glb" >"$WORK/info.txt" 2>&1 || fail "sculptkit-cli info failed: $(cat "$WORK/info.txt")"
+grep -q "elbow_bend_90" "$WORK/info.txt" || fail "export lacks the sculpt names: $(cat "$WORK/info.txt")"
+
+xdotool key ctrl+q
+for _ in $(seq 1 100); do kill -0 "$APP_PID" 2>/dev/null || break; sleep 0.1; done
+kill -0 "$APP_PID" 2>/dev/null && fail "app did not quit on Ctrl+Q after saving"
+wait "$APP_PID" || fail "app exited with an error"
+APP_PID=
+echo "paint_bandage_export: ok"

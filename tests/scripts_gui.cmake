@@ -1,0 +1,21 @@
+# GUI tests: the real window under Xvfb with Mesa's software OpenGL, driven by xdotool.
+if(SK_BUILD_GUI)
+  find_program(SK_XVFB Xvfb)
+  find_program(SK_XDOTOOL xdotool)
+  find_program(SK_IMPORT import)
+  if(SK_XVFB AND SK_XDOTOOL AND SK_IMPORT)
+    foreach(script screenshot_sample)
+      add_test(NAME gui_${script}
+               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/${script}.sh $<TARGET_FILE:sculptkit>
+                       ${CMAKE_CURRENT_BINARY_DIR}/gui_${script})
+      set_tests_properties(gui_${script} PROPERTIES LABELS gui TIMEOUT 180)
+    endforeach()
+    add_test(NAME gui_paint_bandage_export
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/paint_bandage_export.sh
+                     $<TARGET_FILE:sculptkit> $<TARGET_FILE:sculptkit-cli>
+                     ${CMAKE_CURRENT_BINARY_DIR}/gui_paint_bandage_export)
+    set_tests_properties(gui_paint_bandage_export PROPERTIES LABELS gui TIMEOUT 300)
+  else()
+    message(STATUS "GUI tests disabled: need Xvfb, xdotool and ImageMagick")
+  endif()
+endif()
