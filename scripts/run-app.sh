@@ -6,5 +6,5 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$(nproc)"
-if [ "$#" -eq 0 ]; then set -- assets/sample_arm.gltf; fi
+if [ "$#" -eq 0 ]; then set -- assets/sample_arm.glb; fi
 exec build/bin/sculptkit "$@"
