@@ -15,6 +15,8 @@ double ms_since(Clock::time_point start) {
 
 // Row modifications beyond this many (deletions weigh 1.5×, they cost 1.5× an add) are slower
 // than refactoring: measured break-even ≈ 250 rows at 1k–20k free, ≈ 900 at 100k (notes §3.4).
+constexpr size_t kMetisRegionSize = 50000;
+
 bool change_too_large(int added, int removed, int free_count) {
   return added + 1.5 * removed > 200.0 + free_count / 150.0;
 }
@@ -98,6 +100,13 @@ Eigen::SparseMatrix<double> DirichletSolver::embedded_region_matrix() const {
 void DirichletSolver::refactor(std::span<const int> free) {
   have_factor_ = false;
   grow_region(free);
+  // Large regions: nested dissection makes the many row updates that follow cheaper than the
+  // extra analysis costs (sparse_cholesky.h); small ones: AMD, whose analysis is ~10× faster.
+  const bool metis = region_.size() >= kMetisRegionSize;
+  if (metis != cholesky_metis_) {
+    cholesky_ = SparseCholesky(CholeskyOptions{true, !metis, metis});
+    cholesky_metis_ = metis;
+  }
   const Eigen::SparseMatrix<double> E = embedded_region_matrix();
   if (!cholesky_.factor(E))
     throw std::runtime_error("Bandage system of " + std::to_string(free.size()) +

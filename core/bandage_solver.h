@@ -7,8 +7,9 @@
 // - update:     F changed by a few rows inside the cached region: the simplicial LDLᵀ factor is
 //               modified in place, CHOLMOD rowdel per removed and rowadd per added vertex.
 // - refactor:   first solve, a jump, a large change or growth past the region: a new region
-//               S = F + margin rings of A's graph is factored from scratch (AMD, supernodal with
-//               the system BLAS, then converted to simplicial LDLᵀ for later updates).
+//               S = F + margin rings of A's graph is factored from scratch (AMD, or METIS for
+//               regions ≥ 50k; supernodal with the system BLAS, then converted to simplicial
+//               LDLᵀ for later updates).
 // The factor is always of the embedding A_S(F): A_FF on F and the identity on S∖F, stored in
 // the fixed sparsity pattern of A_SS so row modifications never need a new symbolic analysis.
 // Why: shared/notes/solver-measurements.md §3.4 and §4 — 64 rowadds cost 6 / 15 / 28 / 51 ms at
@@ -72,6 +73,7 @@ class DirichletSolver {
   Eigen::SparseMatrix<double> A_;
   DirichletOptions options_;
   SparseCholesky cholesky_;
+  bool cholesky_metis_ = false;  // ordering cholesky_ was built with
   bool have_factor_ = false;
   std::vector<int> free_;         // current F (global, sorted)
   int free_at_refactor_ = 0;      // |F| when the region was built

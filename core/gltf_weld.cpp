@@ -29,6 +29,43 @@ struct KeyHash {
   }
 };
 
+// A welded vertex whose triangles form several fans (parts touching at one point) is
+// non-manifold too. For merged vertices whose link (the far edges of their triangles) falls
+// apart, returns per input vertex the fan its triangles belong to (−1 elsewhere).
+std::vector<int> fan_of_input_vertex(const std::vector<int>& welded, const std::vector<int>& group_size,
+                                     const std::vector<std::array<int, 3>>& triangles,
+                                     const std::vector<char>& undo) {
+  struct Corner {
+    int input, a, b;  // input vertex at the corner, far edge of the triangle
+  };
+  std::unordered_map<int, std::vector<Corner>> corners;  // merged welded vertex → its corners
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int w = welded[t[k]];
+      if (group_size[w] > 1 && !undo[w])
+        corners[w].push_back({t[k], welded[t[(k + 1) % 3]], welded[t[(k + 2) % 3]]});
+    }
+  std::vector<int> fan(welded.size(), -1);
+  for (const auto& [vertex, list] : corners) {
+    std::unordered_map<int, int> parent;
+    auto find = [&](int x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    for (const Corner& c : list) {
+      parent.try_emplace(c.a, c.a);
+      parent.try_emplace(c.b, c.b);
+      parent[find(c.a)] = find(c.b);
+    }
+    int roots = 0;
+    for (const auto& entry : parent) roots += find(entry.first) == entry.first;
+    if (roots < 2) continue;
+    for (const Corner& c : list)
+      if (fan[c.input] < 0) fan[c.input] = find(c.a);
+  }
+  return fan;
+}
+
 }  // namespace
 
 WeldMap weld_equal_keys(const std::vector<double>& keys, int key_size, const std::vector<char>& use) {
@@ -51,6 +88,7 @@ int undo_nonmanifold_welds(WeldMap& map, const std::vector<std::array<int, 3>>& 
   std::vector<int> group_size(static_cast<size_t>(map.num_welded), 0);
   for (int w : map.welded)
     if (w >= 0) ++group_size[w];
+  // Groups on a non-manifold edge or a collapsed triangle are undone entirely.
   std::vector<char> undo(group_size.size(), 0);
   std::map<std::pair<int, int>, int> directed;  // welded edge → triangles using it that way
   for (const auto& t : triangles) {
@@ -66,24 +104,22 @@ int undo_nonmanifold_welds(WeldMap& map, const std::vector<std::array<int, 3>>& 
     const int total = count + (reverse == directed.end() ? 0 : reverse->second);
     if (count > 1 || total > 2) undo[edge.first] = undo[edge.second] = 1;
   }
-  int undone = 0;
-  for (size_t g = 0; g < undo.size(); ++g)
-    if (undo[g] && group_size[g] > 1) ++undone;
-  if (undone == 0) return 0;
-  // Renumber: undone groups give each input vertex its own index.
-  std::vector<int> renumber(group_size.size(), -1);
-  int next = 0;
-  for (int& w : map.welded) {
+  // Groups whose triangles form several fans split into one vertex per fan.
+  const std::vector<int> fan = fan_of_input_vertex(map.welded, group_size, triangles, undo);
+
+  std::map<std::pair<int, int>, int> renumber;  // (old welded vertex, part) → new vertex
+  std::vector<char> split(group_size.size(), 0);
+  for (size_t i = 0; i < map.welded.size(); ++i) {
+    int& w = map.welded[i];
     if (w < 0) continue;
-    if (undo[w] && group_size[w] > 1) {
-      w = next++;
-    } else {
-      if (renumber[w] < 0) renumber[w] = next++;
-      w = renumber[w];
-    }
+    int part = -1;
+    if (group_size[w] > 1 && undo[w]) part = static_cast<int>(i);
+    else if (fan[i] >= 0) part = fan[i];
+    if (part >= 0) split[w] = 1;
+    w = renumber.try_emplace({w, part}, static_cast<int>(renumber.size())).first->second;
   }
-  map.num_welded = next;
-  return undone;
+  map.num_welded = static_cast<int>(renumber.size());
+  return static_cast<int>(std::count(split.begin(), split.end(), 1));
 }
 
 }  // namespace sk

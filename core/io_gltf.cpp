@@ -35,6 +35,8 @@ bool inside(const fs::path& folder, const fs::path& path) {
   return true;
 }
 
+// Files outside the folder are reported as missing and never read: a buffer there makes the load
+// fail (reported as refused), an image there only stays unread (images are never decoded).
 bool guarded_exists(const std::string& path, void* user) {
   auto* guard = static_cast<FolderGuard*>(user);
   if (!inside(guard->folder, path)) {
@@ -125,9 +127,11 @@ tinygltf::Model read_model(const std::string& path, std::vector<std::string>& wa
   std::string err, warn;
   const bool ok = model_is_binary(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
                                 : loader.LoadASCIIFromFile(&model, &err, &warn, path);
-  if (!guard.refused.empty())
+  if (!ok && !guard.refused.empty())
     throw Error(path, "refers to '" + guard.refused + "' outside the file's folder");
   if (!ok) throw Error(path, err.empty() ? "not a valid glTF file" : first_line(err));
+  if (!guard.refused.empty())
+    warnings.push_back("did not read '" + guard.refused + "' (outside the file's folder)");
   for (std::stringstream lines(warn); std::getline(lines, warn);)
     if (!warn.empty()) warnings.push_back(warn);
   return model;
@@ -171,8 +175,8 @@ std::vector<int> scene_meshes(const tinygltf::Model& model, const std::string& p
 std::vector<std::string> target_names(const tinygltf::Model& model, const tinygltf::Mesh& mesh,
                                       size_t count, std::vector<std::string>& warnings) {
   std::vector<std::string> names(count);
-  const tinygltf::Value& listed = mesh.extras.Get("targetNames");
-  if (mesh.extras.IsObject() && mesh.extras.Has("targetNames")) {
+  if (mesh.extras.Has("targetNames")) {  // Has() is false for non-object extras
+    const tinygltf::Value& listed = mesh.extras.Get("targetNames");
     if (!listed.IsArray() || listed.ArrayLen() != count)
       warnings.push_back("mesh '" + mesh.name + "': extras.targetNames does not list one name per target");
     for (size_t i = 0; listed.IsArray() && i < std::min(count, listed.ArrayLen()); ++i)

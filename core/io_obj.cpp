@@ -116,6 +116,7 @@ Document parse_obj(const std::string& bytes, const std::string& path) {
       continue;
     }
     if (text.size() < 2 || !is_space(text[1])) {
+      if (text == "v" || text == "v\r") throw Error(path, at_line(line) + "vertex needs x y z coordinates");
       if (text.size() == 1 && text[0] == 'f') {  // bare "f"
         ++skipped_faces;
         if (!first_skipped_line) first_skipped_line = line;

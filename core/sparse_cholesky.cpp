@@ -17,7 +17,11 @@ SparseCholesky::Impl::Impl(CholeskyOptions opts) : options(opts) {
   common.supernodal = options.supernodal ? CHOLMOD_SUPERNODAL : CHOLMOD_SIMPLICIAL;
   // Keep LDLᵀ when simplicial so rowadd/rowdel can modify it; supernodal is always LLᵀ.
   common.final_ll = false;
-  if (options.amd_only) {
+  if (options.metis) {
+    common.nmethods = 1;
+    common.method[0].ordering = CHOLMOD_METIS;
+    common.postorder = true;
+  } else if (options.amd_only) {
     common.nmethods = 1;
     common.method[0].ordering = CHOLMOD_AMD;
     common.postorder = true;

@@ -491,16 +491,17 @@ TransferTarget precompute_transfer_target(TopologyPtr topology, const Positions&
   t.rest_edges.resize(3, start.back());
   t.rest_normals.resize(3, topo.num_faces());
   t.face_weight.assign(topo.num_faces(), 1.0);
-  for (int f = 0; f < topo.num_faces(); ++f) {
-    const Eigen::Matrix3Xd a = augmented_edges(topo, t.rest, f);
-    const int n = topo.face_size(f);
-    t.rest_edges.middleCols(start[f], n) = a.leftCols(n);
-    t.rest_normals.col(f) = a.col(n);
-    if (is_degenerate(a * a.transpose())) {
-      t.face_weight[f] = 0.0;
-      ++t.num_degenerate_faces;
+  parallel_for(topo.num_faces(), resolve_threads(0), [&](int begin, int end) {
+    for (int f = begin; f < end; ++f) {
+      const Eigen::Matrix3Xd a = augmented_edges(topo, t.rest, f);
+      const int n = topo.face_size(f);
+      t.rest_edges.middleCols(start[f], n) = a.leftCols(n);
+      t.rest_normals.col(f) = a.col(n);
+      if (is_degenerate(a * a.transpose())) t.face_weight[f] = 0.0;
     }
-  }
+  });
+  t.num_degenerate_faces =
+      static_cast<int>(std::count(t.face_weight.begin(), t.face_weight.end(), 0.0));
   label_components(t);
   build_incidence(t);
   t.laplacian = assemble_laplacian(t);

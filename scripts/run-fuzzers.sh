@@ -44,8 +44,11 @@ for harness in $harnesses; do
   UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
     "$build/bin/$harness" -max_total_time="$seconds" -max_len="$(max_len_for "$harness")" \
       -rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=10 -print_final_stats=1 \
-      -artifact_prefix="$artifacts/$harness-" "${extra[@]}" "$work" "$seeds" >"$log" 2>&1
+      -artifact_prefix="$artifacts/$harness-" "${extra[@]}" "$work" "$seeds" >"$log" 2>&1 &
+  pid=$!
+  wait "$pid"
   status=$?
+  rm -rf "/dev/shm/sculptkit-fuzz-$pid"   # the harness's scratch folder (fuzz_support.cpp)
   set -e
   executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)

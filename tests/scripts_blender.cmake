@@ -37,13 +37,13 @@ set_tests_properties(blender_a_cli_info PROPERTIES
 add_test(NAME blender_b_sculptkit_writes
   COMMAND test_io_gltf --gtest_filter=Blender.WriteMorphTargetFilesForImport)
 set_tests_properties(blender_b_sculptkit_writes PROPERTIES
-  FIXTURES_REQUIRED blender_dir FIXTURES_SETUP blender_written LABELS blender
-  ENVIRONMENT SK_BLENDER_OUT=${SK_BLENDER_DIR}
+  FIXTURES_REQUIRED "blender_dir;blender_grid" FIXTURES_SETUP blender_written LABELS blender
+  ENVIRONMENT "SK_BLENDER_OUT=${SK_BLENDER_DIR};SK_BLENDER_GRID=${SK_BLENDER_DIR}/blender_grid.glb"
   PASS_REGULAR_EXPRESSION "\\[  PASSED  \\] 1 test\\.")
 
 add_test(NAME blender_b_import_check
   COMMAND ${SK_BLENDER_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/blender/import_check.py
-          -- ${SK_BLENDER_DIR}/dense.glb ${SK_BLENDER_DIR}/sparse.gltf)
+          -- ${SK_BLENDER_DIR}/dense.glb ${SK_BLENDER_DIR}/sparse.gltf ${SK_BLENDER_DIR}/edited.glb)
 set_tests_properties(blender_b_import_check PROPERTIES
   FIXTURES_REQUIRED blender_written LABELS blender TIMEOUT 300
   FAIL_REGULAR_EXPRESSION "FAIL:|Traceback|Error:")

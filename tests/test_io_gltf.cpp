@@ -159,6 +159,21 @@ TEST(GltfWrite, NormalDeltasWhereTheBaseHasNormals) {
   EXPECT_LT(max_difference(grid_back.sculpts[0].positions, bent), 1e-7);
 }
 
+// External textures stay where they are: the written file points at them from its own folder.
+TEST(GltfWrite, ExternalImageUrisFollowTheOutputFolder) {
+  const std::string input = kAssimp + "/BoxTextured-glTF/BoxTextured.gltf";
+  Document doc = load_document(input);
+  ASSERT_EQ(doc.gltf->model.images.size(), 1u);
+  const std::string dir = test::make_temp_dir("gltf-images");
+  save_document(doc, dir + "/box.gltf");
+  Document back = load_document(dir + "/box.gltf");
+  const std::string uri = back.gltf->model.images[0].uri;
+  EXPECT_TRUE(fs::exists(fs::path(dir) / uri)) << uri;
+  EXPECT_TRUE(fs::equivalent(fs::path(dir) / uri, fs::path(input).parent_path() / doc.gltf->model.images[0].uri));
+  EXPECT_EQ(back.gltf->model.textures.size(), doc.gltf->model.textures.size());
+  EXPECT_EQ(back.gltf->model.materials.size(), doc.gltf->model.materials.size());
+}
+
 Document ict_with_sculpts(const std::vector<std::string>& names) {
   Document doc = load_document(test::ict_dir() + "/generic_neutral_mesh.obj");
   for (const std::string& name : names)
@@ -370,45 +385,81 @@ TEST(GltfRead, InterleavedSparseAndNodeTransform) {
   EXPECT_TRUE(back.sculpts[0].positions == expected);
 }
 
-// Two primitives (a strip and a fan) with their own POSITION accessors meet along x = 1; the
-// shared corners weld across primitives.
-TEST(GltfRead, StripAndFanPrimitivesWeldAcrossTheSeam) {
+// Two primitives (a strip and a fan) with their own POSITION accessors meet along x = 1. Each
+// has a sparse target moving one vertex by the same delta: `fan_moves` = 3 moves the fan's
+// (1,1,0), so both seam corners weld; 2 moves its (2,1,0), so (1,1,0) differs between the
+// primitives and they would touch at the single point (1,0,0).
+tinygltf::Model two_squares(uint32_t fan_moves) {
   tinygltf::Model model = constructed_square();
-  // Second primitive: the square shifted by +1 in x, drawn as a fan 0,1,2,3 of its corners.
   auto& data = model.buffers[0].data;
   const size_t offset = data.size();
   const float corners[4][3] = {{1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}};
   put(data, corners, sizeof corners);
+  put(data, &fan_moves, 4);
   tinygltf::BufferView view;
   view.buffer = 0;
   view.byteOffset = offset;
   view.byteLength = sizeof corners;
+  tinygltf::BufferView index_view = view;
+  index_view.byteOffset = offset + sizeof corners;
+  index_view.byteLength = 4;
   model.bufferViews.push_back(view);
+  model.bufferViews.push_back(index_view);
   tinygltf::Accessor position = model.accessors[0];
-  position.bufferView = static_cast<int>(model.bufferViews.size()) - 1;
+  position.bufferView = static_cast<int>(model.bufferViews.size()) - 2;
   position.minValues = {1, 0, 0};
   position.maxValues = {2, 1, 0};
   model.accessors.push_back(position);
-  tinygltf::Accessor zero_target = model.accessors[3];  // same sparse target layout: moves vertex 2
-  model.accessors.push_back(zero_target);
+  tinygltf::Accessor target = model.accessors[3];
+  target.sparse.indices.bufferView = static_cast<int>(model.bufferViews.size()) - 1;
+  model.accessors.push_back(target);
   tinygltf::Primitive fan;
-  fan.mode = TINYGLTF_MODE_TRIANGLE_FAN;
+  fan.mode = TINYGLTF_MODE_TRIANGLE_FAN;  // non-indexed fan 0,1,2,3
   fan.attributes = {{"POSITION", static_cast<int>(model.accessors.size()) - 2}};
   fan.targets = {{{"POSITION", static_cast<int>(model.accessors.size()) - 1}}};
   model.meshes[0].primitives.push_back(fan);
-  // First primitive as a strip 1,2,0,3 → triangles (1,2,0), (0,2,3)... same square.
+  // First primitive as the strip 1,2,0,3 → triangles (1,2,0), (0,2,3): the same square.
   const uint16_t strip[4] = {1, 2, 0, 3};
   std::memcpy(&data[64], strip, 8);
   model.accessors[2].count = 4;
   model.meshes[0].primitives[0].mode = TINYGLTF_MODE_TRIANGLE_STRIP;
+  return model;
+}
 
+TEST(GltfRead, StripAndFanPrimitivesWeldAcrossTheSeam) {
   const std::string dir = test::make_temp_dir("gltf-strip");
-  Document doc = load_document(write_model(model, dir + "/two.gltf"));
+  Document doc = load_document(write_model(two_squares(3), dir + "/seam.gltf"));
   EXPECT_EQ(doc.gltf->file_vertex_count, 8);
-  // Corners (1,0,0) weld; (1,1,0) does not: the target moves it in the first primitive only.
-  EXPECT_EQ(doc.num_vertices(), 7);
+  EXPECT_EQ(doc.num_vertices(), 6);
   EXPECT_EQ(doc.topology->num_quads(), 2);
   EXPECT_EQ(doc.topology->num_components(), 1);
+  EXPECT_EQ(doc.topology->edges().size(), 7u);
+  EXPECT_TRUE(doc.warnings.empty());
+}
+
+TEST(GltfRead, PartsTouchingAtOnePointStayApart) {
+  const std::string dir = test::make_temp_dir("gltf-touch");
+  Document doc = load_document(write_model(two_squares(2), dir + "/touch.gltf"));
+  EXPECT_EQ(doc.num_vertices(), 8);  // (1,0,0) would join two fans: a non-manifold vertex
+  EXPECT_EQ(doc.topology->num_components(), 2);
+  EXPECT_TRUE(doc.topology->non_manifold_faces().empty());
+  ASSERT_EQ(doc.warnings.size(), 1u);
+  EXPECT_NE(doc.warnings[0].find("kept 1 groups of coincident vertices apart"), std::string::npos);
+}
+
+TEST(GltfWeld, UndoesWeldsThatBreakManifoldness) {
+  // Two triangles (0,1,2) and (3,4,5) whose corners 0 and 3 coincide: a bow tie at one point.
+  WeldMap bow_tie{{0, 1, 2, 0, 3, 4}, 5};
+  EXPECT_EQ(undo_nonmanifold_welds(bow_tie, {{{0, 1, 2}}, {{3, 4, 5}}}), 1);
+  EXPECT_EQ(bow_tie.welded, (std::vector<int>{0, 1, 2, 3, 4, 5}));
+  // Two copies of one triangle with the same orientation: the edges are used twice one way.
+  WeldMap doubled{{0, 1, 2, 0, 1, 2}, 3};
+  EXPECT_EQ(undo_nonmanifold_welds(doubled, {{{0, 1, 2}}, {{3, 4, 5}}}), 3);
+  EXPECT_EQ(doubled.num_welded, 6);
+  // A UV seam: quad split along its diagonal into copies 2/4 and 0/5 stays welded.
+  WeldMap seam{{0, 1, 2, 3, 2, 0}, 4};
+  EXPECT_EQ(undo_nonmanifold_welds(seam, {{{0, 1, 2}}, {{5, 4, 3}}}), 0);
+  EXPECT_EQ(seam.num_welded, 4);
 }
 
 void expect_model_error(const tinygltf::Model& model, const std::string& fragment) {
@@ -505,7 +556,8 @@ TEST(Blender, ExportedQuadGridLoadsWithQuadsAndShapeKeys) {
 }
 
 // (b) first half: sculptkit writes a quad grid with three sculpts as .glb (dense, normal deltas)
-// and .gltf (sparse) plus "<file>.expected" position lists that Blender checks after import.
+// and .gltf (sparse), and test (a)'s Blender export with an edited and an added sculpt, plus
+// "<file>.expected" position lists that Blender checks after import.
 TEST(Blender, WriteMorphTargetFilesForImport) {
   const char* dir = std::getenv("SK_BLENDER_OUT");
   if (!dir) GTEST_SKIP() << "writes files for the Blender import check; run ctest -L blender";
@@ -543,6 +595,29 @@ TEST(Blender, WriteMorphTargetFilesForImport) {
   Document back = load_document(std::string(dir) + "/sparse.gltf");
   EXPECT_TRUE(back.topology->same_connectivity(*doc.topology));
   EXPECT_LT(max_difference(back.sculpts[2].positions, corner), 1e-7);
+
+  // Blender's own export, edited: written in Blender's split layout (one primitive), so the
+  // expected positions are listed per file vertex.
+  const char* grid_path = std::getenv("SK_BLENDER_GRID");
+  ASSERT_TRUE(grid_path) << "SK_BLENDER_GRID must name test (a)'s export";
+  Document blender = load_document(grid_path);
+  ASSERT_EQ(blender.gltf->primitives.size(), 1u);
+  Positions& smile = blender.sculpts[0].positions;
+  smile = blender.rest + 2.0 * (smile - blender.rest);
+  Positions raised = blender.rest;
+  raised.col(1).array() += 0.05;
+  blender.sculpts.push_back({"Raise", raised});
+  const std::string edited = std::string(dir) + "/edited.glb";
+  save_document(blender, edited);
+  const auto& map = blender.gltf->primitives[0].to_document;
+  std::ostringstream out;
+  out.precision(9);
+  auto put_shape = [&](const std::string& name, const Positions& x) {
+    for (int v : map) out << name << ' ' << x(v, 0) << ' ' << x(v, 1) << ' ' << x(v, 2) << '\n';
+  };
+  put_shape("rest", blender.rest);
+  for (const Sculpt& sculpt : blender.sculpts) put_shape(sculpt.name, sculpt.positions);
+  write_file_atomic(edited + ".expected", out.str());
 }
 
 }  // namespace

@@ -156,6 +156,7 @@ TEST(ObjRead, MalformedFilesNameLineAndProblem) {
   expect_obj_error("v 0 0 0\nv 1 inf 0\nv 0 1 0\nf 1 2 3\n", "not a finite number");
   expect_obj_error("v 0 0 0\nv 1 0 1e999\nv 0 1 0\nf 1 2 3\n", "line 2: bad vertex coordinate");
   expect_obj_error("v 0 0\n", "line 1: vertex needs x y z");
+  expect_obj_error("v 0 0 0\nv\n", "line 2: vertex needs x y z");
   expect_obj_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n", "line 4: bad face corner 'x'");
   expect_obj_error(std::string("\xFF\xFE" "v\0 \0", 6), "UTF-16");
   expect_obj_error(std::string("v 0 0 0\nv\0 1 0 0\n", 17), "line 2: NUL byte");

@@ -30,9 +30,11 @@ double relative_error(const Eigen::MatrixXd& x, const Eigen::MatrixXd& reference
 }
 
 TEST(SparseCholesky, SolvesSeveralColumnsLikeDenseLdlt) {
-  for (bool supernodal : {true, false}) {
+  for (const CholeskyOptions options : {CholeskyOptions{true, true, false},
+                                        CholeskyOptions{false, true, false},
+                                        CholeskyOptions{true, false, true}}) {
     Eigen::SparseMatrix<double> A = grid_matrix(12, 9, 0.1);
-    SparseCholesky chol(CholeskyOptions{supernodal, true});
+    SparseCholesky chol(options);
     ASSERT_TRUE(chol.factor(A)) << chol.failure();
     Eigen::MatrixXd B = Eigen::MatrixXd::Random(A.rows(), 3);
     Eigen::MatrixXd reference = Eigen::MatrixXd(A).ldlt().solve(B);

@@ -20,9 +20,10 @@ namespace sk::cli {
 const char* const kTransferUsage =
     "usage:\n"
     "  sculptkit-cli transfer --source SRC.gltf --target TGT.gltf -o OUT.gltf\n"
-    "                         [--method pixar|sp04] [--only NAME,NAME] [--mask SPEC]\n"
+    "                         [--method pixar|sp04] [--only NAME,NAME] [--mask SPEC] [--anchor-static]\n"
     "  sculptkit-cli transfer --source-rest SRC_REST.obj --sculpt POSE.obj [--sculpt POSE2.obj ...]\n"
     "                         --target-rest TGT_REST.obj --out-dir DIR [--method pixar|sp04] [--mask SPEC]\n"
+    "                         [--anchor-static]\n"
     "\n"
     "Refits the source's sculpts onto the target (same connectivity, any shape and orientation).\n"
     "glTF route: the source's morph targets (or those named by --only) are transferred and written\n"
@@ -34,8 +35,12 @@ const char* const kTransferUsage =
     "  --method sp04    Sumner–Popović 2004 (F = F̄, ignores the target's orientation)\n"
     "  --mask SPEC      blend with the target rest: all | sphere:x,y,z,r | file:PATH (weights\n"
     "                   0–1, in target coordinates)\n"
-    "Per connected part: vertices the sculpt leaves in place keep the target rest (parts it does\n"
-    "not touch are copied exactly); a part it moves entirely moves by the rotated displacement.\n";
+    "  --anchor-static  one factorization for every sculpt: vertices a sculpt leaves in place only\n"
+    "                   fix the part's translation and may drift slightly (faster on big batches)\n"
+    "\n"
+    "Per connected part: vertices the sculpt leaves in place stay exactly at the target rest (parts\n"
+    "it does not touch are copied bit for bit); a part it moves entirely moves by the rotated\n"
+    "displacement.\n";
 
 namespace {
 
@@ -84,6 +89,7 @@ TransferArgs read_args(Args& args) {
   a.sculpts = args.values("--sculpt");
   a.mask = args.value("--mask");
   a.options.method = parse_transfer_method(args.value("--method").value_or("pixar"), "--method");
+  a.options.hold_static_vertices = !args.flag("--anchor-static");
   args.finish();
   return a;
 }

@@ -39,6 +39,18 @@ void key_callback(GLFWwindow* window, int key, int scancode, int action, int mod
 
 void glfw_error(int code, const char* message) { std::fprintf(stderr, "sculptkit: GLFW error %d: %s\n", code, message); }
 
+// assets/sample_arm.glb next to the executable, in ../share/sculptkit, or in the source tree.
+std::string find_bundled_sample(const std::string& executable) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path exe_dir = fs::canonical(executable, ec).parent_path();
+  for (const fs::path& p : {exe_dir / "assets" / "sample_arm.glb",
+                            exe_dir / ".." / "share" / "sculptkit" / "assets" / "sample_arm.glb",
+                            fs::path(SK_SHADER_DIR) / ".." / "assets" / "sample_arm.glb"})
+    if (fs::exists(p, ec)) return p.lexically_normal().string();
+  return "";
+}
+
 Document sample_document(const std::string& sample) {
   if (sample.rfind("sphere:", 0) == 0) {
     const int n = std::max(2, std::atoi(sample.c_str() + 7));
@@ -78,8 +90,8 @@ App::App(AppOptions options) : options_(std::move(options)) {
     }
   }
   if (!loaded) {
-    const std::string bundled = std::string(SK_SHADER_DIR) + "/../assets/sample_arm.gltf";
-    if (options_.sample.empty() && std::filesystem::exists(bundled)) {
+    const std::string bundled = find_bundled_sample(options_.executable);
+    if (options_.sample.empty() && !bundled.empty()) {
       try {
         doc = load_document(bundled);
         doc.path.clear();  // the bundled sample is never overwritten: Save asks for a name

@@ -167,6 +167,7 @@ class App {
   bool transfer_open_ = false;
   std::unique_ptr<GlMeshView> transfer_source_view_, transfer_target_view_;
   int transfer_view_step_ = -1;
+  Eigen::Matrix4d transfer_align_ = Eigen::Matrix4d::Identity();
   bool transfer_view_heat_ = false;
   std::optional<std::pair<Document, std::vector<Sculpt>>> accepted_transfer_;
 

@@ -3,6 +3,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <Eigen/Geometry>
 #include <filesystem>
 
 #include "app.h"
@@ -49,6 +50,17 @@ struct Sphere {
 Sphere bounds(const Positions& p) {
   const Eigen::Vector3d lo = p.colwise().minCoeff().transpose(), hi = p.colwise().maxCoeff().transpose();
   return {0.5 * (lo + hi), std::max(0.5 * (hi - lo).norm(), 1e-6)};
+}
+
+// The source characters' shapes moved into the target's frame (similarity fit of the two rest
+// shapes, which share connectivity), so one camera shows both from the same side.
+Positions into_target_frame(const Positions& p, const Eigen::Matrix4d& align) {
+  Positions out(p.rows(), 3);
+  const Eigen::Matrix3d a = align.topLeftCorner<3, 3>();
+  const Eigen::RowVector3d t = align.topRightCorner<3, 1>().transpose();
+  out = p * a.transpose();
+  out.rowwise() += t;
+  return out;
 }
 
 std::array<float, 16> to_gl(const Eigen::Matrix4d& m) {
@@ -179,7 +191,8 @@ void App::sync_transfer_preview() {
   if (!transfer_source_view_) {
     transfer_source_view_ = std::make_unique<GlMeshView>();
     transfer_target_view_ = std::make_unique<GlMeshView>();
-    transfer_source_view_->set_mesh(*d.source()->topology, d.source()->rest);
+    transfer_align_ = Eigen::umeyama(d.source()->rest.transpose(), d.target()->rest.transpose(), true);
+    transfer_source_view_->set_mesh(*d.source()->topology, into_target_frame(d.source()->rest, transfer_align_));
     transfer_target_view_->set_mesh(*d.target()->topology, d.target()->rest);
     const Sphere t = bounds(d.target()->rest);
     camera_.width = vp_w_ / 2;
@@ -190,7 +203,7 @@ void App::sync_transfer_preview() {
   if (transfer_view_step_ == d.step && transfer_view_heat_ == d.show_difference) return;
   const Positions& source_shape = d.source()->sculpts[static_cast<std::size_t>(d.source_index_of_step())].positions;
   const Positions& target_shape = d.results()[static_cast<std::size_t>(d.step)].positions;
-  transfer_source_view_->update_positions(source_shape);
+  transfer_source_view_->update_positions(into_target_frame(source_shape, transfer_align_));
   transfer_target_view_->update_positions(target_shape);
   if (d.show_difference) {
     // One scale for both sides, relative to each character's size, so the colours compare.
@@ -207,20 +220,14 @@ void App::sync_transfer_preview() {
 
 void App::draw_transfer_viewports() {
   sync_transfer_preview();
-  ui::TransferDialog& d = *transfer_;
   int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
   glfwGetFramebufferSize(window_, &fb_w, &fb_h);
   glfwGetWindowSize(window_, &win_w, &win_h);
   const double s = win_w > 0 ? double(fb_w) / win_w : 1.0;
-  const Sphere st = bounds(d.target()->rest), ss = bounds(d.source()->rest);
-  // Linked cameras: the source camera is the target camera moved and scaled onto the source.
-  ui::OrbitCamera source_camera = camera_;
-  const double k = ss.radius / st.radius;
-  source_camera.target = ss.centre + k * (camera_.target - st.centre);
-  source_camera.distance = camera_.distance * k;
+  // Linked cameras: both halves use one camera; the source is drawn in the target's frame.
   render::DrawOptions options = draw_;
   options.show_selection = false;
-  options.show_heat = d.show_difference;
+  options.show_heat = transfer_->show_difference;
   for (int side = 0; side < 2; ++side) {
     const double half = vp_w_ / 2;
     const int x = static_cast<int>((vp_x_ + side * half) * s);
@@ -230,9 +237,8 @@ void App::draw_transfer_viewports() {
     glEnable(GL_SCISSOR_TEST);
     glScissor(x, y, w, h);
     programs_->draw_background();
-    const ui::OrbitCamera& cam = side == 0 ? source_camera : camera_;
-    const auto view = to_gl(cam.view());
-    const auto projection = to_gl(cam.projection());
+    const auto view = to_gl(camera_.view());
+    const auto projection = to_gl(camera_.projection());
     (side == 0 ? transfer_source_view_ : transfer_target_view_)->renderer.draw(*programs_, view.data(), projection.data(), options);
     glDisable(GL_SCISSOR_TEST);
   }

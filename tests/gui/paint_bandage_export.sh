@@ -64,8 +64,9 @@ wait_for_log "$WORK/log.txt" "saved $WORK/export.glb" 60 || fail "export not rep
 grep -q "elbow_bend_90" "$WORK/info.txt" || fail "export lacks the sculpt names: $(cat "$WORK/info.txt")"
 
 xdotool key ctrl+q
-for _ in $(seq 1 100); do kill -0 "$APP_PID" 2>/dev/null || break; sleep 0.1; done
-kill -0 "$APP_PID" 2>/dev/null && fail "app did not quit on Ctrl+Q after saving"
+running() { [ -e "/proc/$1" ] && [ "$(awk '{ print $3 }' "/proc/$1/stat")" != "Z" ]; }
+for _ in $(seq 1 100); do running "$APP_PID" || break; sleep 0.1; done
+running "$APP_PID" && fail "app did not quit on Ctrl+Q after saving"
 wait "$APP_PID" || fail "app exited with an error"
 APP_PID=
 echo "paint_bandage_export: ok"
