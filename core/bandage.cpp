@@ -21,19 +21,27 @@ Eigen::SparseMatrix<double> checked_energy_matrix(const Topology& topology, cons
   return bandage_energy_matrix(build_laplacian(topology, rest, options.laplacian), options.power);
 }
 
-void check_input(const Positions& current, const VertexWeights& selection, int n) {
+// Validates the input and collects the free vertices in one pass (this O(n) scan is most of the
+// solve-only cost for small regions on large meshes).
+std::vector<int> checked_free_vertices(const Positions& current, const VertexWeights& selection,
+                                       int n) {
   if (current.rows() != n)
     throw Error("positions", "have " + std::to_string(current.rows()) +
                                  " vertices but the mesh has " + std::to_string(n));
   if (selection.size() != n)
     throw Error("selection", "has " + std::to_string(selection.size()) +
                                  " weights but the mesh has " + std::to_string(n) + " vertices");
+  std::vector<int> free;
   for (int v = 0; v < n; ++v) {
-    if (!(selection(v) >= 0.0 && selection(v) <= 1.0))
+    const double w = selection(v);
+    if (w == 0.0) continue;
+    if (!(w > 0.0 && w <= 1.0))
       throw Error("selection", "weight of vertex " + std::to_string(v) + " is not in [0, 1]");
-    if (selection(v) > 0 && !current.row(v).allFinite())
+    if (!current.row(v).allFinite())
       throw Error("positions", "vertex " + std::to_string(v) + " is NaN or Inf");
+    free.push_back(v);
   }
+  return free;
 }
 
 }  // namespace
@@ -101,8 +109,7 @@ void BandageSolver::solve(const Positions& current, const VertexWeights& selecti
   BandageStats local_stats;
   BandageStats& s = stats ? *stats : local_stats;
   s = BandageStats{};
-  check_input(current, selection, topology_->num_vertices());
-  const std::vector<int> free = selected_vertices(selection);
+  const std::vector<int> free = checked_free_vertices(current, selection, topology_->num_vertices());
   result = current;
   if (free.empty()) {
     s.message = "empty selection: nothing to bandage, positions unchanged";

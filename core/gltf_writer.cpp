@@ -109,12 +109,13 @@ struct ShapeDeltas {
 
 ShapeDeltas shape_deltas(const Document& doc, bool normals) {
   ShapeDeltas deltas;
-  // Deltas against the float rest the file will hold, so rest + delta reproduces the sculpt.
+  // Deltas between the float shapes the file stands for: a vertex a sculpt leaves alone gets
+  // an exact zero (sparse-friendly), and float rest + delta reproduces the float sculpt.
   const Positions rest_f = doc.rest.cast<float>().cast<double>();
   Positions rest_normals;
   if (normals) rest_normals = vertex_normals(*doc.topology, doc.rest);
   for (const Sculpt& sculpt : doc.sculpts) {
-    deltas.position.push_back(sculpt.positions - rest_f);
+    deltas.position.push_back(sculpt.positions.cast<float>().cast<double>() - rest_f);
     if (normals) deltas.normal.push_back(vertex_normals(*doc.topology, sculpt.positions) - rest_normals);
   }
   return deltas;

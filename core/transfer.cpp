@@ -104,7 +104,6 @@ void build_incidence(TransferTarget& t) {
   t.incidence_start = count;
   const int total = count.back();
   t.incidence_slot.resize(total);
-  t.incidence_face.resize(total);
   t.incidence_sign.resize(total);
   for (int f = 0; f < topo.num_faces(); ++f) {
     if (t.face_weight[f] == 0) continue;
@@ -115,7 +114,6 @@ void build_incidence(TransferTarget& t) {
       for (auto [v, sign] : {std::pair{fv[k], -1}, std::pair{fv[(k + 1) % n], +1}}) {
         int at = count[v]++;
         t.incidence_slot[at] = slot;
-        t.incidence_face[at] = f;
         t.incidence_sign[at] = static_cast<signed char>(sign);
       }
     }
@@ -253,15 +251,28 @@ SourceFrames prepare_source(const TransferTarget& target, const Positions& sourc
   return s;
 }
 
-// F_f for every weighted face of one sculpt (identity where nothing can be inferred).
+// g_slot = w_f (F_f dX̄ − dX̄) for the edges of face f: its wanted change of each rest edge.
+void edge_changes(const TransferTarget& target, int f, const Eigen::Matrix3d& F, Eigen::Matrix3Xd& g) {
+  const int first = target.topology->face_start()[f], n = target.topology->face_size(f);
+  const Eigen::Matrix3d change = target.face_weight[f] * (F - Eigen::Matrix3d::Identity());
+  g.middleCols(first, n).noalias() = change * target.rest_edges.middleCols(first, n);
+}
+
+// F_f for every weighted face of one sculpt (identity where nothing can be inferred) and the
+// resulting edge changes g (3 per corner slot; zero for weight-0 faces).
 void face_transforms(const TransferTarget& target, const SourceFrames& s, const Positions& sculpt,
-                     int threads, std::vector<Eigen::Matrix3d>& F) {
+                     int threads, std::vector<Eigen::Matrix3d>& F, Eigen::Matrix3Xd& g) {
   const Topology& topo = *target.topology;
   const auto& start = topo.face_start();
-  F.assign(topo.num_faces(), Eigen::Matrix3d::Identity());
+  F.resize(topo.num_faces());
+  g.resize(3, start.back());
   parallel_for(topo.num_faces(), threads, [&](int begin, int end) {
     for (int f = begin; f < end; ++f) {
-      if (target.face_weight[f] == 0 || s.degenerate[f]) continue;
+      F[f].setIdentity();
+      if (target.face_weight[f] == 0 || s.degenerate[f]) {
+        g.middleCols(start[f], topo.face_size(f)).setZero();
+        continue;
+      }
       auto fv = topo.face(f);
       const int n = static_cast<int>(fv.size());
       const double* q = s.q.data() + 3 * (start[f] + f);
@@ -273,28 +284,27 @@ void face_transforms(const TransferTarget& target, const SourceFrames& s, const 
       fit += scaled_normal(face_vector_area(topo, sculpt, f)) *
              Eigen::Map<const Eigen::RowVector3d>(q + 3 * n);
       F[f] = s.rotation[f] * fit;
+      edge_changes(target, f, F[f], g);
     }
   });
   for (size_t i = 0; i < s.fill_face.size(); ++i) {
     Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
     for (int j = s.fill_start[i]; j < s.fill_start[i + 1]; ++j) sum += F[s.fill_donor[j]];
     F[s.fill_face[i]] = sum / double(s.fill_start[i + 1] - s.fill_start[i]);
+    edge_changes(target, s.fill_face[i], F[s.fill_face[i]], g);
   }
 }
 
 // Right-hand side r of K u = Σ_f w_f D_fᵀ (F_f dX̄_f − dX̄_f)ᵀ (displacement form, so a sculpt
 // that moves nothing gives exactly zero) into columns [column, column + 3) of rhs.
-void assemble_rhs(const TransferTarget& target, const std::vector<Eigen::Matrix3d>& F, int threads,
+void assemble_rhs(const TransferTarget& target, const Eigen::Matrix3Xd& g, int threads,
                   Eigen::MatrixXd& rhs, int column) {
   const int nv = target.topology->num_vertices();
   parallel_for(nv, threads, [&](int begin, int end) {
     for (int v = begin; v < end; ++v) {
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      for (int i = target.incidence_start[v]; i < target.incidence_start[v + 1]; ++i) {
-        const int f = target.incidence_face[i];
-        const Eigen::Vector3d edge = target.rest_edges.col(target.incidence_slot[i]);
-        sum += (target.incidence_sign[i] * target.face_weight[f]) * (F[f] * edge - edge);
-      }
+      for (int i = target.incidence_start[v]; i < target.incidence_start[v + 1]; ++i)
+        sum += target.incidence_sign[i] * g.col(target.incidence_slot[i]);
       rhs.block<1, 3>(v, column) = sum.transpose();
     }
   });
@@ -533,6 +543,7 @@ TransferResult transfer_sculpts(const TransferTarget& target, const Positions& s
   const int total = static_cast<int>(source_sculpts.size());
   const int block = std::max(1, options.sculpts_per_solve);
   std::vector<Eigen::Matrix3d> F;
+  Eigen::Matrix3Xd g;
   int steps_done = 0;
   auto report = [&] {
     ++steps_done;
@@ -549,8 +560,8 @@ TransferResult transfer_sculpts(const TransferTarget& target, const Positions& s
       plans.push_back(plan_sculpt(target, lists, source_rest, sculpt, tolerance,
                                   options.hold_static_vertices));
       needs_shared_factor |= plans.back().needs_shared_factor;
-      face_transforms(target, frames, sculpt, threads, F);
-      assemble_rhs(target, F, threads, rhs, 3 * j);
+      face_transforms(target, frames, sculpt, threads, F, g);
+      assemble_rhs(target, g, threads, rhs, 3 * j);
       if (!report()) return result.cancelled = true, result;
     }
     Eigen::MatrixXd u = needs_shared_factor ? solve_shared(target, rhs)

@@ -78,7 +78,6 @@ struct TransferTarget {
   // Per vertex: the weighted edge slots it ends (+1) or starts (−1), as CSR.
   std::vector<int> incidence_start;
   std::vector<int> incidence_slot;
-  std::vector<int> incidence_face;
   std::vector<signed char> incidence_sign;
   Eigen::SparseMatrix<double> laplacian;   // K, lower triangle
   std::unique_ptr<SparseCholesky> factor;  // K with one row/column pinned per component

@@ -778,7 +778,25 @@ TEST(BadInput, MismatchedConnectivityNamesBothFiles) {
   EXPECT_NE(r.err.find(source), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(target), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(lower(r.err).find("face"), std::string::npos) << "no first difference: " << r.err;
   EXPECT_FALSE(fs::exists(out));
+
+  // OBJ route: a sculpt whose faces differ from its rest (same vertex count, one face rewired).
+  const std::string rest = write_bytes(dir + "/rest.obj", grid_obj(2));
+  std::string rewired = grid_obj(2);
+  rewired.replace(rewired.rfind("f 5 6 7 8"), 9, "f 5 6 8 7");
+  const std::string sculpt = write_bytes(dir + "/sculpt.obj", rewired);
+  const std::string out_dir = dir + "/out";
+  fs::create_directories(out_dir);
+  const test::CommandResult o = test::run_cli(
+      "transfer --source-rest " + quoted(rest) + " --sculpt " + quoted(sculpt) + " --target-rest " +
+      quoted(rest) + " --out-dir " + quoted(out_dir));
+  EXPECT_EQ(o.exit_code, 1) << o.err;
+  EXPECT_NE(o.err.find(rest), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find(sculpt), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("face 1"), std::string::npos) << "first differing face is 1: " << o.err;
+  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+  EXPECT_TRUE(folder_listing(out_dir).empty());
 }
 
 // Committed fixed files (fuzzer reproducers): none may crash the loader. Files named open_bug_*

@@ -89,6 +89,40 @@ TEST(CliRelax, ImplicitSolverAndOptions) {
   EXPECT_EQ(e.exit_code, 0) << e.err;
 }
 
+TEST(CliRelax, RelaxesANamedSculptOfAGltfDocument) {
+  const Files f = write_inputs("cli-relax-gltf");
+  Document doc;
+  doc.topology = load_document(f.rest).topology;
+  doc.rest = f.rest_positions;
+  doc.sculpts.push_back({"other", f.rest_positions});
+  doc.sculpts.push_back({"noisy", f.noisy_positions});
+  const std::string in = f.dir + "/in.gltf", out = f.dir + "/out.gltf";
+  save_document(doc, in);
+  const Document written = load_document(in);
+  const auto r = test::run_cli("relax --rest '" + f.rest + "' --mesh '" + in + "' -o '" + out +
+                               "' --select all --sculpt noisy");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Document result = load_document(out);
+  ASSERT_EQ(result.sculpts.size(), 2u);
+  const int noisy = result.find_sculpt("noisy"), other = result.find_sculpt("other");
+  ASSERT_GE(noisy, 0);
+  ASSERT_GE(other, 0);
+  EXPECT_LT((result.rest - written.rest).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((result.sculpts[other].positions - written.sculpts[other].positions).cwiseAbs().maxCoeff(), 1e-6);
+  const Positions& before = written.sculpts[written.find_sculpt("noisy")].positions;
+  // Relaxing every vertex of a closed sphere leaves a free rigid motion; compare shapes through
+  // the edge lengths, which relax must bring back towards the rest's.
+  auto edge_error = [&](const Positions& x) {
+    double sum = 0;
+    for (const auto& e : doc.topology->edges()) {
+      const double rest_length = (f.rest_positions.row(e[0]) - f.rest_positions.row(e[1])).norm();
+      sum += std::pow((x.row(e[0]) - x.row(e[1])).norm() - rest_length, 2);
+    }
+    return std::sqrt(sum);
+  };
+  EXPECT_LT(edge_error(result.sculpts[noisy].positions), 0.5 * edge_error(before));
+}
+
 TEST(CliRelax, UsageErrorsExitTwo) {
   const Files f = write_inputs("cli-relax-usage");
   for (const char* bad : {" --select all --solver magic", " --select all --alpha 2",

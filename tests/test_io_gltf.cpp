@@ -185,6 +185,8 @@ Document ict_with_sculpts(const std::vector<std::string>& names) {
 TEST(GltfWrite, ObjDocumentRoundTripsQuadsExactly) {
   const std::string dir = test::make_temp_dir("gltf-ict");
   Document doc = ict_with_sculpts({"jawOpen", "eyeBlink_L"});
+  doc.sculpts.push_back({"nudge", doc.rest});
+  doc.sculpts.back().positions.row(100) += Eigen::RowVector3d(0.1, 0.2, 0.3);
   SaveOptions sparse;
   sparse.sparse = true;
   for (const std::string ext : {".glb", ".gltf"}) {
@@ -195,17 +197,29 @@ TEST(GltfWrite, ObjDocumentRoundTripsQuadsExactly) {
     EXPECT_TRUE(back.topology->same_connectivity(*doc.topology));
     EXPECT_EQ(back.topology->num_quads(), 25836);
     EXPECT_LT(max_difference(back.rest, doc.rest), 1e-5);  // float32 of ~30 cm coordinates
-    ASSERT_EQ(back.sculpts.size(), 2u);
+    ASSERT_EQ(back.sculpts.size(), 3u);
     EXPECT_EQ(back.sculpts[0].name, "jawOpen");
     EXPECT_EQ(back.sculpts[1].name, "eyeBlink_L");
-    for (size_t s = 0; s < 2; ++s)
+    // ICT's sculpts move most vertices a little (dense); "nudge" moves one (sparse), and every
+    // vertex it leaves alone reads back exactly at rest.
+    const auto& m = back.gltf->model;
+    const auto& targets = m.meshes[0].primitives[0].targets;
+    EXPECT_FALSE(m.accessors[targets[0].at("POSITION")].sparse.isSparse);
+    EXPECT_TRUE(m.accessors[targets[2].at("POSITION")].sparse.isSparse);
+    EXPECT_EQ(m.accessors[targets[2].at("POSITION")].sparse.count, 1);
+    for (int v = 0; v < doc.num_vertices(); ++v) {
+      if (v != 100) {
+        ASSERT_TRUE(back.sculpts[2].positions.row(v) == back.rest.row(v)) << v;
+      }
+    }
+    for (size_t s = 0; s < 3; ++s)
       EXPECT_LT(max_difference(back.sculpts[s].positions - back.rest,
                                doc.sculpts[s].positions - doc.rest), 1e-5);
     // Second generation: exact to 1e-6 since everything is float already.
     save_document(back, dir + "/ict2" + ext);
     Document again = load_document(dir + "/ict2" + ext);
     EXPECT_TRUE(again.topology->same_connectivity(*doc.topology));
-    for (size_t s = 0; s < 2; ++s)
+    for (size_t s = 0; s < 3; ++s)
       EXPECT_LT(max_difference(again.sculpts[s].positions - again.rest,
                                back.sculpts[s].positions - back.rest), 1e-6);
   }

@@ -238,7 +238,14 @@ void App::frame() {
     tool_.cancel();
     ++preview_version_;
   }
-  if (transfer_) transfer_->poll();
+  if (transfer_) {
+    const auto before = transfer_->state();
+    transfer_->poll();
+    if (before == ui::TransferDialog::State::running && transfer_->state() == ui::TransferDialog::State::preview)
+      status("transfer preview: " + std::to_string(transfer_->results().size()) + " sculpts");
+    else if (before == ui::TransferDialog::State::running)
+      if (transfer_->state() == ui::TransferDialog::State::ready) status(transfer_->message());
+  }
 
   const bool transfer_preview = transfer_open_ && transfer_ &&
                                 transfer_->state() == ui::TransferDialog::State::preview;
@@ -252,16 +259,24 @@ void App::frame() {
     camera_.height = vp_h_;
     handle_viewport_input();
   }
+  // One live solve per frame, however many dabs the stroke laid down.
+  if (selection_changed_by_dab_ && tool_.kind() != ui::ToolKind::none && settings_.live) request_live_solve();
+  selection_changed_by_dab_ = false;
   handle_shortcuts();
   draw_ui();
   autosave_tick(false);
 
   ImGui::Render();
+  // The dialog may have closed (Accept, Back) while drawing the UI.
+  const bool show_pair = transfer_open_ && transfer_ &&
+                         transfer_->state() == ui::TransferDialog::State::preview;
   glViewport(0, 0, fb_w, fb_h);
   glClearColor(0.12f, 0.12f, 0.13f, 1.f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (transfer_preview) draw_transfer_viewports();
-  else render_viewports();
+  if (show_pair)
+    draw_transfer_viewports();
+  else
+    render_viewports();
   if (!options_.screenshot.empty() && frame_index_ >= 5 && !tool_.busy()) {
     // The whole window, as a person sees it.
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -400,7 +415,17 @@ void App::handle_viewport_input() {
 
 void App::paint_dab(double mx, double my, bool first) {
   const double spacing = std::max(2.0, brush_radius_px_ * 0.25);
-  if (!first && std::hypot(mx - last_dab_x_, my - last_dab_y_) < spacing) return;
+  const double gap = std::hypot(mx - last_dab_x_, my - last_dab_y_);
+  if (!first && gap < spacing) return;
+  // A fast stroke moves many pixels per frame: fill the segment with evenly spaced dabs.
+  if (!first && gap > 2 * spacing) {
+    const int steps = std::min(64, static_cast<int>(gap / spacing));
+    const double x0 = last_dab_x_, y0 = last_dab_y_;
+    for (int k = 1; k < steps; ++k) {
+      const double t = double(k) / steps;
+      paint_dab(x0 + t * (mx - x0), y0 + t * (my - y0), true);
+    }
+  }
   const ui::Ray ray = camera_.ray_through(mx, my);
   const auto hit = picker_ ? picker_->cast(ray.origin, ray.direction) : std::nullopt;
   if (!hit) return;
@@ -418,10 +443,16 @@ void App::paint_dab(double mx, double my, bool first) {
                          1e-4 * bounding_box_diagonal(session_->document().rest));
     mirror_axis_built_ = symmetry_axis_;
   }
-  const Positions shape = shown_positions();
+  // The dab measures distances on the shape the user sees (no copy unless a partial weight blends).
+  Positions blended;
+  const Positions* shape = tool_.preview() ? &*tool_.preview() : &session_->active_positions();
+  if (!tool_.preview() && session_->preview_weight() != 1.0) {
+    blended = session_->display_positions();
+    shape = &blended;
+  }
   const auto changed = apply_dab(session_->selection_for_stroke(), *session_->document().topology,
-                                 shape, dab, symmetry_ ? &mirror_ : nullptr);
-  if (!changed.empty() && tool_.kind() != ui::ToolKind::none && settings_.live) request_live_solve();
+                                 *shape, dab, symmetry_ ? &mirror_ : nullptr);
+  if (!changed.empty()) selection_changed_by_dab_ = true;
 }
 
 void App::on_key(int key, int action, int mods) {

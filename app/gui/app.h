@@ -119,6 +119,7 @@ class App {
   std::vector<int> mirror_;
   int mirror_axis_built_ = -1;
   bool painting_ = false, navigating_ = false;
+  bool selection_changed_by_dab_ = false;
   double last_dab_x_ = -1e9, last_dab_y_ = -1e9;
   std::optional<RayHit> hover_hit_;
   int nav_button_ = -1;

@@ -84,25 +84,29 @@ void App::draw_transfer_dialog() {
   const ImGuiIO& io = ImGui::GetIO();
   if (preview) {
     ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 330, ImGui::GetFrameHeight() + 8), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(320, 0), ImGuiCond_Always);
   } else {
     ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.45f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-    ImGui::SetNextWindowSize(ImVec2(620, 0), ImGuiCond_Appearing);
   }
-  if (!ImGui::Begin("Sculpt Transfer", &transfer_open_, ImGuiWindowFlags_NoCollapse)) {
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize;
+  ImGui::SetNextWindowSizeConstraints(ImVec2(preview ? 320.f : 620.f, 0), ImVec2(preview ? 320.f : 620.f, 2000));
+  if (!ImGui::Begin("Sculpt Transfer", &transfer_open_, flags)) {
     ImGui::End();
     return;
   }
   switch (d.state()) {
     case State::choosing: {
+      ImGui::PushTextWrapPos(600);
       ImGui::TextWrapped("Source: glTF/GLB with morph targets, or an OBJ rest plus one OBJ per sculpt. "
                          "Target: a character with the same connectivity. Files can be dropped here.");
+      ImGui::PopTextWrapPos();
+      ImGui::SetNextItemWidth(480);
       ImGui::InputText("Source", &d.source_path);
       ImGui::SameLine();
       if (ImGui::Button("...##source")) { browse_for_ = BrowseFor::transfer_source; browser_popup_pending_ = true; }
       for (std::size_t k = 0; k < d.source_sculpt_objs.size(); ++k)
         ImGui::BulletText("sculpt OBJ: %s", d.source_sculpt_objs[k].c_str());
       if (ImGui::SmallButton("Add sculpt OBJ...")) { browse_for_ = BrowseFor::transfer_sculpt_obj; browser_popup_pending_ = true; }
+      ImGui::SetNextItemWidth(480);
       ImGui::InputText("Target", &d.target_path);
       ImGui::SameLine();
       if (ImGui::Button("...##target")) { browse_for_ = BrowseFor::transfer_target; browser_popup_pending_ = true; }
@@ -153,6 +157,7 @@ void App::draw_transfer_dialog() {
       if (ImGui::Button("Accept")) {
         auto accepted = d.accept();
         if (accepted) {
+          status("accepted " + std::to_string(accepted->second.size()) + " transferred sculpts");
           if (accepted->first.topology == session_->document().topology &&
               accepted->first.rest == session_->document().rest) {
             if (auto m = session_->add_sculpts(std::move(accepted->second), "Transfer sculpts"); !m.empty()) show_error(m);
