@@ -75,10 +75,11 @@ void relax_region(benchmark::State& state, int threads, int rotation_interval) {
   report_ns_per_vertex_iteration(state, start, k);
 }
 
-void BM_Relax(benchmark::State& state) { relax_region(state, 2, 1); }
-void BM_Relax1T(benchmark::State& state) { relax_region(state, 1, 1); }
-void BM_RelaxRot4(benchmark::State& state) { relax_region(state, 2, 4); }
-void BM_RelaxRot4_1T(benchmark::State& state) { relax_region(state, 1, 4); }
+// Default options (rotations re-fitted every 4th sweep), and the fit in every sweep.
+void BM_Relax(benchmark::State& state) { relax_region(state, 2, sk::RelaxOptions{}.rotation_interval); }
+void BM_Relax1T(benchmark::State& state) { relax_region(state, 1, sk::RelaxOptions{}.rotation_interval); }
+void BM_RelaxFitEverySweep(benchmark::State& state) { relax_region(state, 2, 1); }
+void BM_RelaxFitEverySweep1T(benchmark::State& state) { relax_region(state, 1, 1); }
 
 // Naive: whole-mesh, single-thread Delta-Mush evaluation with the region as its mask.
 void BM_NaiveDeltaMushWholeMesh(benchmark::State& state) {
@@ -111,7 +112,7 @@ void sizes(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_Relax)->Name("Relax/Iterations20")->Apply(sizes);
 BENCHMARK(BM_Relax1T)->Name("Relax/Iterations20_1T")->Apply(sizes);
-BENCHMARK(BM_RelaxRot4)->Name("Relax/Iterations20_Rot4")->Apply(sizes);
-BENCHMARK(BM_RelaxRot4_1T)->Name("Relax/Iterations20_Rot4_1T")->Apply(sizes);
+BENCHMARK(BM_RelaxFitEverySweep)->Name("Relax/Iterations20_FitEverySweep")->Apply(sizes);
+BENCHMARK(BM_RelaxFitEverySweep1T)->Name("Relax/Iterations20_FitEverySweep_1T")->Apply(sizes);
 BENCHMARK(BM_NaiveDeltaMushWholeMesh)->Name("Relax/NaiveDeltaMushWholeMesh20")->Apply(sizes);
 BENCHMARK(BM_RelaxImplicit)->Name("Relax/ImplicitCachedFactor")->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();

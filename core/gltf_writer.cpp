@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "error.h"
+#include "gltf_accessor.h"
 #include "gltf_compact.h"
 #include "gltf_quads.h"
 #include "io_gltf.h"
@@ -226,6 +227,18 @@ void rebase_image_uris(tinygltf::Model& model, const std::string& from_folder, c
   }
 }
 
+void add_zero_targets(BufferBuilder& builder, const tinygltf::Model& model, tinygltf::Primitive& prim,
+                      const std::vector<std::string>& names) {
+  prim.targets.clear();
+  auto position = prim.attributes.find("POSITION");
+  if (position == prim.attributes.end() || position->second < 0 ||
+      position->second >= static_cast<int>(model.accessors.size()) ||
+      model.accessors[position->second].count > static_cast<size_t>(kMaxAccessorCount))
+    return;
+  const std::vector<float> zeros(3 * model.accessors[position->second].count, 0.0f);
+  for (const std::string& name : names) prim.targets.push_back({{"POSITION", builder.add_vec3(zeros, name, true)}});
+}
+
 tinygltf::Model edited_scene(const Document& doc, const SaveOptions& options, const std::string& path) {
   const GltfSource& source = *doc.gltf;
   tinygltf::Model model = source.model;
@@ -247,12 +260,10 @@ tinygltf::Model edited_scene(const Document& doc, const SaveOptions& options, co
   }
   for (int m : meshes) {
     tinygltf::Mesh& mesh = model.meshes[m];
-    // Primitives that are not triangles get the same (zero) targets count rule: glTF needs every
-    // primitive of a mesh to have the same number of targets.
-    for (auto& prim : mesh.primitives) {
-      if (prim.mode < 0) prim.mode = TINYGLTF_MODE_TRIANGLES;
-      if (prim.targets.size() != doc.sculpts.size()) prim.targets.clear();
-    }
+    // glTF needs the same number of targets on every primitive of a mesh: the point and line
+    // primitives the document skipped get zero targets (sparse, one zero entry each).
+    for (auto& prim : mesh.primitives)
+      if (prim.targets.size() != doc.sculpts.size()) add_zero_targets(builder, model, prim, names);
     mesh.weights.assign(doc.sculpts.size(), 0.0);
     tinygltf::Value::Object extras;
     if (mesh.extras.IsObject()) extras = mesh.extras.Get<tinygltf::Value::Object>();

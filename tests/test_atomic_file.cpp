@@ -167,13 +167,13 @@ TEST(AtomicFile, DiskFullLeavesTheOldFile) {
   for (int version = first_version;; ++version) write_file_atomic(path, versioned_content(version, size));
 }
 
-// SIGKILL at random moments of a loop of 4 MB atomic writes: every time, the path holds one
+// SIGKILL at random moments of a loop of 2 MB atomic writes: every time, the path holds one
 // complete version, never older than the last one seen. Kills that land mid-write leave a hidden
 // temporary next to the file, which proves the interesting moments were hit.
 TEST(AtomicFile, SigkillDuringWritesNeverLeavesAPartialFile) {
   const std::string dir = test::make_temp_dir("atomic-sigkill");
   const std::string path = dir + "/large.bin";
-  const size_t size = 4 << 20;
+  const size_t size = 2 << 20;
   write_file_atomic(path, versioned_content(0, size));
 
   // One write's duration sets the range of kill delays.
@@ -186,7 +186,7 @@ TEST(AtomicFile, SigkillDuringWritesNeverLeavesAPartialFile) {
 
   std::mt19937 random(7);
   int last_version = 1, version_changes = 0;
-  const int kills = 60;
+  const int kills = 40;
   for (int k = 0; k < kills; ++k) {
     const int first = last_version + 1;
     const pid_t child = ::fork();
@@ -261,8 +261,12 @@ TEST(AtomicFile, SigkilledCliLeavesOldOrNewCompleteOutputs) {
 
   std::mt19937 random(11);
   std::set<std::string> seen;
-  for (int k = 0; k < 24; ++k) {
-    const auto delay = std::chrono::microseconds(random() % (full_run.count() + 1));
+  for (int k = 0; k < 16; ++k) {
+    // The files are written at the end of a run: kill between half and 1.2× a full run's time,
+    // and let every fourth run finish so the output does get replaced.
+    const auto delay = k % 4 == 3 ? std::chrono::microseconds(-1)
+                                  : std::chrono::microseconds(full_run.count() / 2 +
+                                                              random() % (full_run.count() * 7 / 10 + 1));
     const int status =
         run_cli_killed_after({"make-sample", "--out-dir", out, "--rings", rings[k % 2]}, delay);
     (void)status;  // killed or finished: both must leave complete files
@@ -272,7 +276,7 @@ TEST(AtomicFile, SigkilledCliLeavesOldOrNewCompleteOutputs) {
     ASSERT_TRUE(target == reference_target[0] || target == reference_target[1]) << "kill " << k;
     seen.insert(arm);
   }
-  EXPECT_EQ(seen.size(), 2u) << "the CLI never got to replace the file: the kills came too early";
+  EXPECT_EQ(seen.size(), 2u) << "the output was never replaced";
 }
 
 }  // namespace

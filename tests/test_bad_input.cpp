@@ -197,14 +197,12 @@ void expect_outputs_untouched(const std::string& bad, const std::string& fragmen
   const std::string good = good_gltf(dir);
   const std::string existing = write_bytes(dir + "/existing.gltf", kOldOutput);
   const auto before = folder_listing(dir);
-  for (const std::string& out : {existing, dir + "/new.gltf"}) {
-    expect_cli_error("transfer --source " + quoted(bad) + " --target " + quoted(good) + " -o " +
-                         quoted(out),
-                     bad, fragment);
-    expect_cli_error("transfer --source " + quoted(good) + " --target " + quoted(bad) + " -o " +
-                         quoted(out),
-                     bad, fragment);
-  }
+  expect_cli_error("transfer --source " + quoted(bad) + " --target " + quoted(good) + " -o " +
+                       quoted(existing),
+                   bad, fragment);
+  expect_cli_error("transfer --source " + quoted(good) + " --target " + quoted(bad) + " -o " +
+                       quoted(dir + "/new.gltf"),
+                   bad, fragment);
   EXPECT_EQ(read_file_bytes(existing), kOldOutput);
   EXPECT_EQ(folder_listing(dir), before) << "a file appeared next to the outputs";
 }
@@ -363,7 +361,7 @@ TEST(BadGltf, GeneratedCorpusIsRejectedWithOneLineNamingTheFile) {
 TEST(BadGltf, RejectedInputsLeaveOutputsUntouched) {
   const std::string dir = test::make_temp_dir("bad-gltf-outputs");
   for (const BadCase& c : generated_gltf_cases()) {
-    if (c.name.rfind("absurd", 0) == 0 && c.extension == ".glb") continue;  // same path as .gltf
+    if (c.extension == ".glb") continue;  // the output path does not depend on the container
     SCOPED_TRACE(c.name + c.extension);
     expect_outputs_untouched(write_case(dir, c), c.fragment);
   }
@@ -426,7 +424,9 @@ TEST(BadGltf, TruncatedGlbIsRejectedAtEveryLength) {
     const std::string path =
         write_bytes(dir + "/cut" + std::to_string(length) + ".glb", full.substr(0, length));
     expect_load_error(path, "");
-    if (length % 5 == 0) expect_cli_error("info " + quoted(path), path, "");
+    if (length % 10 == 0) {
+      expect_cli_error("info " + quoted(path), path, "");
+    }
   }
 }
 

@@ -476,6 +476,27 @@ TEST(GltfWeld, UndoesWeldsThatBreakManifoldness) {
   EXPECT_EQ(seam.num_welded, 4);
 }
 
+TEST(GltfWrite, SkippedLinePrimitivesGetMatchingZeroTargets) {
+  tinygltf::Model model = constructed_square();
+  tinygltf::Primitive outline;
+  outline.mode = TINYGLTF_MODE_LINE_LOOP;
+  outline.attributes = {{"POSITION", 0}};
+  model.meshes[0].primitives.push_back(outline);
+  const std::string dir = test::make_temp_dir("gltf-lines");
+  Document doc = load_document(write_model(model, dir + "/lines.gltf"));
+  ASSERT_EQ(doc.warnings.size(), 1u);
+  EXPECT_NE(doc.warnings[0].find("skipped 1 point/line primitive"), std::string::npos);
+  doc.sculpts.push_back({"second", doc.rest * 2.0});
+  save_document(doc, dir + "/out.glb");
+  Document back = load_document(dir + "/out.glb");
+  const auto& prims = back.gltf->model.meshes[0].primitives;
+  ASSERT_EQ(prims.size(), 2u);
+  EXPECT_EQ(prims[0].targets.size(), 2u);
+  EXPECT_EQ(prims[1].targets.size(), 2u);
+  EXPECT_EQ(prims[1].mode, TINYGLTF_MODE_LINE_LOOP);
+  EXPECT_LT(max_difference(back.sculpts[1].positions, doc.rest * 2.0), 1e-6);
+}
+
 void expect_model_error(const tinygltf::Model& model, const std::string& fragment) {
   const std::string dir = test::make_temp_dir("gltf-bad");
   const std::string path = write_model(model, dir + "/bad.gltf");

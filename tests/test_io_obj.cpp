@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include "atomic_file.h"
 #include "error.h"
@@ -25,14 +26,20 @@ std::vector<std::string> ict_files() {
   return files;
 }
 
-std::vector<std::string> split_lines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::stringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
+// Lines as views into `text` (no copies: the ICT round trip splits 16 files of 80k lines).
+std::vector<std::string_view> split_lines(const std::string& text) {
+  std::vector<std::string_view> lines;
+  size_t start = 0;
+  while (start < text.size()) {
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    lines.emplace_back(text.data() + start, end - start);
+    start = end + 1;
+  }
   return lines;
 }
 
-bool is_v_line(const std::string& line) { return line.size() > 2 && line[0] == 'v' && line[1] == ' '; }
+bool is_v_line(std::string_view line) { return line.size() > 2 && line[0] == 'v' && line[1] == ' '; }
 
 std::string write_text(const std::string& dir, const std::string& name, const std::string& text) {
   const std::string path = dir + "/" + name;
@@ -84,7 +91,7 @@ TEST(ObjRoundTrip, EveryIctFile) {
 
     const std::string same = dir + "/same.obj";
     write_obj_shape(doc, doc.rest, same);
-    EXPECT_TRUE(read_file_bytes(same) == original);
+    EXPECT_TRUE(read_file_bytes(same) == original);  // unchanged vertices keep their text
 
     Positions moved = doc.rest * (1.0 + 1e-7);
     moved.col(1).array() += 1.0 / 3.0;  // needs all 17 significant digits
@@ -139,7 +146,8 @@ TEST(ObjRead, FaceFormsNegativeIndicesAndNgons) {
   moved.array() += 0.25;
   const std::string out = dir + "/moved.obj";
   write_obj_shape(doc, moved, out);
-  const auto lines = split_lines(read_file_bytes(out));
+  const std::string moved_text = read_file_bytes(out);
+  const auto lines = split_lines(moved_text);
   EXPECT_EQ(lines[1], "v 1.25 0.25 0.25 1.0");
   EXPECT_EQ(lines[4], "v 2.25 0.75 0.25 0.5 0.1 0.2\r");
   EXPECT_EQ(lines[9], "f -4/1 -3/1 -1/1 -2/1 # comment");
