@@ -1,5 +1,6 @@
 #include "rotation.h"
 
+#include <Eigen/LU>
 #include <Eigen/SVD>
 
 namespace sk {

@@ -13,11 +13,6 @@
 #include "error.h"
 #include "rotation.h"
 
-// rotation.cpp calls determinant() without including <Eigen/LU>, so emit that instantiation
-// here until it does (see the transfer report); harmless once it is emitted there too.
-template Eigen::MatrixBase<Eigen::Product<Eigen::Matrix3d, Eigen::Transpose<const Eigen::Matrix3d>, 0>>::Scalar
-Eigen::MatrixBase<Eigen::Product<Eigen::Matrix3d, Eigen::Transpose<const Eigen::Matrix3d>, 0>>::determinant() const;
-
 namespace sk {
 namespace {
 

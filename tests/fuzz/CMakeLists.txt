@@ -28,8 +28,11 @@ add_library(sk_core_fuzz STATIC ${SK_FUZZ_CORE_SOURCES})
 target_include_directories(sk_core_fuzz PUBLIC ${CMAKE_SOURCE_DIR}/core /usr/include/stb)
 target_compile_options(sk_core_fuzz PUBLIC ${SK_FUZZ_FLAGS} PRIVATE -fsanitize=fuzzer-no-link)
 target_link_options(sk_core_fuzz PUBLIC -fsanitize=address,undefined)
-target_link_libraries(sk_core_fuzz PUBLIC sk::eigen sk::openmesh sk::cholmod stb Threads::Threads
-                      ${CMAKE_DL_LIBS})
+# Same dependencies as sculptkit_core, except that tinygltf is compiled in (above) and its image
+# decoder comes from Debian's libstb.
+get_target_property(SK_CORE_LIBRARIES sculptkit_core LINK_LIBRARIES)
+list(REMOVE_ITEM SK_CORE_LIBRARIES sk::tinygltf)
+target_link_libraries(sk_core_fuzz PUBLIC ${SK_CORE_LIBRARIES} stb)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/tinygltf_impl.cpp PROPERTIES
                             COMPILE_OPTIONS "-w")
 
