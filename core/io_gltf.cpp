@@ -1,10 +1,12 @@
 #include "io_gltf.h"
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include "atomic_file.h"
 #include "error.h"
@@ -116,17 +118,59 @@ bool model_is_binary(const std::string& path) {
   return ext == ".glb";
 }
 
+// Deepest bracket nesting of JSON text (outside strings). tinygltf converts JSON to its Value
+// type recursively, so very deep nesting would overflow the stack before any check of ours runs.
+int json_nesting_depth(std::string_view json) {
+  int depth = 0, deepest = 0;
+  bool in_string = false, escaped = false;
+  for (char c : json) {
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
+// Refuses inputs tinygltf cannot parse safely: empty files and JSON nested too deeply.
+void check_parsable(const std::string& path, bool binary) {
+  const std::string bytes = read_file_bytes(path);
+  if (bytes.empty()) throw Error(path, "file is empty");
+  std::string_view json = bytes;
+  if (binary && bytes.size() >= 20) {  // GLB: the JSON chunk follows the 12-byte header
+    uint32_t length = 0;
+    std::memcpy(&length, bytes.data() + 12, 4);
+    json = json.substr(20, length);
+  }
+  constexpr int kMaxDepth = 256;
+  if (json_nesting_depth(json) > kMaxDepth)
+    throw Error(path, "JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
+}
+
 tinygltf::Model read_model(const std::string& path, std::vector<std::string>& warnings) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw Error(path, "cannot open file");
+  check_parsable(path, model_is_binary(path));
   FolderGuard guard{fs::weakly_canonical(fs::absolute(path).parent_path(), ec), {}};
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks({guarded_exists, unexpanded, guarded_read, refuse_write, &guard});
   loader.SetImageLoader(keep_image_bytes, nullptr);
   tinygltf::Model model;
   std::string err, warn;
-  const bool ok = model_is_binary(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
-                                : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+  bool ok = false;
+  try {
+    ok = model_is_binary(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
+                               : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+  } catch (const std::exception& e) {  // tinygltf's own bounds checks throw std::out_of_range
+    throw Error(path, std::string("not a valid glTF file (") + e.what() + ")");
+  }
   if (!ok && !guard.refused.empty())
     throw Error(path, "refers to '" + guard.refused + "' outside the file's folder");
   if (!ok) throw Error(path, err.empty() ? "not a valid glTF file" : first_line(err));
@@ -200,6 +244,17 @@ std::vector<std::string> target_names(const tinygltf::Model& model, const tinygl
 }
 
 // ---- primitives ----
+
+// glTF requires float POSITION (and target POSITION) unless KHR_mesh_quantization is used.
+void check_position_type(const tinygltf::Model& model, int accessor, const std::string& path,
+                         const std::string& what) {
+  const bool quantized = std::find(model.extensionsUsed.begin(), model.extensionsUsed.end(),
+                                   "KHR_mesh_quantization") != model.extensionsUsed.end();
+  if (!quantized && model.accessors[accessor].componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+    throw Error(path, what + " is not float (componentType " +
+                          std::to_string(model.accessors[accessor].componentType) +
+                          ") and the file does not use KHR_mesh_quantization");
+}
 
 Positions as_positions(const AccessorValues& values, const std::string& path, const std::string& what) {
   if (values.components != 3) throw Error(path, what + " is not VEC3");
@@ -278,6 +333,7 @@ ReadPrimitive read_primitive(const tinygltf::Model& model, int m, int p, const s
   read.layout.primitive = p;
   read.layout.file_positions =
       as_positions(read_accessor(model, position->second, path), path, what + "POSITION");
+  check_position_type(model, position->second, path, what + "POSITION");
   const Eigen::Index count = read.layout.file_positions.rows();
   for (const auto& target : prim.targets) {
     auto t = target.find("POSITION");
@@ -286,6 +342,7 @@ ReadPrimitive read_primitive(const tinygltf::Model& model, int m, int p, const s
       continue;
     }
     read.deltas.push_back(as_positions(read_accessor(model, t->second, path), path, what + "target POSITION"));
+    check_position_type(model, t->second, path, what + "target POSITION");
     if (read.deltas.back().rows() != count)
       throw Error(path, what + "a morph target has " + std::to_string(read.deltas.back().rows()) +
                             " vertices, POSITION has " + std::to_string(count));

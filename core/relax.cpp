@@ -35,6 +35,7 @@ struct Relaxer::Region {
   std::vector<Vector2d> rest_chart_delta;
   std::vector<double> normal_weight, strength;
   std::vector<char> closed;
+  std::vector<int> strongest;  // ring position of the largest weight (first rotation guess)
 };
 
 struct Relaxer::ImplicitCache {
@@ -48,6 +49,7 @@ namespace {
 constexpr int kMinVerticesPerThread = 2048;
 constexpr int kFirstFitSteps = 40;   // first rotation fit, from the tangent-frame guess
 constexpr int kWarmFitSteps = 1;     // later fits start from the previous sweep's rotation
+constexpr double kFitTolerance = 1e-14;  // first fit: stop once a Newton turn is this small (rad)
 constexpr double kImplicitRegularization = 1e-8;
 
 Vector3d ring_normal(const Vector3d* edges, int n, bool closed) {
@@ -129,16 +131,16 @@ Vector3d surface_step(const Vector3d* edges, int n, bool closed, const double* w
 
 // A cheap starting rotation: the one taking the rest tangent frame (normal, strongest spoke) to
 // the current one. Identity when either frame is degenerate.
-Eigen::Quaterniond frame_guess(const Vector3d& rest_normal, const Vector3d& rest_spoke,
-                               const Vector3d& normal, const Vector3d& spoke) {
+Eigen::Matrix3d frame_guess(const Vector3d& rest_normal, const Vector3d& rest_spoke,
+                            const Vector3d& normal, const Vector3d& spoke) {
   const Vector3d rest_t = rest_spoke - rest_spoke.dot(rest_normal) * rest_normal;
   const Vector3d t = spoke - spoke.dot(normal) * normal;
   if (rest_normal.isZero(0.0) || normal.isZero(0.0) || !(rest_t.norm() > 0) || !(t.norm() > 0))
-    return Eigen::Quaterniond::Identity();
+    return Eigen::Matrix3d::Identity();
   Eigen::Matrix3d rest_frame, frame;
   rest_frame << rest_t.normalized(), rest_normal.cross(rest_t.normalized()), rest_normal;
   frame << t.normalized(), normal.cross(t.normalized()), normal;
-  return Eigen::Quaterniond(frame * rest_frame.transpose()).normalized();
+  return frame * rest_frame.transpose();
 }
 
 void check_finite(const Positions& x, const std::string& where) {
@@ -240,6 +242,10 @@ const Relaxer::Region& Relaxer::region_for(const VertexWeights& selection, bool 
     r.normal_weight.push_back(normal_weight_[v]);
     r.strength.push_back(std::min(selection[v], 1.0));
     r.closed.push_back(closed_ring_[v]);
+    int strongest = 0;
+    for (int k = 1; k < row_start_[v + 1] - row_start_[v]; ++k)
+      if (weight_[row_start_[v] + k] > weight_[row_start_[v] + strongest]) strongest = k;
+    r.strongest.push_back(strongest);
   }
   for (int v : r.vertices) local_index_[v] = -1;
   return r;
@@ -248,83 +254,299 @@ const Relaxer::Region& Relaxer::region_for(const VertexWeights& selection, bool 
 namespace {
 
 // The sweeps between rotation refits: only δ_i and the update, one pass over the CSR.
-void plain_sweep(const Relaxer::Region& r, const double* in, double* out, int begin, int end,
-                 const Vector3d* target, double step) {
+void plain_sweep(const Relaxer::Region& r, const double* in, double* __restrict out, int begin,
+                 int end, const Vector3d* target, double step) {
+  const int* row_start = r.row_start.data();
+  const int* col = r.col.data();
+  const double* weight = r.weight.data();
+  const double* strength = r.strength.data();
   for (int i = begin; i < end; ++i) {
-    const Eigen::Map<const Vector3d> xi(in + 3 * i);
-    Vector3d delta = Vector3d::Zero();
-    for (int e = r.row_start[i]; e < r.row_start[i + 1]; ++e)
-      delta += r.weight[e] * (Eigen::Map<const Vector3d>(in + 3 * r.col[e]) - xi);
-    Eigen::Map<Vector3d>(out + 3 * i) = xi + (r.strength[i] * step) * (delta - target[i]);
+    const double x0 = in[3 * i], x1 = in[3 * i + 1], x2 = in[3 * i + 2];
+    double d0 = 0.0, d1 = 0.0, d2 = 0.0;
+    for (int e = row_start[i]; e < row_start[i + 1]; ++e) {
+      const double* xj = in + 3 * col[e];
+      const double w = weight[e];
+      d0 += w * (xj[0] - x0);
+      d1 += w * (xj[1] - x1);
+      d2 += w * (xj[2] - x2);
+    }
+    const double f = strength[i] * step;
+    out[3 * i] = x0 + f * (d0 - target[i].x());
+    out[3 * i + 1] = x1 + f * (d1 - target[i].y());
+    out[3 * i + 2] = x2 + f * (d2 - target[i].z());
   }
+}
+
+struct SweepSettings {
+  double alpha, step, volume;
+  bool refit, first;  // re-fit R_i this sweep; first sweep (fit from the frame guess)
+};
+
+// Refit and/or volume sweeps: edges, δ_i, C_i and the ring normal in one pass over the ring, the
+// rotation Newton step(s), then the update. Returns the Newton steps taken.
+int fitting_sweep(const Relaxer::Region& r, const double* in, double* __restrict out, int begin,
+                  int end, const SweepSettings& o, Eigen::Matrix3d* rotation, Vector3d* target) {
+  int steps = 0;
+  std::vector<Vector3d> edges;
+  std::vector<Vector2d> chart;
+  const bool volume = o.volume > 0;
+  for (int i = begin; i < end; ++i) {
+    const Vector3d xi(in[3 * i], in[3 * i + 1], in[3 * i + 2]);
+    const int row = r.row_start[i], valence = r.row_start[i + 1] - row;
+    if (volume) edges.resize(valence);
+    Vector3d delta = Vector3d::Zero(), normal = Vector3d::Zero();
+    Vector3d first_edge = Vector3d::Zero(), previous = Vector3d::Zero();
+    Vector3d strongest_edge = Vector3d::Zero();
+    Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+    for (int k = 0; k < valence; ++k) {
+      const int e = row + k;
+      const double* xj = in + 3 * r.col[e];
+      const Vector3d edge(xj[0] - xi.x(), xj[1] - xi.y(), xj[2] - xi.z());
+      delta += r.weight[e] * edge;
+      if (volume) edges[k] = edge;
+      if (!o.refit) continue;
+      C.noalias() += edge * r.weighted_rest_edge[e].transpose();
+      if (k == 0)
+        first_edge = edge;
+      else
+        normal += previous.cross(edge);
+      previous = edge;
+      if (k == r.strongest[i]) strongest_edge = edge;
+    }
+    if (o.refit) {
+      if (r.closed[i] && valence > 2) normal += previous.cross(first_edge);
+      const double length = normal.norm();
+      normal = length > 0 && std::isfinite(length) ? Vector3d(normal / length) : Vector3d::Zero();
+      C.noalias() += r.normal_weight[i] * normal * r.rest_normal[i].transpose();
+      if (r.rest_normal[i].isZero(0.0) || normal.isZero(0.0))
+        C.diagonal().array() += 1e-9 * r.normal_weight[i];
+      Eigen::Matrix3d& R = rotation[i];
+      if (o.first) {
+        R = frame_guess(r.rest_normal[i], r.weighted_rest_edge[row + r.strongest[i]], normal,
+                        strongest_edge);
+        for (int s = 0; s < kFirstFitSteps; ++s) {
+          const double turn = rotation_newton_step(C, R);
+          if (turn < 0) break;
+          ++steps;
+          if (turn < kFitTolerance) break;
+        }
+      } else {
+        for (int s = 0; s < kWarmFitSteps; ++s) {
+          if (rotation_newton_step(C, R) < 0) break;
+          ++steps;
+        }
+      }
+      target[i] = o.alpha * (R * r.rest_delta[i]);
+    }
+    Vector3d move = o.step * (delta - target[i]);
+    if (volume) {
+      chart.resize(valence);
+      const Vector3d lifted =
+          surface_step(edges.data(), valence, r.closed[i], &r.weight[row], &r.rest_spoke[row],
+                       r.rest_chart_delta[i], o.alpha, o.step, chart.data());
+      move = (1.0 - o.volume) * move + o.volume * lifted;
+    }
+    Eigen::Map<Vector3d>(out + 3 * i) = xi + r.strength[i] * move;
+  }
+  return steps;
+}
+
+// Refit sweeps without volume, in blocks of kBlock vertices: a scalar pass over each ring gathers
+// δ_i, C_i and the ring normal into structure-of-arrays lanes; the normal term, the Newton steps
+// (rotation_newton_step written lane-wise, branch-free, so it vectorises) and the update then run
+// over the lanes.
+constexpr int kBlock = 16;
+
+struct FitLanes {
+  double C[9][kBlock];  // column-major entries of C_i (without the normal term)
+  double R[9][kBlock];  // column-major entries of R_i
+  double normal[3][kBlock], rest_normal[3][kBlock], delta[3][kBlock], rest_delta[3][kBlock];
+  double x[3][kBlock], lambda[kBlock], ridge[kBlock], gain[kBlock];
+  double target[3][kBlock], out[3][kBlock];
+  int steps[kBlock], active[kBlock];
+};
+
+// Up to max_steps Newton steps per lane; a lane stops (R frozen) after a non-finite step or one
+// below kFitTolerance, exactly like the scalar loop. Then target = α R δ̄ and the update.
+// GCC: an AVX2/FMA clone picked at load time, and no-trapping-math (results unchanged; it lets
+// the lane loop's comparisons and selects vectorise instead of branching).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("arch=haswell", "default"), optimize("no-trapping-math")))
+#endif
+void fit_lanes(FitLanes& b, int lanes, double alpha, int max_steps) {
+  double C[9][kBlock];
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r)
+      for (int l = 0; l < kBlock; ++l)
+        C[3 * c + r][l] = b.C[3 * c + r][l] + b.lambda[l] * b.normal[r][l] * b.rest_normal[c][l];
+  for (int l = 0; l < kBlock; ++l) {
+    C[0][l] += b.ridge[l], C[4][l] += b.ridge[l], C[8][l] += b.ridge[l];
+    b.steps[l] = 0, b.active[l] = l < lanes;
+  }
+  const double huge = std::numeric_limits<double>::max();
+  for (int step = 0; step < max_steps; ++step) {
+    int any_active = 0;
+    for (int l = 0; l < kBlock; ++l) {
+      double R[9];
+      for (int e = 0; e < 9; ++e) R[e] = b.R[e][l];
+      double P[3][3];  // P = C Rᵀ
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+          P[r][c] = C[r][l] * R[c] + C[3 + r][l] * R[3 + c] + C[6 + r][l] * R[6 + c];
+      const double ax = 0.5 * (P[2][1] - P[1][2]), ay = 0.5 * (P[0][2] - P[2][0]),
+                   az = 0.5 * (P[1][0] - P[0][1]);
+      const double trace = P[0][0] + P[1][1] + P[2][2];
+      const double h00 = trace - P[0][0], h11 = trace - P[1][1], h22 = trace - P[2][2];
+      const double h01 = -0.5 * (P[0][1] + P[1][0]), h02 = -0.5 * (P[0][2] + P[2][0]),
+                   h12 = -0.5 * (P[1][2] + P[2][1]);
+      const double c00 = h11 * h22 - h12 * h12, c01 = h02 * h12 - h01 * h22,
+                   c02 = h01 * h12 - h02 * h11;
+      const double det = h00 * c00 + h01 * c01 + h02 * c02;
+      const double minor2 = h00 * h11 - h01 * h01;
+      const double scale = std::max(std::max(std::abs(h00), std::abs(h11)), std::abs(h22));
+      // Non-short-circuit & keeps the lane loop free of branches (vectorisable).
+      const bool newton = (h00 > 0) & (minor2 > 0) & (det > 1e-12 * scale * scale * scale);
+      const double c11 = h00 * h22 - h02 * h02, c12 = h01 * h02 - h00 * h12, c22 = minor2;
+      // Both divisions unconditional (a conditional one would be a branch), then selected.
+      const double newton_scale = 2.0 / (newton ? det : 1.0);
+      const double gradient_scale = 2.0 / (std::abs(trace) + 1e-300);
+      const double f = newton ? newton_scale : 0.0, g = newton ? 0.0 : gradient_scale;
+      const double wx = f * (c00 * ax + c01 * ay + c02 * az) + g * ax;
+      const double wy = f * (c01 * ax + c11 * ay + c12 * az) + g * ay;
+      const double wz = f * (c02 * ax + c12 * ay + c22 * az) + g * az;
+      const bool finite = (std::abs(wx) <= huge) & (std::abs(wy) <= huge) & (std::abs(wz) <= huge);
+      const bool apply = finite & (b.active[l] != 0);
+      const double vx = apply ? 0.5 * wx : 0.0, vy = apply ? 0.5 * wy : 0.0,
+                   vz = apply ? 0.5 * wz : 0.0;
+      const double s = 2.0 / (1.0 + vx * vx + vy * vy + vz * vz);
+      const double T[3][3] = {
+          {1 - s * (vy * vy + vz * vz), s * (vx * vy - vz), s * (vx * vz + vy)},
+          {s * (vx * vy + vz), 1 - s * (vx * vx + vz * vz), s * (vy * vz - vx)},
+          {s * (vx * vz - vy), s * (vy * vz + vx), 1 - s * (vx * vx + vy * vy)}};
+      for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) {
+          const double turned =
+              T[r][0] * R[3 * c] + T[r][1] * R[3 * c + 1] + T[r][2] * R[3 * c + 2];
+          b.R[3 * c + r][l] = apply ? turned : R[3 * c + r];
+        }
+      const double turn2 = wx * wx + wy * wy + wz * wz;
+      b.steps[l] += apply;
+      b.active[l] = apply & !(turn2 < kFitTolerance * kFitTolerance);
+      any_active |= b.active[l];
+    }
+    if (!any_active) break;
+  }
+  for (int r = 0; r < 3; ++r)
+    for (int l = 0; l < kBlock; ++l) {
+      const double t = alpha * (b.R[r][l] * b.rest_delta[0][l] + b.R[3 + r][l] * b.rest_delta[1][l] +
+                                b.R[6 + r][l] * b.rest_delta[2][l]);
+      b.target[r][l] = t;
+      b.out[r][l] = b.x[r][l] + b.gain[l] * (b.delta[r][l] - t);
+    }
+}
+
+// Gathers lane l of the block from vertex i: one pass over the ring for δ_i, C_i and the normal;
+// in the first sweep also the frame guess of R_i.
+void gather_lane(const Relaxer::Region& r, const double* in, int i, int l, bool first,
+                 const Eigen::Matrix3d* rotation, FitLanes& b) {
+  const double x0 = in[3 * i], x1 = in[3 * i + 1], x2 = in[3 * i + 2];
+  double d[3] = {0, 0, 0}, C[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0}, n[3] = {0, 0, 0};
+  double e0[3] = {0, 0, 0}, previous[3] = {0, 0, 0}, strongest[3] = {0, 0, 0};
+  const int row = r.row_start[i], valence = r.row_start[i + 1] - row;
+  for (int k = 0; k < valence; ++k) {
+    const double* xj = in + 3 * r.col[row + k];
+    const double e[3] = {xj[0] - x0, xj[1] - x1, xj[2] - x2};
+    const double w = r.weight[row + k];
+    const Vector3d& u = r.weighted_rest_edge[row + k];
+    for (int c = 0; c < 3; ++c) {
+      d[c] += w * e[c];
+      for (int q = 0; q < 3; ++q) C[3 * c + q] += e[q] * u[c];
+    }
+    if (k == 0) {
+      for (int c = 0; c < 3; ++c) e0[c] = e[c];
+    } else {
+      n[0] += previous[1] * e[2] - previous[2] * e[1];
+      n[1] += previous[2] * e[0] - previous[0] * e[2];
+      n[2] += previous[0] * e[1] - previous[1] * e[0];
+    }
+    if (k == r.strongest[i])
+      for (int c = 0; c < 3; ++c) strongest[c] = e[c];
+    for (int c = 0; c < 3; ++c) previous[c] = e[c];
+  }
+  if (r.closed[i] && valence > 2) {
+    n[0] += previous[1] * e0[2] - previous[2] * e0[1];
+    n[1] += previous[2] * e0[0] - previous[0] * e0[2];
+    n[2] += previous[0] * e0[1] - previous[1] * e0[0];
+  }
+  Vector3d normal(n[0], n[1], n[2]);
+  const double length = normal.norm();
+  normal = length > 0 && std::isfinite(length) ? Vector3d(normal / length) : Vector3d::Zero();
+  const Vector3d& rest_normal = r.rest_normal[i];
+  const Eigen::Matrix3d R =
+      first ? frame_guess(rest_normal, r.weighted_rest_edge[row + r.strongest[i]], normal,
+                          Vector3d(strongest[0], strongest[1], strongest[2]))
+            : rotation[i];
+  for (int e = 0; e < 9; ++e) b.C[e][l] = C[e], b.R[e][l] = R(e);
+  for (int c = 0; c < 3; ++c) {
+    b.normal[c][l] = normal[c];
+    b.rest_normal[c][l] = rest_normal[c];
+    b.delta[c][l] = d[c];
+    b.rest_delta[c][l] = r.rest_delta[i][c];
+  }
+  b.x[0][l] = x0, b.x[1][l] = x1, b.x[2][l] = x2;
+  b.lambda[l] = r.normal_weight[i];
+  b.ridge[l] = rest_normal.isZero(0.0) || normal.isZero(0.0) ? 1e-9 * r.normal_weight[i] : 0.0;
+}
+
+int refit_sweep(const Relaxer::Region& r, const double* in, double* __restrict out, int begin,
+                int end, double alpha, double step, bool first, Eigen::Matrix3d* rotation,
+                Vector3d* target) {
+  int steps = 0;
+  FitLanes b{};
+  for (int block = begin; block < end; block += kBlock) {
+    const int lanes = std::min(kBlock, end - block);
+    for (int l = 0; l < lanes; ++l) {
+      gather_lane(r, in, block + l, l, first, rotation, b);
+      b.gain[l] = r.strength[block + l] * step;
+    }
+    fit_lanes(b, lanes, alpha, first ? kFirstFitSteps : kWarmFitSteps);
+    for (int l = 0; l < lanes; ++l) {
+      const int i = block + l;
+      for (int e = 0; e < 9; ++e) rotation[i](e) = b.R[e][l];
+      for (int c = 0; c < 3; ++c) target[i][c] = b.target[c][l], out[3 * i + c] = b.out[c][l];
+      steps += b.steps[l];
+    }
+  }
+  return steps;
 }
 
 }  // namespace
 
 void Relaxer::run_explicit(const Region& r, Buffers& x, const RelaxOptions& o,
                            RelaxStats& stats) {
-  std::vector<Eigen::Quaterniond>& rotation = rotation_;
-  std::vector<Vector3d>& target = target_;
-  rotation.resize(r.moving);
-  target.assign(r.moving, Vector3d::Zero());
+  rotation_.resize(r.moving);
+  target_.assign(r.moving, Vector3d::Zero());
   const int threads =
       std::clamp(std::min(o.threads, r.moving / kMinVerticesPerThread), 1, std::max(o.threads, 1));
   std::vector<int> steps(threads, 0);
   std::barrier sync(threads);
-  const bool volume = o.volume > 0;
-
-  auto sweep_range = [&](int begin, int end, int sweep, int& step_count) {
-    const double* in = x[sweep & 1].data();
-    double* out = x[(sweep + 1) & 1].data();
-    // With α = 0 the rotations do not enter the update (target stays 0).
-    const bool refit = o.alpha > 0 && sweep % std::max(o.rotation_interval, 1) == 0;
-    if (!refit && !volume) return plain_sweep(r, in, out, begin, end, target.data(), o.step);
-    const int max_fit_steps = sweep == 0 ? kFirstFitSteps : kWarmFitSteps;
-    std::vector<Vector3d> edges;
-    std::vector<Vector2d> chart;
-    for (int i = begin; i < end; ++i) {
-      const Eigen::Map<const Vector3d> xi(in + 3 * i);
-      const int row = r.row_start[i], valence = r.row_start[i + 1] - row;
-      Vector3d delta = Vector3d::Zero();
-      Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-      edges.resize(valence);
-      for (int k = 0; k < valence; ++k) {
-        const int e = row + k;
-        edges[k] = Eigen::Map<const Vector3d>(in + 3 * r.col[e]) - xi;
-        delta += r.weight[e] * edges[k];
-        if (refit) C.noalias() += edges[k] * r.weighted_rest_edge[e].transpose();
-      }
-      if (refit) {
-        const Vector3d normal = ring_normal(edges.data(), valence, r.closed[i]);
-        C.noalias() += r.normal_weight[i] * normal * r.rest_normal[i].transpose();
-        if (r.rest_normal[i].isZero(0.0) || normal.isZero(0.0))
-          C += 1e-9 * r.normal_weight[i] * Eigen::Matrix3d::Identity();
-        if (sweep == 0) {
-          int strongest = 0;
-          for (int k = 1; k < valence; ++k)
-            if (r.weight[row + k] > r.weight[row + strongest]) strongest = k;
-          rotation[i] = frame_guess(r.rest_normal[i], r.weighted_rest_edge[row + strongest], normal,
-                                    edges[strongest]);
-        }
-        step_count += refine_rotation(C, rotation[i], max_fit_steps);
-        target[i] = o.alpha * (rotation[i] * r.rest_delta[i]);
-      }
-      Vector3d move = o.step * (delta - target[i]);
-      if (volume) {
-        chart.resize(valence);
-        const Vector3d lifted =
-            surface_step(edges.data(), valence, r.closed[i], &r.weight[row], &r.rest_spoke[row],
-                         r.rest_chart_delta[i], o.alpha, o.step, chart.data());
-        move = (1.0 - o.volume) * move + o.volume * lifted;
-      }
-      Eigen::Map<Vector3d>(out + 3 * i) = xi + r.strength[i] * move;
-    }
-  };
   auto work = [&](int t) {
     const int begin = static_cast<int>(static_cast<long>(r.moving) * t / threads);
     const int end = static_cast<int>(static_cast<long>(r.moving) * (t + 1) / threads);
     for (int sweep = 0; sweep < o.iterations; ++sweep) {
-      sweep_range(begin, end, sweep, steps[t]);
+      const double* in = x[sweep & 1].data();
+      double* out = x[(sweep + 1) & 1].data();
+      // With α = 0 the rotations do not enter the update (target stays 0).
+      const bool refit = o.alpha > 0 && sweep % std::max(o.rotation_interval, 1) == 0;
+      if (refit && o.volume == 0)
+        steps[t] += refit_sweep(r, in, out, begin, end, o.alpha, o.step, sweep == 0,
+                                rotation_.data(), target_.data());
+      else if (refit || o.volume > 0)
+        steps[t] += fitting_sweep(r, in, out, begin, end,
+                                  {o.alpha, o.step, o.volume, refit, sweep == 0},
+                                  rotation_.data(), target_.data());
+      else
+        plain_sweep(r, in, out, begin, end, target_.data(), o.step);
       sync.arrive_and_wait();
     }
   };

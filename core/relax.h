@@ -119,7 +119,7 @@ class Relaxer {
   std::vector<int> local_index_;  // scratch, −1 outside the current region
   std::unique_ptr<Region> region_;
   Buffers positions_;
-  std::vector<Eigen::Quaterniond> rotation_;  // explicit: R_i, warm start between sweeps
+  std::vector<Eigen::Matrix3d> rotation_;     // explicit: R_i, warm start between sweeps
   std::vector<Eigen::Vector3d> target_;       // explicit: α R_i δ̄_i
   std::unique_ptr<ImplicitCache> implicit_;
 };

@@ -507,30 +507,39 @@ TEST(BadGltf, DeepNodeChainDoesNotOverflowTheStack) {
   expect_clean_outcome(write_bytes(dir + "/deep_nodes.gltf", gltf_text(g)));
 }
 
-// KNOWN BUG (tests/data/bad/open_bug_deep_nested_extras.gltf): tinygltf converts JSON to its Value type
-// recursively, so 20,000 nested arrays in `extras` overflow the stack (SIGSEGV). Needs a nesting
-// depth check before tinygltf parses. Enabled once the IO fix lands.
-TEST(BadGltf, DISABLED_DeeplyNestedJsonDoesNotOverflowTheStack) {
+// Regression (tests/data/bad/deep_nested_extras.gltf): tinygltf converts JSON to its Value type
+// recursively, so 20,000 nested arrays in `extras` overflowed the stack (SIGSEGV). The loader
+// now refuses JSON nested deeper than 256 levels before tinygltf parses it (.gltf and .glb).
+TEST(BadGltf, DeeplyNestedJsonDoesNotOverflowTheStack) {
   const std::string dir = test::make_temp_dir("bad-deep-json");
   const int depth = 100000;
   std::string text = gltf_text(quad_gltf());
   text.insert(text.size() - 1, ",\"extras\":" + std::string(depth, '[') + std::string(depth, ']'));
-  expect_clean_outcome(write_bytes(dir + "/deep_extras.gltf", text));
-  expect_clean_outcome(test::source_dir() + "/tests/data/bad/open_bug_deep_nested_extras.gltf");
+  const std::string path = write_bytes(dir + "/deep_extras.gltf", text);
+  expect_cli_error("info " + quoted(path), path, "nested");
+  Gltf g = quad_gltf();
+  g.doc["extras"] = json::parse(std::string(300, '[') + std::string(300, ']'));
+  const std::string glb = write_bytes(dir + "/deep_extras.glb", glb_bytes(g));
+  expect_cli_error("info " + quoted(glb), glb, "nested");
+  expect_clean_outcome(test::source_dir() + "/tests/data/bad/deep_nested_extras.gltf");
+  // Brackets inside strings do not count: 300 of them in a name still load.
+  Gltf named = quad_gltf();
+  named.doc["meshes"][0]["name"] = std::string(300, '[');
+  EXPECT_EQ(load_document(write_bytes(dir + "/brackets.gltf", gltf_text(named))).num_vertices(), 4);
 }
 
-// KNOWN BUG: an empty .glb makes tinygltf throw std::out_of_range, which escapes load_document
+// Regression: an empty .glb made tinygltf throw std::out_of_range, which escaped load_document
 // as a non-sk::Error ("sculptkit-cli: error: vector::_M_range_check ..." without the file name).
-TEST(BadGltf, DISABLED_EmptyGlbIsRejectedNamingTheFile) {
+TEST(BadGltf, EmptyGlbIsRejectedNamingTheFile) {
   const std::string dir = test::make_temp_dir("bad-empty-glb");
   const std::string path = write_bytes(dir + "/empty.glb", "");
-  expect_load_error(path, "");
-  expect_cli_error("info " + quoted(path), path, "");
+  expect_load_error(path, "empty");
+  expect_cli_error("info " + quoted(path), path, "empty");
 }
 
-// KNOWN BUG: a POSITION accessor of unsigned shorts (not normalized, no KHR_mesh_quantization)
-// is accepted and decoded as coordinates; glTF requires float POSITION.
-TEST(BadGltf, DISABLED_NonFloatPositionIsRejected) {
+// Regression: a POSITION accessor of unsigned shorts (not normalized, no KHR_mesh_quantization)
+// was accepted and decoded as coordinates; glTF requires float POSITION.
+TEST(BadGltf, NonFloatPositionIsRejected) {
   const std::string dir = test::make_temp_dir("bad-position-type");
   for (int type : {5121, 5123, 5125}) {
     SCOPED_TRACE(type);
@@ -538,8 +547,8 @@ TEST(BadGltf, DISABLED_NonFloatPositionIsRejected) {
     set_accessor(g, 1, "componentType", type);
     const std::string path = write_bytes(dir + "/position" + std::to_string(type) + ".gltf",
                                          gltf_text(g));
-    expect_load_error(path, "");
-    expect_cli_error("info " + quoted(path), path, "");
+    expect_load_error(path, "float");
+    expect_cli_error("info " + quoted(path), path, "float");
   }
 }
 

@@ -5,7 +5,7 @@
 
 namespace sk::ui {
 
-LiveWorker::LiveWorker() : thread_([this] { run(); }) {}
+LiveWorker::LiveWorker() { thread_ = std::thread([this] { run(); }); }
 
 LiveWorker::~LiveWorker() {
   {

@@ -48,7 +48,6 @@ class LiveWorker {
 
   mutable std::mutex mutex_;
   std::condition_variable wake_, idle_;
-  std::thread thread_;
   LiveJob pending_;
   std::uint64_t pending_generation_ = 0;
   std::uint64_t next_generation_ = 1;
@@ -58,6 +57,7 @@ class LiveWorker {
   std::optional<LiveResult> finished_;
   std::atomic<bool> cancel_running_{false};
   bool stop_ = false;
+  std::thread thread_;  // last: it starts after every other member is initialised
 };
 
 }  // namespace sk::ui
