@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <barrier>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <thread>
@@ -363,15 +365,38 @@ struct FitLanes {
   double normal[3][kBlock], rest_normal[3][kBlock], delta[3][kBlock], rest_delta[3][kBlock];
   double x[3][kBlock], lambda[kBlock], ridge[kBlock], gain[kBlock];
   double target[3][kBlock], out[3][kBlock];
-  int steps[kBlock], active[kBlock];
+  std::int64_t steps[kBlock], active[kBlock];  // Newton steps; lane still iterating (0 / −1)
 };
+
+// Four lanes as a GCC/Clang vector (one AVX register, or two SSE2 ones): comparisons give 0 / −1
+// masks that select without branches, and cannot be turned into traps.
+// These file-local helpers never cross a library boundary, so GCC's note that AVX-sized vector
+// arguments changed ABI (-Wpsabi) does not apply; it is reported at the end of the file, hence
+// no push/pop.
+#pragma GCC diagnostic ignored "-Wpsabi"
+constexpr int kWidth = 4;
+typedef double Lanes __attribute__((vector_size(32)));
+typedef std::int64_t Mask __attribute__((vector_size(32)));
+inline Lanes load(const double* p) {
+  Lanes v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store(double* p, const Lanes& v) { std::memcpy(p, &v, sizeof v); }
+inline Mask load_mask(const std::int64_t* p) {
+  Mask v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store_mask(std::int64_t* p, const Mask& v) { std::memcpy(p, &v, sizeof v); }
+inline Lanes abs(const Lanes& v) { return v < 0.0 ? -v : v; }
+inline Lanes max(const Lanes& a, const Lanes& b) { return a < b ? b : a; }
 
 // Up to max_steps Newton steps per lane; a lane stops (R frozen) after a non-finite step or one
 // below kFitTolerance, exactly like the scalar loop. Then target = α R δ̄ and the update.
-// GCC: an AVX2/FMA clone picked at load time, and no-trapping-math (results unchanged; it lets
-// the lane loop's comparisons and selects vectorise instead of branching).
+// GCC: an x86-64-v3 (AVX2 + FMA) clone is picked at load time when the CPU has those features.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("arch=haswell", "default"), optimize("no-trapping-math")))
+__attribute__((target_clones("arch=x86-64-v3", "default")))
 #endif
 void fit_lanes(FitLanes& b, int lanes, double alpha, int max_steps) {
   double C[9][kBlock];
@@ -381,60 +406,61 @@ void fit_lanes(FitLanes& b, int lanes, double alpha, int max_steps) {
         C[3 * c + r][l] = b.C[3 * c + r][l] + b.lambda[l] * b.normal[r][l] * b.rest_normal[c][l];
   for (int l = 0; l < kBlock; ++l) {
     C[0][l] += b.ridge[l], C[4][l] += b.ridge[l], C[8][l] += b.ridge[l];
-    b.steps[l] = 0, b.active[l] = l < lanes;
+    b.steps[l] = 0, b.active[l] = l < lanes ? -1 : 0;
   }
-  const double huge = std::numeric_limits<double>::max();
   for (int step = 0; step < max_steps; ++step) {
-    int any_active = 0;
-    for (int l = 0; l < kBlock; ++l) {
-      double R[9];
-      for (int e = 0; e < 9; ++e) R[e] = b.R[e][l];
-      double P[3][3];  // P = C Rᵀ
+    Mask any_active = {0, 0, 0, 0};
+    for (int l = 0; l < kBlock; l += kWidth) {
+      Lanes R[9];
+      for (int e = 0; e < 9; ++e) R[e] = load(&b.R[e][l]);
+      Lanes Cl[9];
+      for (int e = 0; e < 9; ++e) Cl[e] = load(&C[e][l]);
+      Lanes P[3][3];  // P = C Rᵀ
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c)
-          P[r][c] = C[r][l] * R[c] + C[3 + r][l] * R[3 + c] + C[6 + r][l] * R[6 + c];
-      const double ax = 0.5 * (P[2][1] - P[1][2]), ay = 0.5 * (P[0][2] - P[2][0]),
-                   az = 0.5 * (P[1][0] - P[0][1]);
-      const double trace = P[0][0] + P[1][1] + P[2][2];
-      const double h00 = trace - P[0][0], h11 = trace - P[1][1], h22 = trace - P[2][2];
-      const double h01 = -0.5 * (P[0][1] + P[1][0]), h02 = -0.5 * (P[0][2] + P[2][0]),
-                   h12 = -0.5 * (P[1][2] + P[2][1]);
-      const double c00 = h11 * h22 - h12 * h12, c01 = h02 * h12 - h01 * h22,
-                   c02 = h01 * h12 - h02 * h11;
-      const double det = h00 * c00 + h01 * c01 + h02 * c02;
-      const double minor2 = h00 * h11 - h01 * h01;
-      const double scale = std::max(std::max(std::abs(h00), std::abs(h11)), std::abs(h22));
-      // Non-short-circuit & keeps the lane loop free of branches (vectorisable).
-      const bool newton = (h00 > 0) & (minor2 > 0) & (det > 1e-12 * scale * scale * scale);
-      const double c11 = h00 * h22 - h02 * h02, c12 = h01 * h02 - h00 * h12, c22 = minor2;
-      // Both divisions unconditional (a conditional one would be a branch), then selected.
-      const double newton_scale = 2.0 / (newton ? det : 1.0);
-      const double gradient_scale = 2.0 / (std::abs(trace) + 1e-300);
-      const double f = newton ? newton_scale : 0.0, g = newton ? 0.0 : gradient_scale;
-      const double wx = f * (c00 * ax + c01 * ay + c02 * az) + g * ax;
-      const double wy = f * (c01 * ax + c11 * ay + c12 * az) + g * ay;
-      const double wz = f * (c02 * ax + c12 * ay + c22 * az) + g * az;
-      const bool finite = (std::abs(wx) <= huge) & (std::abs(wy) <= huge) & (std::abs(wz) <= huge);
-      const bool apply = finite & (b.active[l] != 0);
-      const double vx = apply ? 0.5 * wx : 0.0, vy = apply ? 0.5 * wy : 0.0,
-                   vz = apply ? 0.5 * wz : 0.0;
-      const double s = 2.0 / (1.0 + vx * vx + vy * vy + vz * vz);
-      const double T[3][3] = {
-          {1 - s * (vy * vy + vz * vz), s * (vx * vy - vz), s * (vx * vz + vy)},
-          {s * (vx * vy + vz), 1 - s * (vx * vx + vz * vz), s * (vy * vz - vx)},
-          {s * (vx * vz - vy), s * (vy * vz + vx), 1 - s * (vx * vx + vy * vy)}};
+          P[r][c] = Cl[r] * R[c] + Cl[3 + r] * R[3 + c] + Cl[6 + r] * R[6 + c];
+      const Lanes ax = 0.5 * (P[2][1] - P[1][2]), ay = 0.5 * (P[0][2] - P[2][0]),
+                  az = 0.5 * (P[1][0] - P[0][1]);
+      const Lanes trace = P[0][0] + P[1][1] + P[2][2];
+      const Lanes h00 = trace - P[0][0], h11 = trace - P[1][1], h22 = trace - P[2][2];
+      const Lanes h01 = -0.5 * (P[0][1] + P[1][0]), h02 = -0.5 * (P[0][2] + P[2][0]),
+                  h12 = -0.5 * (P[1][2] + P[2][1]);
+      const Lanes c00 = h11 * h22 - h12 * h12, c01 = h02 * h12 - h01 * h22,
+                  c02 = h01 * h12 - h02 * h11;
+      const Lanes det = h00 * c00 + h01 * c01 + h02 * c02;
+      const Lanes minor2 = h00 * h11 - h01 * h01;
+      const Lanes scale = max(max(abs(h00), abs(h11)), abs(h22));
+      const Mask newton = (h00 > 0.0) & (minor2 > 0.0) & (det > 1e-12 * scale * scale * scale);
+      const Lanes c11 = h00 * h22 - h02 * h02, c12 = h01 * h02 - h00 * h12, c22 = minor2;
+      const Lanes one = {1.0, 1.0, 1.0, 1.0}, zero = {0.0, 0.0, 0.0, 0.0};
+      const Lanes f = newton ? 2.0 / (newton ? det : one) : zero;
+      const Lanes g = newton ? zero : 2.0 / (abs(trace) + 1e-300);
+      const Lanes wx = f * (c00 * ax + c01 * ay + c02 * az) + g * ax;
+      const Lanes wy = f * (c01 * ax + c11 * ay + c12 * az) + g * ay;
+      const Lanes wz = f * (c02 * ax + c12 * ay + c22 * az) + g * az;
+      const double huge = std::numeric_limits<double>::max();
+      const Mask finite = (abs(wx) <= huge) & (abs(wy) <= huge) & (abs(wz) <= huge);
+      const Mask apply = finite & load_mask(&b.active[l]);
+      const Lanes vx = apply ? 0.5 * wx : zero, vy = apply ? 0.5 * wy : zero,
+                  vz = apply ? 0.5 * wz : zero;
+      const Lanes s = 2.0 / (1.0 + vx * vx + vy * vy + vz * vz);
+      const Lanes T[3][3] = {
+          {1.0 - s * (vy * vy + vz * vz), s * (vx * vy - vz), s * (vx * vz + vy)},
+          {s * (vx * vy + vz), 1.0 - s * (vx * vx + vz * vz), s * (vy * vz - vx)},
+          {s * (vx * vz - vy), s * (vy * vz + vx), 1.0 - s * (vx * vx + vy * vy)}};
       for (int c = 0; c < 3; ++c)
         for (int r = 0; r < 3; ++r) {
-          const double turned =
+          const Lanes turned =
               T[r][0] * R[3 * c] + T[r][1] * R[3 * c + 1] + T[r][2] * R[3 * c + 2];
-          b.R[3 * c + r][l] = apply ? turned : R[3 * c + r];
+          store(&b.R[3 * c + r][l], apply ? turned : R[3 * c + r]);
         }
-      const double turn2 = wx * wx + wy * wy + wz * wz;
-      b.steps[l] += apply;
-      b.active[l] = apply & !(turn2 < kFitTolerance * kFitTolerance);
-      any_active |= b.active[l];
+      const Lanes turn2 = wx * wx + wy * wy + wz * wz;
+      store_mask(&b.steps[l], load_mask(&b.steps[l]) + (apply & 1));  // masks are 0 / −1
+      const Mask active = apply & (turn2 >= kFitTolerance * kFitTolerance);
+      store_mask(&b.active[l], active);
+      any_active |= active;
     }
-    if (!any_active) break;
+    if (!(any_active[0] | any_active[1] | any_active[2] | any_active[3])) break;
   }
   for (int r = 0; r < 3; ++r)
     for (int l = 0; l < kBlock; ++l) {

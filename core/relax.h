@@ -54,9 +54,9 @@ struct RelaxOptions {
   bool pin_border = true;    // also pin selected vertices that touch an unselected one
   RelaxSolver solver = RelaxSolver::explicit_sweeps;
   int implicit_steps = 2;    // local/global rounds of the implicit solver (1–3 suffice)
-  // Explicit: re-fit R_i every this many sweeps (1 = every sweep, as in the formulation). The
-  // fit is ~3/4 of a sweep's cost; lagging it by up to 3 sweeps changed the restoration error of
-  // the tests by < 1 % and keeps rest and rigid motions exact fixed points.
+  // Explicit: re-fit R_i every this many sweeps (1 = every sweep, as in the formulation). A refit
+  // sweep costs ~7× a plain one (bench_relax); lagging it by up to 3 sweeps changed the
+  // restoration error of the tests by < 1 % and keeps rest and rigid motions exact fixed points.
   int rotation_interval = 4;
   int threads = 2;           // explicit: worker threads (regions under 4096 vertices use one)
 };

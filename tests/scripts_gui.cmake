@@ -15,6 +15,11 @@ if(SK_BUILD_GUI)
                      $<TARGET_FILE:sculptkit> $<TARGET_FILE:sculptkit-cli>
                      ${CMAKE_CURRENT_BINARY_DIR}/gui_paint_bandage_export)
     set_tests_properties(gui_paint_bandage_export PROPERTIES LABELS gui TIMEOUT 300)
+    add_test(NAME gui_kill_restore
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/kill_restore.sh
+                     $<TARGET_FILE:sculptkit> $<TARGET_FILE:sculptkit-cli>
+                     ${CMAKE_SOURCE_DIR}/assets/sample_arm.glb ${CMAKE_CURRENT_BINARY_DIR}/gui_kill_restore)
+    set_tests_properties(gui_kill_restore PROPERTIES LABELS gui TIMEOUT 300)
     add_test(NAME gui_transfer_dialog
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/transfer_dialog.sh
                      $<TARGET_FILE:sculptkit> $<TARGET_FILE:sculptkit-cli>

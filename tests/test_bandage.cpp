@@ -8,6 +8,7 @@
 #include <array>
 #include <cstring>
 #include <iostream>
+#include <map>
 #include <random>
 
 #include "error.h"
@@ -320,53 +321,66 @@ bool segment_hits_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& q,
   return u > eps && v > eps && u + v < 1 - eps && t > eps && t < 1 - eps;
 }
 
-// Number of intersecting pairs of non-adjacent triangles (brute force with a bounding-box cull).
-int self_intersections(const Topology& t, const Positions& x) {
+// Intersecting pairs of non-adjacent triangles. Candidates come from a uniform grid of cells about
+// twice the mean triangle size; a pair is tested once, in the first cell both boxes share.
+std::vector<std::array<int, 2>> intersecting_pairs(const Topology& t, const Positions& x) {
   const auto tris = fan_triangles(t);
   std::vector<Eigen::AlignedBox3d> boxes(tris.size());
-  for (size_t i = 0; i < tris.size(); ++i)
+  double mean_size = 0;
+  for (size_t i = 0; i < tris.size(); ++i) {
     for (int v : tris[i]) boxes[i].extend(x.row(v).transpose());
-  int count = 0;
-  for (size_t i = 0; i < tris.size(); ++i)
-    for (size_t j = i + 1; j < tris.size(); ++j) {
-      if (!boxes[i].intersects(boxes[j])) continue;
-      const auto &A = tris[i], &B = tris[j];
-      bool shares = false;
-      for (int a : A)
-        for (int b : B) shares |= a == b;
-      if (shares) continue;
-      auto P = [&](int v) -> Eigen::Vector3d { return x.row(v).transpose(); };
-      bool hit = false;
-      for (int k = 0; k < 3 && !hit; ++k) {
-        hit = segment_hits_triangle(P(A[k]), P(A[(k + 1) % 3]), P(B[0]), P(B[1]), P(B[2])) ||
-              segment_hits_triangle(P(B[k]), P(B[(k + 1) % 3]), P(A[0]), P(A[1]), P(A[2]));
+    mean_size += boxes[i].diagonal().norm() / static_cast<double>(tris.size());
+  }
+  const double cell = 2 * mean_size;
+  const Eigen::Vector3d origin = x.colwise().minCoeff().transpose();
+  auto cell_range = [&](const Eigen::AlignedBox3d& box) {
+    const Eigen::Array3i lo = ((box.min() - origin) / cell).array().floor().cast<int>();
+    const Eigen::Array3i hi = ((box.max() - origin) / cell).array().floor().cast<int>();
+    return std::make_pair(lo, hi);
+  };
+  std::map<std::array<int, 3>, std::vector<int>> grid;
+  for (size_t i = 0; i < tris.size(); ++i) {
+    const auto [lo, hi] = cell_range(boxes[i]);
+    for (int cx = lo.x(); cx <= hi.x(); ++cx)
+      for (int cy = lo.y(); cy <= hi.y(); ++cy)
+        for (int cz = lo.z(); cz <= hi.z(); ++cz) grid[{cx, cy, cz}].push_back(static_cast<int>(i));
+  }
+  auto P = [&](int v) -> Eigen::Vector3d { return x.row(v).transpose(); };
+  std::vector<std::array<int, 2>> pairs;
+  for (const auto& [key, members] : grid)
+    for (size_t a = 0; a < members.size(); ++a)
+      for (size_t b = a + 1; b < members.size(); ++b) {
+        const int i = members[a], j = members[b];
+        if (!boxes[i].intersects(boxes[j])) continue;
+        const auto [lo_i, hi_i] = cell_range(boxes[i]);
+        const auto [lo_j, hi_j] = cell_range(boxes[j]);
+        const Eigen::Array3i first = lo_i.max(lo_j);
+        if (first.x() != key[0] || first.y() != key[1] || first.z() != key[2]) continue;
+        const auto &A = tris[i], &B = tris[j];
+        bool shares = false;
+        for (int u : A)
+          for (int w : B) shares |= u == w;
+        if (shares) continue;
+        bool hit = false;
+        for (int k = 0; k < 3 && !hit; ++k)
+          hit = segment_hits_triangle(P(A[k]), P(A[(k + 1) % 3]), P(B[0]), P(B[1]), P(B[2])) ||
+                segment_hits_triangle(P(B[k]), P(B[(k + 1) % 3]), P(A[0]), P(A[1]), P(A[2]));
+        if (hit) pairs.push_back({i, j});
       }
-      count += hit;
-    }
-  return count;
+  return pairs;
 }
 
 // Vertices of the triangles that take part in a self-intersection: the region a rigger paints.
 VertexWeights intersecting_vertices(const Topology& t, const Positions& x) {
   const auto tris = fan_triangles(t);
   VertexWeights w = VertexWeights::Zero(x.rows());
-  for (size_t i = 0; i < tris.size(); ++i)
-    for (size_t j = i + 1; j < tris.size(); ++j) {
-      const auto &A = tris[i], &B = tris[j];
-      bool shares = false;
-      for (int a : A)
-        for (int b : B) shares |= a == b;
-      if (shares) continue;
-      auto P = [&](int v) -> Eigen::Vector3d { return x.row(v).transpose(); };
-      bool hit = false;
-      for (int k = 0; k < 3 && !hit; ++k)
-        hit = segment_hits_triangle(P(A[k]), P(A[(k + 1) % 3]), P(B[0]), P(B[1]), P(B[2])) ||
-              segment_hits_triangle(P(B[k]), P(B[(k + 1) % 3]), P(A[0]), P(A[1]), P(A[2]));
-      if (!hit) continue;
-      for (int v : A) w(v) = 1;
-      for (int v : B) w(v) = 1;
-    }
+  for (const auto& [i, j] : intersecting_pairs(t, x))
+    for (int v : {tris[i][0], tris[i][1], tris[i][2], tris[j][0], tris[j][1], tris[j][2]}) w(v) = 1;
   return w;
+}
+
+int self_intersections(const Topology& t, const Positions& x) {
+  return static_cast<int>(intersecting_pairs(t, x).size());
 }
 
 // The LBS elbow bent 90° self-intersects on the inner side. Painting the intersecting region plus

@@ -333,6 +333,56 @@ TEST(Relax, PaintedWeightScalesTheStep) {
   EXPECT_LT(max_difference(half - c.input, 0.5 * (full - c.input)), 1e-14);
 }
 
+// One explicit sweep against a second, independent evaluation of the formulation: per vertex an
+// SVD polar rotation (closest_rotation) of C_i = Σ w (x_j − x_i)(x̄_j − x̄_i)ᵀ + λ n nᵀ̄, then
+// x_i + h (δ_i − α R_i δ̄_i). Checks the blocked, vectorised refit sweep (lanes, Newton loop,
+// partial last block) rather than only its fixed points.
+TEST(Relax, FirstSweepMatchesAnSvdReference) {
+  const Mesh m = ridged_sphere(9);
+  const Topology& t = *m.topology;
+  std::mt19937 rng(5);
+  std::normal_distribution<double> gauss(0.0, 0.01);
+  const Positions input = twist(m.positions).unaryExpr([&](double x) { return x + gauss(rng); });
+  Relaxer relaxer(m.topology, m.positions);
+  RelaxOptions o;
+  o.iterations = 1;
+  o.threads = 1;
+  const VertexWeights all = VertexWeights::Ones(t.num_vertices());
+  const Positions out = relaxer.relax(input, all, o);
+  const auto ring_normal = [&](const Positions& x, int v) {
+    const auto ring = t.ring(v);
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    for (size_t k = 0; k < ring.size(); ++k) {
+      const Eigen::Vector3d a = (x.row(ring[k]) - x.row(v)).transpose();
+      const Eigen::Vector3d b = (x.row(ring[(k + 1) % ring.size()]) - x.row(v)).transpose();
+      n += a.cross(b);
+    }
+    return Eigen::Vector3d(n.normalized());
+  };
+  double worst = 0.0;
+  for (int v = 0; v < t.num_vertices(); ++v) {
+    const auto ring = t.ring(v);
+    Eigen::Vector3d delta = Eigen::Vector3d::Zero(), rest_delta = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+    double lambda = 0.0;
+    for (size_t k = 0; k < ring.size(); ++k) {
+      const double w = relaxer.weight(v, static_cast<int>(k));
+      const Eigen::Vector3d e = (input.row(ring[k]) - input.row(v)).transpose();
+      const Eigen::Vector3d rest_e = (m.positions.row(ring[k]) - m.positions.row(v)).transpose();
+      delta += w * e;
+      rest_delta += w * rest_e;
+      C += w * e * rest_e.transpose();
+      lambda += 0.5 * w * rest_e.squaredNorm();
+    }
+    C += lambda * ring_normal(input, v) * ring_normal(m.positions, v).transpose();
+    const Eigen::Vector3d expected =
+        input.row(v).transpose() + o.step * (delta - o.alpha * (closest_rotation(C) * rest_delta));
+    worst = std::max(worst, (out.row(v).transpose() - expected).norm());
+  }
+  EXPECT_LT(worst, 1e-10);
+  EXPECT_GT((out - input).norm(), 1e-3);  // the sweep did move the vertices
+}
+
 TEST(Relax, TwoThreadsGiveTheSameResultAsOne) {
   Mesh m = ridged_sphere(32);  // 6146 vertices: above the threading threshold
   Relaxer relaxer(m.topology, m.positions);

@@ -517,7 +517,7 @@ void App::autosave_tick(bool force) {
   if (!force && !autosave_.due(t, state)) return;
   if (!session_->modified()) return;
   try {
-    ui::write_recovery_file(recovery_path_, session_->document(), session_->selection(),
+    ui::write_autosave(recovery_path_, session_->document(), session_->selection(),
                             session_->active_sculpt());
     autosave_.mark_written(t, state);
   } catch (const std::exception& e) {

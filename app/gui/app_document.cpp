@@ -8,6 +8,7 @@
 #include "app.h"
 #include "error.h"
 #include "io.h"
+#include "recovery.h"
 
 namespace sk::gui {
 
@@ -113,7 +114,7 @@ void App::perform(const ui::PendingAction& action) {
       break;
     case ui::PendingAction::restore_recovery:
       try {
-        ui::RecoveredSession r = ui::read_recovery_file(recovery_path_);
+        RecoveryState r = read_recovery(recovery_path_);
         const std::string origin = r.document.path;
         set_document(std::move(r.document), "restored ");
         // The recovered state is unsaved work: Save must ask where (the original may differ).

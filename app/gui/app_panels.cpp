@@ -329,12 +329,13 @@ void App::draw_dialogs() {
   }
   if (ImGui::BeginPopupModal("Restore unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("sculptkit did not close cleanly. A recovery copy exists:\n%s", recovery_path_.c_str());
-    if (ImGui::Button("Restore")) {
+    // Enter restores, Esc discards (the keyboard path a person expects, and what the GUI test drives).
+    if (ImGui::Button("Restore (Enter)") || key_tapped(GLFW_KEY_ENTER) || key_tapped(GLFW_KEY_KP_ENTER)) {
       ImGui::CloseCurrentPopup();
       perform({ui::PendingAction::restore_recovery, ""});
     }
     ImGui::SameLine();
-    if (ImGui::Button("Discard")) {
+    if (ImGui::Button("Discard (Esc)") || key_tapped(GLFW_KEY_ESCAPE)) {
       ImGui::CloseCurrentPopup();
       std::error_code ec;
       std::filesystem::remove(recovery_path_, ec);

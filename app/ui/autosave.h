@@ -1,8 +1,8 @@
 // Crash safety: the open document is written to a recovery file every minute (when it changed)
 // and on every Apply; the next start offers to restore it. A clean quit or save removes it.
+// The file format is core/recovery.h (read it back with sk::read_recovery).
 #pragma once
 #include <cstdint>
-#include <optional>
 #include <string>
 
 #include "document.h"
@@ -10,17 +10,10 @@
 
 namespace sk::ui {
 
-struct RecoveredSession {
-  Document document;         // topology, rest, sculpts; path = the file it came from
-  VertexWeights selection;
-  int active_sculpt = -1;
-};
-
-// Inputs: session parts. Writes atomically (never a half-written recovery file).
-void write_recovery_file(const std::string& path, const Document& doc,
-                         const VertexWeights& selection, int active_sculpt);
-// Throws sk::Error naming `path` when the file is missing, truncated or not a recovery file.
-RecoveredSession read_recovery_file(const std::string& path);
+// Inputs: recovery path, session parts. Creates the recovery folder if needed, then writes with
+// sk::write_recovery (atomic: a crash mid-write leaves the previous recovery file).
+void write_autosave(const std::string& path, const Document& doc, const VertexWeights& selection,
+                    int active_sculpt);
 
 // $XDG_STATE_HOME/sculptkit/recovery.skr (or ~/.local/state/..., or /tmp/sculptkit/...).
 std::string default_recovery_path();
