@@ -6,6 +6,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
+# ccache keys on paths relative to the checkout, so every clone on a machine shares one cache.
+export CCACHE_BASEDIR="$PWD"
 
 bash scripts/install-deps.sh
 
@@ -17,7 +19,8 @@ ctest --test-dir build --output-on-failure -j "$jobs" --timeout 900
 
 if [ "${SK_SKIP_SANITIZERS:-0}" != "1" ]; then
   echo "== AddressSanitizer + UBSan build"
-  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSK_WERROR=ON \
+  # -O1 -g1: sanitizer builds of Eigen-heavy code compile several times faster than at -O2 -g.
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" -DSK_WERROR=ON \
         -DSK_SANITIZE=ON -DSK_BUILD_BENCH=OFF -DSK_BUILD_GUI=OFF
   cmake --build build-asan -j "$jobs"
   echo "== Tests (ASan + UBSan)"

@@ -73,6 +73,7 @@ closed=$(region_changed_pixels "$WORK/1_offer.png" "$WORK/2_restored.png" 500x16
 echo "pixels changed where the restore offer was: $closed"
 [ "$closed" -gt 1000 ] || fail "no restore offer was on screen or it did not close ($closed pixels)"
 export_to "$WORK/restored.glb" "$WORK/log2.txt"
+settle 1  # the file browser closes a frame after it logs the save; shortcuts wait for that
 xdotool key ctrl+q
 for _ in $(seq 1 100); do [ -e "/proc/$APP_PID" ] && [ "$(awk '{ print $3 }' "/proc/$APP_PID/stat")" != "Z" ] || break; sleep 0.1; done
 wait "$APP_PID" || fail "app exited with an error"
