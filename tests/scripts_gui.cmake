@@ -14,7 +14,17 @@ if(SK_BUILD_GUI)
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/paint_bandage_export.sh
                      $<TARGET_FILE:sculptkit> $<TARGET_FILE:sculptkit-cli>
                      ${CMAKE_CURRENT_BINARY_DIR}/gui_paint_bandage_export)
-    set_tests_properties(gui_paint_bandage_export PROPERTIES LABELS gui TIMEOUT 300)
+    set_tests_properties(gui_paint_bandage_export PROPERTIES LABELS gui TIMEOUT 300
+                         FIXTURES_SETUP gui_export)
+    find_program(SK_BLENDER_GUI blender)
+    if(SK_BLENDER_GUI)
+      # Blender imports the app's export: shape-key names and displacements.
+      add_test(NAME gui_blender_check
+               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/blender_check.sh ${SK_BLENDER_GUI}
+                       $<TARGET_FILE:sculptkit-cli> ${CMAKE_CURRENT_BINARY_DIR}/gui_paint_bandage_export/export.glb)
+      set_tests_properties(gui_blender_check PROPERTIES LABELS gui TIMEOUT 300
+                           FIXTURES_REQUIRED gui_export FAIL_REGULAR_EXPRESSION "FAIL:|Traceback")
+    endif()
     add_test(NAME gui_kill_restore
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/kill_restore.sh
                      $<TARGET_FILE:sculptkit> $<TARGET_FILE:sculptkit-cli>

@@ -49,6 +49,7 @@ xdotool key b
 wait_for_log "$WORK/log1.txt" "Bandage solved in [0-9.]+ ms" 60 || fail "no Bandage solve: $(cat "$WORK/log1.txt")"
 xdotool key Return
 wait_for_log "$WORK/log1.txt" "Bandage applied to" 30 || fail "Apply not reported: $(cat "$WORK/log1.txt")"
+for _ in $(seq 1 100); do [ -s "$RECOVERY" ] && break; sleep 0.1; done  # written right after the log line
 [ -s "$RECOVERY" ] || fail "no recovery file at $RECOVERY after Apply"
 cp "$RECOVERY" "$WORK/applied.skr"
 export_to "$WORK/applied.glb" "$WORK/log1.txt"
