@@ -18,7 +18,11 @@ Eigen::SparseMatrix<double> checked_energy_matrix(const Topology& topology, cons
     throw Error("rest", "has " + std::to_string(rest.rows()) + " vertices but the mesh has " +
                             std::to_string(topology.num_vertices()));
   if (!rest.allFinite()) throw Error("rest", "positions contain NaN or Inf");
-  return bandage_energy_matrix(build_laplacian(topology, rest, options.laplacian), options.power);
+  // Scaling the rest by s scales K by 1 and M by s², hence A by s^(2−2k): the same minimiser.
+  // A unit-diagonal rest keeps M and the powers of M⁻¹ in A representable at any scale.
+  const Positions unit_rest = normalize_to_unit_diagonal(rest).positions;
+  return bandage_energy_matrix(build_laplacian(topology, unit_rest, options.laplacian),
+                               options.power);
 }
 
 // Validates the input and collects the free vertices in one pass (this O(n) scan is most of the

@@ -28,9 +28,21 @@ struct Laplacian {
 // Output: K and lumped M. For `polygon`, each face gets a virtual vertex p = Σ w_j x_j (Σ w = 1)
 // minimising the summed squared areas of its triangle fan (minimum-norm w); the fan's cotan
 // stiffness and lumped mass are restricted back to the polygon through the prolongation
-// [I; wᵀ]. Near-degenerate fan angles have their cotangent clamped to ±1e3 so K stays finite.
+// [I; wᵀ]. Numerical safety: the geometry is normalised first (normalize_to_unit_diagonal;
+// K is scale- and translation-invariant, M is scaled back by diagonal², finite for coordinates
+// up to ~1e150), sliver fan triangles have their area floored so |cot| ≤ 1e3 and K stays
+// positive semi-definite, and a zero-area polygon (collinear or collapsed corners) contributes
+// the graph Laplacian of its edges (weight ½) and no mass.
 Laplacian build_laplacian(const Topology& topology, const Positions& positions,
                           LaplacianKind kind);
+
+// Inputs: positions. Output: the positions translated to their bounding-box centre and divided
+// by its diagonal (computed without overflow), and that diagonal (1 for no or coincident points).
+struct NormalizedPositions {
+  Positions positions;
+  double diagonal = 1.0;
+};
+NormalizedPositions normalize_to_unit_diagonal(const Positions& positions);
 
 // "polygon" / "uniform" ↔ LaplacianKind (nullopt for an unknown name).
 std::optional<LaplacianKind> parse_laplacian_kind(const std::string& name);

@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <numeric>
+#include <sstream>
+#include <utility>
 
 #include "error.h"
 
@@ -183,6 +185,28 @@ int Topology::first_differing_face(const Topology& other) const {
     if (!std::equal(a.begin(), a.end(), b.begin(), b.end())) return f;
   }
   return num_faces() == other.num_faces() ? -1 : common;
+}
+
+void check_same_connectivity(const Topology& source, const std::string& source_name,
+                             const Topology& target, const std::string& target_name) {
+  if (source.same_connectivity(target)) return;
+  std::ostringstream problem;
+  problem << "connectivity differs from " << target_name << ": " << source.num_vertices()
+          << " vertices / " << source.num_faces() << " faces vs " << target.num_vertices()
+          << " vertices / " << target.num_faces() << " faces";
+  const int f = source.first_differing_face(target);
+  auto list = [](const Topology& t, int face) {
+    if (face < 0 || face >= t.num_faces()) return std::string("(none)");
+    std::ostringstream s;
+    const char* separator = "[";
+    for (int v : t.face(face)) s << std::exchange(separator, " ") << v;
+    s << "]";
+    return s.str();
+  };
+  if (f >= 0)
+    problem << "; first differing face " << f << ": " << list(source, f) << " vs "
+            << list(target, f);
+  throw Error(source_name, problem.str());
 }
 
 Eigen::Matrix3Xd face_edge_vectors(const Topology& topology, const Positions& x, int f) {

@@ -103,6 +103,11 @@ class Topology {
 
 using TopologyPtr = std::shared_ptr<const Topology>;
 
+// Throws sk::Error(source_name, …) naming both inputs, their vertex and face counts and the
+// first differing face when the two connectivities differ.
+void check_same_connectivity(const Topology& source, const std::string& source_name,
+                             const Topology& target, const std::string& target_name);
+
 // A shape: shared connectivity + its own positions.
 struct Mesh {
   TopologyPtr topology;

@@ -102,9 +102,4 @@ TransferResult transfer_sculpts(const TransferTarget& target, const Positions& s
                                 const TransferOptions& options = {},
                                 const TransferProgress& progress = {});
 
-// Throws sk::Error(source_name, …) naming both inputs, their vertex and face counts and the
-// first differing face when the two connectivities differ.
-void check_same_connectivity(const Topology& source, const std::string& source_name,
-                             const Topology& target, const std::string& target_name);
-
 }  // namespace sk

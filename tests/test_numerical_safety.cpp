@@ -8,6 +8,7 @@
 // inconsistent orientation, hundreds of components, and coordinates near the double range.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -163,23 +164,48 @@ void expect_finite_laplacians(const Case& c) {
 }
 
 TEST(NumericalSafety, LaplaciansStayFinite) {
-  for (const Case& c : degenerate_cases())
-    if (c.name != "huge_coordinates") expect_finite_laplacians(c);
+  for (const Case& c : degenerate_cases()) expect_finite_laplacians(c);
 }
 
-// KNOWN BUG (core/laplacian.cpp, not owned here): with coordinates around 1e150 the polygon
-// Laplacian's squared areas overflow and K gets Inf/NaN entries (bandage then refuses with "the
-// solve produced NaN or Inf"). Normalising by the bounding-box diagonal would fix it.
-TEST(NumericalSafety, DISABLED_PolygonLaplacianWithHugeCoordinatesStaysFinite) {
+// Coordinates around 1e150 (squared areas would overflow) and 1e-150 (they would underflow):
+// the polygon Laplacian is built on the unit-diagonal geometry, so K is finite and equals the K
+// of the unscaled mesh, and M is the unscaled M times the squared scale.
+TEST(NumericalSafety, PolygonLaplacianWithHugeCoordinatesStaysFinite) {
   for (const Case& c : degenerate_cases())
     if (c.name == "huge_coordinates") expect_finite_laplacians(c);
+  const Case base = bent_grid();
+  const Laplacian unit = build_laplacian(*base.topology, base.rest, LaplacianKind::polygon);
+  const Eigen::MatrixXd unit_k = unit.stiffness;
+  for (double scale : {1e150, 1e-150}) {
+    SCOPED_TRACE(scale);
+    const Positions scaled = base.rest * scale;
+    const Laplacian l = build_laplacian(*base.topology, scaled, LaplacianKind::polygon);
+    EXPECT_LE((Eigen::MatrixXd(l.stiffness) - unit_k).cwiseAbs().maxCoeff(),
+              1e-12 * unit_k.cwiseAbs().maxCoeff());
+    const Eigen::VectorXd expected_mass = unit.mass * scale * scale;
+    EXPECT_LE(((l.mass - expected_mass).array() / expected_mass.array()).abs().maxCoeff(), 1e-12);
+  }
+}
+
+// Every polygon Laplacian, degenerate faces included, is symmetric positive semi-definite:
+// sliver fan triangles keep the Gram form of the cotan matrix and zero-area polygons fall back
+// to graph weights, so no face contributes negative energy (per-angle cotangent clamping did).
+TEST(NumericalSafety, PolygonLaplacianIsPositiveSemiDefiniteOnDegenerateFaces) {
+  for (const Case& c : degenerate_cases()) {
+    SCOPED_TRACE(c.name);
+    const Eigen::MatrixXd K =
+        build_laplacian(*c.topology, c.rest, LaplacianKind::polygon).stiffness;
+    ASSERT_LE((K - K.transpose()).cwiseAbs().maxCoeff(), 1e-12 * K.cwiseAbs().maxCoeff());
+    const Eigen::VectorXd eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(
+                                            K, Eigen::EigenvaluesOnly).eigenvalues();
+    EXPECT_GE(eigenvalues.minCoeff(), -1e-10 * eigenvalues.cwiseAbs().maxCoeff());
+  }
 }
 
 // Constants stay in the null space (K·1 = 0) even with degenerate faces, so the degenerate
 // quads do not inject energy into the solves.
 TEST(NumericalSafety, LaplacianRowsStillSumToZero) {
   for (const Case& c : degenerate_cases()) {
-    if (c.name == "huge_coordinates") continue;
     SCOPED_TRACE(c.name);
     for (LaplacianKind kind : {LaplacianKind::polygon, LaplacianKind::uniform}) {
       const Laplacian l = build_laplacian(*c.topology, c.rest, kind);
@@ -305,16 +331,16 @@ TEST(NumericalSafety, BandageOnDegenerateGeometry) {
   }
 }
 
-// KNOWN PROBLEM (core/bandage*, core/laplacian*, not owned here): two degenerate cases are
-// refused although a fill exists. (1) k = 1 with one collinear (zero-area) rest quad inside the
-// selection: "matrix is not positive definite" (the clamped cotangents of the degenerate quad
-// make K indefinite). (2) A rest mesh scaled by 1e-150: the lumped masses underflow to 0 and the
-// k = 2 solve produces NaN ("the solve produced NaN or Inf"). Normalising the rest by its
-// bounding-box diagonal before building L, and clamping negative fan weights of zero-area faces,
-// would let both be handled.
-TEST(NumericalSafety, DISABLED_BandageHandlesCollinearQuadsAndTinyScales) {
+// Degenerate rest geometry that still has a fill is solved, not refused: a collinear (zero-area)
+// rest quad inside the selection (k = 1 used to hit "matrix is not positive definite" from the
+// clamped cotangents) and rest meshes scaled by 1e-150 / 1e150 (masses and squared areas used to
+// underflow / overflow into NaN). Bandage is built on the unit-diagonal rest, so scaling rest and
+// pose together scales the result by the same factor.
+TEST(NumericalSafety, BandageHandlesCollinearQuadsAndTinyScales) {
   for (const Case& c : degenerate_cases()) {
-    if (c.name != "collinear_quad" && c.name != "tiny_coordinates") continue;
+    if (c.name != "collinear_quad" && c.name != "tiny_coordinates" &&
+        c.name != "huge_coordinates")
+      continue;
     SCOPED_TRACE(c.name);
     for (int power : {1, 2}) {
       BandageOptions options;
@@ -323,6 +349,27 @@ TEST(NumericalSafety, DISABLED_BandageHandlesCollinearQuadsAndTinyScales) {
       EXPECT_TRUE(out.allFinite());
     }
   }
+}
+
+TEST(NumericalSafety, BandageIsEquivariantUnderExtremeUniformScales) {
+  const Case base = bent_grid();
+  const Positions current = sculpted(base.rest);
+  const VertexWeights selection = selection_for(base);
+  for (LaplacianKind kind : {LaplacianKind::polygon, LaplacianKind::uniform})
+    for (int power : {1, 2, 3}) {
+      SCOPED_TRACE(std::string(laplacian_kind_name(kind)) + " k=" + std::to_string(power));
+      BandageOptions options;
+      options.power = power;
+      options.laplacian = kind;
+      const Positions unit = bandage(base.topology, base.rest, current, selection, options);
+      for (double scale : {1e150, 1e-150}) {
+        const Positions out =
+            bandage(base.topology, base.rest * scale, current * scale, selection, options);
+        ASSERT_TRUE(out.allFinite()) << scale;
+        EXPECT_LE((out / scale - unit).cwiseAbs().maxCoeff(), 1e-9 * unit.cwiseAbs().maxCoeff())
+            << scale;
+      }
+    }
 }
 
 TEST(NumericalSafety, RelaxOnDegenerateGeometry) {

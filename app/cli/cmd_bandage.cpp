@@ -6,6 +6,7 @@
 #include "atomic_file.h"
 #include "bandage.h"
 #include "commands.h"
+#include "shape_output.h"
 #include "error.h"
 #include "io.h"
 #include "selection.h"
@@ -43,12 +44,6 @@ BandageOptions read_options(Args& args) {
   return o;
 }
 
-bool is_obj(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".obj";
-}
-
 }  // namespace
 
 int run_bandage(Args& args) {
@@ -59,41 +54,26 @@ int run_bandage(Args& args) {
   const auto sculpt_name = args.value("--sculpt");
   const BandageOptions options = read_options(args);
   args.finish();
-  if (same_file(out_path, mesh_path))
-    throw Error(out_path, "refusing to overwrite the input " + mesh_path);
-  if (rest_path && same_file(out_path, *rest_path))
-    throw Error(out_path, "refusing to overwrite the input " + *rest_path);
+  refuse_to_overwrite(out_path, {mesh_path, rest_path.value_or(mesh_path)});
 
   Document doc = load_document(mesh_path);
   Positions rest = doc.rest;
   if (rest_path) {
     const Document rest_doc = load_document(*rest_path);
-    if (!rest_doc.topology->same_connectivity(*doc.topology))
-      throw Error(mesh_path, "connectivity differs from the rest " + *rest_path +
-                                 " (first differing face " +
-                                 std::to_string(rest_doc.topology->first_differing_face(*doc.topology)) +
-                                 ")");
+    check_same_connectivity(*doc.topology, mesh_path, *rest_doc.topology, *rest_path);
     rest = rest_doc.rest;
   }
-  Positions* shape = &doc.rest;
-  if (sculpt_name) {
-    const int index = doc.find_sculpt(*sculpt_name);
-    if (index < 0) throw Error(mesh_path, "has no sculpt named '" + *sculpt_name + "'");
-    shape = &doc.sculpts[static_cast<size_t>(index)].positions;
-  }
-  const VertexWeights selection = parse_selection_spec(spec, *shape);
+  Positions& shape = chosen_shape(doc, sculpt_name, mesh_path);
+  const VertexWeights selection = parse_selection_spec(spec, shape);
 
   const auto start = std::chrono::steady_clock::now();
   BandageSolver solver(doc.topology, rest, options);
   const auto precomputed = std::chrono::steady_clock::now();
   BandageStats stats;
-  *shape = solver.solve(*shape, selection, &stats);
+  shape = solver.solve(shape, selection, &stats);
   if (!stats.message.empty()) std::fprintf(stderr, "sculptkit-cli: bandage: %s\n", stats.message.c_str());
 
-  if (is_obj(out_path))
-    write_obj_shape(doc, *shape, out_path);
-  else
-    save_document(doc, out_path);
+  write_edited_shape(doc, shape, out_path);
   using ms = std::chrono::duration<double, std::milli>;
   std::printf("bandaged %d vertices (power %d, %s Laplacian)\n", stats.free_vertices,
               options.power, laplacian_kind_name(options.laplacian));

@@ -5,6 +5,7 @@
 
 #include "atomic_file.h"
 #include "commands.h"
+#include "shape_output.h"
 #include "error.h"
 #include "io.h"
 #include "relax.h"
@@ -58,12 +59,6 @@ RelaxOptions read_options(Args& args) {
   return o;
 }
 
-bool is_obj(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".obj";
-}
-
 }  // namespace
 
 int run_relax(Args& args) {
@@ -74,33 +69,22 @@ int run_relax(Args& args) {
   const auto sculpt_name = args.value("--sculpt");
   const RelaxOptions options = read_options(args);
   args.finish();
-  for (const auto& input : {rest_path, mesh_path})
-    if (same_file(out_path, input)) throw Error(out_path, "refusing to overwrite the input " + input);
+  refuse_to_overwrite(out_path, {rest_path, mesh_path});
 
   const Document rest = load_document(rest_path);
   Document doc = load_document(mesh_path);
-  if (!rest.topology->same_connectivity(*doc.topology))
-    throw Error(mesh_path, "connectivity differs from the rest " + rest_path + " (first differing face " +
-                               std::to_string(rest.topology->first_differing_face(*doc.topology)) + ")");
-  Positions* shape = &doc.rest;
-  if (sculpt_name) {
-    const int index = doc.find_sculpt(*sculpt_name);
-    if (index < 0) throw Error(mesh_path, "has no sculpt named '" + *sculpt_name + "'");
-    shape = &doc.sculpts[index].positions;
-  }
-  const VertexWeights selection = parse_selection_spec(spec, *shape);
+  check_same_connectivity(*doc.topology, mesh_path, *rest.topology, rest_path);
+  Positions& shape = chosen_shape(doc, sculpt_name, mesh_path);
+  const VertexWeights selection = parse_selection_spec(spec, shape);
 
   const auto start = std::chrono::steady_clock::now();
   Relaxer relaxer(rest.topology, rest.rest);
   const auto precomputed = std::chrono::steady_clock::now();
   RelaxStats stats;
-  *shape = relaxer.relax(*shape, selection, options, &stats);
+  shape = relaxer.relax(shape, selection, options, &stats);
   const auto done = std::chrono::steady_clock::now();
 
-  if (is_obj(out_path))
-    write_obj_shape(doc, *shape, out_path);
-  else
-    save_document(doc, out_path);
+  write_edited_shape(doc, shape, out_path);
   using ms = std::chrono::duration<double, std::milli>;
   std::printf("relaxed %d vertices (%d border vertices pinned, %d selected) with the %s solver\n",
               stats.moving_vertices, stats.pinned_border_vertices,

@@ -37,6 +37,24 @@ void key_callback(GLFWwindow* window, int key, int scancode, int action, int mod
   static_cast<App*>(glfwGetWindowUserPointer(window))->on_key(key, action, mods);
 }
 
+// Every other input only counts as activity (ImGui's backend reads the input itself).
+void note_input(GLFWwindow* window) { static_cast<App*>(glfwGetWindowUserPointer(window))->on_input(); }
+void cursor_callback(GLFWwindow* window, double, double) { note_input(window); }
+void button_callback(GLFWwindow* window, int, int, int) { note_input(window); }
+void scroll_callback(GLFWwindow* window, double, double) { note_input(window); }
+void char_callback(GLFWwindow* window, unsigned int) { note_input(window); }
+void size_callback(GLFWwindow* window, int, int) { note_input(window); }
+void refresh_callback(GLFWwindow* window) { note_input(window); }
+void focus_callback(GLFWwindow* window, int) { note_input(window); }
+
+// Mesa's software rasterizers (CI, VMs, remote desktops): 4x MSAA multiplies their fill cost.
+bool software_renderer() {
+  const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  const std::string name = renderer ? renderer : "";
+  return name.find("llvmpipe") != std::string::npos || name.find("softpipe") != std::string::npos ||
+         name.find("swrast") != std::string::npos;
+}
+
 void glfw_error(int code, const char* message) { std::fprintf(stderr, "sculptkit: GLFW error %d: %s\n", code, message); }
 
 // assets/sample_arm.glb next to the executable, in ../share/sculptkit, or in the source tree.
@@ -131,10 +149,24 @@ void App::init_window() {
   window_ = glfwCreateWindow(options_.width, options_.height, "sculptkit", nullptr, nullptr);
   if (!window_) throw Error("display", "cannot create an OpenGL 3.3 core window");
   glfwMakeContextCurrent(window_);
+  if (software_renderer()) {
+    glfwDestroyWindow(window_);
+    glfwWindowHint(GLFW_SAMPLES, 0);
+    window_ = glfwCreateWindow(options_.width, options_.height, "sculptkit", nullptr, nullptr);
+    if (!window_) throw Error("display", "cannot create an OpenGL 3.3 core window");
+    glfwMakeContextCurrent(window_);
+  }
   glfwSwapInterval(1);
   glfwSetWindowUserPointer(window_, this);
   glfwSetDropCallback(window_, drop_callback);
   glfwSetKeyCallback(window_, key_callback);  // installed first: the ImGui backend chains it
+  glfwSetCursorPosCallback(window_, cursor_callback);
+  glfwSetMouseButtonCallback(window_, button_callback);
+  glfwSetScrollCallback(window_, scroll_callback);
+  glfwSetCharCallback(window_, char_callback);
+  glfwSetFramebufferSizeCallback(window_, size_callback);
+  glfwSetWindowRefreshCallback(window_, refresh_callback);
+  glfwSetWindowFocusCallback(window_, focus_callback);
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -159,18 +191,37 @@ double App::now_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time_).count();
 }
 
+bool App::working() const {
+  const bool transfer_running = transfer_ && transfer_->state() == ui::TransferDialog::State::running;
+  return tool_.busy() || request_pending_latency_ || transfer_running || painting_ || navigating_ ||
+         !options_.screenshot.empty();
+}
+
 int App::run() {
+  auto last_start = std::chrono::steady_clock::now();
   while (!quit_) {
+    // Nothing to show that is not on screen already: sleep until input (or the autosave clock).
+    // A few frames after each input let ImGui settle hover and animation state.
+    if (working() || input_events_ > 0) quiet_frames_ = 0;
+    else ++quiet_frames_;
+    input_events_ = 0;
+    if (quiet_frames_ > kSettleFrames) glfwWaitEventsTimeout(kIdleWakeSeconds);
     if (glfwWindowShouldClose(window_)) {
       glfwSetWindowShouldClose(window_, GLFW_FALSE);
       request({ui::PendingAction::quit, ""});
     }
     const auto t0 = std::chrono::steady_clock::now();
+    const bool after_idle = quiet_frames_ > kSettleFrames;
     frame();
     const auto t1 = std::chrono::steady_clock::now();
     glfwSwapBuffers(window_);
     frame_work_ms_ = std::chrono::duration<double, std::milli>(t1 - t0).count();
     frame_history_.push_back(frame_work_ms_);
+    // Whole frame including the swap (where a software rasterizer does most of its work); the
+    // first frame after sleeping would count the sleep.
+    if (!after_idle && frame_index_ > 0)
+      frame_interval_history_.push_back(std::chrono::duration<double, std::milli>(t0 - last_start).count());
+    last_start = t0;
     ++frame_index_;
     if (!options_.screenshot.empty()) {
       // Let a few frames settle (fonts, layout) and wait for queued solves, then capture.
@@ -191,9 +242,10 @@ int App::run() {
       std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
       return v[v.size() / 2];
     };
-    std::printf("stats: vertices %d, frames %zu, median frame work %.2f ms, median solve %.2f ms, "
-                "median live latency %.2f ms (%zu solves)\n",
+    std::printf("stats: vertices %d, frames %zu, median frame work %.2f ms, median frame interval "
+                "%.2f ms, median solve %.2f ms, median live latency %.2f ms (%zu solves)\n",
                 session_->num_vertices(), frame_history_.size(), median(frame_history_),
+                median(frame_interval_history_),
                 median({solve_ms_history_.begin(), solve_ms_history_.end()}),
                 median({latency_ms_history_.begin(), latency_ms_history_.end()}),
                 latency_ms_history_.size());
@@ -456,6 +508,7 @@ void App::paint_dab(double mx, double my, bool first) {
 }
 
 void App::on_key(int key, int action, int mods) {
+  ++input_events_;
   if (action == GLFW_PRESS || action == GLFW_REPEAT) key_presses_.emplace_back(key, mods);
 }
 
@@ -527,6 +580,7 @@ void App::autosave_tick(bool force) {
 }
 
 void App::on_drop(const std::vector<std::string>& paths) {
+  ++input_events_;
   if (paths.empty()) return;
   if (transfer_open_ && transfer_ && transfer_->state() == ui::TransferDialog::State::choosing) {
     // Dropped on the transfer dialog: first file is the source, a second the target.

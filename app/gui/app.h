@@ -44,6 +44,7 @@ class App {
   // Key presses are queued from the GLFW callback so a press and release within one frame
   // (fast typists, xdotool) still triggers its shortcut.
   void on_key(int key, int action, int mods);
+  void on_input() { ++input_events_; }
 
  private:
   // app.cpp: lifecycle, frame, input, viewport
@@ -58,6 +59,7 @@ class App {
   void frame_view();
   void autosave_tick(bool force);
   double now_s() const;
+  bool working() const;  // a solve, transfer, stroke or capture needs frames without input
 
   // app_document.cpp: documents and files
   void set_document(Document doc, const std::string& note);
@@ -177,6 +179,10 @@ class App {
   std::vector<std::pair<int, int>> frame_keys_;   // the presses this frame handles
   bool key_tapped(int key) const;                  // pressed this frame (even if released)
   int frame_index_ = 0;
+  int input_events_ = 0, quiet_frames_ = 0;
+  static constexpr int kSettleFrames = 3;
+  static constexpr double kIdleWakeSeconds = 1.0;
+  std::vector<double> frame_interval_history_;
   std::chrono::steady_clock::time_point start_time_;
 };
 

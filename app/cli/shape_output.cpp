@@ -1,0 +1,34 @@
+#include "shape_output.h"
+
+#include <cctype>
+#include <filesystem>
+
+#include "atomic_file.h"
+#include "error.h"
+#include "io.h"
+
+namespace sk::cli {
+
+Positions& chosen_shape(Document& doc, const std::optional<std::string>& sculpt_name,
+                        const std::string& path) {
+  if (!sculpt_name) return doc.rest;
+  const int index = doc.find_sculpt(*sculpt_name);
+  if (index < 0) throw Error(path, "has no sculpt named '" + *sculpt_name + "'");
+  return doc.sculpts[static_cast<size_t>(index)].positions;
+}
+
+void refuse_to_overwrite(const std::string& out_path, std::initializer_list<std::string> inputs) {
+  for (const auto& input : inputs)
+    if (same_file(out_path, input)) throw Error(out_path, "refusing to overwrite the input " + input);
+}
+
+void write_edited_shape(const Document& doc, const Positions& shape, const std::string& out_path) {
+  std::string ext = std::filesystem::path(out_path).extension().string();
+  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".obj")
+    write_obj_shape(doc, shape, out_path);
+  else
+    save_document(doc, out_path);
+}
+
+}  // namespace sk::cli

@@ -1,0 +1,23 @@
+// What the shape-editing subcommands (bandage, relax) share: choosing the shape to edit in a
+// document, refusing to overwrite inputs, and writing the edited document back.
+#pragma once
+#include <initializer_list>
+#include <optional>
+#include <string>
+
+#include "document.h"
+
+namespace sk::cli {
+
+// The base mesh of `doc`, or its sculpt `sculpt_name`. Throws sk::Error(path, …) if there is none.
+Positions& chosen_shape(Document& doc, const std::optional<std::string>& sculpt_name,
+                        const std::string& path);
+
+// Throws sk::Error(out_path, …) if out_path names one of the inputs.
+void refuse_to_overwrite(const std::string& out_path, std::initializer_list<std::string> inputs);
+
+// .obj: writes only `shape`, in the document's own layout; .gltf/.glb: the whole document (whose
+// chosen shape the caller has already replaced).
+void write_edited_shape(const Document& doc, const Positions& shape, const std::string& out_path);
+
+}  // namespace sk::cli
