@@ -8,20 +8,12 @@
 #include <map>
 #include <random>
 
+#include "bench_meshes.h"
 #include "primitives.h"
 #include "raycast.h"
 
 namespace {
 
-const sk::Mesh& sphere_with_vertices(int vertices) {
-  static std::map<int, sk::Mesh> cache;
-  auto it = cache.find(vertices);
-  if (it == cache.end()) {
-    const int n = static_cast<int>(std::lround(std::sqrt((vertices - 2) / 6.0)));
-    it = cache.emplace(vertices, sk::make_quad_sphere(n)).first;
-  }
-  return it->second;
-}
 
 // Camera rays from 3 radii away towards random points near the sphere (most hit, some miss).
 std::vector<std::array<Eigen::Vector3d, 2>> camera_rays(int count) {
@@ -63,7 +55,7 @@ double brute_force_distance(const sk::Topology& t, const sk::Positions& x, const
 }
 
 void BM_Cast(benchmark::State& state) {
-  const sk::Mesh& mesh = sphere_with_vertices(static_cast<int>(state.range(0)));
+  const sk::Mesh& mesh = sk::bench::quad_sphere_with_vertices(static_cast<int>(state.range(0)));
   const sk::RayCaster caster(mesh.topology, mesh.positions);
   const auto rays = camera_rays(1024);
   size_t i = 0;
@@ -75,7 +67,7 @@ void BM_Cast(benchmark::State& state) {
 }
 
 void BM_BruteForce(benchmark::State& state) {
-  const sk::Mesh& mesh = sphere_with_vertices(static_cast<int>(state.range(0)));
+  const sk::Mesh& mesh = sk::bench::quad_sphere_with_vertices(static_cast<int>(state.range(0)));
   const auto rays = camera_rays(1024);
   size_t i = 0;
   for (auto _ : state) {
@@ -87,7 +79,7 @@ void BM_BruteForce(benchmark::State& state) {
 }
 
 void BM_Build(benchmark::State& state) {
-  const sk::Mesh& mesh = sphere_with_vertices(static_cast<int>(state.range(0)));
+  const sk::Mesh& mesh = sk::bench::quad_sphere_with_vertices(static_cast<int>(state.range(0)));
   for (auto _ : state) {
     sk::RayCaster caster(mesh.topology, mesh.positions);
     benchmark::DoNotOptimize(caster.num_nodes());
@@ -95,7 +87,7 @@ void BM_Build(benchmark::State& state) {
 }
 
 void BM_Refit(benchmark::State& state) {
-  const sk::Mesh& mesh = sphere_with_vertices(static_cast<int>(state.range(0)));
+  const sk::Mesh& mesh = sk::bench::quad_sphere_with_vertices(static_cast<int>(state.range(0)));
   sk::RayCaster caster(mesh.topology, mesh.positions);
   const sk::Positions moved = 1.01 * mesh.positions;
   for (auto _ : state) {

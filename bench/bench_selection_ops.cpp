@@ -5,23 +5,15 @@
 #include <cmath>
 #include <map>
 
+#include "bench_meshes.h"
 #include "primitives.h"
 #include "selection_ops.h"
 
 namespace {
 
-const sk::Mesh& sphere(int vertices) {
-  static std::map<int, sk::Mesh> cache;
-  auto it = cache.find(vertices);
-  if (it == cache.end()) {
-    const int n = static_cast<int>(std::lround(std::sqrt((vertices - 2) / 6.0)));
-    it = cache.emplace(vertices, sk::make_quad_sphere(n)).first;
-  }
-  return it->second;
-}
 
 void BM_Dab(benchmark::State& state) {
-  const sk::Mesh& mesh = sphere(static_cast<int>(state.range(0)));
+  const sk::Mesh& mesh = sk::bench::quad_sphere_with_vertices(static_cast<int>(state.range(0)));
   sk::VertexWeights weights = sk::VertexWeights::Zero(mesh.positions.rows());
   sk::BrushDab dab;
   dab.centre = Eigen::Vector3d(0.3, 0.4, 1).normalized();
@@ -31,13 +23,13 @@ void BM_Dab(benchmark::State& state) {
 }
 
 void BM_MirrorMap(benchmark::State& state) {
-  const sk::Mesh& mesh = sphere(static_cast<int>(state.range(0)));
+  const sk::Mesh& mesh = sk::bench::quad_sphere_with_vertices(static_cast<int>(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(sk::mirror_map(mesh.positions, 0, 1e-7));
 }
 
 // Naive baseline: nearest mirror image by testing every pair.
 void BM_MirrorMapAllPairs(benchmark::State& state) {
-  const sk::Mesh& mesh = sphere(static_cast<int>(state.range(0)));
+  const sk::Mesh& mesh = sk::bench::quad_sphere_with_vertices(static_cast<int>(state.range(0)));
   const sk::Positions& x = mesh.positions;
   for (auto _ : state) {
     std::vector<int> map(x.rows(), -1);
