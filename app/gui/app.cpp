@@ -120,7 +120,11 @@ App::App(AppOptions options) : options_(std::move(options)) {
     }
     if (!loaded) doc = sample_document(options_.sample);
   }
+  const int start_sculpt = options_.sculpt.empty() ? -1 : doc.find_sculpt(options_.sculpt);
+  if (!options_.sculpt.empty() && start_sculpt < 0)
+    show_error(options_.file + ": has no sculpt named '" + options_.sculpt + "'");
   set_document(std::move(doc), "");
+  if (start_sculpt >= 0) session_->set_active_sculpt(start_sculpt);
   offer_recovery_ = options_.screenshot.empty() && std::filesystem::exists(recovery_path_);
 }
 

@@ -29,6 +29,7 @@ struct AppOptions {
   int width = 1280, height = 800;
   std::string screenshot;       // render, write this PNG, exit
   std::string sample;           // "arm" (default) or "sphere:N" when no file is given
+  std::string sculpt;           // make this sculpt active at start ("" = rest)
   bool print_stats = false;     // frame/solve timing summary on exit
   std::string executable;
 };

@@ -269,7 +269,8 @@ void App::draw_status_bar() {
 }
 
 void App::draw_brush_cursor() {
-  if (!hover_hit_ || ImGui::GetIO().WantCaptureMouse) return;
+  // Screenshots show the model, not wherever the pointer happens to rest.
+  if (!hover_hit_ || ImGui::GetIO().WantCaptureMouse || !options_.screenshot.empty()) return;
   const ImVec2 m = ImGui::GetIO().MousePos;
   ImDrawList* draw = ImGui::GetForegroundDrawList();
   const ImU32 colour = ImGui::GetIO().KeyCtrl    ? IM_COL32(120, 170, 255, 220)

@@ -1,4 +1,4 @@
-// sculptkit [FILE] [--window WxH] [--screenshot OUT.png] [--sample arm|sphere:N] [--stats]
+// sculptkit [FILE] [--window WxH] [--screenshot OUT.png] [--sample arm|sphere:N] [--sculpt NAME] [--stats]
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -14,6 +14,7 @@ constexpr const char* kUsage =
     "  --window WxH   window size in pixels (default 1280x800)\n"
     "  --screenshot   render the first frames, write the window as a PNG and exit\n"
     "  --sample       generated document when no FILE is given (sphere:N = quad sphere, 6N^2+2 vertices)\n"
+    "  --sculpt       make the sculpt NAME active at start (e.g. for --screenshot)\n"
     "  --stats        print frame time and live-solve latency medians on exit\n";
 
 bool parse(int argc, char** argv, sk::gui::AppOptions& o) {
@@ -37,6 +38,10 @@ bool parse(int argc, char** argv, sk::gui::AppOptions& o) {
       const char* v = value();
       if (!v) { std::fprintf(stderr, "sculptkit: error: --sample: missing value\n"); return false; }
       o.sample = v;
+    } else if (a == "--sculpt") {
+      const char* v = value();
+      if (!v) { std::fprintf(stderr, "sculptkit: error: --sculpt: missing name\n"); return false; }
+      o.sculpt = v;
     } else if (a == "--stats") {
       o.print_stats = true;
     } else if (!a.empty() && a[0] == '-') {
