@@ -125,6 +125,8 @@ App::App(AppOptions options) : options_(std::move(options)) {
     show_error(options_.file + ": has no sculpt named '" + options_.sculpt + "'");
   set_document(std::move(doc), "");
   if (start_sculpt >= 0) session_->set_active_sculpt(start_sculpt);
+  if (options_.view == "side") camera_.set_preset(ui::ViewPreset::right);
+  if (options_.view == "top") camera_.set_preset(ui::ViewPreset::top);
   offer_recovery_ = options_.screenshot.empty() && std::filesystem::exists(recovery_path_);
 }
 

@@ -30,6 +30,7 @@ struct AppOptions {
   std::string screenshot;       // render, write this PNG, exit
   std::string sample;           // "arm" (default) or "sphere:N" when no file is given
   std::string sculpt;           // make this sculpt active at start ("" = rest)
+  std::string view;             // start view: "front" (default), "side" or "top"
   bool print_stats = false;     // frame/solve timing summary on exit
   std::string executable;
 };

@@ -1,4 +1,4 @@
-// sculptkit [FILE] [--window WxH] [--screenshot OUT.png] [--sample arm|sphere:N] [--sculpt NAME] [--stats]
+// sculptkit [FILE] [--window WxH] [--screenshot OUT.png] [--sample arm|sphere:N] [--sculpt NAME] [--view V] [--stats]
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -15,6 +15,7 @@ constexpr const char* kUsage =
     "  --screenshot   render the first frames, write the window as a PNG and exit\n"
     "  --sample       generated document when no FILE is given (sphere:N = quad sphere, 6N^2+2 vertices)\n"
     "  --sculpt       make the sculpt NAME active at start (e.g. for --screenshot)\n"
+    "  --view         start from the front, side or top view\n"
     "  --stats        print frame time and live-solve latency medians on exit\n";
 
 bool parse(int argc, char** argv, sk::gui::AppOptions& o) {
@@ -42,6 +43,14 @@ bool parse(int argc, char** argv, sk::gui::AppOptions& o) {
       const char* v = value();
       if (!v) { std::fprintf(stderr, "sculptkit: error: --sculpt: missing name\n"); return false; }
       o.sculpt = v;
+    } else if (a == "--view") {
+      const char* v = value();
+      const std::string view = v ? v : "";
+      if (view != "front" && view != "side" && view != "top") {
+        std::fprintf(stderr, "sculptkit: error: --view: expected front, side or top\n");
+        return false;
+      }
+      o.view = view;
     } else if (a == "--stats") {
       o.print_stats = true;
     } else if (!a.empty() && a[0] == '-') {
