@@ -28,6 +28,12 @@ std::string openblas_config() {
 
 }  // namespace
 
+void set_blas_threads(int threads) {
+  using SetThreadsFn = void (*)(int);
+  auto fn = reinterpret_cast<SetThreadsFn>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+  if (fn) fn(threads);
+}
+
 bool optimized_blas_loaded() {
   const std::string path = dgemm_library_path();
   return path.find("openblas") != std::string::npos || path.find("blis") != std::string::npos ||

@@ -9,6 +9,11 @@ namespace sk {
 // "reference BLAS — …" when the slow Netlib library is loaded.
 std::string loaded_blas_description();
 
+// Sets the number of threads of the loaded OpenBLAS (no-op for other BLAS libraries). Interactive
+// front ends use 1: the region factorizations are small, and OpenBLAS threads that spin while the
+// UI and solver threads hold the cores made a 2k-vertex Bandage factor 10× slower (66 → 670 ms).
+void set_blas_threads(int threads);
+
 // True when an optimised BLAS (OpenBLAS, BLIS, MKL) is mapped into the process.
 bool optimized_blas_loaded();
 

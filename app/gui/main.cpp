@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app.h"
+#include "blas_info.h"
 
 namespace {
 
@@ -72,6 +73,7 @@ int main(int argc, char** argv) {
   sk::gui::AppOptions options;
   options.executable = argc > 0 ? argv[0] : "sculptkit";
   if (!parse(argc, argv, options)) return 2;
+  sk::set_blas_threads(1);  // see blas_info.h: live solves must not fight the UI for the cores
   try {
     sk::gui::App app(options);
     return app.run();
