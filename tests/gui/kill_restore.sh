@@ -35,15 +35,7 @@ export_to() {  # Ctrl+E, type the path into the file browser, Enter
 APP_PID=$!
 wait_for_log "$WORK/log1.txt" "vertices" 30 || fail "app did not start: $(cat "$WORK/log1.txt")"
 settle 2
-xdotool mousemove 960 505
-settle 0.3
-xdotool mousedown 1
-for x in 965 975 985 995 1005 1015 1025 1035 1045; do
-  xdotool mousemove "$x" 518
-  sleep 0.08
-done
-xdotool mouseup 1
-xdotool mousemove 700 300
+paint_elbow_stroke
 settle
 xdotool key b
 wait_for_log "$WORK/log1.txt" "Bandage solved in [0-9.]+ ms" 60 || fail "no Bandage solve: $(cat "$WORK/log1.txt")"

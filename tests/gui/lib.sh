@@ -69,3 +69,17 @@ bright_centroid() {
     awk -v t="$3" -F'[,: ()]+' 'NR > 1 { g = $4 / 255.0; if (g > t) { sx += $1; sy += $2; n++ } }
       END { if (n == 0) print "none"; else printf "%.1f %.1f %d\n", 4 * sx / n, 4 * sy / n, n }'
 }
+
+# Paints one stroke across the inside of the sample arm's elbow (1280x800 window, front view:
+# the elbow is right of centre), then moves the pointer away so the brush circle hides nothing.
+paint_elbow_stroke() {
+  xdotool mousemove 960 505
+  sleep 0.3
+  xdotool mousedown 1
+  for x in 965 975 985 995 1005 1015 1025 1035 1045; do
+    xdotool mousemove "$x" 518
+    sleep 0.08
+  done
+  xdotool mouseup 1
+  xdotool mousemove 700 300
+}

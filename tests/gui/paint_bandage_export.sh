@@ -23,16 +23,7 @@ wait_for_log "$WORK/log.txt" "vertices" 30 || fail "app did not start: $(cat "$W
 settle 2
 shot "$WORK/0_start.png"
 
-# Stroke across the inside of the elbow (sample arm, front view: the elbow is right of centre).
-xdotool mousemove 960 505
-settle 0.3
-xdotool mousedown 1
-for x in 965 975 985 995 1005 1015 1025 1035 1045; do
-  xdotool mousemove "$x" 518
-  sleep 0.08
-done
-xdotool mouseup 1
-xdotool mousemove 700 300  # brush cursor away from the elbow
+paint_elbow_stroke
 settle
 shot "$WORK/1_painted.png"
 ELBOW=140x110+930+460
