@@ -4,29 +4,10 @@
 
 #include "error.h"
 #include "primitives.h"
+#include "test_meshes.h"
 
 namespace sk {
 namespace {
-
-// A planar patch with a triangle pair, a hexagon and quads (z = 0, counter-clockwise from +z).
-Mesh planar_mixed_patch() {
-  const Mesh grid = make_quad_grid(4, 3);
-  const int row = 5;
-  std::vector<std::vector<int>> faces;
-  for (int f = 0; f < grid.topology->num_faces(); ++f) {
-    auto v = grid.topology->face(f);
-    if (f == 0) {
-      faces.push_back({v[0], v[1], v[2]});
-      faces.push_back({v[0], v[2], v[3]});
-    } else if (f == 6) {
-      const int a = v[0];
-      faces.push_back({a, a + 1, a + 2, a + 2 + row, a + 1 + row, a + row});
-    } else if (f != 7) {
-      faces.push_back({v.begin(), v.end()});
-    }
-  }
-  return {std::make_shared<Topology>(grid.topology->num_vertices(), faces), grid.positions};
-}
 
 TEST(Subdivide, CountsAndClosedSurfaceEuler) {
   const Mesh sphere = make_quad_sphere(5);
@@ -43,7 +24,7 @@ TEST(Subdivide, CountsAndClosedSurfaceEuler) {
 }
 
 TEST(Subdivide, MidpointsCentresAndOrientation) {
-  const Mesh patch = planar_mixed_patch();
+  const Mesh patch = test::make_planar_mixed_patch();
   const Topology& t = *patch.topology;
   const Subdivision s = subdivide_polygons(t);
   const Positions x = subdivide_positions(s, patch.positions);

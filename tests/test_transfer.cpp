@@ -14,6 +14,7 @@
 #include "io.h"
 #include "test_support.h"
 #include "primitives.h"
+#include "test_meshes.h"
 #include "procedural_arm.h"
 
 namespace sk {
@@ -274,26 +275,12 @@ TEST(Transfer, TranslationRulePerComponent) {
 
 // ---------- independent normal-equation check ----------
 
-// Mixed polygons: quads, two triangles and a hexagon.
+// Mixed polygons (quads, two triangles and a hexagon), bumped out of the plane and jittered.
 Mesh mixed_patch() {
-  const Mesh grid = make_quad_grid(4, 3);
-  const int row = 5;
-  std::vector<std::vector<int>> faces;
-  for (int f = 0; f < grid.topology->num_faces(); ++f) {
-    auto v = grid.topology->face(f);
-    if (f == 0) {
-      faces.push_back({v[0], v[1], v[2]});
-      faces.push_back({v[0], v[2], v[3]});
-    } else if (f == 6) {  // merge quads 6 and 7 into a hexagon
-      const int a = v[0];
-      faces.push_back({a, a + 1, a + 2, a + 2 + row, a + 1 + row, a + row});
-    } else if (f != 7) {
-      faces.push_back({v.begin(), v.end()});
-    }
-  }
-  Positions x = grid.positions;
+  const Mesh patch = test::make_planar_mixed_patch();
+  Positions x = patch.positions;
   for (int i = 0; i < x.rows(); ++i) x(i, 2) = 0.3 * std::sin(x(i, 0)) * std::cos(0.7 * x(i, 1));
-  return {std::make_shared<Topology>(grid.topology->num_vertices(), faces), jitter(x, 0.05, 4)};
+  return {patch.topology, jitter(x, 0.05, 4)};
 }
 
 Eigen::Matrix3d kabsch(const Eigen::Matrix3d& H) {
