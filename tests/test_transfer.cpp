@@ -137,19 +137,23 @@ TEST(Transfer, SelfTransferIsExactOnTriangles) {
   }
 }
 
+// Face f's edge vectors plus the √area·n column, computed independently of core/transfer.
+Eigen::Matrix3Xd augmented_edges(const Topology& topo, const Positions& p, int f) {
+  const int n = topo.face_size(f);
+  Eigen::Matrix3Xd a(3, n + 1);
+  a.leftCols(n) = face_edge_vectors(topo, p, f);
+  const Eigen::Vector3d area = face_vector_area(topo, p, f);
+  a.col(n) = area / std::sqrt(area.norm());
+  return a;
+}
+
 // Σ_f ‖dX_f − F̄_f dX̄_f‖² of a candidate X, with F̄ fitted independently (QR least squares).
 double fit_energy(const Topology& topo, const Positions& rest, const Positions& sculpt,
                   const Positions& x) {
   double energy = 0;
   for (int f = 0; f < topo.num_faces(); ++f) {
     const int n = topo.face_size(f);
-    auto augmented = [&](const Positions& p) {
-      Eigen::Matrix3Xd a(3, n + 1);
-      a.leftCols(n) = face_edge_vectors(topo, p, f);
-      const Eigen::Vector3d area = face_vector_area(topo, p, f);
-      a.col(n) = area / std::sqrt(area.norm());
-      return a;
-    };
+    auto augmented = [&](const Positions& p) { return augmented_edges(topo, p, f); };
     const Eigen::Matrix3Xd a = augmented(rest), b = augmented(sculpt);
     const Eigen::Matrix3d F = a.transpose().colPivHouseholderQr().solve(b.transpose()).transpose();
     energy += (face_edge_vectors(topo, x, f) - F * a.leftCols(n)).squaredNorm();
@@ -301,13 +305,7 @@ Eigen::MatrixXd dense_displacements(const Topology& topo, const Positions& sourc
   int r = 0;
   for (int f = 0; f < topo.num_faces(); ++f) {
     const int n = topo.face_size(f);
-    auto augmented = [&](const Positions& p) {
-      Eigen::Matrix3Xd a(3, n + 1);
-      a.leftCols(n) = face_edge_vectors(topo, p, f);
-      const Eigen::Vector3d area = face_vector_area(topo, p, f);
-      a.col(n) = area / std::sqrt(area.norm());
-      return a;
-    };
+    auto augmented = [&](const Positions& p) { return augmented_edges(topo, p, f); };
     const Eigen::Matrix3Xd src = augmented(source_rest), pose = augmented(sculpt),
                            tgt = augmented(target_rest);
     const Eigen::Matrix3d Fbar =
