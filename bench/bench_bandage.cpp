@@ -3,7 +3,9 @@
 //   naive     — libigl-style: extract A_FF and −A_FC X_C, Eigen SimplicialLDLT analyze + factor,
 //               solve the 3 columns (refactor on every dab);
 //   sculptkit — BandageSolver (cached region factor, CHOLMOD rowadd/rowdel, refactor when needed),
-// plus Bandage/SolveOnly/<k> (same free set, new positions). Every dab is timed on its own
+// plus Bandage/SolveOnly/<k> (same free set, new positions), which also measures its memory floor:
+// streaming the factor's stored entries (value + row index) twice, as one back-substitution must.
+// Every dab is timed on its own
 // (manual time); counters p50_ms / p95_ms are per-dab medians and 95th percentiles, refactors is
 // how many dabs of the run refactored.
 #include <benchmark/benchmark.h>
@@ -173,6 +175,27 @@ void BM_DabSculptkit(benchmark::State& state, int k) {
   state.counters["solve_p50_ms"] = percentile(solve_ms, 0.5);    // RHS + back-substitution
 }
 
+// Median time of two passes over `entries` doubles and row indices, with independent accumulators
+// so the loop is bound by memory, not by the latency of one floating-point add chain.
+double stream_floor_ms(long entries) {
+  const std::vector<double> values(static_cast<size_t>(entries), 1.0);
+  const std::vector<int> rows(static_cast<size_t>(entries), 1);
+  std::vector<double> times;
+  for (int run = 0; run < 11; ++run) {
+    const auto start = Clock::now();
+    for (int pass = 0; pass < 2; ++pass) {
+      double sum[4] = {0, 0, 0, 0};
+      size_t e = 0;
+      for (; e + 4 <= values.size(); e += 4)
+        for (size_t lane = 0; lane < 4; ++lane) sum[lane] += values[e + lane] * rows[e + lane];
+      for (; e < values.size(); ++e) sum[0] += values[e];
+      benchmark::DoNotOptimize(sum);
+    }
+    times.push_back(1e3 * seconds_since(start));
+  }
+  return percentile(times, 0.5);
+}
+
 void BM_SolveOnly(benchmark::State& state, int k) {
   Scene& s = scene();
   const sk::VertexWeights selection = disk(s, k);
@@ -182,15 +205,21 @@ void BM_SolveOnly(benchmark::State& state, int k) {
   sk::Positions out;
   int refactors = 0;
   bool flip = false;
+  long factor_entries = 0;
   for (auto _ : state) {
     sk::BandageStats stats;
     times.start();
     s.solver->solve(flip ? other : s.current, selection, out, &stats);
     times.stop(state);
     refactors += stats.update != sk::DirichletUpdate::solve_only;
+    factor_entries = stats.factor_entries;
     flip = !flip;
   }
   report(state, times, refactors);
+  const double floor_ms = stream_floor_ms(factor_entries);
+  state.counters["factor_M"] = 1e-6 * static_cast<double>(factor_entries);
+  state.counters["floor_ms"] = floor_ms;
+  state.counters["x_floor"] = percentile(times.wall_ms, 0.5) / floor_ms;
 }
 
 // Dabs per run: enough for stable medians, few enough that the disk stays near k and the naive

@@ -25,12 +25,22 @@ namespace sk {
 struct BandageOptions {
   int power = 2;  // 1 membrane, 2 thin plate (default), 3 minimal variation
   LaplacianKind laplacian = LaplacianKind::polygon;
+  // Keep volume: the smooth fill shrinks tubes (an elbow loses volume; measured in
+  // tests/test_bandage.cpp). When on, the energy is minimised subject to every touched closed
+  // component having its REST volume: the fill is moved along its smoothest volume-changing
+  // displacement A_FF⁻¹ ∇V_F (C^(k−1) at the border like the fill; one extra back-substitution
+  // per step, re-evaluated until it settles) by the amplitude that gives the exact volume.
+  // Open components are left as filled, with a message.
+  bool keep_volume = false;
 };
 
 struct BandageStats {
   DirichletUpdate update = DirichletUpdate::none;  // none = nothing solved (empty selection)
   int free_vertices = 0;
   int added = 0, removed = 0;  // free-set change handled by this call
+  double volume_change = 0;    // keep_volume: Σ over touched components of ΔV / rest volume
+  int region_vertices = 0;     // rows of the factored system (free set plus margin)
+  long factor_entries = 0;     // stored entries of its factor (what one back-substitution streams)
   double factor_ms = 0, solve_ms = 0, total_ms = 0;
   std::string message;  // human-readable note (e.g. why nothing was done)
 };
@@ -56,19 +66,27 @@ class BandageSolver {
   void solve(const Positions& current, const VertexWeights& selection, Positions& out,
              BandageStats* stats = nullptr);
 
-  // Cache key: true when this solver was built for exactly this topology, rest and options.
+  // Cache key: true when this solver was built for this topology and rest with the same power
+  // and Laplacian (what the factor depends on); keep_volume is switched with set_keep_volume().
   bool matches(const TopologyPtr& topology, const Positions& rest,
                const BandageOptions& options) const;
+  void set_keep_volume(bool on) { options_.keep_volume = on; }
 
   const BandageOptions& options() const { return options_; }
 
  private:
   void check_components(std::span<const int> free) const;
+  void restore_rest_volume(std::span<const int> free, const VertexWeights& selection,
+                           Positions& result, BandageStats& stats);
+  std::vector<char> closed_touched_components(std::span<const int> free,
+                                              std::string& message) const;
 
   TopologyPtr topology_;
   Positions rest_;
   BandageOptions options_;
   std::vector<int> component_size_;
+  std::vector<double> component_rest_volume_;
+  std::vector<char> component_closed_;
   DirichletSolver solver_;
 };
 

@@ -13,10 +13,14 @@ double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+// Regions from this size on are ordered with METIS: its analysis costs 10–15× AMD's (≈ 150 ms at
+// 20k, paid only on refactors, which run off the UI thread), but the row adds that follow every
+// dab are 1.3–1.8× cheaper (Bandage/Dab, 64 rowadds: 17.2 → 9.1 ms at 10k, 23.7 → 18.6 ms at 20k;
+// no gain at 5k).
+constexpr size_t kMetisRegionSize = 8000;
+
 // Row modifications beyond this many (deletions weigh 1.5×, they cost 1.5× an add) are slower
 // than refactoring: measured break-even ≈ 250 rows at 1k–20k free, ≈ 900 at 100k (notes §3.4).
-constexpr size_t kMetisRegionSize = 50000;
-
 bool change_too_large(int added, int removed, int free_count) {
   return added + 1.5 * removed > 200.0 + free_count / 150.0;
 }
@@ -171,8 +175,21 @@ void DirichletSolver::solve_region(const Positions& current, Positions& out) {
       if (l >= 0 && local_free_[static_cast<size_t>(l)]) rhs.row(l) -= it.value() * x;
     }
   }
-  const Eigen::MatrixXd solution = cholesky_.solve(rhs);
+  back_substitute(rhs, out);
+}
+
+void DirichletSolver::back_substitute(const Eigen::MatrixXd& region_rhs, Positions& out) {
+  const Eigen::MatrixXd solution = cholesky_.solve(region_rhs);
   for (int v : free_) out.row(v) = solution.row(local_[static_cast<size_t>(v)]);
+}
+
+void DirichletSolver::solve_free_rhs(const Positions& rhs, Positions& out) {
+  if (!have_factor_) throw std::logic_error("DirichletSolver::solve_free_rhs before solve()");
+  if (rhs.rows() != A_.rows() || out.rows() != A_.rows())
+    throw std::invalid_argument("DirichletSolver::solve_free_rhs: row count differs from A");
+  Eigen::MatrixXd region_rhs = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(region_.size()), 3);
+  for (int v : free_) region_rhs.row(local_[static_cast<size_t>(v)]) = rhs.row(v);
+  back_substitute(region_rhs, out);
 }
 
 void DirichletSolver::solve(std::span<const int> free, const Positions& current, Positions& out,

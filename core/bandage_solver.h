@@ -8,7 +8,7 @@
 //               modified in place, CHOLMOD rowdel per removed and rowadd per added vertex.
 // - refactor:   first solve, a jump, a large change or growth past the region: a new region
 //               S = F + margin rings of A's graph is factored from scratch (AMD, or METIS for
-//               regions ≥ 50k; supernodal with the system BLAS, then converted to simplicial
+//               regions ≥ 8k; supernodal with the system BLAS, then converted to simplicial
 //               LDLᵀ for later updates).
 // The factor is always of the embedding A_S(F): A_FF on F and the identity on S∖F, stored in
 // the fixed sparsity pattern of A_SS so row modifications never need a new symbolic analysis.
@@ -60,6 +60,11 @@ class DirichletSolver {
   void solve(std::span<const int> free, const Positions& current, Positions& out,
              DirichletStats* stats = nullptr);
 
+  // Back-substitution with a given right-hand side on the free set of the last solve():
+  // rows F of `out` (n×3) become A_FF⁻¹ rhs_F (rows F of `rhs`, n×3, are read). Requires a
+  // successful solve(); costs what a solve-only call costs.
+  void solve_free_rhs(const Positions& rhs, Positions& out);
+
   int size() const { return static_cast<int>(A_.rows()); }
 
  private:
@@ -69,6 +74,7 @@ class DirichletSolver {
   void grow_region(std::span<const int> free);
   Eigen::SparseMatrix<double> embedded_region_matrix() const;
   void solve_region(const Positions& current, Positions& out);
+  void back_substitute(const Eigen::MatrixXd& region_rhs, Positions& out);
 
   Eigen::SparseMatrix<double> A_;
   DirichletOptions options_;

@@ -25,7 +25,7 @@ struct CholeskyOptions {
   // 0.8–2.6 s at 100k–500k (shared/notes/solver-measurements.md §3.7).
   bool amd_only = true;
   // METIS nested dissection instead (overrides amd_only): analysis 10–15× slower, but on
-  // ≥ 50k-row bi-Laplacian regions it makes CHOLMOD row adds ~1.5× cheaper (measured at 100k:
+  // ≥ 8k-row bi-Laplacian regions it makes CHOLMOD row adds 1.3–1.8× cheaper (measured at 100k:
   // 64 rowadds 153 vs 225 ms), which pays off when one analysis serves many row updates.
   bool metis = false;
 };

@@ -1,6 +1,7 @@
 // Tests of core/bandage and core/bandage_solver: exact answers (planes, quadratics), optimality,
 // invariants, the incremental factor cache against fresh factorizations over a replayed stroke,
-// the LBS elbow, and clear errors for bad selections.
+// keep volume (exact rest volume, its optimality condition), the LBS elbow, and clear errors for
+// bad selections.
 #include "bandage.h"
 
 #include <gtest/gtest.h>
@@ -114,7 +115,7 @@ TEST(Bandage, SolutionMinimisesTheEnergyOverTheFreeVertices) {
   const VertexWeights sel = ball_selection(sphere.positions, {1, 0, 0}, 0.8);
   const Positions input = crumple(sphere.positions * 1.3, VertexWeights::Ones(sel.size()), 0.1, 4);
   for (int power : {1, 2, 3}) {
-    const BandageOptions options{power, LaplacianKind::polygon};
+    const BandageOptions options{power, LaplacianKind::polygon, false};
     const Eigen::SparseMatrix<double> A = bandage_energy_matrix(
         build_laplacian(*sphere.topology, sphere.positions, options.laplacian), power);
     const Positions out = bandage(sphere.topology, sphere.positions, input, sel, options);
@@ -159,13 +160,16 @@ TEST(Bandage, RigidMotionOfTheInputMovesTheResultRigidly) {
   const Eigen::Matrix3d R = Eigen::AngleAxisd(1.1, Eigen::Vector3d(0.3, 1, -2).normalized())
                                 .toRotationMatrix();
   const Eigen::RowVector3d t(5, -2, 7);
-  BandageSolver solver(sphere.topology, sphere.positions);
-  const Positions out = solver.solve(input, sel);
-  BandageStats stats;
-  const Positions moved = solver.solve((input * R.transpose()).rowwise() + t, sel, &stats);
-  EXPECT_EQ(stats.update, DirichletUpdate::solve_only);
-  const Positions expected = (out * R.transpose()).rowwise() + t;
-  EXPECT_LE((moved - expected).cwiseAbs().maxCoeff(), 1e-10);
+  for (bool keep_volume : {false, true}) {  // rigid motions keep the volume too
+    BandageSolver solver(sphere.topology, sphere.positions);
+    solver.set_keep_volume(keep_volume);
+    const Positions out = solver.solve(input, sel);
+    BandageStats stats;
+    const Positions moved = solver.solve((input * R.transpose()).rowwise() + t, sel, &stats);
+    EXPECT_EQ(stats.update, DirichletUpdate::solve_only);
+    const Positions expected = (out * R.transpose()).rowwise() + t;
+    EXPECT_LE((moved - expected).cwiseAbs().maxCoeff(), keep_volume ? 1e-8 : 1e-10);
+  }
 }
 
 // A replayed stroke: growing dabs, erasing (shrinking), a jump to a new stroke elsewhere. Every
@@ -383,35 +387,187 @@ int self_intersections(const Topology& t, const Positions& x) {
   return static_cast<int>(intersecting_pairs(t, x).size());
 }
 
-// The LBS elbow bent 90° self-intersects on the inner side. Painting the intersecting region plus
-// two rings and bandaging removes every intersection. Volume: the ‖LX‖² fill of absolute
-// positions contracts a tube (Δ²X ≠ 0 on a cylinder), so it does NOT bring the volume closer to
-// the rest than LBS here (measured: rest 1, LBS 0.987, bandaged 0.975); the test records both and
-// bounds the loss so a regression (e.g. a collapsing fill) fails.
-TEST(Bandage, CollapsedLbsElbowIsFilledWithoutSelfIntersection) {
+// Volume of the solid a closed surface bounds: every point with winding number ≥ 1 counts once
+// (the signed volume counts an interpenetrated region twice). Midpoint rule over a resolution²
+// grid of +z rays; along a ray the winding number steps by −sign(n_z) at every crossing.
+double solid_volume(const Topology& t, const Positions& x, int resolution) {
+  const Eigen::RowVector3d lo = x.colwise().minCoeff(), hi = x.colwise().maxCoeff();
+  const double dx = (hi.x() - lo.x()) / resolution, dy = (hi.y() - lo.y()) / resolution;
+  auto cell = [&](double coordinate, double origin, double size, bool upper) {
+    const double c = (coordinate - origin) / size - 0.5;
+    return std::clamp(static_cast<int>(upper ? std::ceil(c) : std::floor(c)), 0, resolution - 1);
+  };
+  std::vector<std::vector<std::pair<double, int>>> rays(static_cast<size_t>(resolution * resolution));
+  for (const auto& tri : fan_triangles(t)) {
+    const Eigen::RowVector3d a = x.row(tri[0]), b = x.row(tri[1]), c = x.row(tri[2]);
+    const double area2 = (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
+    if (area2 == 0) continue;
+    for (int i = cell(std::min({a.x(), b.x(), c.x()}), lo.x(), dx, false);
+         i <= cell(std::max({a.x(), b.x(), c.x()}), lo.x(), dx, true); ++i)
+      for (int j = cell(std::min({a.y(), b.y(), c.y()}), lo.y(), dy, false);
+           j <= cell(std::max({a.y(), b.y(), c.y()}), lo.y(), dy, true); ++j) {
+        const double px = lo.x() + (i + 0.5) * dx, py = lo.y() + (j + 0.5) * dy;
+        const double wa = ((b.x() - px) * (c.y() - py) - (c.x() - px) * (b.y() - py)) / area2;
+        const double wb = ((c.x() - px) * (a.y() - py) - (a.x() - px) * (c.y() - py)) / area2;
+        if (wa < 0 || wb < 0 || wa + wb > 1) continue;
+        rays[static_cast<size_t>(i * resolution + j)].push_back(
+            {wa * a.z() + wb * b.z() + (1 - wa - wb) * c.z(), area2 > 0 ? -1 : 1});
+      }
+  }
+  double inside_length = 0;
+  for (auto& ray : rays) {
+    std::sort(ray.begin(), ray.end());
+    int winding = 0;
+    for (size_t k = 0; k + 1 < ray.size(); ++k)
+      if ((winding += ray[k].second) >= 1) inside_length += ray[k + 1].first - ray[k].first;
+  }
+  return inside_length * dx * dy;
+}
+
+struct Elbow {
+  Arm arm;
+  Positions posed;
+  double rest_volume;
+};
+
+Elbow lbs_elbow_at_90_degrees() {
   ArmParams params;
   params.rings = 60;
   params.segments = 24;
-  const Arm arm = make_arm(params);
-  const Topology& t = *arm.rest.topology;
-  const Positions posed = pose_arm(arm, 90, 0);
-  VertexWeights sel = intersecting_vertices(t, posed);
-  ASSERT_GT(sel.sum(), 10) << "the LBS pose should self-intersect at the elbow";
-  for (int ring = 0; ring < 2; ++ring) grow_selection(sel, t);
-  const Positions fixed = bandage(arm.rest.topology, arm.rest.positions, posed, sel, {});
-  const double rest_volume = enclosed_volume(t, arm.rest.positions);
-  const double posed_volume = enclosed_volume(t, posed);
-  const double fixed_volume = enclosed_volume(t, fixed);
-  const int posed_hits = self_intersections(t, posed);
+  Elbow e{make_arm(params), {}, 0};
+  e.posed = pose_arm(e.arm, 90, 0);
+  e.rest_volume = enclosed_volume(*e.arm.rest.topology, e.arm.rest.positions);
+  return e;
+}
+
+// What a rigger paints: the triangles that take part in a self-intersection, grown by `rings`.
+VertexWeights painted_collapse(const Elbow& e, int rings) {
+  const Topology& t = *e.arm.rest.topology;
+  VertexWeights sel = intersecting_vertices(t, e.posed);
+  for (int ring = 0; ring < rings; ++ring) grow_selection(sel, t);
+  return sel;
+}
+
+TEST(Bandage, SolidVolumeAgreesWithTheSignedVolumeWithoutInterpenetration) {
+  const Elbow e = lbs_elbow_at_90_degrees();
+  const Topology& t = *e.arm.rest.topology;
+  EXPECT_NEAR(solid_volume(t, e.arm.rest.positions, 300), e.rest_volume, 1e-3 * e.rest_volume);
+  // The LBS fold interpenetrates: the signed volume counts the overlap twice.
+  EXPECT_LT(solid_volume(t, e.posed, 300), enclosed_volume(t, e.posed) - 1e-3 * e.rest_volume);
+}
+
+// The LBS elbow bent 90° self-intersects on the inner side. Painting the intersecting region plus
+// two rings and bandaging removes every intersection. Volume: the plain ‖LX‖² fill of absolute
+// positions contracts a tube (Δ²X ≠ 0 on a cylinder), so it does NOT bring the volume closer to
+// the rest (measured, of rest: LBS 0.987 signed / 0.985 solid, bandaged 0.975); keep volume
+// (next test) does. This test records both and bounds the loss so a collapsing fill fails.
+TEST(Bandage, CollapsedLbsElbowIsFilledWithoutSelfIntersection) {
+  const Elbow e = lbs_elbow_at_90_degrees();
+  const Topology& t = *e.arm.rest.topology;
+  const VertexWeights sel = painted_collapse(e, 2);
+  ASSERT_GT(intersecting_vertices(t, e.posed).sum(), 10) << "LBS should self-intersect there";
+  const Positions fixed = bandage(e.arm.rest.topology, e.arm.rest.positions, e.posed, sel, {});
+  const double posed_ratio = enclosed_volume(t, e.posed) / e.rest_volume;
+  const double fixed_ratio = enclosed_volume(t, fixed) / e.rest_volume;
+  const int posed_hits = self_intersections(t, e.posed);
   const int fixed_hits = self_intersections(t, fixed);
-  std::cout << "elbow 90°: volume / rest: LBS " << posed_volume / rest_volume << ", bandaged "
-            << fixed_volume / rest_volume << "; self-intersecting triangle pairs: LBS "
-            << posed_hits << ", bandaged " << fixed_hits << '\n';
-  RecordProperty("lbs_volume_ratio", std::to_string(posed_volume / rest_volume));
-  RecordProperty("bandaged_volume_ratio", std::to_string(fixed_volume / rest_volume));
+  std::cout << "elbow 90°: volume / rest: LBS " << posed_ratio << " (solid "
+            << solid_volume(t, e.posed, 300) / e.rest_volume << "), bandaged " << fixed_ratio
+            << "; self-intersecting triangle pairs: LBS " << posed_hits << ", bandaged "
+            << fixed_hits << '\n';
+  RecordProperty("lbs_volume_ratio", std::to_string(posed_ratio));
+  RecordProperty("bandaged_volume_ratio", std::to_string(fixed_ratio));
   EXPECT_GT(posed_hits, 0);
   EXPECT_EQ(fixed_hits, 0);
-  EXPECT_GT(fixed_volume / rest_volume, 0.96);
+  EXPECT_GT(fixed_ratio, 0.96);
+}
+
+// The elbow requirement: no self-intersection and a volume closer to the rest than the
+// LBS input, measured both ways (signed, and solid so the input's overlap is not double-counted).
+// Painted: the collapse plus 4 rings (with 2 rings the restored volume bulges into the forearm).
+TEST(Bandage, KeepVolumeBandagesTheElbowCloserToTheRestVolume) {
+  const Elbow e = lbs_elbow_at_90_degrees();
+  const Topology& t = *e.arm.rest.topology;
+  BandageOptions options;
+  options.keep_volume = true;
+  BandageStats stats;
+  const Positions fixed = bandage(e.arm.rest.topology, e.arm.rest.positions, e.posed,
+                                  painted_collapse(e, 4), options, &stats);
+  EXPECT_TRUE(stats.message.empty()) << stats.message;
+  const double posed_signed = enclosed_volume(t, e.posed), posed_solid = solid_volume(t, e.posed, 300);
+  const double fixed_signed = enclosed_volume(t, fixed), fixed_solid = solid_volume(t, fixed, 300);
+  std::cout << "elbow 90°, keep volume: volume / rest: LBS " << posed_signed / e.rest_volume
+            << " signed, " << posed_solid / e.rest_volume << " solid; bandaged "
+            << fixed_signed / e.rest_volume << " signed, " << fixed_solid / e.rest_volume
+            << " solid; self-intersecting pairs " << self_intersections(t, fixed) << '\n';
+  EXPECT_EQ(self_intersections(t, fixed), 0);
+  EXPECT_NEAR(fixed_signed, e.rest_volume, 1e-10 * e.rest_volume);
+  EXPECT_LT(std::abs(fixed_signed - e.rest_volume), std::abs(posed_signed - e.rest_volume));
+  EXPECT_LT(std::abs(fixed_solid - e.rest_volume), std::abs(posed_solid - e.rest_volume));
+  EXPECT_GT(stats.volume_change, 0.02);  // the plain fill had lost about 3.4%
+}
+
+// Keep volume on a sphere whose cap was pushed in: the rest volume comes back exactly, only the
+// painted vertices move, and the result satisfies the constrained optimality condition
+// (A X)_F = λ ∇V_F — the energy gradient is parallel to the volume gradient on the free set.
+TEST(Bandage, KeepVolumeRestoresTheRestVolumeAtTheConstrainedOptimum) {
+  const Mesh sphere = make_quad_sphere(10);
+  const Topology& t = *sphere.topology;
+  const VertexWeights sel = ball_selection(sphere.positions, {0, 0, 1}, 0.9);
+  Positions dented = sphere.positions;
+  for (int v = 0; v < dented.rows(); ++v)
+    if (sel(v) > 0) dented(v, 2) -= 0.3 * (1 - (dented.row(v) - Eigen::RowVector3d(0, 0, 1)).norm() / 0.9);
+  BandageOptions options;
+  options.keep_volume = true;
+  const Positions out = bandage(sphere.topology, sphere.positions, dented, sel, options);
+  const double rest_volume = enclosed_volume(t, sphere.positions);
+  EXPECT_NEAR(enclosed_volume(t, out), rest_volume, 1e-12 * rest_volume);
+  for (int v = 0; v < out.rows(); ++v) {
+    if (sel(v) == 0) {
+      EXPECT_EQ(std::memcmp(out.row(v).data(), dented.row(v).data(), 24), 0);
+    }
+  }
+
+  const Eigen::SparseMatrix<double> A = bandage_energy_matrix(
+      build_laplacian(t, normalize_to_unit_diagonal(sphere.positions).positions,
+                      LaplacianKind::polygon), 2);
+  const Eigen::MatrixXd energy_gradient = A * Eigen::MatrixXd(out);
+  Eigen::MatrixXd volume_gradient = Eigen::MatrixXd::Zero(out.rows(), 3);
+  for (const auto& tri : fan_triangles(t)) {
+    const Eigen::RowVector3d a = out.row(tri[0]), b = out.row(tri[1]), c = out.row(tri[2]);
+    volume_gradient.row(tri[0]) += b.cross(c) / 6;
+    volume_gradient.row(tri[1]) += c.cross(a) / 6;
+    volume_gradient.row(tri[2]) += a.cross(b) / 6;
+  }
+  double gg = 0, eg = 0;
+  for (int v = 0; v < out.rows(); ++v)
+    if (sel(v) > 0) {
+      gg += volume_gradient.row(v).squaredNorm();
+      eg += energy_gradient.row(v).dot(volume_gradient.row(v));
+    }
+  const double lambda = eg / gg;
+  double residual = 0, scale = 0;
+  for (int v = 0; v < out.rows(); ++v)
+    if (sel(v) > 0) {
+      residual = std::max(residual, (energy_gradient.row(v) - lambda * volume_gradient.row(v)).norm());
+      scale = std::max(scale, energy_gradient.row(v).norm());
+    }
+  EXPECT_GT(scale, 0);
+  EXPECT_LE(residual, 1e-6 * scale);
+}
+
+TEST(Bandage, KeepVolumeOnAnOpenMeshSaysSoAndKeepsThePlainFill) {
+  const int n = 12;
+  const Mesh grid = make_quad_grid(n, n, 0.5);
+  const VertexWeights sel = patch_selection(n, 4, 8);
+  const Positions input = crumple(grid.positions, sel, 0.2, 9);
+  BandageOptions options;
+  const Positions plain = bandage(grid.topology, grid.positions, input, sel, options);
+  options.keep_volume = true;
+  BandageStats stats;
+  const Positions kept = bandage(grid.topology, grid.positions, input, sel, options, &stats);
+  EXPECT_NE(stats.message.find("open"), std::string::npos) << stats.message;
+  EXPECT_EQ(kept, plain);
 }
 
 }  // namespace

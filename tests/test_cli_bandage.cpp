@@ -90,6 +90,28 @@ TEST(CliBandage, FixesOneSculptOfAGltfAndKeepsEverythingElse) {
   EXPECT_GT(changed, 10);
 }
 
+TEST(CliBandage, KeepVolumeGivesTheSculptItsRestVolumeBack) {
+  const std::string dir = test::make_temp_dir("cli-bandage-volume");
+  ASSERT_EQ(test::run_cli("make-sample --out-dir " + dir + " --rings 40 --segments 16").exit_code,
+            0);
+  const std::string in = dir + "/sample_arm.glb";
+  const std::string select = " --sculpt elbow_bend_90 --select sphere:30,0,0,7";
+  ASSERT_EQ(test::run_cli("bandage --mesh " + in + " -o " + dir + "/plain.glb" + select).exit_code, 0);
+  const auto r = test::run_cli("bandage --mesh " + in + " -o " + dir + "/kept.glb" + select +
+                               " --keep-volume");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("keep volume: added back"), std::string::npos) << r.out;
+  auto sculpt_volume = [](const Document& doc) {
+    for (const auto& sculpt : doc.sculpts)
+      if (sculpt.name == "elbow_bend_90") return enclosed_volume(*doc.topology, sculpt.positions);
+    return 0.0;
+  };
+  const Document plain = load_document(dir + "/plain.glb"), kept = load_document(dir + "/kept.glb");
+  const double rest_volume = enclosed_volume(*kept.topology, kept.rest);
+  EXPECT_LT(sculpt_volume(plain), (1 - 1e-3) * rest_volume);
+  EXPECT_NEAR(sculpt_volume(kept), rest_volume, 1e-6 * rest_volume);  // float32 positions in glTF
+}
+
 TEST(CliBandage, EmptySelectionIsANoOpWithAMessage) {
   const std::string dir = test::make_temp_dir("cli-bandage-empty");
   Positions input;

@@ -50,6 +50,28 @@ TEST(UiLiveTool, BandagePreviewMovesOnlySelectedVertices) {
   EXPECT_EQ(tool.kind(), sk::ui::ToolKind::none);
 }
 
+// Keep volume switches on the cached solver (no rebuild needed, it does not change the factor).
+TEST(UiLiveTool, KeepVolumeTogglesOnTheCachedBandageSolver) {
+  Fixture f;
+  sk::ui::LiveTool tool;
+  tool.set_document(f.sphere.topology, f.sphere.positions);
+  const sk::Topology& t = *f.sphere.topology;
+  const double rest_volume = sk::enclosed_volume(t, f.sphere.positions);
+  for (bool keep_volume : {false, true, false}) {
+    sk::ui::ToolSettings settings;
+    settings.bandage.keep_volume = keep_volume;
+    tool.request(sk::ui::ToolKind::bandage, f.dented, f.selection, settings);
+    tool.wait();
+    ASSERT_TRUE(tool.poll()) << tool.last_error();
+    const double volume = sk::enclosed_volume(t, *tool.preview());
+    if (keep_volume) {
+      EXPECT_NEAR(volume, rest_volume, 1e-10 * rest_volume);
+    } else {
+      EXPECT_LT(volume, (1 - 1e-3) * rest_volume);
+    }
+  }
+}
+
 TEST(UiLiveTool, RelaxPreviewMovesOnlySelectedVertices) {
   Fixture f;
   sk::ui::LiveTool tool;

@@ -16,7 +16,7 @@ namespace sk::cli {
 const char* const kBandageUsage =
     "usage:\n"
     "  sculptkit-cli bandage --mesh IN -o OUT --select SPEC [--rest REST] [--sculpt NAME]\n"
-    "                        [--power 1|2|3] [--laplacian polygon|uniform]\n"
+    "                        [--power 1|2|3] [--laplacian polygon|uniform] [--keep-volume]\n"
     "\n"
     "Replaces the selected vertices of a shape by the surface minimising the Laplacian energy\n"
     "of the whole mesh, with every unselected vertex fixed (C^(power-1) across the border).\n"
@@ -29,7 +29,9 @@ const char* const kBandageUsage =
     "                    those of the shape being fixed. A selection must leave at least one\n"
     "                    vertex of every connected component unselected.\n"
     "  --power K         1 membrane, 2 thin plate (default), 3 minimal variation\n"
-    "  --laplacian L     polygon (Bunge et al. 2020, default) or uniform (graph Laplacian)\n";
+    "  --laplacian L     polygon (Bunge et al. 2020, default) or uniform (graph Laplacian)\n"
+    "  --keep-volume     then inflate the fill smoothly until every closed part it touches has\n"
+    "                    its rest volume again (the plain fill shrinks limbs)\n";
 
 namespace {
 
@@ -41,6 +43,7 @@ BandageOptions read_options(Args& args) {
   const auto parsed = parse_laplacian_kind(kind);
   if (!parsed) throw UsageError("--laplacian expects polygon or uniform, got '" + kind + "'");
   o.laplacian = *parsed;
+  o.keep_volume = args.flag("--keep-volume");
   return o;
 }
 
@@ -77,6 +80,8 @@ int run_bandage(Args& args) {
   using ms = std::chrono::duration<double, std::milli>;
   std::printf("bandaged %d vertices (power %d, %s Laplacian)\n", stats.free_vertices,
               options.power, laplacian_kind_name(options.laplacian));
+  if (options.keep_volume && stats.volume_change != 0)
+    std::printf("keep volume: added back %.2f%% of the rest volume\n", 100 * stats.volume_change);
   std::printf("time: precompute %.1f ms, factor %.1f ms, solve %.1f ms; wrote %s\n",
               ms(precomputed - start).count(), stats.factor_ms, stats.solve_ms, out_path.c_str());
   return 0;

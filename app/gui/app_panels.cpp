@@ -165,6 +165,8 @@ void App::draw_tool_panel() {
     int lap = static_cast<int>(settings_.bandage.laplacian);
     if (ImGui::Combo("Laplacian", &lap, "polygon (cotan on triangles)\0uniform\0"))
       settings_.bandage.laplacian = static_cast<LaplacianKind>(lap);
+    ImGui::Checkbox("Keep volume", &settings_.bandage.keep_volume);
+    tooltip("Inflate the fill smoothly so the part gets its rest volume back");
     tool_buttons(ui::ToolKind::bandage, "B: fill the painted region with the smooth surface");
   }
   if (ImGui::CollapsingHeader("Relax  (R)", ImGuiTreeNodeFlags_DefaultOpen)) {

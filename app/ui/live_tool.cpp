@@ -46,6 +46,7 @@ void LiveTool::request(ToolKind kind, const Positions& shape, const VertexWeight
     if (kind == ToolKind::bandage) {
       if (!s.bandage || !s.bandage->matches(s.topology, s.rest, settings.bandage))
         s.bandage = std::make_unique<BandageSolver>(s.topology, s.rest, settings.bandage);
+      s.bandage->set_keep_volume(settings.bandage.keep_volume);
       BandageStats stats;
       out = s.bandage->solve(shape, selection, &stats);
       note = stats.message.empty()
