@@ -7,7 +7,8 @@
 // streaming the factor's stored entries (value + row index) twice, as one back-substitution must.
 // Every dab is timed on its own
 // (manual time); counters p50_ms / p95_ms are per-dab medians and 95th percentiles, refactors is
-// how many dabs of the run refactored.
+// how many dabs of the run refactored, and update / solve / other split the median dab into the
+// factor change, the back-substitution and the O(n) rest (selection scan, result copy).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/SparseCholesky>
@@ -157,7 +158,7 @@ void BM_DabSculptkit(benchmark::State& state, int k) {
   s.solver->solve(s.current, selection);  // the stroke so far (a jump: refactor, untimed)
   int grown = k, refactors = 0;
   DabTimes times;
-  std::vector<double> factor_ms, solve_ms;
+  std::vector<double> factor_ms, solve_ms, other_ms;
   sk::Positions out;
   for (auto _ : state) {
     for (int i = grown; i < grown + 64; ++i) selection(s.bfs_order[static_cast<size_t>(i)]) = 1.0;
@@ -169,10 +170,12 @@ void BM_DabSculptkit(benchmark::State& state, int k) {
     refactors += stats.update == sk::DirichletUpdate::refactor;
     factor_ms.push_back(stats.factor_ms);
     solve_ms.push_back(stats.solve_ms);
+    other_ms.push_back(stats.total_ms - stats.factor_ms - stats.solve_ms);
   }
   report(state, times, refactors);
   state.counters["update_p50_ms"] = percentile(factor_ms, 0.5);  // factor change (rowadd/refactor)
   state.counters["solve_p50_ms"] = percentile(solve_ms, 0.5);    // RHS + back-substitution
+  state.counters["other_p50_ms"] = percentile(other_ms, 0.5);
 }
 
 // Median time of two passes over `entries` doubles and row indices, with independent accumulators

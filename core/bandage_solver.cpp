@@ -14,10 +14,10 @@ double ms_since(Clock::time_point start) {
 }
 
 // Regions from this size on are ordered with METIS: its analysis costs 10–15× AMD's (≈ 150 ms at
-// 20k, paid only on refactors, which run off the UI thread), but the row adds that follow every
-// dab are 1.3–1.8× cheaper (Bandage/Dab, 64 rowadds: 17.2 → 9.1 ms at 10k, 23.7 → 18.6 ms at 20k;
-// no gain at 5k).
-constexpr size_t kMetisRegionSize = 8000;
+// 20k, paid only on refactors, which run off the UI thread), but the 64 row adds of every dab get
+// 1.3–1.6× cheaper (Bandage/Dab update_p50, AMD → METIS: 6.2 → 4.8 ms at 5k, 12.9 → 8.0 at 10k,
+// 23.6 → 17.5 at 20k, 118 → 82 at 100k). Below it AMD is as good and its analysis is cheap.
+constexpr size_t kMetisRegionSize = 3000;
 
 // Row modifications beyond this many (deletions weigh 1.5×, they cost 1.5× an add) are slower
 // than refactoring: measured break-even ≈ 250 rows at 1k–20k free, ≈ 900 at 100k (notes §3.4).
@@ -45,33 +45,34 @@ DirichletSolver::DirichletSolver(Eigen::SparseMatrix<double> A, DirichletOptions
   options_.margin_rings = std::max(options_.margin_rings, 1);
 }
 
+// S = F plus margin_rings − 1 rings of A's graph (room to grow by row adds); the outermost ring
+// only couples its fixed values into the right-hand side, so it is not factored: as identity rows
+// in A_SS's pattern it would cost fill, and row adds next to it twice as much (20k: 64 rowadds
+// 49 → 28 ms).
 void DirichletSolver::grow_region(std::span<const int> free) {
+  std::vector<int> grown(free.begin(), free.end());
   for (int v : region_) local_[static_cast<size_t>(v)] = -1;
-  region_.assign(free.begin(), free.end());
-  for (int v : region_) local_[static_cast<size_t>(v)] = 0;
-  size_t frontier_begin = 0;
+  for (int v : grown) local_[static_cast<size_t>(v)] = 0;  // 0 = reached, until numbered below
+  size_t frontier_begin = 0, outer_ring_begin = grown.size();
   for (int ring = 0; ring < options_.margin_rings; ++ring) {
-    const size_t frontier_end = region_.size();
+    const size_t frontier_end = grown.size();
+    outer_ring_begin = frontier_end;
     for (size_t i = frontier_begin; i < frontier_end; ++i)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(A_, region_[i]); it; ++it)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(A_, grown[i]); it; ++it)
         if (local_[static_cast<size_t>(it.row())] < 0) {
           local_[static_cast<size_t>(it.row())] = 0;
-          region_.push_back(static_cast<int>(it.row()));
+          grown.push_back(static_cast<int>(it.row()));
         }
     frontier_begin = frontier_end;
   }
+  coupling_.assign(grown.begin() + static_cast<long>(outer_ring_begin), grown.end());
+  for (int v : coupling_) local_[static_cast<size_t>(v)] = -1;
+  region_.assign(grown.begin(), grown.begin() + static_cast<long>(outer_ring_begin));
   std::sort(region_.begin(), region_.end());
   const int m = static_cast<int>(region_.size());
   for (int l = 0; l < m; ++l) local_[static_cast<size_t>(region_[l])] = l;
   local_free_.assign(static_cast<size_t>(m), 0);
   for (int v : free) local_free_[static_cast<size_t>(local_[static_cast<size_t>(v)])] = 1;
-  local_core_.assign(static_cast<size_t>(m), 1);
-  for (int l = 0; l < m; ++l)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(A_, region_[l]); it; ++it)
-      if (local_[static_cast<size_t>(it.row())] < 0) {
-        local_core_[static_cast<size_t>(l)] = 0;
-        break;
-      }
 }
 
 // A_S(F): A on free×free, identity on the fixed diagonal, explicit zeros elsewhere in the
@@ -135,7 +136,7 @@ bool DirichletSolver::try_update(std::span<const int> free, int& added, int& rem
     return false;
   for (int v : to_add) {
     const int l = local_[static_cast<size_t>(v)];
-    if (l < 0 || !local_core_[static_cast<size_t>(l)]) return false;  // grew past the region
+    if (l < 0) return false;  // grew past the region
   }
   for (int v : to_remove) {
     const int l = local_[static_cast<size_t>(v)];
@@ -162,19 +163,20 @@ bool DirichletSolver::try_update(std::span<const int> free, int& added, int& rem
   return true;
 }
 
-// RHS −A_FC X_C: only fixed region vertices can couple to F (F lies in the region's core), so
-// the loop runs over S∖F — a band around the free set, not the whole free set.
+// RHS −A_FC X_C: the fixed vertices that can couple to F are the region's fixed rows and the
+// outer coupling ring — a band around the free set, not the whole free set.
 void DirichletSolver::solve_region(const Positions& current, Positions& out) {
-  const int m = static_cast<int>(region_.size());
-  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(m, 3);
-  for (int c = 0; c < m; ++c) {
-    if (local_free_[static_cast<size_t>(c)]) continue;
-    const Eigen::RowVector3d x = current.row(region_[c]);
-    for (Eigen::SparseMatrix<double>::InnerIterator it(A_, region_[c]); it; ++it) {
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(region_.size()), 3);
+  auto couple = [&](int fixed) {
+    const Eigen::RowVector3d x = current.row(fixed);
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A_, fixed); it; ++it) {
       const int l = local_[static_cast<size_t>(it.row())];
       if (l >= 0 && local_free_[static_cast<size_t>(l)]) rhs.row(l) -= it.value() * x;
     }
-  }
+  };
+  for (size_t c = 0; c < region_.size(); ++c)
+    if (!local_free_[c]) couple(region_[c]);
+  for (int v : coupling_) couple(v);
   back_substitute(rhs, out);
 }
 

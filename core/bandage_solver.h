@@ -7,8 +7,9 @@
 // - update:     F changed by a few rows inside the cached region: the simplicial LDLᵀ factor is
 //               modified in place, CHOLMOD rowdel per removed and rowadd per added vertex.
 // - refactor:   first solve, a jump, a large change or growth past the region: a new region
-//               S = F + margin rings of A's graph is factored from scratch (AMD, or METIS for
-//               regions ≥ 8k; supernodal with the system BLAS, then converted to simplicial
+//               S = F + (margin − 1) rings of A's graph is factored from scratch (the next
+//               ring only enters the right-hand side), ordered with AMD, or METIS for
+//               regions ≥ 3k; supernodal with the system BLAS, then converted to simplicial
 //               LDLᵀ for later updates).
 // The factor is always of the embedding A_S(F): A_FF on F and the identity on S∖F, stored in
 // the fixed sparsity pattern of A_SS so row modifications never need a new symbolic analysis.
@@ -43,8 +44,9 @@ struct DirichletStats {
 };
 
 struct DirichletOptions {
-  // Rings of A's graph around F in the factored region: 1 ring carries the fixed values coupled
-  // to F, the rest is room to grow by row adds before a refactor is needed.
+  // Rings of A's graph around F: the outermost carries the fixed values coupled to F through the
+  // right-hand side; the inner ones are factored as identity rows, room to grow by row adds
+  // before a refactor is needed.
   int margin_rings = 2;
 };
 
@@ -83,10 +85,10 @@ class DirichletSolver {
   bool have_factor_ = false;
   std::vector<int> free_;         // current F (global, sorted)
   int free_at_refactor_ = 0;      // |F| when the region was built
-  std::vector<int> region_;       // S (global, sorted)
+  std::vector<int> region_;       // S, the factored rows (global, sorted)
+  std::vector<int> coupling_;     // the ring around S: fixed, coupled through the RHS only
   std::vector<int> local_;        // global → index in region_, −1 outside
   std::vector<char> local_free_;  // per region vertex
-  std::vector<char> local_core_;  // per region vertex: all A-neighbours inside the region
 };
 
 }  // namespace sk

@@ -6,7 +6,8 @@
 // a simplicial LDLᵀ factor can also be modified in place: delete_row() turns row/column k into the
 // identity, add_row() puts a row/column of the matrix back (CHOLMOD rowdel/rowadd, Davis & Hager).
 //
-// Threading: one object per thread; no method may be called concurrently on the same object.
+// Threading: one object per thread; no method may be called concurrently on the same object
+// (solve() may use one helper thread internally, joined before it returns).
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -25,8 +26,8 @@ struct CholeskyOptions {
   // 0.8–2.6 s at 100k–500k (shared/notes/solver-measurements.md §3.7).
   bool amd_only = true;
   // METIS nested dissection instead (overrides amd_only): analysis 10–15× slower, but on
-  // ≥ 8k-row bi-Laplacian regions it makes CHOLMOD row adds 1.3–1.8× cheaper (measured at 100k:
-  // 64 rowadds 153 vs 225 ms), which pays off when one analysis serves many row updates.
+  // ≥ 3k-row bi-Laplacian regions it makes CHOLMOD row adds 1.3–1.6× cheaper (bandage_solver.cpp),
+  // which pays off when one analysis serves many row updates.
   bool metis = false;
 };
 
@@ -44,7 +45,8 @@ class SparseCholesky {
   // Returns false (and sets failure()) when A is not positive definite.
   bool factor(const Eigen::SparseMatrix<double>& A);
 
-  // Solve A X = B for all columns of B in one CHOLMOD call. Requires a successful factor().
+  // Solve A X = B for all columns of B (one CHOLMOD call; for simplicial factors from 20k rows on,
+  // two threads, each taking half of the columns). Requires a successful factor().
   Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const;
 
   // Converts the factor to simplicial LDLᵀ (cheap: O(entries)), keeping its pattern, so that

@@ -21,15 +21,28 @@ struct SparseCholesky::Impl {
   void remember_pattern(const Eigen::SparseMatrix<double>& lower);
   Eigen::MatrixXd solve_dense(const Eigen::MatrixXd& B);
 
+  // One solve's CHOLMOD state: its Common (CHOLMOD is thread-safe per Common) and the buffers
+  // cholmod_solve2 reuses across calls.
+  struct SolveLane {
+    SolveLane();
+    ~SolveLane();
+    SolveLane(const SolveLane&) = delete;
+    SolveLane& operator=(const SolveLane&) = delete;
+    // Solves for columns [first, first + count) of B into `solution`; false on CHOLMOD failure.
+    bool solve(const cholmod_factor* L, const Eigen::MatrixXd& B, Eigen::Index first,
+               Eigen::Index count);
+    cholmod_common common{};
+    cholmod_dense* solution = nullptr;
+    cholmod_dense* workspace_y = nullptr;
+    cholmod_dense* workspace_e = nullptr;
+  };
+
   CholeskyOptions options;
   cholmod_common common{};
   cholmod_factor* factor = nullptr;
   std::vector<int> analyzed_outer, analyzed_inner;  // pattern the symbolic analysis belongs to
   std::vector<int> inverse_perm;                    // original index → position in the factor
-  // Workspace reused by cholmod_solve2 across calls.
-  cholmod_dense* solution = nullptr;
-  cholmod_dense* workspace_y = nullptr;
-  cholmod_dense* workspace_e = nullptr;
+  SolveLane lanes[2];  // the second runs on a helper thread for large multi-column solves
   bool factored = false;
 };
 

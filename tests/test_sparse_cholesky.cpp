@@ -43,6 +43,21 @@ TEST(SparseCholesky, SolvesSeveralColumnsLikeDenseLdlt) {
   }
 }
 
+// From 20k rows a simplicial factor solves its columns on two threads: each column must match a
+// one-column solve (one thread), and the residual must be at solver precision.
+TEST(SparseCholesky, LargeSimplicialSolvesMatchOneColumnAtATime) {
+  Eigen::SparseMatrix<double> A = grid_matrix(160, 140, 0.1);  // 22,701 rows
+  SparseCholesky chol(CholeskyOptions{false, true, false});
+  ASSERT_TRUE(chol.factor(A)) << chol.failure();
+  for (int columns : {2, 3, 5}) {
+    const Eigen::MatrixXd B = Eigen::MatrixXd::Random(A.rows(), columns);
+    const Eigen::MatrixXd X = chol.solve(B);
+    for (int c = 0; c < columns; ++c)
+      EXPECT_LE(relative_error(X.col(c), chol.solve(B.col(c))), 1e-14) << c;
+    EXPECT_LE((A * X - B).norm() / B.norm(), 1e-12);
+  }
+}
+
 TEST(SparseCholesky, ReusesAnalysisOnlyForTheSamePattern) {
   Eigen::SparseMatrix<double> A = grid_matrix(6, 6, 0.5);
   SparseCholesky chol;
