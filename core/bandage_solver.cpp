@@ -47,8 +47,8 @@ DirichletSolver::DirichletSolver(Eigen::SparseMatrix<double> A, DirichletOptions
 
 // S = F plus margin_rings − 1 rings of A's graph (room to grow by row adds); the outermost ring
 // only couples its fixed values into the right-hand side, so it is not factored: as identity rows
-// in A_SS's pattern it would cost fill, and row adds next to it twice as much (20k: 64 rowadds
-// 49 → 28 ms).
+// in A_SS's pattern it would cost fill, and row adds next to it about twice as much (20k: factor
+// entries 3.10 → 2.85 M, 64 rowadds 50 → 28 ms).
 void DirichletSolver::grow_region(std::span<const int> free) {
   std::vector<int> grown(free.begin(), free.end());
   for (int v : region_) local_[static_cast<size_t>(v)] = -1;
