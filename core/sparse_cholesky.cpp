@@ -148,7 +148,8 @@ Eigen::MatrixXd SparseCholesky::solve(const Eigen::MatrixXd& B) const {
 // Multi-column solves of large simplicial factors are split over two threads, each streaming the
 // factor for its own columns: a simplicial back-substitution is bound by memory latency, not
 // bandwidth, so the lanes overlap (3 columns, 2 + 1: 5.4 → 4.8 ms at 20k rows, 59.9 → 50.1 ms at
-// 100k). Supernodal solves already run BLAS-3 on every thread BLAS has.
+// 100k). Sharing L is safe: a dense solve (no Bset) only reads it, and each lane has its own
+// Common and buffers. Supernodal solves already run BLAS-3 on every thread BLAS has.
 constexpr Eigen::Index kTwoLaneRows = 20000;
 
 Eigen::MatrixXd SparseCholesky::Impl::solve_dense(const Eigen::MatrixXd& B) {
