@@ -3,9 +3,9 @@
 //   naive     — libigl-style: extract A_FF and −A_FC X_C, Eigen SimplicialLDLT analyze + factor,
 //               solve the 3 columns (refactor on every dab);
 //   sculptkit — BandageSolver (cached region factor, CHOLMOD rowadd/rowdel, refactor when needed),
-// plus Bandage/SolveOnly/<k> (same free set, new positions), which also measures its memory floor:
-// streaming the factor's stored entries (value + row index) twice, as one back-substitution must.
-// Every dab is timed on its own
+// plus Bandage/SolveOnly/<k> (same free set, new positions), which also measures its memory floor
+// (streaming the factor's stored entries, value + row index, twice, as one back-substitution
+// must), and Bandage/KeepVolume/<k> (solve-only with keep volume on). Every dab is timed on its own
 // (manual time); counters p50_ms / p95_ms are per-dab medians and 95th percentiles, refactors is
 // how many dabs of the run refactored, and update / solve / other split the median dab into the
 // factor change, the back-substitution and the O(n) rest (selection scan, result copy).
@@ -225,6 +225,28 @@ void BM_SolveOnly(benchmark::State& state, int k) {
   state.counters["x_floor"] = percentile(times.wall_ms, 0.5) / floor_ms;
 }
 
+// Keep volume on the solve-only path: the same free set each call, so the time is the plain
+// back-substitution plus the volume fit (one more back-substitution per outer step).
+void BM_KeepVolume(benchmark::State& state, int k) {
+  Scene& s = scene();
+  const sk::VertexWeights selection = disk(s, k);
+  s.solver->set_keep_volume(true);
+  s.solver->solve(s.current, selection);
+  DabTimes times;
+  sk::Positions out;
+  int steps = 0;
+  for (auto _ : state) {
+    sk::BandageStats stats;
+    times.start();
+    s.solver->solve(s.current, selection, out, &stats);
+    times.stop(state);
+    steps = stats.volume_steps;
+  }
+  s.solver->set_keep_volume(false);
+  report(state, times, 0);
+  state.counters["volume_steps"] = steps;
+}
+
 // Dabs per run: enough for stable medians, few enough that the disk stays near k and the naive
 // 100k case (seconds per dab) finishes.
 int naive_dabs(int k) { return k >= 100000 ? 2 : k >= 20000 ? 4 : k >= 10000 ? 8 : 16; }
@@ -239,6 +261,9 @@ void register_all() {
         ->Iterations(sculptkit_dabs(k))->UseManualTime()->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("Bandage/SolveOnly/" + std::to_string(k)).c_str(), BM_SolveOnly, k)
         ->Iterations(30)->UseManualTime()->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("Bandage/KeepVolume/" + std::to_string(k)).c_str(),
+                                 BM_KeepVolume, k)
+        ->Iterations(10)->UseManualTime()->Unit(benchmark::kMillisecond);
   }
 }
 

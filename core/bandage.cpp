@@ -149,10 +149,11 @@ struct VolumeFit {
   }
 
   // Newton on the amplitudes of x = filled + λ_c direction until every restored component has
-  // its target volume to 1e-12; false if that fails or needs a move longer than `reach`.
+  // its target volume to 1e-12; false if that fails or needs a move longer than `reach`. Starts
+  // from the previous direction's amplitudes, which the next direction barely changes.
   bool fit_amplitudes(const Positions& direction, const std::vector<double>& target, Positions& x,
                       double reach) {
-    amplitude.assign(restore.size(), 0.0);
+    if (amplitude.size() != restore.size()) amplitude.assign(restore.size(), 0.0);
     volume = filled_volume;
     std::vector<double> touching, slope;
     for (int step = 0; step < 30; ++step) {
@@ -297,22 +298,37 @@ void BandageSolver::restore_rest_volume(std::span<const int> free, const VertexW
   std::vector<double> unused_slopes;
   fit.touching_six_volumes(result, nullptr, fit.filled_touching, unused_slopes);
   const double reach = bounding_box_diagonal(rest_);
+  // Reused n×3 buffers, zero outside the rows this call touches (reset below before returning),
+  // so a call costs O(|F|) there instead of two fresh 4.8 MB pages-faulting allocations at 200k.
+  Positions& gradient = volume_gradient_;
+  Positions& direction = volume_direction_;
+  if (gradient.rows() != result.rows()) gradient = direction = Positions::Zero(result.rows(), 3);
+  const auto clear_buffers = [&] {
+    for (int f : fit.faces)
+      for (int v : t.face(f)) gradient.row(v).setZero();
+    for (int v : free) direction.row(v).setZero();
+  };
   bool settled = false;
   for (int step = 0; step < 8 && !settled; ++step) {
+    ++s.volume_steps;
     const Positions previous = fit.free_rows(result);
-    Positions gradient = Positions::Zero(result.rows(), 3);
+    for (int f : fit.faces)
+      for (int v : t.face(f)) gradient.row(v).setZero();
     for (int f : fit.faces) add_six_volume_gradient(t.face(f), result, gradient);
-    Positions direction = Positions::Zero(result.rows(), 3);
     solver_.solve_free_rhs(gradient, direction);
     for (int v : free) direction.row(v) *= fit.restore[fit.component_of(v)] ? selection(v) : 0.0;
     if (!fit.fit_amplitudes(direction, component_rest_volume_, result, reach)) {
+      clear_buffers();
       fit.put_back(result);
       s.message = "keep volume: the painted region cannot restore the rest volume without moving "
                   "farther than the mesh is wide; paint a larger region. Left as filled";
       return;
     }
-    settled = (fit.free_rows(result) - previous).cwiseAbs().maxCoeff() <= 1e-9 * reach;
+    // The volume is exact after every step; the steps only refine the shape towards the
+    // constrained optimum (they contract by 0.05–0.5 per step), 1e-7 of the mesh size is enough.
+    settled = (fit.free_rows(result) - previous).cwiseAbs().maxCoeff() <= 1e-7 * reach;
   }
+  clear_buffers();
   for (size_t c = 0; c < fit.restore.size(); ++c)
     if (fit.restore[c])
       s.volume_change += (fit.volume[c] - fit.filled_volume[c]) / component_rest_volume_[c];

@@ -39,6 +39,7 @@ struct BandageStats {
   int free_vertices = 0;
   int added = 0, removed = 0;  // free-set change handled by this call
   double volume_change = 0;    // keep_volume: Σ over touched components of ΔV / rest volume
+  int volume_steps = 0;        // keep_volume: outer steps (one back-substitution each)
   int region_vertices = 0;     // rows of the factored system (free set plus margin)
   long factor_entries = 0;     // stored entries of its factor (what one back-substitution streams)
   double factor_ms = 0, solve_ms = 0, total_ms = 0;
@@ -87,6 +88,7 @@ class BandageSolver {
   std::vector<int> component_size_;
   std::vector<double> component_rest_volume_;
   std::vector<char> component_closed_;
+  Positions volume_gradient_, volume_direction_;  // keep-volume scratch, zero between calls
   DirichletSolver solver_;
 };
 
