@@ -20,9 +20,13 @@ double ms_since(Clock::time_point start) {
 constexpr size_t kMetisRegionSize = 3000;
 
 // Row modifications beyond this many (deletions weigh 1.5×, they cost 1.5× an add) are slower
-// than refactoring: measured break-even ≈ 250 rows at 1k–20k free, ≈ 900 at 100k (notes §3.4).
-bool change_too_large(int added, int removed, int free_count) {
-  return added + 1.5 * removed > 200.0 + free_count / 150.0;
+// than refactoring. Measured (one change of 64–1024 rows against a fresh refactor): a row add costs
+// 0.1 / 0.34–0.43 / 1.2–2.3 ms at 5k / 20k / 100k free, a refactor 70–150 / 300–500 /
+// 1650–1950 ms, so the break-even is ≈ 700–1500 / 1000 / 800–1400 rows.
+constexpr double kRowChangeBreakEven = 700;
+
+bool change_too_large(int added, int removed) {
+  return added + 1.5 * removed > kRowChangeBreakEven;
 }
 
 }  // namespace
@@ -130,9 +134,7 @@ bool DirichletSolver::try_update(std::span<const int> free, int& added, int& rem
                       std::back_inserter(to_remove));
   added = static_cast<int>(to_add.size());
   removed = static_cast<int>(to_remove.size());
-  const int n_free = static_cast<int>(free.size());
-  if (change_too_large(added, removed, n_free) ||
-      2 * n_free < free_at_refactor_)
+  if (change_too_large(added, removed) || 2 * static_cast<int>(free.size()) < free_at_refactor_)
     return false;
   for (int v : to_add) {
     const int l = local_[static_cast<size_t>(v)];
