@@ -1,4 +1,6 @@
-# GUI tests: the real window under Xvfb with Mesa's software OpenGL, driven by xdotool.
+# GUI tests: the real window under Xvfb with Mesa's software OpenGL, driven by xdotool. Each has
+# its own display, but they run one at a time: their waits are timed for one software-rendered
+# window on a 2-core machine.
 if(SK_BUILD_GUI)
   find_program(SK_XVFB Xvfb)
   find_program(SK_XDOTOOL xdotool)
@@ -8,14 +10,14 @@ if(SK_BUILD_GUI)
       add_test(NAME gui_${script}
                COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/${script}.sh $<TARGET_FILE:sculptkit>
                        ${CMAKE_CURRENT_BINARY_DIR}/gui_${script})
-      set_tests_properties(gui_${script} PROPERTIES LABELS gui TIMEOUT 180)
+      set_tests_properties(gui_${script} PROPERTIES LABELS gui TIMEOUT 180 RESOURCE_LOCK gui_window)
     endforeach()
     add_test(NAME gui_paint_bandage_export
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/paint_bandage_export.sh
                      $<TARGET_FILE:sculptkit> $<TARGET_FILE:sculptkit-cli>
                      ${CMAKE_CURRENT_BINARY_DIR}/gui_paint_bandage_export)
     set_tests_properties(gui_paint_bandage_export PROPERTIES LABELS gui TIMEOUT 300
-                         FIXTURES_SETUP gui_export)
+                         FIXTURES_SETUP gui_export RESOURCE_LOCK gui_window)
     find_program(SK_BLENDER_GUI blender)
     if(SK_BLENDER_GUI)
       # Blender imports the app's export: shape-key names and displacements.
@@ -29,13 +31,15 @@ if(SK_BUILD_GUI)
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/kill_restore.sh
                      $<TARGET_FILE:sculptkit> $<TARGET_FILE:sculptkit-cli>
                      ${CMAKE_SOURCE_DIR}/assets/sample_arm.glb ${CMAKE_CURRENT_BINARY_DIR}/gui_kill_restore)
-    set_tests_properties(gui_kill_restore PROPERTIES LABELS gui TIMEOUT 300)
+    set_tests_properties(gui_kill_restore PROPERTIES LABELS gui TIMEOUT 300
+                         RESOURCE_LOCK gui_window)
     add_test(NAME gui_transfer_dialog
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/transfer_dialog.sh
                      $<TARGET_FILE:sculptkit> $<TARGET_FILE:sculptkit-cli>
                      ${CMAKE_SOURCE_DIR}/assets/sample_arm.glb ${CMAKE_SOURCE_DIR}/assets/sample_arm_target.glb
                      ${CMAKE_CURRENT_BINARY_DIR}/gui_transfer_dialog)
-    set_tests_properties(gui_transfer_dialog PROPERTIES LABELS gui TIMEOUT 300)
+    set_tests_properties(gui_transfer_dialog PROPERTIES LABELS gui TIMEOUT 300
+                         RESOURCE_LOCK gui_window)
   else()
     message(STATUS "GUI tests disabled: need Xvfb, xdotool and ImageMagick")
   endif()

@@ -2,23 +2,25 @@
 # image measurements with ImageMagick. Every process started here is ended by its own PID.
 set -euo pipefail
 
+# Xvfb picks the display number itself (-displayfd) and reports it once it accepts clients:
+# choosing a free number here and starting Xvfb on it raced with concurrent tests, which then
+# drove each other's windows.
 start_display() {
-  local n
-  for n in $(seq 91 140); do
-    if [ ! -e "/tmp/.X${n}-lock" ] && [ ! -e "/tmp/.X11-unix/X${n}" ]; then
-      Xvfb ":${n}" -screen 0 1280x800x24 -nolisten tcp >/dev/null 2>&1 &
-      XVFB_PID=$!
-      export DISPLAY=":${n}"
-      for _ in $(seq 1 50); do
-        xdpyinfo >/dev/null 2>&1 && return 0
-        xdotool getmouselocation >/dev/null 2>&1 && return 0
-        sleep 0.1
-      done
-      echo "Xvfb :${n} did not start" >&2
-      return 1
+  local number_file
+  number_file=$(mktemp)
+  Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$number_file" >/dev/null 2>&1 &
+  XVFB_PID=$!
+  for _ in $(seq 1 100); do
+    if [ -s "$number_file" ]; then
+      export DISPLAY=":$(tr -d '[:space:]' <"$number_file")"
+      rm -f "$number_file"
+      return 0
     fi
+    kill -0 "$XVFB_PID" 2>/dev/null || break
+    sleep 0.1
   done
-  echo "no free X display number" >&2
+  rm -f "$number_file"
+  echo "Xvfb did not start" >&2
   return 1
 }
 
