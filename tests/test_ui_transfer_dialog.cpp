@@ -91,8 +91,11 @@ TEST(UiTransferDialog, ConnectivityMismatchStaysInChoosingWithMessage) {
   d.target_path = "target.glb";
   EXPECT_FALSE(d.load());
   EXPECT_EQ(d.state(), State::choosing);
-  EXPECT_NE(d.message().find("different connectivity"), std::string::npos) << d.message();
-  EXPECT_NE(d.message().find("source has 12 vertices, the target 15"), std::string::npos) << d.message();
+  // The CLI's wording (core check_same_connectivity): both files and both sizes.
+  EXPECT_NE(d.message().find("source.glb: connectivity differs from target.glb"), std::string::npos)
+      << d.message();
+  EXPECT_NE(d.message().find("12 vertices"), std::string::npos) << d.message();
+  EXPECT_NE(d.message().find("15 vertices"), std::string::npos) << d.message();
 }
 
 TEST(UiTransferDialog, LoadErrorIsShownAndMissingPathsAreRefused) {

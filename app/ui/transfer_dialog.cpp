@@ -6,20 +6,6 @@
 
 namespace sk::ui {
 
-std::string connectivity_message(const Document& source, const Document& target) {
-  const Topology& s = *source.topology;
-  const Topology& t = *target.topology;
-  if (s.same_connectivity(t)) return "";
-  if (s.num_vertices() != t.num_vertices())
-    return "different connectivity: the source has " + std::to_string(s.num_vertices()) +
-           " vertices, the target " + std::to_string(t.num_vertices());
-  if (s.num_faces() != t.num_faces())
-    return "different connectivity: the source has " + std::to_string(s.num_faces()) +
-           " polygons, the target " + std::to_string(t.num_faces());
-  return "different connectivity: polygon " + std::to_string(s.first_differing_face(t)) +
-         " uses other vertices in the source than in the target";
-}
-
 TransferDialog::TransferDialog(SourceLoader load_source, TargetLoader load_target,
                                TransferRunner runner)
     : load_source_(std::move(load_source)),
@@ -52,8 +38,7 @@ bool TransferDialog::load() {
       if (target_path.empty()) throw Error("target", "choose a target file");
       target_ = std::make_shared<Document>(load_target_(target_path));
     }
-    if (std::string m = connectivity_message(*source, *target_); !m.empty())
-      throw Error(source_path + " → " + target_path, m);
+    check_same_connectivity(*source->topology, source_path, *target_->topology, target_path);
     source_ = std::move(source);
   } catch (const std::exception& e) {
     message_ = e.what();

@@ -36,9 +36,6 @@ using SourceLoader =
     std::function<Document(const std::string& path, const std::vector<std::string>& sculpt_objs)>;
 using TargetLoader = std::function<Document(const std::string& path)>;
 
-// "" when the two rest meshes have the same polygons; else a message saying what differs.
-std::string connectivity_message(const Document& source, const Document& target);
-
 class TransferDialog {
  public:
   enum class State { choosing, ready, running, preview, done };
