@@ -191,7 +191,7 @@ double stream_floor_ms(long entries) {
       size_t e = 0;
       for (; e + 4 <= values.size(); e += 4)
         for (size_t lane = 0; lane < 4; ++lane) sum[lane] += values[e + lane] * rows[e + lane];
-      for (; e < values.size(); ++e) sum[0] += values[e];
+      for (; e < values.size(); ++e) sum[0] += values[e] * rows[e];
       benchmark::DoNotOptimize(sum);
     }
     times.push_back(1e3 * seconds_since(start));
