@@ -16,19 +16,18 @@
 #include <chrono>
 #include <ctime>
 #include <memory>
-#include <queue>
 
 #include "bandage.h"
-#include "primitives.h"
+#include "bench_meshes.h"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
 struct Scene {
-  sk::Mesh sphere;
+  const sk::Mesh& sphere = sk::bench::quad_sphere_with_vertices(200936);  // make_quad_sphere(183)
   sk::Positions current;        // the "sculpt" to bandage: a wavy version of the sphere
-  std::vector<int> bfs_order;   // vertices in BFS order from one seed (geodesic disk growth)
+  std::vector<int> bfs_order = sk::bench::breadth_first_order(*sphere.topology, 0);
   Eigen::SparseMatrix<double> A;  // k = 2 polygon energy matrix (for the naive baseline)
   std::unique_ptr<sk::BandageSolver> solver;
 };
@@ -36,26 +35,11 @@ struct Scene {
 Scene& scene() {
   static Scene* s = [] {
     auto* sc = new Scene;
-    sc->sphere = sk::make_quad_sphere(183);
     const sk::Topology& t = *sc->sphere.topology;
     sc->current = sc->sphere.positions;
     for (int v = 0; v < sc->current.rows(); ++v)
       sc->current.row(v) *= 1.0 + 0.05 * std::sin(40 * sc->current(v, 0)) *
                                        std::cos(30 * sc->current(v, 1));
-    std::vector<char> seen(static_cast<size_t>(t.num_vertices()), 0);
-    std::queue<int> queue;
-    queue.push(0);
-    seen[0] = 1;
-    while (!queue.empty()) {
-      const int v = queue.front();
-      queue.pop();
-      sc->bfs_order.push_back(v);
-      for (int w : t.ring(v))
-        if (!seen[static_cast<size_t>(w)]) {
-          seen[static_cast<size_t>(w)] = 1;
-          queue.push(w);
-        }
-    }
     sc->A = sk::bandage_energy_matrix(
         sk::build_laplacian(t, sc->sphere.positions, sk::LaplacianKind::polygon), 2);
     sc->solver = std::make_unique<sk::BandageSolver>(sc->sphere.topology, sc->sphere.positions);

@@ -17,4 +17,17 @@ const Mesh& quad_sphere_with_vertices(int vertices) {
   return it->second;
 }
 
+std::vector<int> breadth_first_order(const Topology& topology, int seed) {
+  std::vector<char> seen(static_cast<size_t>(topology.num_vertices()), 0);
+  std::vector<int> order{seed};
+  seen[static_cast<size_t>(seed)] = 1;
+  for (size_t next = 0; next < order.size(); ++next)
+    for (int w : topology.ring(order[next]))
+      if (!seen[static_cast<size_t>(w)]) {
+        seen[static_cast<size_t>(w)] = 1;
+        order.push_back(w);
+      }
+  return order;
+}
+
 }  // namespace sk::bench

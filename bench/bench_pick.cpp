@@ -5,11 +5,9 @@
 
 #include <cmath>
 #include <limits>
-#include <map>
 #include <random>
 
 #include "bench_meshes.h"
-#include "primitives.h"
 #include "raycast.h"
 
 namespace {

@@ -10,11 +10,10 @@
 #include <array>
 #include <chrono>
 #include <ctime>
-#include <deque>
 #include <random>
 
+#include "bench_meshes.h"
 #include "delta_mush.h"
-#include "primitives.h"
 #include "relax.h"
 
 namespace {
@@ -22,7 +21,8 @@ namespace {
 constexpr int kSweeps = 20;
 
 struct Scene {
-  sk::Mesh rest = sk::make_quad_sphere(183);
+  const sk::Mesh& rest = sk::bench::quad_sphere_with_vertices(200936);  // make_quad_sphere(183)
+  const std::vector<int> bfs_order = sk::bench::breadth_first_order(*rest.topology, 0);
   sk::Positions noisy;
   sk::Relaxer relaxer{rest.topology, rest.positions};
 
@@ -34,17 +34,8 @@ struct Scene {
 
   // Breadth-first disk of k vertices around vertex 0.
   sk::VertexWeights disk(int k) const {
-    const sk::Topology& t = *rest.topology;
-    sk::VertexWeights w = sk::VertexWeights::Zero(t.num_vertices());
-    std::deque<int> queue{0};
-    w[0] = 1;
-    int count = 1;
-    while (!queue.empty() && count < k) {
-      const int v = queue.front();
-      queue.pop_front();
-      for (int j : t.ring(v))
-        if (w[j] == 0 && count < k) w[j] = 1, ++count, queue.push_back(j);
-    }
+    sk::VertexWeights w = sk::VertexWeights::Zero(rest.topology->num_vertices());
+    for (int i = 0; i < k; ++i) w[bfs_order[static_cast<size_t>(i)]] = 1;
     return w;
   }
 };

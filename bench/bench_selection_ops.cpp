@@ -2,11 +2,8 @@
 // map (sorted grid) against the all-pairs search it replaces. n = vertex count.
 #include <benchmark/benchmark.h>
 
-#include <cmath>
-#include <map>
 
 #include "bench_meshes.h"
-#include "primitives.h"
 #include "selection_ops.h"
 
 namespace {

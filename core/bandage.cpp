@@ -49,16 +49,7 @@ std::vector<int> checked_free_vertices(const Positions& current, const VertexWei
   return free;
 }
 
-// 6× the signed volume of a polygon's fan triangles, split as enclosed_volume() splits it.
-double six_volume(std::span<const int> face, const Positions& x) {
-  const Eigen::RowVector3d a = x.row(face[0]);
-  double six = 0;
-  for (size_t k = 1; k + 1 < face.size(); ++k)
-    six += a.dot(Eigen::RowVector3d(x.row(face[k])).cross(Eigen::RowVector3d(x.row(face[k + 1]))));
-  return six;
-}
-
-// Derivative of six_volume() when every vertex v moves along direction.row(v).
+// Derivative of face_six_volume() when every vertex v moves along direction.row(v).
 double six_volume_slope(std::span<const int> face, const Positions& x,
                         const Positions& direction) {
   const Eigen::RowVector3d a = x.row(face[0]), da = direction.row(face[0]);
@@ -88,7 +79,7 @@ std::vector<double> component_volumes(const Topology& t, const Positions& x) {
   for (int f = 0; f < t.num_faces(); ++f) {
     const auto face = t.face(f);
     volume[static_cast<size_t>(t.component()[static_cast<size_t>(face[0])])] +=
-        six_volume(face, x) / 6.0;
+        face_six_volume(face, x) / 6.0;
   }
   return volume;
 }
@@ -106,6 +97,13 @@ std::vector<int> faces_touching(const Topology& t, std::span<const int> free) {
   return faces;
 }
 
+// The rows `free` of x, in that order.
+Positions fit_rows(std::span<const int> free, const Positions& x) {
+  Positions rows(static_cast<Eigen::Index>(free.size()), 3);
+  for (size_t i = 0; i < free.size(); ++i) rows.row(static_cast<Eigen::Index>(i)) = x.row(free[i]);
+  return rows;
+}
+
 // State of one keep-volume fit: the plain fill of the free rows, the touched faces and components,
 // and per component the amplitude along the current direction and the volume it reaches.
 struct VolumeFit {
@@ -119,12 +117,6 @@ struct VolumeFit {
 
   size_t component_of(int v) const {
     return static_cast<size_t>(topology.component()[static_cast<size_t>(v)]);
-  }
-  Positions free_rows(const Positions& x) const {
-    Positions rows(static_cast<Eigen::Index>(free.size()), 3);
-    for (size_t i = 0; i < free.size(); ++i)
-      rows.row(static_cast<Eigen::Index>(i)) = x.row(free[i]);
-    return rows;
   }
   void put_back(Positions& x) const {
     for (size_t i = 0; i < free.size(); ++i)
@@ -143,7 +135,7 @@ struct VolumeFit {
     slopes.assign(restore.size(), 0.0);
     for (int f : faces) {
       const size_t c = component_of(topology.face(f)[0]);
-      six_volumes[c] += six_volume(topology.face(f), x);
+      six_volumes[c] += face_six_volume(topology.face(f), x);
       if (direction) slopes[c] += six_volume_slope(topology.face(f), x, *direction);
     }
   }
@@ -209,6 +201,7 @@ BandageSolver::BandageSolver(TopologyPtr topology, const Positions& rest, Bandag
   component_size_.assign(static_cast<size_t>(topology_->num_components()), 0);
   for (int c : topology_->component()) ++component_size_[static_cast<size_t>(c)];
   component_rest_volume_ = component_volumes(*topology_, rest_);
+  rest_diagonal_ = bounding_box_diagonal(rest_);
   component_closed_.assign(component_size_.size(), 1);
   for (int v = 0; v < topology_->num_vertices(); ++v)
     if (topology_->is_boundary_vertex(v))
@@ -217,8 +210,8 @@ BandageSolver::BandageSolver(TopologyPtr topology, const Positions& rest, Bandag
 
 bool BandageSolver::matches(const TopologyPtr& topology, const Positions& rest,
                             const BandageOptions& options) const {
-  return topology == topology_ && options.power == options_.power &&
-         options.laplacian == options_.laplacian && rest.rows() == rest_.rows() && rest == rest_;
+  return topology == topology_ && same_energy(options) && rest.rows() == rest_.rows() &&
+         rest == rest_;
 }
 
 void BandageSolver::check_components(std::span<const int> free) const {
@@ -291,29 +284,31 @@ void BandageSolver::solve(const Positions& current, const VertexWeights& selecti
 void BandageSolver::restore_rest_volume(std::span<const int> free, const VertexWeights& selection,
                                         Positions& result, BandageStats& s) {
   const Topology& t = *topology_;
-  VolumeFit fit{t, free, faces_touching(t, free), closed_touched_components(free, s.message),
-                Positions(), component_volumes(t, result), {}, {}, {}};
-  if (std::find(fit.restore.begin(), fit.restore.end(), 1) == fit.restore.end()) return;
-  fit.filled = fit.free_rows(result);
+  std::vector<char> restore = closed_touched_components(free, s.message);
+  if (std::find(restore.begin(), restore.end(), 1) == restore.end()) return;
+  VolumeFit fit{t, free, faces_touching(t, free), std::move(restore), fit_rows(free, result),
+                component_volumes(t, result), {}, {}, {}};
   std::vector<double> unused_slopes;
   fit.touching_six_volumes(result, nullptr, fit.filled_touching, unused_slopes);
-  const double reach = bounding_box_diagonal(rest_);
+  const double reach = rest_diagonal_;
   // Reused n×3 buffers, zero outside the rows this call touches (reset below before returning),
   // so a call costs O(|F|) there instead of two fresh 4.8 MB pages-faulting allocations at 200k.
   Positions& gradient = volume_gradient_;
   Positions& direction = volume_direction_;
   if (gradient.rows() != result.rows()) gradient = direction = Positions::Zero(result.rows(), 3);
-  const auto clear_buffers = [&] {
+  const auto clear_gradient = [&] {
     for (int f : fit.faces)
       for (int v : t.face(f)) gradient.row(v).setZero();
+  };
+  const auto clear_buffers = [&] {
+    clear_gradient();
     for (int v : free) direction.row(v).setZero();
   };
   bool settled = false;
   for (int step = 0; step < 8 && !settled; ++step) {
     ++s.volume_steps;
-    const Positions previous = fit.free_rows(result);
-    for (int f : fit.faces)
-      for (int v : t.face(f)) gradient.row(v).setZero();
+    const Positions previous = fit_rows(free, result);
+    clear_gradient();
     for (int f : fit.faces) add_six_volume_gradient(t.face(f), result, gradient);
     solver_.solve_free_rhs(gradient, direction);
     for (int v : free) direction.row(v) *= fit.restore[fit.component_of(v)] ? selection(v) : 0.0;
@@ -326,7 +321,7 @@ void BandageSolver::restore_rest_volume(std::span<const int> free, const VertexW
     }
     // The volume is exact after every step; the steps only refine the shape towards the
     // constrained optimum (they contract by 0.05–0.5 per step), 1e-7 of the mesh size is enough.
-    settled = (fit.free_rows(result) - previous).cwiseAbs().maxCoeff() <= 1e-7 * reach;
+    settled = (fit_rows(free, result) - previous).cwiseAbs().maxCoeff() <= 1e-7 * reach;
   }
   clear_buffers();
   for (size_t c = 0; c < fit.restore.size(); ++c)

@@ -71,6 +71,10 @@ class BandageSolver {
   // and Laplacian (what the factor depends on); keep_volume is switched with set_keep_volume().
   bool matches(const TopologyPtr& topology, const Positions& rest,
                const BandageOptions& options) const;
+  // The options part of that key, for callers that own one solver per topology and rest.
+  bool same_energy(const BandageOptions& options) const {
+    return options.power == options_.power && options.laplacian == options_.laplacian;
+  }
   void set_keep_volume(bool on) { options_.keep_volume = on; }
 
   const BandageOptions& options() const { return options_; }
@@ -88,6 +92,7 @@ class BandageSolver {
   std::vector<int> component_size_;
   std::vector<double> component_rest_volume_;
   std::vector<char> component_closed_;
+  double rest_diagonal_ = 0;  // how far keep volume may move a vertex
   Positions volume_gradient_, volume_direction_;  // keep-volume scratch, zero between calls
   DirichletSolver solver_;
 };

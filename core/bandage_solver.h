@@ -67,8 +67,6 @@ class DirichletSolver {
   // successful solve(); costs what a solve-only call costs.
   void solve_free_rhs(const Positions& rhs, Positions& out);
 
-  int size() const { return static_cast<int>(A_.rows()); }
-
  private:
   void refactor(std::span<const int> free);
   // Row updates for a change inside the region; false if the change must be refactored instead.

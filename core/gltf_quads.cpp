@@ -27,7 +27,7 @@ std::vector<int> merge_pair(const Triangle& t0, const Triangle& t1) {
   return {};
 }
 
-bool convex_and_flat(const std::vector<int>& quad, const Positions& x) {
+bool convex_and_flat(const std::vector<int>& quad, const Eigen::Ref<const Positions>& x) {
   Eigen::Vector3d corner_normals[4];
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int k = 0; k < 4; ++k) {
@@ -69,7 +69,7 @@ std::vector<std::vector<int>> decode_ngon_fans(const std::vector<Triangle>& tria
 }
 
 std::vector<std::vector<int>> pair_consecutive_triangles(const std::vector<Triangle>& triangles,
-                                                         const Positions& positions) {
+                                                         const Eigen::Ref<const Positions>& positions) {
   std::vector<std::vector<int>> faces;
   size_t i = 0;
   while (i < triangles.size()) {

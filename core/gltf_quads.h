@@ -16,8 +16,9 @@ std::vector<std::vector<int>> decode_ngon_fans(const std::vector<Triangle>& tria
 // Without the extension: triangles 2k', 2k'+1 written consecutively become one quad only when they
 // share exactly one edge with opposite orientation and form a convex quad whose two halves bend by
 // less than 40°; the scan then continues after the pair, otherwise the triangle is kept.
+// `positions` may be a Map over a growing vertex buffer: it is read, never copied.
 std::vector<std::vector<int>> pair_consecutive_triangles(const std::vector<Triangle>& triangles,
-                                                         const Positions& positions);
+                                                         const Eigen::Ref<const Positions>& positions);
 
 // Polygons as FB_ngon fans: each face fanned from its first vertex, or from its second when the
 // previous face used the same anchor (the encoding needs distinct consecutive anchors); the

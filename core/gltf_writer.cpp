@@ -1,7 +1,6 @@
 #include "gltf_writer.h"
 
 #include <algorithm>
-#include <cstring>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -106,6 +105,7 @@ std::vector<float> in_layout(const Positions& x, const std::vector<int>& to_docu
 struct ShapeDeltas {
   std::vector<Positions> position;  // per sculpt: sculpt − rest, in float steps of the rest
   std::vector<Positions> normal;    // per sculpt, when normal deltas are asked for
+  Positions rest_normals;           // when normal deltas are asked for
 };
 
 ShapeDeltas shape_deltas(const Document& doc, bool normals) {
@@ -113,11 +113,11 @@ ShapeDeltas shape_deltas(const Document& doc, bool normals) {
   // Deltas between the float shapes the file stands for: a vertex a sculpt leaves alone gets
   // an exact zero (sparse-friendly), and float rest + delta reproduces the float sculpt.
   const Positions rest_f = doc.rest.cast<float>().cast<double>();
-  Positions rest_normals;
-  if (normals) rest_normals = vertex_normals(*doc.topology, doc.rest);
+  if (normals) deltas.rest_normals = vertex_normals(*doc.topology, doc.rest);
   for (const Sculpt& sculpt : doc.sculpts) {
     deltas.position.push_back(sculpt.positions.cast<float>().cast<double>() - rest_f);
-    if (normals) deltas.normal.push_back(vertex_normals(*doc.topology, sculpt.positions) - rest_normals);
+    if (normals)
+      deltas.normal.push_back(vertex_normals(*doc.topology, sculpt.positions) - deltas.rest_normals);
   }
   return deltas;
 }
@@ -164,12 +164,11 @@ tinygltf::Model fresh_scene(const Document& doc, const SaveOptions& options) {
   prim.mode = TINYGLTF_MODE_TRIANGLES;
   prim.attributes["POSITION"] = builder.add_vec3(in_layout(doc.rest, identity, nullptr), "rest", false);
   prim.indices = builder.add_indices(indices);
-  prim.targets = add_targets(builder, doc, shape_deltas(doc, options.normal_deltas), identity,
-                             options.sparse, options.normal_deltas);
-  if (options.normal_deltas) {
-    const Positions normals = vertex_normals(*doc.topology, doc.rest);
-    prim.attributes["NORMAL"] = builder.add_vec3(in_layout(normals, identity, nullptr), "", false);
-  }
+  const ShapeDeltas deltas = shape_deltas(doc, options.normal_deltas);
+  prim.targets = add_targets(builder, doc, deltas, identity, options.sparse, options.normal_deltas);
+  if (options.normal_deltas)
+    prim.attributes["NORMAL"] =
+        builder.add_vec3(in_layout(deltas.rest_normals, identity, nullptr), "", false);
   prim.extensions["FB_ngon_encoding"] = tinygltf::Value(tinygltf::Value::Object());
   model.extensionsUsed.push_back("FB_ngon_encoding");
 

@@ -11,7 +11,6 @@
 #include "io_obj.h"
 
 namespace sk {
-namespace {
 
 std::string lower_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -19,6 +18,8 @@ std::string lower_extension(const std::string& path) {
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
+
+namespace {
 
 FileFormat format_from_extension(const std::string& path) {
   const std::string ext = lower_extension(path);

@@ -7,6 +7,9 @@
 
 namespace sk {
 
+// The extension of `path`, lower-cased, with its dot (".glb"); "" when there is none.
+std::string lower_extension(const std::string& path);
+
 // Inputs: path ending in .obj, .gltf or .glb (case-insensitive). Output: document with welded
 // vertices (glTF), quads recovered where unambiguous, morph targets as named full-position
 // sculpts. Non-fatal problems go to Document::warnings.

@@ -13,6 +13,7 @@
 #include "gltf_accessor.h"
 #include "gltf_quads.h"
 #include "gltf_weld.h"
+#include "io.h"
 
 namespace sk {
 namespace {
@@ -112,11 +113,7 @@ std::string first_line(const std::string& text) {
   return line;
 }
 
-bool model_is_binary(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext == ".glb";
-}
+bool model_is_binary(const std::string& path) { return lower_extension(path) == ".glb"; }
 
 // Deepest bracket nesting of JSON text (outside strings). tinygltf converts JSON to its Value
 // type recursively, so very deep nesting would overflow the stack before any check of ours runs.
@@ -463,7 +460,7 @@ struct Assembly {
       }
       welded.push_back(w);
     }
-    const Positions x = Eigen::Map<const Positions>(rest.data(), static_cast<Eigen::Index>(rest.size() / 3), 3);
+    const Eigen::Map<const Positions> x(rest.data(), static_cast<Eigen::Index>(rest.size() / 3), 3);
     auto polygons = prim.ngon ? decode_ngon_fans(welded) : pair_consecutive_triangles(welded, x);
     if (document_layout) undo_fan_rotations(mesh, polygons);
     faces.insert(faces.end(), std::make_move_iterator(polygons.begin()), std::make_move_iterator(polygons.end()));

@@ -96,7 +96,7 @@ struct PendingFace {
 
 }  // namespace
 
-Document parse_obj(const std::string& bytes, const std::string& path) {
+Document parse_obj(std::string bytes, const std::string& path) {
   check_encoding(bytes, path);
   auto source = std::make_shared<ObjSource>();
   std::vector<double> coords;
@@ -116,7 +116,7 @@ Document parse_obj(const std::string& bytes, const std::string& path) {
       continue;
     }
     if (text.size() < 2 || !is_space(text[1])) {
-      if (text == "v" || text == "v\r") throw Error(path, at_line(line) + "vertex needs x y z coordinates");
+      if (text == "v") throw Error(path, at_line(line) + "vertex needs x y z coordinates");
       if (text.size() == 1 && text[0] == 'f') {  // bare "f"
         ++skipped_faces;
         if (!first_skipped_line) first_skipped_line = line;
@@ -173,7 +173,7 @@ Document parse_obj(const std::string& bytes, const std::string& path) {
     face_lists.push_back(std::move(list));
   }
 
-  source->bytes = bytes;
+  source->bytes = std::move(bytes);
   source->parsed = Eigen::Map<const Positions>(coords.data(), num_vertices, 3);
   doc.path = path;
   doc.format = FileFormat::obj;

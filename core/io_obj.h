@@ -21,7 +21,7 @@ struct ObjSource {
 // Inputs: OBJ text and the name used in messages (and to resolve mtllib). Output: document with
 // format obj, the file's faces and vertex order, `obj` set. Throws sk::Error(path, "line N: ...")
 // on malformed input; non-fatal problems go to Document::warnings.
-Document parse_obj(const std::string& bytes, const std::string& path);
+Document parse_obj(std::string bytes, const std::string& path);
 
 // Reads the file at `path` and parses it.
 Document load_obj(const std::string& path);

@@ -243,15 +243,17 @@ Positions vertex_normals(const Topology& topology, const Positions& x) {
   return normals;
 }
 
+double face_six_volume(std::span<const int> face, const Positions& x) {
+  const Eigen::RowVector3d a = x.row(face[0]);
+  double six = 0;
+  for (size_t k = 1; k + 1 < face.size(); ++k)
+    six += a.dot(Eigen::RowVector3d(x.row(face[k])).cross(Eigen::RowVector3d(x.row(face[k + 1]))));
+  return six;
+}
+
 double enclosed_volume(const Topology& topology, const Positions& x) {
   double six_volume = 0;
-  for (int f = 0; f < topology.num_faces(); ++f) {
-    auto fv = topology.face(f);
-    const Eigen::Vector3d a = x.row(fv[0]).transpose();
-    for (size_t k = 1; k + 1 < fv.size(); ++k)
-      six_volume += a.dot(Eigen::Vector3d(x.row(fv[k]).transpose()).cross(
-          Eigen::Vector3d(x.row(fv[k + 1]).transpose())));
-  }
+  for (int f = 0; f < topology.num_faces(); ++f) six_volume += face_six_volume(topology.face(f), x);
   return six_volume / 6.0;
 }
 

@@ -72,9 +72,6 @@ class Topology {
   const std::vector<int>& non_manifold_faces() const { return non_manifold_faces_; }
   int num_isolated_vertices() const;
 
-  // Half-edge structure for algorithms that want it. Vertex i is OpenMesh vertex handle i.
-  const OpenMesh::PolyConnectivity& halfedges() const { return he_; }
-
   // True when both have the same vertex count and identical face lists.
   bool same_connectivity(const Topology& other) const;
   // Index of the first face that differs (or -1; num_faces() of the smaller if counts differ).
@@ -126,6 +123,8 @@ Positions vertex_normals(const Topology& topology, const Positions& x);
 // Signed volume enclosed by a closed, consistently oriented mesh (positive for outward faces),
 // polygons fan-triangulated from their first vertex.
 double enclosed_volume(const Topology& topology, const Positions& x);
+// 6 × one polygon's contribution to enclosed_volume() (its fan triangles against the origin).
+double face_six_volume(std::span<const int> face, const Positions& x);
 
 // Length of the bounding-box diagonal of the positions (0 for empty input).
 double bounding_box_diagonal(const Positions& x);

@@ -1,7 +1,6 @@
 #include "recovery.h"
 
 #include <bit>
-#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <new>

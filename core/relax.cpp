@@ -96,11 +96,13 @@ Vector3d surface_step(const Vector3d* edges, int n, bool closed, const double* w
                       const Vector2d* rest_spoke, const Vector2d& rest_chart_delta, double alpha,
                       double step, Vector2d* chart) {
   const int gaps = closed ? n : n - 1;
+  // chart[k].x() holds the angle of gap k (between spokes k and k+1) until spoke k replaces it.
   double total = 0.0;
   for (int k = 0; k < gaps; ++k) {
     const Vector3d& a = edges[k];
     const Vector3d& b = edges[(k + 1) % n];
-    total += std::atan2(a.cross(b).norm(), a.dot(b));
+    chart[k].x() = std::atan2(a.cross(b).norm(), a.dot(b));
+    total += chart[k].x();
   }
   if (!(total > 1e-12) || n < 2) return Vector3d::Zero();
   const double scale = (closed ? 2.0 : 1.0) * std::numbers::pi / total;
@@ -108,19 +110,17 @@ Vector3d surface_step(const Vector3d* edges, int n, bool closed, const double* w
   Vector2d offset = Vector2d::Zero();
   double cross = 0.0, dot = 0.0;
   for (int k = 0; k < n; ++k) {
+    const double gap = k < gaps ? chart[k].x() : 0.0;
     chart[k] = edges[k].norm() * Vector2d(std::cos(phi), std::sin(phi));
-    if (k < gaps) {
-      const Vector3d& a = edges[k];
-      const Vector3d& b = edges[(k + 1) % n];
-      phi += std::atan2(a.cross(b).norm(), a.dot(b)) * scale;
-    }
+    if (k < gaps) phi += gap * scale;
     offset += weight[k] * chart[k];
     cross += weight[k] * (rest_spoke[k].x() * chart[k].y() - rest_spoke[k].y() * chart[k].x());
     dot += weight[k] * rest_spoke[k].dot(chart[k]);
   }
   const double angle = std::atan2(cross, dot);
-  const Vector2d rotated(std::cos(angle) * rest_chart_delta.x() - std::sin(angle) * rest_chart_delta.y(),
-                         std::sin(angle) * rest_chart_delta.x() + std::cos(angle) * rest_chart_delta.y());
+  const double cos_angle = std::cos(angle), sin_angle = std::sin(angle);
+  const Vector2d rotated(cos_angle * rest_chart_delta.x() - sin_angle * rest_chart_delta.y(),
+                         sin_angle * rest_chart_delta.x() + cos_angle * rest_chart_delta.y());
   const Vector2d target = step * (offset - alpha * rotated);
   FanPoint best{std::numeric_limits<double>::infinity(), 0.0, 0.0};
   int best_k = 0;
@@ -615,11 +615,12 @@ void Relaxer::run_implicit(const Region& r, Buffers& buffers, const RelaxOptions
   std::vector<double>& x = buffers[0];
   std::vector<double> start(x.begin(), x.begin() + 3 * m);
   Eigen::MatrixXd residual(m, 3);
+  std::vector<Vector3d> edges;
   for (int round = 0; round < o.implicit_steps; ++round) {
     for (int i = 0; i < m; ++i) {
       const Eigen::Map<const Vector3d> xi(&x[3 * i]);
       const int row = r.row_start[i], valence = r.row_start[i + 1] - row;
-      std::vector<Vector3d> edges(valence);
+      edges.resize(static_cast<size_t>(valence));
       Vector3d delta = Vector3d::Zero();
       Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
       for (int k = 0; k < valence; ++k) {

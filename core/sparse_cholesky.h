@@ -68,11 +68,8 @@ class SparseCholesky {
   // Number of times a fresh symbolic analysis was computed (for tests of the cache).
   int analyses() const { return analyses_; }
 
-  // Raw handles for advanced users; null before factor().
-  struct Impl;
-  Impl* impl() { return impl_.get(); }
-
  private:
+  struct Impl;  // the CHOLMOD state, in sparse_cholesky.cpp
   std::unique_ptr<Impl> impl_;
   std::string failure_;
   int analyses_ = 0;

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <map>
 #include <numeric>
-#include <sstream>
 #include <thread>
 #include <utility>
 

@@ -100,7 +100,6 @@ void MeshRenderer::set_mesh(const Topology& topology, const Positions& positions
     glBufferData(GL_ARRAY_BUFFER, n * 4, zeros.data(), GL_DYNAMIC_DRAW);
   }
   glBindBuffer(GL_ARRAY_BUFFER, 0);
-  ++mesh_uploads_;
   update_positions(positions);
 }
 
@@ -114,7 +113,6 @@ void MeshRenderer::update_positions(const Positions& positions) {
   glBindBuffer(GL_ARRAY_BUFFER, normal_vbo_);
   glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(n.size() * 4), n.data());
   glBindBuffer(GL_ARRAY_BUFFER, 0);
-  ++position_uploads_;
 }
 
 void MeshRenderer::update_selection(const Eigen::VectorXd& weights) {

@@ -43,9 +43,6 @@ class MeshRenderer {
   void update_heat(const Eigen::VectorXf& values);  // empty = all zero
   bool empty() const { return num_vertices_ == 0; }
   int num_vertices() const { return num_vertices_; }
-  // How many full uploads (set_mesh) and position uploads happened (for the status bar/tests).
-  long mesh_uploads() const { return mesh_uploads_; }
-  long position_uploads() const { return position_uploads_; }
 
   // view and projection: column-major 4×4.
   void draw(const MeshPrograms& programs, const float* view, const float* projection,
@@ -57,9 +54,7 @@ class MeshRenderer {
   unsigned triangle_ebo_ = 0, edge_ebo_ = 0;
   int num_vertices_ = 0;
   long triangle_indices_ = 0, edge_indices_ = 0;
-  TopologyPtr topology_;  // for normals
-  const Topology* topology_raw_ = nullptr;
-  long mesh_uploads_ = 0, position_uploads_ = 0;
+  const Topology* topology_raw_ = nullptr;  // for normals
 };
 
 // Reads the framebuffer region (x, y, w, h in pixels, origin bottom-left) and writes it as a PNG,

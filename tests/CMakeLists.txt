@@ -12,6 +12,8 @@ target_compile_definitions(sk_test_support PUBLIC
   SK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   SK_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data"
   SK_CLI_PATH="$<TARGET_FILE:sculptkit-cli>")
+# Tests run the CLI through SK_CLI_PATH, so it is built before anything that links the support.
+add_dependencies(sk_test_support sculptkit-cli)
 
 foreach(src ${SK_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -20,14 +22,14 @@ foreach(src ${SK_TEST_SOURCES})
   if(name MATCHES "^test_ui_")
     target_link_libraries(${name} PRIVATE sculptkit_ui)
   endif()
-  if(name MATCHES "^test_cli")
-    add_dependencies(${name} sculptkit-cli)
-  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endforeach()
 
 # Script-driven tests (Blender round trips, GUI under Xvfb, fuzz smoke runs) register themselves
-# from tests/scripts_<area>.cmake (one file per area, each owned by that area).
+# from tests/scripts_<area>.cmake (one file per area, each owned by that area). Blender is looked
+# up once for all of them.
+find_program(SK_BLENDER blender)
+set(SK_BLENDER_RUN ${SK_BLENDER} -b --factory-startup --python-exit-code 1 --python)
 file(GLOB SK_TEST_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts_*.cmake)
 foreach(script ${SK_TEST_SCRIPTS})
   include(${script})

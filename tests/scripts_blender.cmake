@@ -2,14 +2,12 @@
 #  (a) Blender builds and exports a quad grid with shape keys; sculptkit must load it.
 #  (b) sculptkit writes morph targets; Blender imports them and checks names and positions.
 # Three Blender-free steps and two Blender runs, ordered by fixtures.
-find_program(SK_BLENDER blender)
 if(NOT SK_BLENDER)
   message(STATUS "blender not found: Blender round-trip tests are not registered")
   return()
 endif()
 
 set(SK_BLENDER_DIR ${CMAKE_BINARY_DIR}/blender-roundtrip)
-set(SK_BLENDER_RUN ${SK_BLENDER} -b --factory-startup --python-exit-code 1 --python)
 
 add_test(NAME blender_prepare
   COMMAND ${CMAKE_COMMAND} -E make_directory ${SK_BLENDER_DIR})

@@ -6,23 +6,21 @@ if(SK_BUILD_GUI)
   find_program(SK_XDOTOOL xdotool)
   find_program(SK_IMPORT import)
   if(SK_XVFB AND SK_XDOTOOL AND SK_IMPORT)
-    foreach(script screenshot_sample)
-      add_test(NAME gui_${script}
-               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/${script}.sh $<TARGET_FILE:sculptkit>
-                       ${CMAKE_CURRENT_BINARY_DIR}/gui_${script})
-      set_tests_properties(gui_${script} PROPERTIES LABELS gui TIMEOUT 180 RESOURCE_LOCK gui_window)
-    endforeach()
+    add_test(NAME gui_screenshot_sample
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/screenshot_sample.sh $<TARGET_FILE:sculptkit>
+                     ${CMAKE_CURRENT_BINARY_DIR}/gui_screenshot_sample)
+    set_tests_properties(gui_screenshot_sample PROPERTIES LABELS gui TIMEOUT 180
+                         RESOURCE_LOCK gui_window)
     add_test(NAME gui_paint_bandage_export
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/paint_bandage_export.sh
                      $<TARGET_FILE:sculptkit> $<TARGET_FILE:sculptkit-cli>
                      ${CMAKE_CURRENT_BINARY_DIR}/gui_paint_bandage_export)
     set_tests_properties(gui_paint_bandage_export PROPERTIES LABELS gui TIMEOUT 300
                          FIXTURES_SETUP gui_export RESOURCE_LOCK gui_window)
-    find_program(SK_BLENDER_GUI blender)
-    if(SK_BLENDER_GUI)
+    if(SK_BLENDER)
       # Blender imports the app's export: shape-key names and displacements.
       add_test(NAME gui_blender_check
-               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/blender_check.sh ${SK_BLENDER_GUI}
+               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/blender_check.sh ${SK_BLENDER}
                        $<TARGET_FILE:sculptkit-cli> ${CMAKE_CURRENT_BINARY_DIR}/gui_paint_bandage_export/export.glb)
       set_tests_properties(gui_blender_check PROPERTIES LABELS gui TIMEOUT 300
                            FIXTURES_REQUIRED gui_export FAIL_REGULAR_EXPRESSION "FAIL:|Traceback")

@@ -1,6 +1,5 @@
 # Transfer → Blender (issue 3): the ICT expressions transferred onto a rotated new identity by
 # `sculptkit-cli transfer` (glTF route) import into Blender with every shape-key name.
-find_program(SK_BLENDER blender)
 if(NOT SK_BLENDER)
   message(STATUS "blender not found: the transfer import test is not registered")
   return()
@@ -20,8 +19,7 @@ set_tests_properties(blender_transfer_write PROPERTIES
   PASS_REGULAR_EXPRESSION "\\[  PASSED  \\] 1 test\\.")
 
 add_test(NAME blender_transfer_import
-  COMMAND ${SK_BLENDER} -b --factory-startup --python-exit-code 1 --python
-          ${CMAKE_CURRENT_SOURCE_DIR}/blender/transfer_import_check.py
+  COMMAND ${SK_BLENDER_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/blender/transfer_import_check.py
           -- ${SK_TRANSFER_BLENDER_DIR}/transfer.glb jawOpen eyeBlink_L)
 set_tests_properties(blender_transfer_import PROPERTIES
   FIXTURES_REQUIRED transfer_written LABELS blender TIMEOUT 300

@@ -27,12 +27,7 @@ namespace sk {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::set<std::string> folder_listing(const std::string& dir) {
-  std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) names.insert(entry.path().filename());
-  return names;
-}
+using test::folder_listing;
 
 int count_temp_files(const std::string& dir, const std::string& file) {
   int n = 0;

@@ -31,6 +31,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
+using test::folder_listing;
+using test::quoted;
+using test::write_file;
 
 const std::string kAssimp = "/usr/share/assimp/models";
 
@@ -104,13 +107,6 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
-std::string write_bytes(const std::string& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  EXPECT_TRUE(out.good()) << path;
-  return path;
-}
-
 // .gltf with the buffer embedded as a data URI (unless the case already set a uri).
 std::string gltf_text(Gltf g) {
   json& buffer = g.doc["buffers"][0];
@@ -136,8 +132,6 @@ std::string glb_bytes(const Gltf& g) {
 
 // ---------------------------------------------------------------------------------------------
 // Assertions
-
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -177,15 +171,9 @@ void expect_load_error(const std::string& path, const std::string& fragment) {
   }
 }
 
-std::set<std::string> folder_listing(const std::string& dir) {
-  std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) names.insert(entry.path().filename());
-  return names;
-}
-
 // The valid quad written as a .gltf (the partner of a bad file in `transfer`).
 std::string good_gltf(const std::string& dir) {
-  return write_bytes(dir + "/good.gltf", gltf_text(quad_gltf()));
+  return write_file(dir + "/good.gltf", gltf_text(quad_gltf()));
 }
 
 const char* const kOldOutput = "old output: must survive a failed run\n";
@@ -195,7 +183,7 @@ const char* const kOldOutput = "old output: must survive a failed run\n";
 void expect_outputs_untouched(const std::string& bad, const std::string& fragment) {
   const std::string dir = test::make_temp_dir("bad-outputs");
   const std::string good = good_gltf(dir);
-  const std::string existing = write_bytes(dir + "/existing.gltf", kOldOutput);
+  const std::string existing = write_file(dir + "/existing.gltf", kOldOutput);
   const auto before = folder_listing(dir);
   expect_cli_error("transfer --source " + quoted(bad) + " --target " + quoted(good) + " -o " +
                        quoted(existing),
@@ -292,8 +280,8 @@ std::string write_case(const std::string& dir, const BadCase& c) {
   Gltf g = quad_gltf();
   c.corrupt(g);
   const std::string path = dir + "/" + c.name + c.extension;
-  if (c.name == "not_json") return write_bytes(path, "{ this is not json");
-  return write_bytes(path, c.extension == ".glb" ? glb_bytes(g) : gltf_text(g));
+  if (c.name == "not_json") return write_file(path, "{ this is not json");
+  return write_file(path, c.extension == ".glb" ? glb_bytes(g) : gltf_text(g));
 }
 
 // `info FILE` with the address space limited to 4 GB, so a loader that trusts a declared size and
@@ -320,8 +308,8 @@ test::CommandResult run_info_memory_limited(const std::string& path) {
 TEST(BadInputControl, GeneratedQuadLoadsAsGltfAndGlb) {
   const std::string dir = test::make_temp_dir("bad-control");
   for (const std::string& path :
-       {write_bytes(dir + "/quad.gltf", gltf_text(quad_gltf())),
-        write_bytes(dir + "/quad.glb", glb_bytes(quad_gltf()))}) {
+       {write_file(dir + "/quad.gltf", gltf_text(quad_gltf())),
+        write_file(dir + "/quad.glb", glb_bytes(quad_gltf()))}) {
     SCOPED_TRACE(path);
     const Document doc = load_document(path);
     EXPECT_EQ(doc.num_vertices(), 4);
@@ -340,7 +328,7 @@ TEST(BadInputControl, GeneratedQuadLoadsAsGltfAndGlb) {
 TEST(BadInputControl, TransferOfGoodFilesReplacesTheOutput) {
   const std::string dir = test::make_temp_dir("bad-control-transfer");
   const std::string good = good_gltf(dir);
-  const std::string existing = write_bytes(dir + "/existing.gltf", kOldOutput);
+  const std::string existing = write_file(dir + "/existing.gltf", kOldOutput);
   const test::CommandResult r = test::run_cli("transfer --source " + quoted(good) + " --target " +
                                               quoted(good) + " -o " + quoted(existing));
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -373,7 +361,7 @@ TEST(BadGltf, BufferUrisEscapingTheFolderAreRefused) {
   const std::string root = test::make_temp_dir("bad-uri");
   const std::string dir = root + "/model";
   fs::create_directories(dir);
-  const std::string outside = write_bytes(root + "/outside.bin", quad_gltf().bin);
+  const std::string outside = write_file(root + "/outside.bin", quad_gltf().bin);
   fs::create_symlink(outside, dir + "/link.bin");
   const std::vector<std::string> uris = {"../outside.bin", "./../outside.bin", outside,
                                          "file://" + outside, "link.bin", "..%2Foutside.bin",
@@ -383,16 +371,16 @@ TEST(BadGltf, BufferUrisEscapingTheFolderAreRefused) {
     SCOPED_TRACE(uri);
     Gltf g = quad_gltf();
     g.doc["buffers"][0]["uri"] = uri;
-    const std::string path = write_bytes(dir + "/escape" + std::to_string(k++) + ".gltf",
+    const std::string path = write_file(dir + "/escape" + std::to_string(k++) + ".gltf",
                                          gltf_text(g));
     expect_load_error(path, "");
     expect_cli_error("info " + quoted(path), path, "");
   }
   // Control: the same buffer inside the folder loads.
   Gltf g = quad_gltf();
-  write_bytes(dir + "/inside.bin", g.bin);
+  write_file(dir + "/inside.bin", g.bin);
   g.doc["buffers"][0]["uri"] = "inside.bin";
-  EXPECT_EQ(load_document(write_bytes(dir + "/inside.gltf", gltf_text(g))).num_vertices(), 4);
+  EXPECT_EQ(load_document(write_file(dir + "/inside.gltf", gltf_text(g))).num_vertices(), 4);
 }
 
 // Strips and fans are converted; the quad comes back either way.
@@ -407,7 +395,7 @@ TEST(BadGltf, TriangleStripsAndFansAreConverted) {
     g.doc["accessors"][0]["count"] = 4;
     g.doc["meshes"][0]["primitives"][0]["mode"] = mode;
     const Document doc =
-        load_document(write_bytes(dir + "/mode" + std::to_string(mode) + ".gltf", gltf_text(g)));
+        load_document(write_file(dir + "/mode" + std::to_string(mode) + ".gltf", gltf_text(g)));
     EXPECT_EQ(doc.num_vertices(), 4);
     EXPECT_EQ(doc.topology->num_faces() * 2 - doc.topology->num_triangles(), 2)
         << "one quad or two triangles expected";
@@ -422,7 +410,7 @@ TEST(BadGltf, TruncatedGlbIsRejectedAtEveryLength) {
   for (size_t length = 1; length < full.size(); length += (length < 40 ? 1 : 13)) {
     SCOPED_TRACE(length);
     const std::string path =
-        write_bytes(dir + "/cut" + std::to_string(length) + ".glb", full.substr(0, length));
+        write_file(dir + "/cut" + std::to_string(length) + ".glb", full.substr(0, length));
     expect_load_error(path, "");
     if (length % 10 == 0) {
       expect_cli_error("info " + quoted(path), path, "");
@@ -441,7 +429,7 @@ TEST(BadGltf, BitFlippedGlbNeverCrashesOrYieldsNonFiniteGeometry) {
     std::string bytes = full;
     const size_t bit = random() % (bytes.size() * 8);
     bytes[bit / 8] = static_cast<char>(bytes[bit / 8] ^ (1 << (bit % 8)));
-    const std::string path = write_bytes(dir + "/flip.glb", bytes);
+    const std::string path = write_file(dir + "/flip.glb", bytes);
     try {
       const Document doc = load_document(path);
       ++loaded;
@@ -480,7 +468,7 @@ TEST(BadGltf, GlbHeaderLies) {
   };
   for (const auto& [name, bytes] : cases) {
     SCOPED_TRACE(name);
-    const std::string path = write_bytes(dir + "/" + name + ".glb", bytes);
+    const std::string path = write_file(dir + "/" + name + ".glb", bytes);
     expect_load_error(path, "");
     expect_error_line(run_info_memory_limited(path), "info", path, "");
   }
@@ -504,7 +492,7 @@ TEST(BadGltf, DeepNodeChainDoesNotOverflowTheStack) {
   for (int i = 0; i < depth - 1; ++i) nodes.push_back({{"children", {i + 1}}});
   nodes.push_back({{"mesh", 0}});
   g.doc["nodes"] = nodes;
-  expect_clean_outcome(write_bytes(dir + "/deep_nodes.gltf", gltf_text(g)));
+  expect_clean_outcome(write_file(dir + "/deep_nodes.gltf", gltf_text(g)));
 }
 
 // Regression (tests/data/bad/deep_nested_extras.gltf): tinygltf converts JSON to its Value type
@@ -515,24 +503,24 @@ TEST(BadGltf, DeeplyNestedJsonDoesNotOverflowTheStack) {
   const int depth = 100000;
   std::string text = gltf_text(quad_gltf());
   text.insert(text.size() - 1, ",\"extras\":" + std::string(depth, '[') + std::string(depth, ']'));
-  const std::string path = write_bytes(dir + "/deep_extras.gltf", text);
+  const std::string path = write_file(dir + "/deep_extras.gltf", text);
   expect_cli_error("info " + quoted(path), path, "nested");
   Gltf g = quad_gltf();
   g.doc["extras"] = json::parse(std::string(300, '[') + std::string(300, ']'));
-  const std::string glb = write_bytes(dir + "/deep_extras.glb", glb_bytes(g));
+  const std::string glb = write_file(dir + "/deep_extras.glb", glb_bytes(g));
   expect_cli_error("info " + quoted(glb), glb, "nested");
   expect_clean_outcome(test::source_dir() + "/tests/data/bad/deep_nested_extras.gltf");
   // Brackets inside strings do not count: 300 of them in a name still load.
   Gltf named = quad_gltf();
   named.doc["meshes"][0]["name"] = std::string(300, '[');
-  EXPECT_EQ(load_document(write_bytes(dir + "/brackets.gltf", gltf_text(named))).num_vertices(), 4);
+  EXPECT_EQ(load_document(write_file(dir + "/brackets.gltf", gltf_text(named))).num_vertices(), 4);
 }
 
 // Regression: an empty .glb made tinygltf throw std::out_of_range, which escaped load_document
 // as a non-sk::Error ("sculptkit-cli: error: vector::_M_range_check ..." without the file name).
 TEST(BadGltf, EmptyGlbIsRejectedNamingTheFile) {
   const std::string dir = test::make_temp_dir("bad-empty-glb");
-  const std::string path = write_bytes(dir + "/empty.glb", "");
+  const std::string path = write_file(dir + "/empty.glb", "");
   expect_load_error(path, "empty");
   expect_cli_error("info " + quoted(path), path, "empty");
 }
@@ -545,7 +533,7 @@ TEST(BadGltf, NonFloatPositionIsRejected) {
     SCOPED_TRACE(type);
     Gltf g = quad_gltf();
     set_accessor(g, 1, "componentType", type);
-    const std::string path = write_bytes(dir + "/position" + std::to_string(type) + ".gltf",
+    const std::string path = write_file(dir + "/position" + std::to_string(type) + ".gltf",
                                          gltf_text(g));
     expect_load_error(path, "float");
     expect_cli_error("info " + quoted(path), path, "float");
@@ -675,7 +663,7 @@ TEST(BadObj, MalformedFilesAreRejectedWithOneLineNamingTheFile) {
   const std::string dir = test::make_temp_dir("bad-obj");
   for (const ObjCase& c : bad_obj_cases()) {
     SCOPED_TRACE(c.name);
-    const std::string path = write_bytes(dir + "/" + c.name + ".obj", c.text);
+    const std::string path = write_file(dir + "/" + c.name + ".obj", c.text);
     expect_load_error(path, c.fragment);
     expect_cli_error("info " + quoted(path), path, c.fragment);
   }
@@ -686,11 +674,11 @@ TEST(BadObj, RejectedInputsLeaveOutputsUntouched) {
   const std::string dir = test::make_temp_dir("bad-obj-outputs");
   const std::string out_dir = dir + "/out";
   fs::create_directories(out_dir);
-  const std::string good = write_bytes(dir + "/pose.obj", std::string(kTriangleObj) + "f 1 2 3\n");
-  const std::string existing = write_bytes(out_dir + "/pose.obj", kOldOutput);
+  const std::string good = write_file(dir + "/pose.obj", std::string(kTriangleObj) + "f 1 2 3\n");
+  const std::string existing = write_file(out_dir + "/pose.obj", kOldOutput);
   for (const ObjCase& c : bad_obj_cases()) {
     SCOPED_TRACE(c.name);
-    const std::string bad = write_bytes(dir + "/" + c.name + ".obj", c.text);
+    const std::string bad = write_file(dir + "/" + c.name + ".obj", c.text);
     expect_cli_error("transfer --source-rest " + quoted(bad) + " --sculpt " + quoted(good) +
                          " --target-rest " + quoted(good) + " --out-dir " + quoted(out_dir),
                      bad, c.fragment);
@@ -702,10 +690,10 @@ TEST(BadObj, RejectedInputsLeaveOutputsUntouched) {
 // Negative (relative) indices refer back from the current end of the vertex list.
 TEST(BadObj, NegativeIndicesAreRelativeToTheVerticesSoFar) {
   const std::string dir = test::make_temp_dir("obj-negative");
-  const std::string relative = write_bytes(
+  const std::string relative = write_file(
       dir + "/relative.obj",
       "v 0 0 0\nv 1 0 0\nv 1 1 0\nf -3 -2 -1\nv 0 1 0\nf -4 -2 -1\nv 2 0 0\nf 2 -1 3\n");
-  const std::string absolute = write_bytes(
+  const std::string absolute = write_file(
       dir + "/absolute.obj",
       "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\nv 0 1 0\nf 1 3 4\nv 2 0 0\nf 2 5 3\n");
   const Document a = load_document(relative), b = load_document(absolute);
@@ -716,7 +704,7 @@ TEST(BadObj, NegativeIndicesAreRelativeToTheVerticesSoFar) {
 
 TEST(BadObj, MissingMtllibWarnsAndLoads) {
   const std::string dir = test::make_temp_dir("obj-mtllib");
-  const std::string path = write_bytes(
+  const std::string path = write_file(
       dir + "/m.obj", "mtllib not_there.mtl\nusemtl skin\n" + std::string(kTriangleObj) + "f 1 2 3\n");
   const Document doc = load_document(path);
   EXPECT_EQ(doc.topology->num_faces(), 1);
@@ -763,7 +751,7 @@ TEST(BadGeometry, LoadsWithWarningsInsteadOfFailing) {
   const std::string dir = test::make_temp_dir("bad-geometry");
   for (const GeometryCase& c : geometry_cases()) {
     SCOPED_TRACE(c.name);
-    const std::string path = write_bytes(dir + "/" + c.name + ".obj", c.obj);
+    const std::string path = write_file(dir + "/" + c.name + ".obj", c.obj);
     const Document doc = load_document(path);
     EXPECT_TRUE(doc.rest.allFinite());
     if (c.expect_warning) {
@@ -779,7 +767,7 @@ TEST(BadGeometry, LoadsWithWarningsInsteadOfFailing) {
 TEST(BadInput, MismatchedConnectivityNamesBothFiles) {
   const std::string dir = test::make_temp_dir("bad-mismatch");
   const std::string source = good_gltf(dir);
-  const std::string target = write_bytes(dir + "/other.obj", grid_obj(2));
+  const std::string target = write_file(dir + "/other.obj", grid_obj(2));
   const std::string out = dir + "/out.gltf";
   const test::CommandResult r = test::run_cli("transfer --source " + quoted(source) +
                                               " --target " + quoted(target) + " -o " + quoted(out));
@@ -791,10 +779,10 @@ TEST(BadInput, MismatchedConnectivityNamesBothFiles) {
   EXPECT_FALSE(fs::exists(out));
 
   // OBJ route: a sculpt whose faces differ from its rest (same vertex count, one face rewired).
-  const std::string rest = write_bytes(dir + "/rest.obj", grid_obj(2));
+  const std::string rest = write_file(dir + "/rest.obj", grid_obj(2));
   std::string rewired = grid_obj(2);
   rewired.replace(rewired.rfind("f 5 6 7 8"), 9, "f 5 6 8 7");
-  const std::string sculpt = write_bytes(dir + "/sculpt.obj", rewired);
+  const std::string sculpt = write_file(dir + "/sculpt.obj", rewired);
   const std::string out_dir = dir + "/out";
   fs::create_directories(out_dir);
   const test::CommandResult o = test::run_cli(

@@ -16,16 +16,13 @@
 #include "primitives.h"
 #include "procedural_arm.h"
 #include "selection_ops.h"
+#include "test_meshes.h"
 
 namespace sk {
 namespace {
 
-VertexWeights ball_selection(const Positions& x, const Eigen::Vector3d& centre, double radius) {
-  VertexWeights w = VertexWeights::Zero(x.rows());
-  for (int v = 0; v < x.rows(); ++v)
-    if ((x.row(v).transpose() - centre).norm() < radius) w(v) = 1.0;
-  return w;
-}
+using test::ball_selection;
+using test::crumple;
 
 // Grid vertices (i, j) with lo ≤ i, j ≤ hi on an (n+1)² grid.
 VertexWeights patch_selection(int n, int lo, int hi) {
@@ -33,17 +30,6 @@ VertexWeights patch_selection(int n, int lo, int hi) {
   for (int j = lo; j <= hi; ++j)
     for (int i = lo; i <= hi; ++i) w(j * (n + 1) + i) = 1.0;
   return w;
-}
-
-Positions crumple(const Positions& x, const VertexWeights& selection, double amount,
-                  unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> noise(-amount, amount);
-  Positions out = x;
-  for (int v = 0; v < x.rows(); ++v)
-    if (selection(v) > 0)
-      for (int c = 0; c < 3; ++c) out(v, c) += noise(rng);
-  return out;
 }
 
 double energy(const Eigen::SparseMatrix<double>& A, const Positions& x) {
@@ -228,13 +214,8 @@ TEST(Bandage, SelectionCoveringAWholeComponentIsRefused) {
   // Two separate grids; the selection covers all of the second one.
   Mesh a = make_quad_grid(3, 3), b = make_quad_grid(2, 2);
   const int na = static_cast<int>(a.positions.rows());
-  std::vector<std::vector<int>> faces;
-  for (int f = 0; f < a.topology->num_faces(); ++f)
-    faces.emplace_back(a.topology->face(f).begin(), a.topology->face(f).end());
-  for (int f = 0; f < b.topology->num_faces(); ++f) {
-    faces.emplace_back(b.topology->face(f).begin(), b.topology->face(f).end());
-    for (int& v : faces.back()) v += na;
-  }
+  std::vector<std::vector<int>> faces = test::faces_of(*a.topology);
+  for (auto& face : test::faces_of(*b.topology, na)) faces.push_back(std::move(face));
   Positions x(na + b.positions.rows(), 3);
   x << a.positions, (b.positions.rowwise() + Eigen::RowVector3d(10, 0, 0));
   auto topology = std::make_shared<Topology>(static_cast<int>(x.rows()), faces);
@@ -496,11 +477,12 @@ TEST(Bandage, KeepVolumeBandagesTheElbowCloserToTheRestVolume) {
   EXPECT_TRUE(stats.message.empty()) << stats.message;
   const double posed_signed = enclosed_volume(t, e.posed), posed_solid = solid_volume(t, e.posed, 300);
   const double fixed_signed = enclosed_volume(t, fixed), fixed_solid = solid_volume(t, fixed, 300);
+  const int fixed_intersections = self_intersections(t, fixed);
   std::cout << "elbow 90°, keep volume: volume / rest: LBS " << posed_signed / e.rest_volume
             << " signed, " << posed_solid / e.rest_volume << " solid; bandaged "
             << fixed_signed / e.rest_volume << " signed, " << fixed_solid / e.rest_volume
-            << " solid; self-intersecting pairs " << self_intersections(t, fixed) << '\n';
-  EXPECT_EQ(self_intersections(t, fixed), 0);
+            << " solid; self-intersecting pairs " << fixed_intersections << '\n';
+  EXPECT_EQ(fixed_intersections, 0);
   EXPECT_NEAR(fixed_signed, e.rest_volume, 1e-10 * e.rest_volume);
   EXPECT_LT(std::abs(fixed_signed - e.rest_volume), std::abs(posed_signed - e.rest_volume));
   EXPECT_LT(std::abs(fixed_solid - e.rest_volume), std::abs(posed_solid - e.rest_volume));

@@ -1,7 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <algorithm>
-
 #include "test_support.h"
 
 namespace sk {
@@ -9,9 +7,7 @@ namespace {
 
 const std::string kAssimp = "/usr/share/assimp/models/glTF2";
 
-int count_lines(const std::string& text) {
-  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
-}
+using test::count_lines;
 
 TEST(CliInfo, IctNeutralFacts) {
   auto r = test::run_cli("info '" + test::ict_dir() + "/generic_neutral_mesh.obj'");

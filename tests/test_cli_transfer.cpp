@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "atomic_file.h"
 #include "io.h"
 #include "test_support.h"
 #include "transfer.h"
@@ -16,27 +17,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
+using test::count_lines;
+using test::quoted;
 
 std::string ict(const std::string& name) { return test::ict_dir() + "/" + name + ".obj"; }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Every line of an OBJ except the vertex positions.
 std::string non_vertex_lines(const std::string& path) {
-  std::istringstream in(read_text(path));
+  std::istringstream in(read_file_bytes(path));
   std::string line, kept;
   while (std::getline(in, line))
     if (line.rfind("v ", 0) != 0) kept += line + "\n";
   return kept;
 }
-
-int count_lines(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
 
 TEST(CliTransfer, ObjRouteWritesTargetLayoutAndMatchesCore) {
   const std::string dir = test::make_temp_dir("cli-transfer-obj");

@@ -499,14 +499,7 @@ TEST(GltfWrite, SkippedLinePrimitivesGetMatchingZeroTargets) {
 
 void expect_model_error(const tinygltf::Model& model, const std::string& fragment) {
   const std::string dir = test::make_temp_dir("gltf-bad");
-  const std::string path = write_model(model, dir + "/bad.gltf");
-  try {
-    load_document(path);
-    ADD_FAILURE() << "no error for " << fragment;
-  } catch (const Error& e) {
-    EXPECT_EQ(e.where(), path);
-    EXPECT_NE(e.problem().find(fragment), std::string::npos) << e.what();
-  }
+  test::expect_load_error_at(write_model(model, dir + "/bad.gltf"), fragment);
 }
 
 TEST(GltfRead, MalformedConstructedFilesFailCleanly) {

@@ -41,23 +41,10 @@ std::vector<std::string_view> split_lines(const std::string& text) {
 
 bool is_v_line(std::string_view line) { return line.size() > 2 && line[0] == 'v' && line[1] == ' '; }
 
-std::string write_text(const std::string& dir, const std::string& name, const std::string& text) {
-  const std::string path = dir + "/" + name;
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
-}
-
 // Expects load to fail with a message naming the file and containing `fragment`.
 void expect_obj_error(const std::string& text, const std::string& fragment) {
   const std::string dir = test::make_temp_dir("obj-errors");
-  const std::string path = write_text(dir, "bad.obj", text);
-  try {
-    load_document(path);
-    ADD_FAILURE() << "no error for: " << fragment;
-  } catch (const Error& e) {
-    EXPECT_EQ(e.where(), path);
-    EXPECT_NE(e.problem().find(fragment), std::string::npos) << e.what();
-  }
+  test::expect_load_error_at(test::write_file(dir + "/bad.obj", text), fragment);
 }
 
 TEST(ObjRead, IctNeutralCounts) {
@@ -127,7 +114,7 @@ TEST(ObjRead, FaceFormsNegativeIndicesAndNgons) {
       "f 3 5 -1 4\n"
       "f 1 2 5 6 3 4\n";
   const std::string dir = test::make_temp_dir("obj-forms");
-  Document doc = load_document(write_text(dir, "forms.obj", text));
+  Document doc = load_document(test::write_file(dir + "/forms.obj", text));
   ASSERT_EQ(doc.num_vertices(), 6);
   EXPECT_EQ(doc.rest(4, 0), 2.0);
   EXPECT_EQ(doc.rest(4, 1), 0.5);
@@ -172,8 +159,8 @@ TEST(ObjRead, MalformedFilesNameLineAndProblem) {
 
 TEST(ObjRead, RepairsAndWarnings) {
   const std::string dir = test::make_temp_dir("obj-warn");
-  Document doc = load_document(write_text(
-      dir, "warn.obj", "mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 5 5 5\nf\nf 1 2\nf 1 2 3\n"));
+  Document doc = load_document(test::write_file(
+      dir + "/warn.obj", "mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 5 5 5\nf\nf 1 2\nf 1 2 3\n"));
   EXPECT_EQ(doc.topology->num_faces(), 1);
   std::string all;
   for (const auto& w : doc.warnings) all += w + "\n";
@@ -181,15 +168,15 @@ TEST(ObjRead, RepairsAndWarnings) {
   EXPECT_NE(all.find("skipped 2 face line(s)"), std::string::npos) << all;
   EXPECT_NE(all.find("1 vertices are used by no face"), std::string::npos) << all;
 
-  write_text(dir, "present.mtl", "newmtl a\n");
+  test::write_file(dir + "/present.mtl", "newmtl a\n");
   Document ok = load_document(
-      write_text(dir, "ok.obj", "mtllib present.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+      test::write_file(dir + "/ok.obj", "mtllib present.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
   EXPECT_TRUE(ok.warnings.empty());
 }
 
 TEST(ObjWrite, RefusesToOverwriteInputAndUnknownExtensions) {
   const std::string dir = test::make_temp_dir("obj-overwrite");
-  const std::string path = write_text(dir, "in.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const std::string path = test::write_file(dir + "/in.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   Document doc = load_document(path);
   EXPECT_THROW(write_obj_shape(doc, doc.rest, path), Error);
   EXPECT_THROW(save_document(doc, path), Error);

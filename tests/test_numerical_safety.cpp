@@ -23,6 +23,7 @@
 #include "relax.h"
 #include "rotation.h"
 #include "sparse_cholesky.h"
+#include "test_meshes.h"
 #include "transfer.h"
 
 namespace sk {
@@ -34,11 +35,7 @@ struct Case {
   Positions rest;
 };
 
-std::vector<std::vector<int>> faces_of(const Topology& t) {
-  std::vector<std::vector<int>> faces;
-  for (int f = 0; f < t.num_faces(); ++f) faces.emplace_back(t.face(f).begin(), t.face(f).end());
-  return faces;
-}
+using test::faces_of;
 
 // 6×6-vertex quad grid (5×5 quads), bent a little so that it is not flat.
 Case bent_grid() {

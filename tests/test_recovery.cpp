@@ -13,6 +13,7 @@
 #include "error.h"
 #include "io.h"
 #include "primitives.h"
+#include "test_meshes.h"
 #include "test_support.h"
 
 namespace sk {
@@ -32,9 +33,7 @@ struct Sample {
 
 Sample make_sample() {
   Mesh grid = make_quad_grid(3, 2);  // 12 vertices, 6 quads
-  std::vector<std::vector<int>> faces;
-  for (int f = 0; f < grid.topology->num_faces(); ++f)
-    faces.emplace_back(grid.topology->face(f).begin(), grid.topology->face(f).end());
+  std::vector<std::vector<int>> faces = test::faces_of(*grid.topology);
   faces.push_back({3, 12, 7});
   faces.push_back({11, 13, 14, 15, 16});
   Sample s;

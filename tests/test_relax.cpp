@@ -14,6 +14,7 @@
 #include "primitives.h"
 #include "relax_rotation.h"
 #include "rotation.h"
+#include "test_meshes.h"
 #include "test_support.h"
 
 namespace sk {
@@ -74,9 +75,7 @@ double rms_difference(const Positions& a, const Positions& b, const VertexWeight
   return std::sqrt(sum / std::max(count, 1));
 }
 
-double max_difference(const Positions& a, const Positions& b) {
-  return (a - b).rowwise().norm().maxCoeff();
-}
+using test::max_distance;
 
 RelaxOptions implicit_options() {
   RelaxOptions o;
@@ -128,7 +127,7 @@ TEST(Relax, RestIsAFixedPoint) {
     RelaxStats stats;
     const Positions out = relaxer.relax(m.positions, sel, o, &stats);
     EXPECT_GT(stats.moving_vertices, 100);
-    EXPECT_LE(max_difference(out, m.positions), 1e-12);
+    EXPECT_LE(max_distance(out, m.positions), 1e-12);
   }
 }
 
@@ -143,7 +142,7 @@ TEST(Relax, RigidMotionOfRestIsAFixedPoint) {
   interval.rotation_interval = 4;
   for (const RelaxOptions& o : {RelaxOptions{}, implicit_options(), volume_options(), interval}) {
     const Positions out = relaxer.relax(moved, sel, o);
-    EXPECT_LE(max_difference(out, moved), 1e-9 * scale);
+    EXPECT_LE(max_distance(out, moved), 1e-9 * scale);
   }
 }
 
@@ -153,7 +152,7 @@ TEST(Relax, PlanarRigidMotionIsAFixedPoint) {
   Relaxer relaxer(m.topology, m.positions);
   Positions moved = m.positions * some_rotation().transpose();
   const Positions out = relaxer.relax(moved, VertexWeights::Ones(m.positions.rows()), {});
-  EXPECT_LE(max_difference(out, moved), 1e-9);
+  EXPECT_LE(max_distance(out, moved), 1e-9);
 }
 
 // Modelled edge loops: a planar grid with deliberately uneven spans.
@@ -330,7 +329,7 @@ TEST(Relax, PaintedWeightScalesTheStep) {
   one.iterations = 1;
   const Positions full = relaxer.relax(c.input, c.selection, one);
   const Positions half = relaxer.relax(c.input, 0.5 * c.selection, one);
-  EXPECT_LT(max_difference(half - c.input, 0.5 * (full - c.input)), 1e-14);
+  EXPECT_LT(max_distance(half - c.input, 0.5 * (full - c.input)), 1e-14);
 }
 
 // One explicit sweep against a second, independent evaluation of the formulation: per vertex an

@@ -9,6 +9,7 @@
 #include "error.h"
 #include "io.h"
 #include "primitives.h"
+#include "test_meshes.h"
 #include "test_support.h"
 
 namespace sk {
@@ -265,13 +266,6 @@ TEST(ApplyDab, MirrorDabOnTheIctFaceIsSymmetricWhereVerticesMatch) {
   EXPECT_TRUE(symmetric(w, map, 0));
 }
 
-// A hard disk of vertices around an interior vertex of the grid and of a sphere.
-VertexWeights patch(const Positions& x, const Eigen::Vector3d& centre, double radius) {
-  VertexWeights w(x.rows());
-  for (int v = 0; v < x.rows(); ++v) w[v] = (x.row(v).transpose() - centre).norm() < radius ? 1 : 0;
-  return w;
-}
-
 TEST(GrowShrink, GrowAddsExactlyTheEdgeNeighboursAndShrinkUndoesIt) {
   Mesh grid = make_quad_grid(24, 24);
   Mesh sphere = make_quad_sphere(16);
@@ -280,7 +274,8 @@ TEST(GrowShrink, GrowAddsExactlyTheEdgeNeighboursAndShrinkUndoesIt) {
         std::tuple{&sphere, Eigen::Vector3d(0.3, -0.2, 1).normalized(), 0.45},
         std::tuple{&sphere, Eigen::Vector3d(1, 1, 1).normalized(), 0.6}}) {  // at a cube corner
     const Topology& t = *mesh->topology;
-    VertexWeights w = patch(mesh->positions, centre, radius);
+    // A hard disk of vertices around an interior vertex of the grid and of a sphere.
+    VertexWeights w = test::ball_selection(mesh->positions, centre, radius);
     w[selected_vertices(w).front()] = 0.5;  // soft weights inside are kept
     const VertexWeights original = w;
     // Independent expectation from the edge list.
@@ -328,11 +323,7 @@ TEST(SelectConnected, PicksExactlyOneComponent) {
   const int n = a.topology->num_vertices();
   std::vector<std::vector<int>> faces;
   for (int copy = 0; copy < 2; ++copy)
-    for (int f = 0; f < a.topology->num_faces(); ++f) {
-      std::vector<int> face;
-      for (int v : a.topology->face(f)) face.push_back(v + copy * n);
-      faces.push_back(face);
-    }
+    for (auto& face : test::faces_of(*a.topology, copy * n)) faces.push_back(std::move(face));
   Topology two(2 * n, faces);
   VertexWeights w = VertexWeights::Zero(2 * n);
   w[3] = 0.25;  // a weight in the other component is kept

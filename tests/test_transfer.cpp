@@ -26,15 +26,7 @@ Eigen::Matrix3d rotation(double degrees, Eigen::Vector3d axis) {
   return Eigen::AngleAxisd(degrees * M_PI / 180.0, axis.normalized()).toRotationMatrix();
 }
 
-// Deterministic per-vertex jitter so quads are non-planar and nothing is accidentally symmetric.
-Positions jitter(const Positions& x, double amount, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-amount, amount);
-  Positions y = x;
-  for (int i = 0; i < y.rows(); ++i)
-    for (int c = 0; c < 3; ++c) y(i, c) += u(rng);
-  return y;
-}
+using test::jitter;
 
 // A bulge of height `height` along +z around `centre` (Gaussian falloff, exactly zero beyond 2σ),
 // so the vertices far from the centre are static.
@@ -75,9 +67,7 @@ Positions transformed(const Positions& x, const Eigen::Matrix3d& Q, Eigen::RowVe
 
 Positions centred(const Positions& x) { return Positions(x.rowwise() - x.colwise().mean()); }
 
-double max_distance(const Positions& a, const Positions& b) {
-  return (a - b).rowwise().norm().maxCoeff();
-}
+using test::max_distance;
 
 Positions transfer_one(const TransferTarget& target, const Positions& source_rest,
                        const Positions& sculpt, const TransferOptions& options = {}) {
@@ -128,7 +118,8 @@ TEST(Transfer, RestSculptGivesTargetRest) {
 }
 
 TEST(Transfer, SelfTransferIsExactOnTriangles) {
-  const Mesh tri = triangulated({make_quad_sphere(8).topology, jitter(make_quad_sphere(8).positions, 0.01, 3)});
+  const Mesh sphere = make_quad_sphere(8);
+  const Mesh tri = triangulated({sphere.topology, jitter(sphere.positions, 0.01, 3)});
   const TransferTarget target = precompute_transfer_target(tri.topology, tri.positions);
   const double diag = bounding_box_diagonal(tri.positions);
   for (const Positions& sculpt : {twist(tri.positions, 1.2), bulge(tri.positions, {0, 0, 1}, 0.5, 0.4)}) {
@@ -210,11 +201,7 @@ TEST(Transfer, TranslationRulePerComponent) {
   std::vector<std::vector<int>> faces;
   Positions rest(3 * n, 3);
   for (int part = 0; part < 3; ++part) {
-    for (int f = 0; f < sphere.topology->num_faces(); ++f) {
-      std::vector<int> face;
-      for (int v : sphere.topology->face(f)) face.push_back(v + part * n);
-      faces.push_back(face);
-    }
+    for (auto& face : test::faces_of(*sphere.topology, part * n)) faces.push_back(std::move(face));
     rest.middleRows(part * n, n) =
         jitter(sphere.positions, 0.01, 10 + part).rowwise() + Eigen::RowVector3d(3.0 * part, 0, 0);
   }

@@ -1,13 +1,10 @@
 // sculptkit-cli bandage: replace a selected region by the smooth fill of core/bandage.h.
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 
-#include "atomic_file.h"
 #include "bandage.h"
 #include "commands.h"
 #include "shape_output.h"
-#include "error.h"
 #include "io.h"
 #include "selection.h"
 

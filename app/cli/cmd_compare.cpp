@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "error.h"
 #include "io.h"
+#include "shape_output.h"
 #include "transfer_compare.h"
 
 namespace sk::cli {
@@ -16,17 +17,6 @@ const char* const kCompareUsage =
     "rigid motion if --align says so (default none). Compares the rest shapes, or the sculpt\n"
     "NAME of both files with --sculpt.\n";
 
-namespace {
-
-const Positions& shape_of(const Document& doc, const std::optional<std::string>& sculpt) {
-  if (!sculpt) return doc.rest;
-  const int index = doc.find_sculpt(*sculpt);
-  if (index < 0) throw Error(doc.path, "has no sculpt named '" + *sculpt + "'");
-  return doc.sculpts[index].positions;
-}
-
-}  // namespace
-
 int run_compare(Args& args) {
   const auto align = args.value("--align");
   const auto sculpt = args.value("--sculpt");
@@ -34,12 +24,13 @@ int run_compare(Args& args) {
   args.finish();
   if (files.size() != 2) throw UsageError("expected two files A and B");
   const ShapeAlignment alignment = parse_shape_alignment(align.value_or("none"), "--align");
-  const Document a = load_document(files[0]);
-  const Document b = load_document(files[1]);
+  Document a = load_document(files[0]);
+  Document b = load_document(files[1]);
   if (a.num_vertices() != b.num_vertices())
     throw Error(files[0], "has " + std::to_string(a.num_vertices()) + " vertices but " + files[1] +
                               " has " + std::to_string(b.num_vertices()));
-  const ShapeDistance d = measure_shape_distance(shape_of(a, sculpt), shape_of(b, sculpt), alignment);
+  const ShapeDistance d = measure_shape_distance(chosen_shape(a, sculpt, files[0]),
+                                                 chosen_shape(b, sculpt, files[1]), alignment);
   std::printf("vertices: %d\nalign: %s\n", a.num_vertices(), align.value_or("none").c_str());
   std::printf("bbox diagonal (B): %.9g\n", d.diagonal);
   std::printf("rms: %.9g (relative %.3e)\n", d.rms, d.rms_relative());

@@ -1,12 +1,9 @@
 // sculptkit-cli relax: rest-aware relaxation of a shape inside a selection (core/relax.h).
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 
-#include "atomic_file.h"
 #include "commands.h"
 #include "shape_output.h"
-#include "error.h"
 #include "io.h"
 #include "relax.h"
 #include "selection.h"
@@ -81,7 +78,7 @@ int run_relax(Args& args) {
   Relaxer relaxer(rest.topology, rest.rest);
   const auto precomputed = std::chrono::steady_clock::now();
   RelaxStats stats;
-  shape = relaxer.relax(shape, selection, options, &stats);
+  relaxer.relax_in_place(shape, selection, options, &stats);
   const auto done = std::chrono::steady_clock::now();
 
   write_edited_shape(doc, shape, out_path);

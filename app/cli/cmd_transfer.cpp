@@ -4,15 +4,14 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 #include <optional>
 #include <set>
 
-#include "atomic_file.h"
 #include "commands.h"
 #include "error.h"
 #include "io.h"
 #include "selection.h"
+#include "shape_output.h"
 #include "transfer.h"
 
 namespace sk::cli {
@@ -57,14 +56,8 @@ TransferProgress progress_line(int num_sculpts) {
   };
 }
 
-void refuse_input(const std::string& output, const std::vector<std::string>& inputs) {
-  for (const auto& input : inputs)
-    if (same_file(output, input)) throw Error(output, "refusing to overwrite the input " + input);
-}
-
 bool has_gltf_extension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext = lower_extension(path);
   return ext == ".gltf" || ext == ".glb";
 }
 
@@ -141,7 +134,7 @@ int run_gltf_route(const TransferArgs& a) {
   TransferOptions options = a.options;
   if (!has_gltf_extension(output))
     throw UsageError("-o must name a .gltf or .glb file (use the OBJ route with --out-dir for OBJ)");
-  refuse_input(output, {source_path, target_path});
+  refuse_to_overwrite(output, {source_path, target_path});
 
   const Document source = load_document(source_path);
   Document target = load_document(target_path);
@@ -197,7 +190,7 @@ int run_obj_route(const TransferArgs& a) {
     if (!names.insert(name).second)
       throw Error(path, "another --sculpt has the same file name '" + name + "'");
     outputs.push_back((fs::path(out_dir) / name).string());
-    refuse_input(outputs.back(), inputs);
+    refuse_to_overwrite(outputs.back(), inputs);
   }
 
   const Document source = load_document(source_rest_path);

@@ -1,5 +1,4 @@
 // sculptkit-cli: the headless front end of the sculptkit core, for pipelines and tests.
-#include <cstring>
 #include <exception>
 #include <iostream>
 #include <string>

@@ -1,8 +1,5 @@
 #include "shape_output.h"
 
-#include <cctype>
-#include <filesystem>
-
 #include "atomic_file.h"
 #include "error.h"
 #include "io.h"
@@ -17,15 +14,13 @@ Positions& chosen_shape(Document& doc, const std::optional<std::string>& sculpt_
   return doc.sculpts[static_cast<size_t>(index)].positions;
 }
 
-void refuse_to_overwrite(const std::string& out_path, std::initializer_list<std::string> inputs) {
+void refuse_to_overwrite(const std::string& out_path, const std::vector<std::string>& inputs) {
   for (const auto& input : inputs)
     if (same_file(out_path, input)) throw Error(out_path, "refusing to overwrite the input " + input);
 }
 
 void write_edited_shape(const Document& doc, const Positions& shape, const std::string& out_path) {
-  std::string ext = std::filesystem::path(out_path).extension().string();
-  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".obj")
+  if (lower_extension(out_path) == ".obj")
     write_obj_shape(doc, shape, out_path);
   else
     save_document(doc, out_path);

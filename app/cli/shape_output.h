@@ -1,9 +1,9 @@
-// What the shape-editing subcommands (bandage, relax) share: choosing the shape to edit in a
-// document, refusing to overwrite inputs, and writing the edited document back.
+// What the document-editing subcommands share: choosing the shape to edit in a document,
+// refusing to overwrite inputs, and writing the edited document back.
 #pragma once
-#include <initializer_list>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "document.h"
 
@@ -14,7 +14,7 @@ Positions& chosen_shape(Document& doc, const std::optional<std::string>& sculpt_
                         const std::string& path);
 
 // Throws sk::Error(out_path, …) if out_path names one of the inputs.
-void refuse_to_overwrite(const std::string& out_path, std::initializer_list<std::string> inputs);
+void refuse_to_overwrite(const std::string& out_path, const std::vector<std::string>& inputs);
 
 // .obj: writes only `shape`, in the document's own layout; .gltf/.glb: the whole document (whose
 // chosen shape the caller has already replaced).

@@ -18,15 +18,6 @@ namespace sk::gui {
 
 namespace {
 
-constexpr float kPanelWidth = 300.f;
-constexpr float kStatusHeight = 26.f;
-
-std::array<float, 16> to_gl(const Eigen::Matrix4d& m) {
-  std::array<float, 16> out;
-  Eigen::Map<Eigen::Matrix4f>(out.data()) = m.cast<float>();  // column-major, as GL wants
-  return out;
-}
-
 void drop_callback(GLFWwindow* window, int count, const char** paths) {
   std::vector<std::string> list(paths, paths + count);
   static_cast<App*>(glfwGetWindowUserPointer(window))->on_drop(list);
@@ -267,7 +258,6 @@ void App::frame() {
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
   const ImGuiIO& io = ImGui::GetIO();
-  frame_ms_ = 1000.0 * io.DeltaTime;
 
   int fb_w = 0, fb_h = 0;
   glfwGetFramebufferSize(window_, &fb_w, &fb_h);
@@ -305,9 +295,7 @@ void App::frame() {
       if (transfer_->state() == ui::TransferDialog::State::ready) status(transfer_->message());
   }
 
-  const bool transfer_preview = transfer_open_ && transfer_ &&
-                                transfer_->state() == ui::TransferDialog::State::preview;
-  if (!transfer_preview) {
+  if (!transfer_previewing()) {
     camera_.width = vp_w_;
     camera_.height = vp_h_;
     update_picking();
@@ -326,8 +314,7 @@ void App::frame() {
 
   ImGui::Render();
   // The dialog may have closed (Accept, Back) while drawing the UI.
-  const bool show_pair = transfer_open_ && transfer_ &&
-                         transfer_->state() == ui::TransferDialog::State::preview;
+  const bool show_pair = transfer_previewing();
   glViewport(0, 0, fb_w, fb_h);
   glClearColor(0.12f, 0.12f, 0.13f, 1.f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -351,23 +338,37 @@ void App::frame() {
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
-Positions App::shown_positions() const {
+bool App::transfer_previewing() const {
+  return transfer_open_ && transfer_ && transfer_->state() == ui::TransferDialog::State::preview;
+}
+
+const Positions& App::shown_positions(Positions& scratch) const {
   if (tool_.preview()) return *tool_.preview();
-  return session_->display_positions();
+  return session_->display_positions(scratch);
+}
+
+App::FramebufferScale App::framebuffer_scale() const {
+  FramebufferScale fb;
+  int win_w = 0;
+  glfwGetFramebufferSize(window_, &fb.width, &fb.height);
+  glfwGetWindowSize(window_, &win_w, &fb.window_height);
+  fb.scale = win_w > 0 ? double(fb.width) / win_w : 1.0;
+  return fb;
+}
+
+void App::place_viewport(const FramebufferScale& fb, double x, double w, int trim) const {
+  const int px = static_cast<int>(x * fb.scale);
+  const int py = static_cast<int>((fb.window_height - vp_y_ - vp_h_) * fb.scale);
+  const int pw = static_cast<int>(w * fb.scale) - trim, ph = static_cast<int>(vp_h_ * fb.scale);
+  glViewport(px, py, pw, ph);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(px, py, pw, ph);
+  programs_->draw_background();
 }
 
 void App::render_viewports() {
-  int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
-  glfwGetFramebufferSize(window_, &fb_w, &fb_h);
-  glfwGetWindowSize(window_, &win_w, &win_h);
-  const double s = win_w > 0 ? double(fb_w) / win_w : 1.0;
-  const int x = static_cast<int>(vp_x_ * s);
-  const int y = static_cast<int>((win_h - vp_y_ - vp_h_) * s);
-  const int w = static_cast<int>(vp_w_ * s), h = static_cast<int>(vp_h_ * s);
-  glViewport(x, y, w, h);
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(x, y, w, h);
-  programs_->draw_background();
+  const FramebufferScale fb = framebuffer_scale();
+  place_viewport(fb, vp_x_, vp_w_, 0);
   ui::sync_view(*session_, tool_.preview() ? &*tool_.preview() : nullptr, preview_version_, heat_map_,
                 view_->sync, *view_);
   const auto view = to_gl(camera_.view());
@@ -376,15 +377,16 @@ void App::render_viewports() {
   options.show_heat = heat_map_;
   view_->renderer.draw(*programs_, view.data(), projection.data(), options);
   glDisable(GL_SCISSOR_TEST);
-  glViewport(0, 0, fb_w, fb_h);
+  glViewport(0, 0, fb.width, fb.height);
 }
 
 void App::update_picking() {
   const std::uint64_t shape = session_->shape_version();
+  Positions scratch;
   if (!picker_) {
-    picker_ = std::make_unique<RayCaster>(session_->document().topology, shown_positions());
+    picker_ = std::make_unique<RayCaster>(session_->document().topology, shown_positions(scratch));
   } else if (shape != picker_shape_version_ || preview_version_ != picker_preview_version_) {
-    picker_->refit(shown_positions());
+    picker_->refit(shown_positions(scratch));
   } else {
     return;
   }
@@ -393,7 +395,8 @@ void App::update_picking() {
 }
 
 void App::frame_view() {
-  const Positions p = shown_positions();
+  Positions scratch;
+  const Positions& p = shown_positions(scratch);
   const VertexWeights& sel = session_->selection();
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
   bool any = false;
@@ -418,8 +421,7 @@ void App::handle_viewport_input() {
   const double mx = io.MousePos.x, my = io.MousePos.y;
   const double lx = mx - vp_x_, ly = my - vp_y_;
   const bool in_viewport = lx >= 0 && ly >= 0 && lx < vp_w_ && ly < vp_h_ && !io.WantCaptureMouse;
-  const bool transfer_preview = transfer_open_ && transfer_ &&
-                                transfer_->state() == ui::TransferDialog::State::preview;
+  const bool transfer_preview = transfer_previewing();
   // In the side-by-side preview both halves share one camera: map the cursor into its half.
   const double cx = transfer_preview ? std::fmod(lx, vp_w_ / 2) : lx;
 
@@ -502,14 +504,10 @@ void App::paint_dab(double mx, double my, bool first) {
     mirror_axis_built_ = symmetry_axis_;
   }
   // The dab measures distances on the shape the user sees (no copy unless a partial weight blends).
-  Positions blended;
-  const Positions* shape = tool_.preview() ? &*tool_.preview() : &session_->active_positions();
-  if (!tool_.preview() && session_->preview_weight() != 1.0) {
-    blended = session_->display_positions();
-    shape = &blended;
-  }
+  Positions scratch;
+  const Positions& shape = shown_positions(scratch);
   const auto changed = apply_dab(session_->selection_for_stroke(), *session_->document().topology,
-                                 *shape, dab, symmetry_ ? &mirror_ : nullptr);
+                                 shape, dab, symmetry_ ? &mirror_ : nullptr);
   if (!changed.empty()) selection_changed_by_dab_ = true;
 }
 

@@ -1,5 +1,7 @@
 // The sculptkit window: GLFW + Dear ImGui front end over the headless state in app/ui.
 #pragma once
+#include <Eigen/Core>
+#include <array>
 #include <chrono>
 #include <deque>
 #include <memory>
@@ -23,6 +25,17 @@
 struct GLFWwindow;
 
 namespace sk::gui {
+
+// Fixed layout: the tool panel on the left, the status bar along the bottom (window pixels).
+inline constexpr float kPanelWidth = 300.f;
+inline constexpr float kStatusHeight = 26.f;
+
+// Column-major float copy of `m`, as GL wants it.
+inline std::array<float, 16> to_gl(const Eigen::Matrix4d& m) {
+  std::array<float, 16> out;
+  Eigen::Map<Eigen::Matrix4f>(out.data()) = m.cast<float>();
+  return out;
+}
 
 struct AppOptions {
   std::string file;             // open at start ("" = bundled sample)
@@ -56,7 +69,18 @@ class App {
   void handle_shortcuts();
   void paint_dab(double mx, double my, bool first);
   void update_picking();
-  Positions shown_positions() const;
+  // The shape the viewport shows (tool preview, else the session's display shape): a reference to
+  // stored positions, or to `scratch` filled with a blend only when a partial weight needs one.
+  const Positions& shown_positions(Positions& scratch) const;
+  bool transfer_previewing() const;  // the transfer dialog shows its side-by-side preview
+  struct FramebufferScale {
+    int width = 0, height = 0, window_height = 0;
+    double scale = 1.0;  // framebuffer pixels per window pixel
+  };
+  FramebufferScale framebuffer_scale() const;
+  // GL viewport + scissor on the window-pixel columns [x, x + w) of the viewport area, `trim`
+  // framebuffer pixels narrower on the right, with the backdrop drawn in it.
+  void place_viewport(const FramebufferScale& fb, double x, double w, int trim) const;
   void render_viewports();
   void frame_view();
   void autosave_tick(bool force);
@@ -68,6 +92,7 @@ class App {
   void open_file(const std::string& path);
   bool save_to(const std::string& path, bool overwrite_ok);
   void save();
+  bool can_save_in_place() const;  // has a path, and its format keeps every sculpt
   void request(const ui::PendingAction& action);
   void perform(const ui::PendingAction& action);
   void start_tool(ui::ToolKind kind);
@@ -110,7 +135,7 @@ class App {
   std::unique_ptr<RayCaster> picker_;
   std::uint64_t picker_shape_version_ = 0, picker_preview_version_ = 0;
   ui::OrbitCamera camera_;
-  double scene_radius_ = 1.0;
+  int num_quads_ = 0;  // of the open document (counted once in set_document)
 
   // viewport rectangle in window pixels (origin top-left)
   double vp_x_ = 0, vp_y_ = 0, vp_w_ = 1, vp_h_ = 1;
@@ -144,7 +169,7 @@ class App {
 
   // status
   std::string status_;
-  double frame_ms_ = 0, frame_work_ms_ = 0;
+  double frame_work_ms_ = 0;
   std::vector<double> frame_history_;
   std::string error_message_;
   bool error_popup_pending_ = false;

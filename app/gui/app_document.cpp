@@ -1,12 +1,8 @@
 // Documents, files, tools and selection commands of the app.
-#include <GLFW/glfw3.h>
-
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
 #include "app.h"
-#include "error.h"
 #include "io.h"
 #include "recovery.h"
 
@@ -33,11 +29,11 @@ void App::set_document(Document doc, const std::string& note) {
   mirror_axis_built_ = -1;
   view_->sync = {};
   ++preview_version_;
-  scene_radius_ = 0.5 * bounding_box_diagonal(session_->document().rest);
   camera_.set_preset(ui::ViewPreset::front);
   frame_view();
   autosave_.mark_clean(now_s(), session_->history().state_id());
   const Topology& t = *session_->document().topology;
+  num_quads_ = t.num_quads();
   char line[256];
   std::snprintf(line, sizeof line, "%s%s: %d vertices, %d polygons, %zu sculpts", note.c_str(),
                 session_->document().path.empty() ? "sample" : session_->document().path.c_str(),
@@ -74,16 +70,20 @@ bool App::save_to(const std::string& path, bool overwrite_ok) {
   return true;
 }
 
-void App::save() {
+bool App::can_save_in_place() const {
   const Document& doc = session_->document();
   // OBJ holds only one shape: a document with sculpts is saved as glTF (Save As).
   const bool obj_loses_sculpts = doc.format == FileFormat::obj && !doc.sculpts.empty();
-  if (doc.path.empty() || obj_loses_sculpts) {
+  return !doc.path.empty() && !obj_loses_sculpts;
+}
+
+void App::save() {
+  if (!can_save_in_place()) {
     browse_for_ = BrowseFor::save_as;
     browser_popup_pending_ = true;
     return;
   }
-  save_to(doc.path, true);
+  save_to(session_->document().path, true);
 }
 
 void App::request(const ui::PendingAction& action) {

@@ -12,9 +12,6 @@ namespace sk::gui {
 
 namespace {
 
-constexpr float kPanelWidth = 300.f;
-constexpr float kStatusHeight = 26.f;
-
 void tooltip(const char* text) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
 }
@@ -263,7 +260,7 @@ void App::draw_status_bar() {
   const int active = session_->active_sculpt();
   const std::string shape = active < 0 ? "rest" : session_->document().sculpts[active].name;
   ImGui::Text("%d verts  %d faces (%d quads)  %zu sculpts%s | %s | %s%s | solve %.1f ms | frame %.1f ms | %s",
-              t.num_vertices(), t.num_faces(), t.num_quads(), session_->document().sculpts.size(),
+              t.num_vertices(), t.num_faces(), num_quads_, session_->document().sculpts.size(),
               session_->modified() ? " *" : "", shape.c_str(), ui::tool_name(tool_.kind()),
               symmetry_ ? " +X sym" : "", tool_.last_solve_ms(), frame_work_ms_, status_.c_str());
   ImGui::End();
@@ -315,11 +312,10 @@ void App::draw_dialogs() {
       ui::PromptOutcome out = unsaved_.resolve(*choice);
       if (out.action) {
         const Document& doc = session_->document();
-        const bool can_save_in_place =
-            !doc.path.empty() && !(doc.format == FileFormat::obj && !doc.sculpts.empty());
+        const bool in_place = can_save_in_place();
         if (!out.save_first) perform(*out.action);
-        else if (can_save_in_place && save_to(doc.path, true)) perform(*out.action);
-        else if (!can_save_in_place) save();  // Save As; the user repeats the action afterwards
+        else if (in_place && save_to(doc.path, true)) perform(*out.action);
+        else if (!in_place) save();  // Save As; the user repeats the action afterwards
       }
       if (!out.action) accepted_transfer_.reset();
     }

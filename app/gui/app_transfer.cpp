@@ -28,19 +28,37 @@ Document load_transfer_source(const std::string& path, const std::vector<std::st
   return doc;
 }
 
-std::vector<Positions> run_transfer(const ui::TransferRequest& request, const ui::TransferProgress& progress) {
-  if (!progress(0.0)) return {};
-  const TransferTarget target =
-      precompute_transfer_target(request.target->topology, request.target->rest,
-                                 request.target->path.empty() ? "target" : request.target->path);
-  std::vector<const Positions*> shapes;
-  for (int i : request.sculpts) shapes.push_back(&request.source->sculpts[static_cast<std::size_t>(i)].positions);
-  TransferOptions options;
-  options.method = request.method;
-  options.mask = request.mask;
-  TransferResult result = transfer_sculpts(target, request.source->rest, shapes, options, progress);
-  if (result.cancelled) return {};
-  return std::move(result.sculpts);
+// The dialog's runner. The precompute (factoring K) depends only on the target document, which
+// the dialog never changes in place (a new target is a new Document), so "Run again" with another
+// method, mask or choice of sculpts reuses it. Runs never overlap (the dialog joins the previous
+// run before starting one), so the cache needs no lock.
+ui::TransferRunner transfer_runner() {
+  struct Cache {
+    std::shared_ptr<const Document> document;
+    std::unique_ptr<TransferTarget> target;
+  };
+  auto cache = std::make_shared<Cache>();
+  return [cache](const ui::TransferRequest& request, const ui::TransferProgress& progress) {
+    if (!progress(0.0)) return std::vector<Positions>{};
+    if (!cache->target || cache->document != request.target) {
+      cache->target.reset();  // free the old factor before building the next one
+      cache->document.reset();
+      cache->target = std::make_unique<TransferTarget>(precompute_transfer_target(
+          request.target->topology, request.target->rest,
+          request.target->path.empty() ? "target" : request.target->path));
+      cache->document = request.target;
+    }
+    std::vector<const Positions*> shapes;
+    for (int i : request.sculpts)
+      shapes.push_back(&request.source->sculpts[static_cast<std::size_t>(i)].positions);
+    TransferOptions options;
+    options.method = request.method;
+    options.mask = request.mask;
+    TransferResult result =
+        transfer_sculpts(*cache->target, request.source->rest, shapes, options, progress);
+    if (result.cancelled) return std::vector<Positions>{};
+    return std::move(result.sculpts);
+  };
 }
 
 struct Sphere {
@@ -63,16 +81,11 @@ Positions into_target_frame(const Positions& p, const Eigen::Matrix4d& align) {
   return out;
 }
 
-std::array<float, 16> to_gl(const Eigen::Matrix4d& m) {
-  std::array<float, 16> out;
-  Eigen::Map<Eigen::Matrix4f>(out.data()) = m.cast<float>();
-  return out;
-}
-
 }  // namespace
 
 void App::open_transfer_dialog() {
-  transfer_ = std::make_unique<ui::TransferDialog>(load_transfer_source, load_document, run_transfer);
+  transfer_ = std::make_unique<ui::TransferDialog>(load_transfer_source, load_document,
+                                                   transfer_runner());
   transfer_open_ = true;
   transfer_view_step_ = -1;
 }
@@ -225,29 +238,20 @@ void App::sync_transfer_preview() {
 
 void App::draw_transfer_viewports() {
   sync_transfer_preview();
-  int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
-  glfwGetFramebufferSize(window_, &fb_w, &fb_h);
-  glfwGetWindowSize(window_, &win_w, &win_h);
-  const double s = win_w > 0 ? double(fb_w) / win_w : 1.0;
+  const FramebufferScale fb = framebuffer_scale();
   // Linked cameras: both halves use one camera; the source is drawn in the target's frame.
   render::DrawOptions options = draw_;
   options.show_selection = false;
   options.show_heat = transfer_->show_difference;
+  const auto view = to_gl(camera_.view());
+  const auto projection = to_gl(camera_.projection());
   for (int side = 0; side < 2; ++side) {
     const double half = vp_w_ / 2;
-    const int x = static_cast<int>((vp_x_ + side * half) * s);
-    const int y = static_cast<int>((win_h - vp_y_ - vp_h_) * s);
-    const int w = static_cast<int>(half * s) - (side == 0 ? 2 : 0), h = static_cast<int>(vp_h_ * s);
-    glViewport(x, y, w, h);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(x, y, w, h);
-    programs_->draw_background();
-    const auto view = to_gl(camera_.view());
-    const auto projection = to_gl(camera_.projection());
+    place_viewport(fb, vp_x_ + side * half, half, side == 0 ? 2 : 0);
     (side == 0 ? transfer_source_view_ : transfer_target_view_)->renderer.draw(*programs_, view.data(), projection.data(), options);
     glDisable(GL_SCISSOR_TEST);
   }
-  glViewport(0, 0, fb_w, fb_h);
+  glViewport(0, 0, fb.width, fb.height);
 }
 
 }  // namespace sk::gui

@@ -78,6 +78,12 @@ Positions DocumentSession::display_positions() const {
   return doc_.rest + preview_weight_ * (doc_.sculpts[active_].positions - doc_.rest);
 }
 
+const Positions& DocumentSession::display_positions(Positions& scratch) const {
+  if (active_ < 0 || preview_weight_ == 1.0) return active_positions();
+  scratch = display_positions();
+  return scratch;
+}
+
 void DocumentSession::set_preview_weight(double w) {
   w = std::clamp(w, 0.0, 1.0);
   if (w == preview_weight_) return;
@@ -141,14 +147,12 @@ std::string DocumentSession::reset_sculpt_to_rest(int index) {
 
 void DocumentSession::insert_sculpt_at(int index, Sculpt sculpt) {
   doc_.sculpts.insert(doc_.sculpts.begin() + index, std::move(sculpt));
-  ++sculpt_list_version_;
   touch_shape();
 }
 
 void DocumentSession::erase_sculpt_at(int index) {
   doc_.sculpts.erase(doc_.sculpts.begin() + index);
   if (active_ >= static_cast<int>(doc_.sculpts.size())) active_ = static_cast<int>(doc_.sculpts.size()) - 1;
-  ++sculpt_list_version_;
   touch_shape();
 }
 
@@ -223,10 +227,7 @@ std::string DocumentSession::rename_sculpt(int index, const std::string& name) {
   const std::string old_name = doc_.sculpts[index].name;
   if (name == old_name) return "";
   if (doc_.find_sculpt(name) >= 0) return "a sculpt named \"" + name + "\" already exists";
-  auto set = [this, index](const std::string& n) {
-    doc_.sculpts[index].name = n;
-    ++sculpt_list_version_;
-  };
+  auto set = [this, index](const std::string& n) { doc_.sculpts[index].name = n; };
   set(name);
   history_.push({"Rename " + old_name + " to " + name, [set, old_name] { set(old_name); },
                  [set, name] { set(name); }, name.size() + old_name.size()});

@@ -26,6 +26,9 @@ class DocumentSession {
   const Positions& active_positions() const;
   // What the viewport shows: rest + preview_weight · (active − rest).
   Positions display_positions() const;
+  // The same shape without a copy: active_positions(), or `scratch` filled with the blend when a
+  // partial weight needs one.
+  const Positions& display_positions(Positions& scratch) const;
   double preview_weight() const { return preview_weight_; }
   void set_preview_weight(double w);
 
@@ -35,7 +38,6 @@ class DocumentSession {
   void begin_stroke();
   VertexWeights& selection_for_stroke();
   void end_stroke(const std::string& label = "Paint selection");
-  bool in_stroke() const { return in_stroke_; }
   // Whole-selection edits (grow, shrink, invert, clear, select connected).
   void set_selection(VertexWeights weights, const std::string& label);
 
@@ -62,7 +64,6 @@ class DocumentSession {
   // Counters the view compares to decide what to re-upload (positions vs selection).
   std::uint64_t shape_version() const { return shape_version_; }
   std::uint64_t selection_version() const { return selection_version_; }
-  std::uint64_t sculpt_list_version() const { return sculpt_list_version_; }
 
  private:
   void insert_sculpt_at(int index, Sculpt sculpt);
@@ -77,7 +78,7 @@ class DocumentSession {
   bool in_stroke_ = false;
   UndoStack history_;
   std::uint64_t saved_state_ = 0;
-  std::uint64_t shape_version_ = 1, selection_version_ = 1, sculpt_list_version_ = 1;
+  std::uint64_t shape_version_ = 1, selection_version_ = 1;
 };
 
 }  // namespace sk::ui

@@ -44,7 +44,9 @@ void LiveTool::request(ToolKind kind, const Positions& shape, const VertexWeight
     std::string note;
     Positions out;
     if (kind == ToolKind::bandage) {
-      if (!s.bandage || !s.bandage->matches(s.topology, s.rest, settings.bandage))
+      // One Solvers per document (set_document), so only the options can differ: no per-dab
+      // comparison of the whole rest shape.
+      if (!s.bandage || !s.bandage->same_energy(settings.bandage))
         s.bandage = std::make_unique<BandageSolver>(s.topology, s.rest, settings.bandage);
       s.bandage->set_keep_volume(settings.bandage.keep_volume);
       BandageStats stats;

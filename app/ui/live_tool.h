@@ -41,7 +41,6 @@ class LiveTool {
   const std::string& last_note() const { return last_note_; }
   // Esc: stops solving and drops the preview. Apply: the caller takes preview() first.
   void cancel();
-  void finish() { cancel(); }
   // Blocks until the queued solve is done (Apply waits so it commits the newest result).
   void wait();
 

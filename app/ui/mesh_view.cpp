@@ -22,11 +22,11 @@ void sync_view(const DocumentSession& session, const Positions* preview,
   const bool new_shape = new_mesh || session.shape_version() != state.shape_version ||
                          preview_version != state.preview_version || heat != state.heat;
   if (!new_shape && session.selection_version() == state.selection_version) return;
-  Positions shown;
-  if (new_shape) shown = preview ? *preview : session.display_positions();
-  if (new_mesh) view.set_mesh(*topology, shown);
-  else if (new_shape) view.update_positions(shown);
-  if (new_shape) {
+  if (new_shape) {  // (a new mesh is a new shape too)
+    Positions scratch;
+    const Positions& shown = preview ? *preview : session.display_positions(scratch);
+    if (new_mesh) view.set_mesh(*topology, shown);
+    else view.update_positions(shown);
     if (heat) view.update_heat(displacement_heat(shown, session.document().rest));
     else if (state.heat || new_mesh) view.update_heat(Eigen::VectorXf());
   }

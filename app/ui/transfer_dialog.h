@@ -27,7 +27,7 @@ struct TransferRequest {
 };
 
 // Reports progress in [0, 1]; returns false when the user cancelled (the runner should stop).
-using TransferProgress = std::function<bool(double fraction)>;
+using TransferProgress = sk::TransferProgress;
 // Returns one full-position shape per requested sculpt (same order), or throws sk::Error.
 using TransferRunner =
     std::function<std::vector<Positions>(const TransferRequest&, const TransferProgress&)>;

@@ -10,19 +10,8 @@ endif()
 
 set(SK_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
 
-# Does a core source already compile the tinygltf implementation itself?
-set(SK_CORE_HAS_TINYGLTF_IMPL OFF)
-foreach(src ${SK_CORE_SOURCES})
-  file(STRINGS ${src} impl_lines REGEX "#define TINYGLTF_IMPLEMENTATION")
-  if(impl_lines)
-    set(SK_CORE_HAS_TINYGLTF_IMPL ON)
-  endif()
-endforeach()
-
-set(SK_FUZZ_CORE_SOURCES ${SK_CORE_SOURCES})
-if(NOT SK_CORE_HAS_TINYGLTF_IMPL)
-  list(APPEND SK_FUZZ_CORE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tinygltf_impl.cpp)
-endif()
+# The core links Debian's libtinygltf; here its implementation is compiled in instead.
+set(SK_FUZZ_CORE_SOURCES ${SK_CORE_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/tinygltf_impl.cpp)
 
 add_library(sk_core_fuzz STATIC ${SK_FUZZ_CORE_SOURCES})
 target_include_directories(sk_core_fuzz PUBLIC ${CMAKE_SOURCE_DIR}/core /usr/include/stb)

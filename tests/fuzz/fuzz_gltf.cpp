@@ -6,9 +6,7 @@
 #include <cstring>
 #include <string>
 
-#include "error.h"
 #include "fuzz_support.h"
-#include "io.h"
 
 namespace {
 
@@ -28,13 +26,6 @@ std::string prepare_input(const uint8_t* data, size_t size) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = prepare_input(data, size);
-  try {
-    sk::fuzz::check_document(sk::load_document(path));
-  } catch (const sk::Error& e) {
-    if (std::string(e.what()).find("input.gl") == std::string::npos)
-      sk::fuzz::fail(std::string("error does not name the file: ") + e.what());
-  } catch (const std::exception& e) {
-    sk::fuzz::fail(std::string("non-sk::Error exception: ") + e.what());
-  }
+  sk::fuzz::check_load(path, "input.gl");
   return 0;
 }

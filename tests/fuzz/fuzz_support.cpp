@@ -7,6 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "error.h"
+#include "io.h"
+
 namespace sk::fuzz {
 namespace {
 
@@ -51,6 +54,17 @@ void check_document(const Document& doc) {
   }
   for (int v : doc.topology->face_vertices())
     if (v < 0 || v >= n) fail("face index out of range");
+}
+
+void check_load(const std::string& path, const std::string& name_fragment) {
+  try {
+    check_document(load_document(path));
+  } catch (const Error& e) {
+    if (std::string(e.what()).find(name_fragment) == std::string::npos)
+      fail(std::string("error does not name the file: ") + e.what());
+  } catch (const std::exception& e) {
+    fail(std::string("non-sk::Error exception: ") + e.what());
+  }
 }
 
 }  // namespace sk::fuzz

@@ -17,6 +17,10 @@ std::string write_scratch_file(const std::string& file_name, const uint8_t* data
 // and sculpt row counts equal to the vertex count, every coordinate finite.
 void check_document(const Document& doc);
 
+// Loads `path` with sk::load_document: a document must satisfy check_document(), an sk::Error must
+// name the file (contain `name_fragment`), and any other exception aborts.
+void check_load(const std::string& path, const std::string& name_fragment);
+
 // Aborts with the message: for exceptions other than sk::Error, which the front ends would not
 // turn into the one-line "file: problem" message.
 [[noreturn]] void fail(const std::string& what);

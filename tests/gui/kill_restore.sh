@@ -12,23 +12,8 @@ APP=$1
 CLI=$2
 SAMPLE=$3
 WORK=$4
-rm -rf "$WORK" && mkdir -p "$WORK/home"
-export HOME="$WORK/home" XDG_CONFIG_HOME="$WORK/home/config" XDG_STATE_HOME="$WORK/home/state"
-export LIBGL_ALWAYS_SOFTWARE=1
+start_session "$WORK"
 RECOVERY="$XDG_STATE_HOME/sculptkit/recovery.skr"
-trap cleanup EXIT
-start_display
-
-shot() { import -window root "$1"; }
-settle() { sleep "${1:-0.7}"; }
-export_to() {  # Ctrl+E, type the path into the file browser, Enter
-  xdotool key ctrl+e
-  settle
-  xdotool key ctrl+a
-  xdotool type --delay 20 "$1"
-  xdotool key Return
-  wait_for_log "$2" "saved $1" 60 || fail "export to $1 not reported: $(cat "$2")"
-}
 
 # --- session 1: edit, apply, then die ---
 "$APP" --window 1280x800 >"$WORK/log1.txt" 2>&1 &
@@ -68,7 +53,6 @@ echo "pixels changed where the restore offer was: $closed"
 export_to "$WORK/restored.glb" "$WORK/log2.txt"
 settle 1  # the file browser closes a frame after it logs the save; shortcuts wait for that
 xdotool key ctrl+q
-for _ in $(seq 1 100); do [ -e "/proc/$APP_PID" ] && [ "$(awk '{ print $3 }' "/proc/$APP_PID/stat")" != "Z" ] || break; sleep 0.1; done
 wait "$APP_PID" || fail "app exited with an error"
 APP_PID=
 [ -e "$RECOVERY" ] && fail "clean quit left the recovery file behind"

@@ -24,6 +24,18 @@ start_display() {
   return 1
 }
 
+# A test's private session: WORK emptied, HOME and the XDG folders inside it (no user settings,
+# recovery files or recent files leak in or out), Mesa's software GL, a display of its own, and
+# cleanup when the script exits.
+start_session() {
+  local work=$1
+  rm -rf "$work" && mkdir -p "$work/home"
+  export HOME="$work/home" XDG_CONFIG_HOME="$work/home/config" XDG_STATE_HOME="$work/home/state"
+  export LIBGL_ALWAYS_SOFTWARE=1
+  trap cleanup EXIT
+  start_display
+}
+
 cleanup() {
   if [ -n "${APP_PID:-}" ]; then kill "${APP_PID}" 2>/dev/null || true; wait "${APP_PID}" 2>/dev/null || true; fi
   if [ -n "${XVFB_PID:-}" ]; then kill "${XVFB_PID}" 2>/dev/null || true; wait "${XVFB_PID}" 2>/dev/null || true; fi
@@ -42,6 +54,22 @@ wait_for_log() {
     sleep 0.1
   done
   return 1
+}
+
+shot() { import -window root "$1"; }
+settle() { sleep "${1:-0.7}"; }
+running() { [ -e "/proc/$1" ] && [ "$(awk '{ print $3 }' "/proc/$1/stat")" != "Z" ]; }
+
+# Ctrl+E, type PATH into the file browser, Enter; LOG must then report the save. PAUSE (default
+# 0.7 s) lets the browser open before typing.
+export_to() {
+  local path=$1 log=$2 pause=${3:-0.7}
+  xdotool key ctrl+e
+  settle "$pause"
+  xdotool key ctrl+a
+  xdotool type --delay 20 "$path"
+  xdotool key Return
+  wait_for_log "$log" "saved $path" 60 || fail "export to $path not reported: $(cat "$log")"
 }
 
 # Mean brightness (0–1) of a region WxH+X+Y of an image.

@@ -8,14 +8,7 @@ source "$(dirname "$0")/lib.sh"
 APP=$1
 CLI=$2
 WORK=$3
-rm -rf "$WORK" && mkdir -p "$WORK/home"
-export HOME="$WORK/home" XDG_CONFIG_HOME="$WORK/home/config" XDG_STATE_HOME="$WORK/home/state"
-export LIBGL_ALWAYS_SOFTWARE=1
-trap cleanup EXIT
-start_display
-
-shot() { import -window root "$1"; }
-settle() { sleep "${1:-0.7}"; }
+start_session "$WORK"
 
 "$APP" --window 1280x800 >"$WORK/log.txt" 2>&1 &
 APP_PID=$!
@@ -45,17 +38,11 @@ echo "elbow pixels changed by Bandage: $solved, shoulder pixels changed: $untouc
 xdotool key Return
 wait_for_log "$WORK/log.txt" "Bandage applied to" 30 || fail "Apply not reported: $(cat "$WORK/log.txt")"
 
-xdotool key ctrl+e
-settle
-xdotool key ctrl+a
-xdotool type --delay 20 "$WORK/export.glb"
-xdotool key Return
-wait_for_log "$WORK/log.txt" "saved $WORK/export.glb" 60 || fail "export not reported: $(cat "$WORK/log.txt")"
+export_to "$WORK/export.glb" "$WORK/log.txt"
 "$CLI" info "$WORK/export.glb" >"$WORK/info.txt" 2>&1 || fail "sculptkit-cli info failed: $(cat "$WORK/info.txt")"
 grep -q "elbow_bend_90" "$WORK/info.txt" || fail "export lacks the sculpt names: $(cat "$WORK/info.txt")"
 
 xdotool key ctrl+q
-running() { [ -e "/proc/$1" ] && [ "$(awk '{ print $3 }' "/proc/$1/stat")" != "Z" ]; }
 for _ in $(seq 1 100); do running "$APP_PID" || break; sleep 0.1; done
 running "$APP_PID" && fail "app did not quit on Ctrl+Q after saving"
 wait "$APP_PID" || fail "app exited with an error"

@@ -5,11 +5,7 @@
 source "$(dirname "$0")/lib.sh"
 APP=$1
 WORK=$2
-rm -rf "$WORK" && mkdir -p "$WORK/home"
-export HOME="$WORK/home" XDG_CONFIG_HOME="$WORK/home/config" XDG_STATE_HOME="$WORK/home/state"
-export LIBGL_ALWAYS_SOFTWARE=1
-trap cleanup EXIT
-start_display
+start_session "$WORK"
 
 "$APP" --window 1280x800 --screenshot "$WORK/sample.png" >"$WORK/log.txt" 2>&1 || fail "screenshot run failed: $(cat "$WORK/log.txt")"
 [ -s "$WORK/sample.png" ] || fail "no PNG written"

@@ -10,11 +10,7 @@ CLI=$2
 SOURCE=$3
 TARGET=$4
 WORK=$5
-rm -rf "$WORK" && mkdir -p "$WORK/home"
-export HOME="$WORK/home" XDG_CONFIG_HOME="$WORK/home/config" XDG_STATE_HOME="$WORK/home/state"
-export LIBGL_ALWAYS_SOFTWARE=1
-trap cleanup EXIT
-start_display
+start_session "$WORK"
 
 click() { xdotool mousemove "$1" "$2"; sleep 0.3; xdotool click 1; sleep 0.4; }
 
@@ -41,12 +37,7 @@ for half in 480x700+305+60 480x700+795+160; do
 done
 click 982 144                                   # Accept
 wait_for_log "$WORK/log.txt" "accepted 4 transferred sculpts" 30 || fail "accept not reported: $(cat "$WORK/log.txt")"
-xdotool key ctrl+e
-sleep 0.8
-xdotool key ctrl+a
-xdotool type --delay 20 "$WORK/transferred.glb"
-xdotool key Return
-wait_for_log "$WORK/log.txt" "saved $WORK/transferred.glb" 60 || fail "export not reported: $(cat "$WORK/log.txt")"
+export_to "$WORK/transferred.glb" "$WORK/log.txt" 0.8
 "$CLI" info "$WORK/transferred.glb" >"$WORK/info.txt" 2>&1 || fail "sculptkit-cli info failed: $(cat "$WORK/info.txt")"
 grep -q "sculpts: *4" "$WORK/info.txt" || fail "export should hold 4 sculpts: $(cat "$WORK/info.txt")"
 grep -q "elbow_bend_135" "$WORK/info.txt" || fail "export lacks the transferred names: $(cat "$WORK/info.txt")"

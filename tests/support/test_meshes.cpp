@@ -1,5 +1,7 @@
 #include "test_meshes.h"
 
+#include <random>
+
 #include "primitives.h"
 
 namespace sk::test {
@@ -21,6 +23,41 @@ Mesh make_planar_mixed_patch() {
     }
   }
   return {std::make_shared<Topology>(grid.topology->num_vertices(), faces), grid.positions};
+}
+
+std::vector<std::vector<int>> faces_of(const Topology& t, int offset) {
+  std::vector<std::vector<int>> faces;
+  faces.reserve(static_cast<size_t>(t.num_faces()));
+  for (int f = 0; f < t.num_faces(); ++f) {
+    faces.emplace_back(t.face(f).begin(), t.face(f).end());
+    for (int& v : faces.back()) v += offset;
+  }
+  return faces;
+}
+
+VertexWeights ball_selection(const Positions& x, const Eigen::Vector3d& centre, double radius) {
+  VertexWeights w = VertexWeights::Zero(x.rows());
+  for (int v = 0; v < x.rows(); ++v)
+    if ((x.row(v).transpose() - centre).norm() < radius) w(v) = 1.0;
+  return w;
+}
+
+Positions crumple(const Positions& x, const VertexWeights& selection, double amount, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> noise(-amount, amount);
+  Positions out = x;
+  for (int v = 0; v < x.rows(); ++v)
+    if (selection(v) > 0)
+      for (int c = 0; c < 3; ++c) out(v, c) += noise(rng);
+  return out;
+}
+
+Positions jitter(const Positions& x, double amount, unsigned seed) {
+  return crumple(x, VertexWeights::Ones(x.rows()), amount, seed);
+}
+
+double max_distance(const Positions& a, const Positions& b) {
+  return (a - b).rowwise().norm().maxCoeff();
 }
 
 }  // namespace sk::test

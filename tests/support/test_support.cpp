@@ -1,12 +1,17 @@
 #include "test_support.h"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "error.h"
+#include "io.h"
 
 namespace sk::test {
 
@@ -43,6 +48,36 @@ CommandResult run_shell(const std::string& command_line) {
 
 CommandResult run_cli(const std::string& arguments) {
   return run_shell(std::string("'") + SK_CLI_PATH + "' " + arguments);
+}
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+int count_lines(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+std::set<std::string> folder_listing(const std::string& dir) {
+  std::set<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    names.insert(entry.path().filename());
+  return names;
+}
+
+std::string write_file(const std::string& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  EXPECT_TRUE(out.good()) << path;
+  return path;
+}
+
+void expect_load_error_at(const std::string& path, const std::string& fragment) {
+  try {
+    load_document(path);
+    ADD_FAILURE() << "no error for: " << fragment;
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where(), path);
+    EXPECT_NE(e.problem().find(fragment), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace sk::test

@@ -1,5 +1,6 @@
 // Helpers shared by the unit tests: paths to data, temp folders, running the CLI.
 #pragma once
+#include <set>
 #include <string>
 
 namespace sk::test {
@@ -21,5 +22,21 @@ struct CommandResult {
 CommandResult run_cli(const std::string& arguments);
 // Runs any shell command line.
 CommandResult run_shell(const std::string& command_line);
+
+// `s` in single quotes, for a shell command line (s must not contain a single quote).
+std::string quoted(const std::string& s);
+
+// Number of '\n' in `text`.
+int count_lines(const std::string& text);
+
+// Names of the entries of folder `dir`.
+std::set<std::string> folder_listing(const std::string& dir);
+
+// Writes `bytes` to `path` (binary, truncating; expects success) and returns `path`.
+std::string write_file(const std::string& path, const std::string& bytes);
+
+// Expects load_document(path) to throw an sk::Error whose where() is `path` and whose problem()
+// contains `fragment`.
+void expect_load_error_at(const std::string& path, const std::string& fragment);
 
 }  // namespace sk::test
