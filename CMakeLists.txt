@@ -35,15 +35,15 @@ add_subdirectory(third_party)
 find_package(Threads REQUIRED)
 
 # ---- core: geometry, IO, solvers. No OpenGL, no UI. ----
-file(GLOB SK_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.cpp)
+# Every include is rooted at the project: #include "core/mesh/mesh.h", "app/ui/live_tool.h".
+file(GLOB_RECURSE SK_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.cpp)
 add_library(sculptkit_core STATIC ${SK_CORE_SOURCES})
-target_include_directories(sculptkit_core PUBLIC ${CMAKE_SOURCE_DIR}/core)
+target_include_directories(sculptkit_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(sculptkit_core PUBLIC sk::eigen sk::openmesh sk::tinygltf sk::cholmod Threads::Threads ${CMAKE_DL_LIBS})
 
 # ---- UI logic without a window (document, tools, undo, dialogs): testable headless ----
 file(GLOB SK_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/ui/*.cpp)
 add_library(sculptkit_ui STATIC ${SK_UI_SOURCES})
-target_include_directories(sculptkit_ui PUBLIC ${CMAKE_SOURCE_DIR}/app/ui)
 target_link_libraries(sculptkit_ui PUBLIC sculptkit_core)
 
 # ---- batch tool: links only the core ----
@@ -54,7 +54,6 @@ target_link_libraries(sculptkit-cli PRIVATE sculptkit_core)
 if(SK_BUILD_GUI)
   file(GLOB SK_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/render/*.cpp)
   add_library(sculptkit_render STATIC ${SK_RENDER_SOURCES})
-  target_include_directories(sculptkit_render PUBLIC ${CMAKE_SOURCE_DIR}/render)
   target_link_libraries(sculptkit_render PUBLIC sculptkit_core sk::opengl sk::glm)
   target_compile_definitions(sculptkit_render PUBLIC SK_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
 
@@ -63,11 +62,17 @@ if(SK_BUILD_GUI)
   target_link_libraries(sculptkit PRIVATE sculptkit_ui sculptkit_render sk::imgui_glfw_gl3)
 endif()
 
+# Reference implementations that tests and benchmarks compare against; not part of the product.
+file(GLOB SK_BASELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/support/baselines/*.cpp)
+list(FILTER SK_BASELINE_SOURCES EXCLUDE REGEX "/test_[^/]*\\.cpp$")
+add_library(sk_baselines STATIC ${SK_BASELINE_SOURCES})
+target_link_libraries(sk_baselines PUBLIC sculptkit_core)
+
 if(SK_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   file(GLOB SK_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
   add_executable(sculptkit-bench ${SK_BENCH_SOURCES})
-  target_link_libraries(sculptkit-bench PRIVATE sculptkit_core benchmark::benchmark)
+  target_link_libraries(sculptkit-bench PRIVATE sculptkit_core sk_baselines benchmark::benchmark)
   target_compile_definitions(sculptkit-bench PRIVATE
     SK_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
 endif()

@@ -1,4 +1,4 @@
-// Bandage benchmarks (issue 4): per-dab latency in a 200k-vertex quad sphere (make_quad_sphere(183))
+// Bandage benchmarks: per-dab latency in a 200k-vertex quad sphere (make_quad_sphere(183))
 // with a BFS-grown free disk of k vertices growing by 64 per dab, for
 //   naive     — libigl-style: extract A_FF and −A_FC X_C, Eigen SimplicialLDLT analyze + factor,
 //               solve the 3 columns (refactor on every dab);
@@ -17,8 +17,8 @@
 #include <ctime>
 #include <memory>
 
-#include "bandage.h"
-#include "bench_meshes.h"
+#include "core/tools/bandage/bandage.h"
+#include "bench/bench_meshes.h"
 
 namespace {
 

@@ -1,9 +1,9 @@
-#include "bench_meshes.h"
+#include "bench/bench_meshes.h"
 
 #include <cmath>
 #include <map>
 
-#include "primitives.h"
+#include "core/mesh/primitives.h"
 
 namespace sk::bench {
 

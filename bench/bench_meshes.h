@@ -2,7 +2,7 @@
 #pragma once
 #include <vector>
 
-#include "mesh.h"
+#include "core/mesh/mesh.h"
 
 namespace sk::bench {
 

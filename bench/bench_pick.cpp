@@ -7,8 +7,8 @@
 #include <limits>
 #include <random>
 
-#include "bench_meshes.h"
-#include "raycast.h"
+#include "bench/bench_meshes.h"
+#include "core/geometry/raycast.h"
 
 namespace {
 

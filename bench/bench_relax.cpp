@@ -12,9 +12,9 @@
 #include <ctime>
 #include <random>
 
-#include "bench_meshes.h"
-#include "delta_mush.h"
-#include "relax.h"
+#include "bench/bench_meshes.h"
+#include "tests/support/baselines/delta_mush.h"
+#include "core/tools/relax/relax.h"
 
 namespace {
 

@@ -3,8 +3,8 @@
 #include <benchmark/benchmark.h>
 
 
-#include "bench_meshes.h"
-#include "selection_ops.h"
+#include "bench/bench_meshes.h"
+#include "core/mesh/selection_ops.h"
 
 namespace {
 

@@ -19,9 +19,9 @@
 #include <random>
 #include <stdexcept>
 
-#include "io.h"
-#include "subdivide.h"
-#include "transfer.h"
+#include "core/io/io.h"
+#include "tests/support/baselines/subdivide.h"
+#include "core/tools/transfer/transfer.h"
 
 namespace sk {
 namespace {

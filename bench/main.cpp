@@ -4,7 +4,7 @@
 
 #include <iostream>
 
-#include "blas_info.h"
+#include "core/numerics/blas_info.h"
 
 int main(int argc, char** argv) {
   std::cerr << "BLAS: " << sk::loaded_blas_description() << '\n';

@@ -1,4 +1,4 @@
-#include "mesh_renderer.h"
+#include "render/mesh_renderer.h"
 
 #include <GLFW/glfw3.h>
 

@@ -5,8 +5,8 @@
 #include <Eigen/Core>
 #include <array>
 
-#include "mesh.h"
-#include "shader_program.h"
+#include "core/mesh/mesh.h"
+#include "render/shader_program.h"
 
 namespace sk::render {
 

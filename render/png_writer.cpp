@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "atomic_file.h"
-#include "error.h"
-#include "mesh_renderer.h"
+#include "core/base/atomic_file.h"
+#include "core/base/error.h"
+#include "render/mesh_renderer.h"
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"

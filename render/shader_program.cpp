@@ -1,4 +1,4 @@
-#include "shader_program.h"
+#include "render/shader_program.h"
 
 #include <GLFW/glfw3.h>
 
@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "atomic_file.h"
-#include "error.h"
+#include "core/base/atomic_file.h"
+#include "core/base/error.h"
 
 namespace sk::render {
 

@@ -1,13 +1,14 @@
-# One test executable per module: tests/test_<module>.cpp → test_<module>.
-# test_ui_*.cpp link the headless UI library as well.
+# One test executable per module; test paths mirror the module paths:
+# core/<area>/<module>.h → tests/<area>/test_<module>.cpp → test_<module>, app/ui → tests/ui,
+# the CLI → tests/cli. test_ui_*.cpp link the headless UI library as well.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-file(GLOB SK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+file(GLOB_RECURSE SK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+list(FILTER SK_TEST_SOURCES EXCLUDE REGEX "/fuzz/")
 file(GLOB SK_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(sk_test_support STATIC ${SK_TEST_SUPPORT})
-target_include_directories(sk_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(sk_test_support PUBLIC sculptkit_core GTest::gtest)
+target_link_libraries(sk_test_support PUBLIC sculptkit_core sk_baselines GTest::gtest)
 target_compile_definitions(sk_test_support PUBLIC
   SK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   SK_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data"

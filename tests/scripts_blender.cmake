@@ -1,4 +1,4 @@
-# Blender round trips (issue 2 §6), label "blender": Blender 3.4 is the real glTF client.
+# Blender round trips, label "blender": Blender 3.4 is the real glTF client.
 #  (a) Blender builds and exports a quad grid with shape keys; sculptkit must load it.
 #  (b) sculptkit writes morph targets; Blender imports them and checks names and positions.
 # Three Blender-free steps and two Blender runs, ordered by fixtures.

@@ -1,4 +1,4 @@
-# Transfer → Blender (issue 3): the ICT expressions transferred onto a rotated new identity by
+# Transfer → Blender: the ICT expressions transferred onto a rotated new identity by
 # `sculptkit-cli transfer` (glTF route) import into Blender with every shape-key name.
 if(NOT SK_BLENDER)
   message(STATUS "blender not found: the transfer import test is not registered")

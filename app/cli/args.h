@@ -39,6 +39,17 @@ class Args {
   std::vector<bool> used_;
 };
 
+// The value of an enum option (`fallback` when absent) read by a core parse_<enum>(name, where);
+// an unknown name is a usage error carrying the parser's message.
+template <class Parse>
+auto enum_option(Args& args, const std::string& name, const std::string& fallback, Parse parse) {
+  try {
+    return parse(args.value(name).value_or(fallback), name);
+  } catch (const std::exception& e) {
+    throw UsageError(e.what());
+  }
+}
+
 // Splits "a,b,c" into its non-empty parts.
 std::vector<std::string> split_list(const std::string& list);
 

@@ -2,11 +2,11 @@
 #include <chrono>
 #include <cstdio>
 
-#include "bandage.h"
-#include "commands.h"
-#include "shape_output.h"
-#include "io.h"
-#include "selection.h"
+#include "core/tools/bandage/bandage.h"
+#include "app/cli/commands.h"
+#include "app/cli/shape_output.h"
+#include "core/io/io.h"
+#include "core/mesh/selection.h"
 
 namespace sk::cli {
 
@@ -36,10 +36,7 @@ BandageOptions read_options(Args& args) {
   BandageOptions o;
   o.power = args.integer("--power", o.power);
   if (o.power < 1 || o.power > 3) throw UsageError("--power must be 1, 2 or 3");
-  const std::string kind = args.value("--laplacian").value_or("polygon");
-  const auto parsed = parse_laplacian_kind(kind);
-  if (!parsed) throw UsageError("--laplacian expects polygon or uniform, got '" + kind + "'");
-  o.laplacian = *parsed;
+  o.laplacian = enum_option(args, "--laplacian", "polygon", parse_laplacian_kind);
   o.keep_volume = args.flag("--keep-volume");
   return o;
 }

@@ -1,11 +1,11 @@
 // sculptkit-cli compare: RMS and max vertex distance between two shapes with the same vertices.
 #include <cstdio>
 
-#include "commands.h"
-#include "error.h"
-#include "io.h"
-#include "shape_output.h"
-#include "transfer_compare.h"
+#include "app/cli/commands.h"
+#include "core/base/error.h"
+#include "core/io/io.h"
+#include "app/cli/shape_output.h"
+#include "core/geometry/shape_distance.h"
 
 namespace sk::cli {
 

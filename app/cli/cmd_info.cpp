@@ -3,10 +3,10 @@
 #include <iostream>
 #include <sstream>
 
-#include "blas_info.h"
-#include "commands.h"
-#include "io.h"
-#include "io_gltf.h"
+#include "core/numerics/blas_info.h"
+#include "app/cli/commands.h"
+#include "core/io/io.h"
+#include "core/io/gltf.h"
 
 namespace sk::cli {
 
@@ -45,7 +45,7 @@ int run_info(Args& args) {
   out << "file:            " << doc.path << " (" << format_name(doc.format) << ")\n";
   out << "vertices:        " << doc.num_vertices();
   if (doc.gltf)
-    out << " welded (" << doc.gltf->file_vertex_count << " in the file)";
+    out << " welded (" << gltf_file_vertex_count(doc) << " in the file)";
   out << '\n';
   out << "faces:           " << t.num_faces() << " (" << t.num_quads() << " quads, "
       << t.num_triangles() << " triangles, " << t.num_ngons() << " n-gons)\n";

@@ -2,10 +2,10 @@
 #include <filesystem>
 #include <iostream>
 
-#include "commands.h"
-#include "error.h"
-#include "io.h"
-#include "procedural_arm.h"
+#include "app/cli/commands.h"
+#include "core/base/error.h"
+#include "core/io/io.h"
+#include "core/samples/procedural_arm.h"
 
 namespace sk::cli {
 

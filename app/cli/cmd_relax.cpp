@@ -2,11 +2,11 @@
 #include <chrono>
 #include <cstdio>
 
-#include "commands.h"
-#include "shape_output.h"
-#include "io.h"
-#include "relax.h"
-#include "selection.h"
+#include "app/cli/commands.h"
+#include "app/cli/shape_output.h"
+#include "core/io/io.h"
+#include "core/tools/relax/relax.h"
+#include "core/mesh/selection.h"
 
 namespace sk::cli {
 
@@ -35,19 +35,13 @@ const char* const kRelaxUsage =
 
 namespace {
 
-RelaxSolver parse_solver(const std::string& name) {
-  if (name == "explicit") return RelaxSolver::explicit_sweeps;
-  if (name == "implicit") return RelaxSolver::implicit_local_global;
-  throw UsageError("--solver expects explicit or implicit, got '" + name + "'");
-}
-
 RelaxOptions read_options(Args& args) {
   RelaxOptions o;
   o.iterations = args.integer("--iterations", o.iterations);
   o.alpha = args.number("--alpha", o.alpha);
   o.step = args.number("--step", o.step);
   o.volume = args.number("--volume", o.volume);
-  o.solver = parse_solver(args.value("--solver").value_or("explicit"));
+  o.solver = enum_option(args, "--solver", "explicit", parse_relax_solver);
   o.pin_border = !args.flag("--free-border");
   if (o.iterations < 0) throw UsageError("--iterations must be >= 0");
   if (!(o.alpha >= 0 && o.alpha <= 1)) throw UsageError("--alpha must be in [0, 1]");
@@ -86,7 +80,7 @@ int run_relax(Args& args) {
   std::printf("relaxed %d vertices (%d border vertices pinned, %d selected) with the %s solver\n",
               stats.moving_vertices, stats.pinned_border_vertices,
               static_cast<int>(selected_vertices(selection).size()),
-              options.solver == RelaxSolver::implicit_local_global ? "implicit" : "explicit");
+              relax_solver_name(options.solver));
   std::printf("time: precompute %.1f ms, relax %.1f ms; wrote %s\n",
               ms(precomputed - start).count(), ms(done - precomputed).count(), out_path.c_str());
   return 0;

@@ -7,12 +7,12 @@
 #include <optional>
 #include <set>
 
-#include "commands.h"
-#include "error.h"
-#include "io.h"
-#include "selection.h"
-#include "shape_output.h"
-#include "transfer.h"
+#include "app/cli/commands.h"
+#include "core/base/error.h"
+#include "core/io/io.h"
+#include "core/mesh/selection.h"
+#include "app/cli/shape_output.h"
+#include "core/tools/transfer/transfer.h"
 
 namespace sk::cli {
 
@@ -193,19 +193,14 @@ int run_obj_route(const TransferArgs& a) {
     refuse_to_overwrite(outputs.back(), inputs);
   }
 
-  const Document source = load_document(source_rest_path);
+  const Document source = load_sculpt_set(source_rest_path, sculpt_paths);
   const Document target = load_document(target_path);
   check_same_connectivity(*source.topology, source_rest_path, *target.topology, target_path);
   if (mask) options.mask = parse_selection_spec(*mask, target.rest);
-  std::vector<Document> sculpts;
-  for (const auto& path : sculpt_paths) {
-    sculpts.push_back(load_document(path));
-    check_same_connectivity(*sculpts.back().topology, path, *source.topology, source_rest_path);
-  }
 
   const Timed pre = precompute(target);
   std::vector<const Positions*> positions;
-  for (const auto& s : sculpts) positions.push_back(&s.rest);
+  for (const auto& s : source.sculpts) positions.push_back(&s.positions);
   double seconds = 0;
   const TransferResult result = run_timed(pre, source.rest, positions, options, seconds);
   std::error_code ec;

@@ -3,7 +3,7 @@
 #pragma once
 #include <string>
 
-#include "args.h"
+#include "app/cli/args.h"
 
 namespace sk::cli {
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "commands.h"
-#include "error.h"
+#include "app/cli/commands.h"
+#include "core/base/error.h"
 
 namespace sk::cli {
 

@@ -1,8 +1,8 @@
-#include "shape_output.h"
+#include "app/cli/shape_output.h"
 
-#include "atomic_file.h"
-#include "error.h"
-#include "io.h"
+#include "core/base/atomic_file.h"
+#include "core/base/error.h"
+#include "core/io/io.h"
 
 namespace sk::cli {
 

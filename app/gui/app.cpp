@@ -1,4 +1,4 @@
-#include "app.h"
+#include "app/gui/app.h"
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -10,9 +10,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "error.h"
-#include "procedural_arm.h"
-#include "primitives.h"
+#include "core/base/error.h"
+#include "core/samples/procedural_arm.h"
+#include "core/mesh/primitives.h"
 
 namespace sk::gui {
 

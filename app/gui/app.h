@@ -9,18 +9,18 @@
 #include <string>
 #include <vector>
 
-#include "autosave.h"
-#include "camera.h"
-#include "document_session.h"
-#include "file_browser.h"
-#include "gl_mesh_view.h"
-#include "io.h"
-#include "live_tool.h"
-#include "raycast.h"
-#include "recent_files.h"
-#include "selection_ops.h"
-#include "transfer_dialog.h"
-#include "unsaved_prompt.h"
+#include "app/ui/autosave.h"
+#include "app/ui/camera.h"
+#include "app/ui/document_session.h"
+#include "app/ui/file_browser.h"
+#include "app/gui/gl_mesh_view.h"
+#include "core/io/io.h"
+#include "app/ui/live_tool.h"
+#include "core/geometry/raycast.h"
+#include "app/ui/recent_files.h"
+#include "core/mesh/selection_ops.h"
+#include "app/ui/transfer_dialog.h"
+#include "app/ui/unsaved_prompt.h"
 
 struct GLFWwindow;
 

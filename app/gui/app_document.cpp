@@ -2,9 +2,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "app.h"
-#include "io.h"
-#include "recovery.h"
+#include "app/gui/app.h"
+#include "core/io/io.h"
+#include "core/io/recovery.h"
 
 namespace sk::gui {
 

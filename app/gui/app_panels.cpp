@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "app.h"
+#include "app/gui/app.h"
 
 namespace sk::gui {
 

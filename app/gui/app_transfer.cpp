@@ -6,27 +6,14 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 
-#include "app.h"
-#include "error.h"
-#include "io.h"
-#include "transfer.h"
+#include "app/gui/app.h"
+#include "core/base/error.h"
+#include "core/io/io.h"
+#include "core/tools/transfer/transfer.h"
 
 namespace sk::gui {
 
 namespace {
-
-Document load_transfer_source(const std::string& path, const std::vector<std::string>& sculpt_objs) {
-  Document doc = load_document(path);
-  // OBJ rest + one OBJ per sculpt: each extra file's shape becomes a sculpt named after the file.
-  for (const std::string& obj : sculpt_objs) {
-    Document shape = load_document(obj);
-    if (shape.num_vertices() != doc.num_vertices())
-      throw Error(obj, "has " + std::to_string(shape.num_vertices()) + " vertices, the source rest " +
-                           path + " has " + std::to_string(doc.num_vertices()));
-    doc.sculpts.push_back({std::filesystem::path(obj).stem().string(), shape.rest});
-  }
-  return doc;
-}
 
 // The dialog's runner. The precompute (factoring K) depends only on the target document, which
 // the dialog never changes in place (a new target is a new Document), so "Run again" with another
@@ -84,7 +71,7 @@ Positions into_target_frame(const Positions& p, const Eigen::Matrix4d& align) {
 }  // namespace
 
 void App::open_transfer_dialog() {
-  transfer_ = std::make_unique<ui::TransferDialog>(load_transfer_source, load_document,
+  transfer_ = std::make_unique<ui::TransferDialog>(load_sculpt_set, load_document,
                                                    transfer_runner());
   transfer_open_ = true;
   transfer_view_step_ = -1;

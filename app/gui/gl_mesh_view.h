@@ -1,7 +1,7 @@
 // The OpenGL side of sk::ui::MeshView: forwards to a render::MeshRenderer.
 #pragma once
-#include "mesh_renderer.h"
-#include "mesh_view.h"
+#include "render/mesh_renderer.h"
+#include "app/ui/mesh_view.h"
 
 namespace sk::gui {
 

@@ -4,8 +4,8 @@
 #include <exception>
 #include <string>
 
-#include "app.h"
-#include "blas_info.h"
+#include "app/gui/app.h"
+#include "core/numerics/blas_info.h"
 
 namespace {
 

@@ -1,9 +1,9 @@
-#include "autosave.h"
+#include "app/ui/autosave.h"
 
 #include <cstdlib>
 #include <filesystem>
 
-#include "recovery.h"
+#include "core/io/recovery.h"
 
 namespace sk::ui {
 

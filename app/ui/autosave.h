@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
-#include "document.h"
-#include "selection.h"
+#include "core/mesh/document.h"
+#include "core/mesh/selection.h"
 
 namespace sk::ui {
 

@@ -1,4 +1,4 @@
-#include "camera.h"
+#include "app/ui/camera.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "document_session.h"
+#include "app/ui/document_session.h"
 
 #include <algorithm>
 #include <memory>

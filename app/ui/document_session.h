@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "document.h"
-#include "selection.h"
-#include "undo_stack.h"
+#include "core/mesh/document.h"
+#include "core/mesh/selection.h"
+#include "app/ui/undo_stack.h"
 
 namespace sk::ui {
 

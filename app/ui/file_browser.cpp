@@ -1,4 +1,4 @@
-#include "file_browser.h"
+#include "app/ui/file_browser.h"
 
 #include <algorithm>
 #include <cctype>

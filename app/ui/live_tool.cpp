@@ -1,4 +1,4 @@
-#include "live_tool.h"
+#include "app/ui/live_tool.h"
 
 #include <mutex>
 

@@ -6,9 +6,9 @@
 #include <optional>
 #include <string>
 
-#include "bandage.h"
-#include "live_worker.h"
-#include "relax.h"
+#include "core/tools/bandage/bandage.h"
+#include "app/ui/live_worker.h"
+#include "core/tools/relax/relax.h"
 
 namespace sk::ui {
 

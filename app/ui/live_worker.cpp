@@ -1,4 +1,4 @@
-#include "live_worker.h"
+#include "app/ui/live_worker.h"
 
 #include <chrono>
 #include <exception>

@@ -12,7 +12,7 @@
 #include <string>
 #include <thread>
 
-#include "mesh.h"
+#include "core/mesh/mesh.h"
 
 namespace sk::ui {
 

@@ -1,4 +1,4 @@
-#include "mesh_view.h"
+#include "app/ui/mesh_view.h"
 
 namespace sk::ui {
 
@@ -11,7 +11,7 @@ Eigen::VectorXf displacement_heat(const Positions& a, const Positions& b) {
 
 }  // namespace sk::ui
 
-#include "document_session.h"
+#include "app/ui/document_session.h"
 
 namespace sk::ui {
 

@@ -4,8 +4,8 @@
 #include <Eigen/Core>
 #include <cstdint>
 
-#include "mesh.h"
-#include "selection.h"
+#include "core/mesh/mesh.h"
+#include "core/mesh/selection.h"
 
 namespace sk::ui {
 

@@ -1,4 +1,4 @@
-#include "recent_files.h"
+#include "app/ui/recent_files.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "atomic_file.h"
+#include "core/base/atomic_file.h"
 
 namespace sk::ui {
 

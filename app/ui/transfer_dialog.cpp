@@ -1,8 +1,8 @@
-#include "transfer_dialog.h"
+#include "app/ui/transfer_dialog.h"
 
 #include <exception>
 
-#include "error.h"
+#include "core/base/error.h"
 
 namespace sk::ui {
 

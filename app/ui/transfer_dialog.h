@@ -13,9 +13,9 @@
 #include <thread>
 #include <vector>
 
-#include "document.h"
-#include "selection.h"
-#include "transfer.h"
+#include "core/mesh/document.h"
+#include "core/mesh/selection.h"
+#include "core/tools/transfer/transfer.h"
 
 namespace sk::ui {
 

@@ -1,4 +1,4 @@
-#include "undo_stack.h"
+#include "app/ui/undo_stack.h"
 
 namespace sk::ui {
 

@@ -1,4 +1,4 @@
-#include "unsaved_prompt.h"
+#include "app/ui/unsaved_prompt.h"
 
 namespace sk::ui {
 

@@ -14,7 +14,7 @@ set(SK_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-om
 set(SK_FUZZ_CORE_SOURCES ${SK_CORE_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/tinygltf_impl.cpp)
 
 add_library(sk_core_fuzz STATIC ${SK_FUZZ_CORE_SOURCES})
-target_include_directories(sk_core_fuzz PUBLIC ${CMAKE_SOURCE_DIR}/core /usr/include/stb)
+target_include_directories(sk_core_fuzz PUBLIC ${CMAKE_SOURCE_DIR} /usr/include/stb)
 target_compile_options(sk_core_fuzz PUBLIC ${SK_FUZZ_FLAGS} PRIVATE -fsanitize=fuzzer-no-link)
 target_link_options(sk_core_fuzz PUBLIC -fsanitize=address,undefined)
 # Same dependencies as sculptkit_core, except that tinygltf is compiled in (above) and its image

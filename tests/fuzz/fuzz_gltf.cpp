@@ -6,7 +6,7 @@
 #include <cstring>
 #include <string>
 
-#include "fuzz_support.h"
+#include "tests/fuzz/fuzz_support.h"
 
 namespace {
 

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "fuzz_support.h"
+#include "tests/fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = sk::fuzz::write_scratch_file("input.obj", data, size);

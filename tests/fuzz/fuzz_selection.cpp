@@ -3,9 +3,9 @@
 #include <cstdint>
 #include <string>
 
-#include "error.h"
-#include "fuzz_support.h"
-#include "selection.h"
+#include "core/base/error.h"
+#include "tests/fuzz/fuzz_support.h"
+#include "core/mesh/selection.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   constexpr int kNumVertices = 1000;

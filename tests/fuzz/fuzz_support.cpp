@@ -1,4 +1,4 @@
-#include "fuzz_support.h"
+#include "tests/fuzz/fuzz_support.h"
 
 #include <unistd.h>
 
@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "error.h"
-#include "io.h"
+#include "core/base/error.h"
+#include "core/io/io.h"
 
 namespace sk::fuzz {
 namespace {

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "document.h"
+#include "core/mesh/document.h"
 
 namespace sk::fuzz {
 

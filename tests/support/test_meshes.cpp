@@ -1,8 +1,8 @@
-#include "test_meshes.h"
+#include "tests/support/test_meshes.h"
 
 #include <random>
 
-#include "primitives.h"
+#include "core/mesh/primitives.h"
 
 namespace sk::test {
 

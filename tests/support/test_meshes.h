@@ -2,8 +2,8 @@
 #pragma once
 #include <vector>
 
-#include "mesh.h"
-#include "selection.h"
+#include "core/mesh/mesh.h"
+#include "core/mesh/selection.h"
 
 namespace sk::test {
 

@@ -1,4 +1,4 @@
-#include "test_support.h"
+#include "tests/support/test_support.h"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -10,8 +10,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "error.h"
-#include "io.h"
+#include "core/base/error.h"
+#include "core/io/io.h"
 
 namespace sk::test {
 

@@ -1,0 +1,106 @@
+#include "core/io/gltf/quads.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sk {
+namespace {
+
+bool distinct(const std::vector<int>& polygon) {
+  std::vector<int> sorted = polygon;
+  std::sort(sorted.begin(), sorted.end());
+  return std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
+}
+
+// Quad x,s0,y,s1 when t0 = (…x, s0, s1…) and t1 holds the reversed edge s1→s0; empty otherwise.
+std::vector<int> merge_pair(const Triangle& t0, const Triangle& t1) {
+  for (int k = 0; k < 3; ++k) {
+    const int s0 = t0[(k + 1) % 3], s1 = t0[(k + 2) % 3], x = t0[k];
+    for (int j = 0; j < 3; ++j) {
+      if (t1[(j + 1) % 3] == s1 && t1[(j + 2) % 3] == s0) {
+        const int y = t1[j];
+        if (y == x || y == s0 || y == s1) return {};
+        return {x, s0, y, s1};
+      }
+    }
+  }
+  return {};
+}
+
+bool convex_and_flat(const std::vector<int>& quad, const Eigen::Ref<const Positions>& x) {
+  Eigen::Vector3d corner_normals[4];
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector3d p = x.row(quad[k]).transpose();
+    const Eigen::Vector3d next = x.row(quad[(k + 1) % 4]).transpose();
+    const Eigen::Vector3d prev = x.row(quad[(k + 3) % 4]).transpose();
+    corner_normals[k] = (next - p).cross(prev - p);
+    sum += corner_normals[k];
+  }
+  if (sum.norm() == 0.0) return false;
+  for (const auto& n : corner_normals)
+    if (n.dot(sum) <= 0.0) return false;  // reflex or degenerate corner
+  // The two triangles (x,s0,s1) and (y,s1,s0) are corners 0 and 2.
+  const double cosine = corner_normals[0].normalized().dot(corner_normals[2].normalized());
+  return cosine >= std::cos(40.0 * M_PI / 180.0);
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> decode_ngon_fans(const std::vector<Triangle>& triangles) {
+  std::vector<std::vector<int>> faces;
+  size_t i = 0;
+  while (i < triangles.size()) {
+    size_t j = i + 1;
+    while (j < triangles.size() && triangles[j][0] == triangles[i][0] &&
+           triangles[j][1] == triangles[j - 1][2])
+      ++j;
+    std::vector<int> polygon = {triangles[i][0], triangles[i][1], triangles[i][2]};
+    for (size_t k = i + 1; k < j; ++k) polygon.push_back(triangles[k][2]);
+    if (distinct(polygon)) {
+      faces.push_back(std::move(polygon));
+    } else {
+      for (size_t k = i; k < j; ++k)
+        faces.push_back({triangles[k][0], triangles[k][1], triangles[k][2]});
+    }
+    i = j;
+  }
+  return faces;
+}
+
+std::vector<std::vector<int>> pair_consecutive_triangles(const std::vector<Triangle>& triangles,
+                                                         const Eigen::Ref<const Positions>& positions) {
+  std::vector<std::vector<int>> faces;
+  size_t i = 0;
+  while (i < triangles.size()) {
+    if (i + 1 < triangles.size()) {
+      std::vector<int> quad = merge_pair(triangles[i], triangles[i + 1]);
+      if (!quad.empty() && convex_and_flat(quad, positions)) {
+        faces.push_back(std::move(quad));
+        i += 2;
+        continue;
+      }
+    }
+    faces.push_back({triangles[i][0], triangles[i][1], triangles[i][2]});
+    ++i;
+  }
+  return faces;
+}
+
+std::vector<Triangle> encode_ngon_fans(const Topology& topology, std::vector<int>* rotated) {
+  std::vector<Triangle> triangles;
+  triangles.reserve(topology.face_vertices().size());
+  int previous_anchor = -1;
+  for (int f = 0; f < topology.num_faces(); ++f) {
+    auto face = topology.face(f);
+    const int n = static_cast<int>(face.size());
+    const int start = face[0] == previous_anchor ? 1 : 0;
+    if (start && rotated) rotated->push_back(f);
+    for (int k = 1; k + 1 < n; ++k)
+      triangles.push_back({face[start], face[(start + k) % n], face[(start + k + 1) % n]});
+    previous_anchor = face[start];
+  }
+  return triangles;
+}
+
+}  // namespace sk

@@ -1,0 +1,125 @@
+#include "core/io/gltf/weld.h"
+
+#include <bit>
+#include <cstdint>
+#include <span>
+#include <algorithm>
+#include <map>
+#include <unordered_map>
+
+namespace sk {
+namespace {
+
+uint64_t bits(double v) { return std::bit_cast<uint64_t>(v == 0.0 ? 0.0 : v); }
+
+struct KeyView {
+  std::span<const double> values;
+  bool operator==(const KeyView& other) const {
+    for (size_t k = 0; k < values.size(); ++k)
+      if (bits(values[k]) != bits(other.values[k])) return false;
+    return true;
+  }
+};
+
+struct KeyHash {
+  size_t operator()(const KeyView& key) const {
+    uint64_t h = 1469598103934665603ull;
+    for (double v : key.values) h = (h ^ bits(v)) * 1099511628211ull;
+    return static_cast<size_t>(h ^ (h >> 29));
+  }
+};
+
+// A welded vertex whose triangles form several fans (parts touching at one point) is
+// non-manifold too. For merged vertices whose link (the far edges of their triangles) falls
+// apart, returns per input vertex the fan its triangles belong to (−1 elsewhere).
+std::vector<int> fan_of_input_vertex(const std::vector<int>& welded, const std::vector<int>& group_size,
+                                     const std::vector<std::array<int, 3>>& triangles,
+                                     const std::vector<char>& undo) {
+  struct Corner {
+    int input, a, b;  // input vertex at the corner, far edge of the triangle
+  };
+  std::unordered_map<int, std::vector<Corner>> corners;  // merged welded vertex → its corners
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int w = welded[t[k]];
+      if (group_size[w] > 1 && !undo[w])
+        corners[w].push_back({t[k], welded[t[(k + 1) % 3]], welded[t[(k + 2) % 3]]});
+    }
+  std::vector<int> fan(welded.size(), -1);
+  for (const auto& [vertex, list] : corners) {
+    std::unordered_map<int, int> parent;
+    auto find = [&](int x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    for (const Corner& c : list) {
+      parent.try_emplace(c.a, c.a);
+      parent.try_emplace(c.b, c.b);
+      parent[find(c.a)] = find(c.b);
+    }
+    int roots = 0;
+    for (const auto& entry : parent) roots += find(entry.first) == entry.first;
+    if (roots < 2) continue;
+    for (const Corner& c : list)
+      if (fan[c.input] < 0) fan[c.input] = find(c.a);
+  }
+  return fan;
+}
+
+}  // namespace
+
+WeldMap weld_equal_keys(const std::vector<double>& keys, int key_size, const std::vector<char>& use) {
+  WeldMap map;
+  const size_t count = use.size();
+  map.welded.assign(count, -1);
+  std::unordered_map<KeyView, int, KeyHash> first;
+  first.reserve(count);
+  for (size_t i = 0; i < count; ++i) {
+    if (!use[i]) continue;
+    KeyView key{std::span<const double>(keys.data() + i * key_size, static_cast<size_t>(key_size))};
+    auto [it, inserted] = first.try_emplace(key, map.num_welded);
+    if (inserted) ++map.num_welded;
+    map.welded[i] = it->second;
+  }
+  return map;
+}
+
+int undo_nonmanifold_welds(WeldMap& map, const std::vector<std::array<int, 3>>& triangles) {
+  std::vector<int> group_size(static_cast<size_t>(map.num_welded), 0);
+  for (int w : map.welded)
+    if (w >= 0) ++group_size[w];
+  // Groups on a non-manifold edge or a collapsed triangle are undone entirely.
+  std::vector<char> undo(group_size.size(), 0);
+  std::map<std::pair<int, int>, int> directed;  // welded edge → triangles using it that way
+  for (const auto& t : triangles) {
+    const int a = map.welded[t[0]], b = map.welded[t[1]], c = map.welded[t[2]];
+    if (a == b || b == c || a == c) {
+      undo[a] = undo[b] = undo[c] = 1;
+      continue;
+    }
+    for (auto [u, v] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) ++directed[{u, v}];
+  }
+  for (const auto& [edge, count] : directed) {
+    auto reverse = directed.find({edge.second, edge.first});
+    const int total = count + (reverse == directed.end() ? 0 : reverse->second);
+    if (count > 1 || total > 2) undo[edge.first] = undo[edge.second] = 1;
+  }
+  // Groups whose triangles form several fans split into one vertex per fan.
+  const std::vector<int> fan = fan_of_input_vertex(map.welded, group_size, triangles, undo);
+
+  std::map<std::pair<int, int>, int> renumber;  // (old welded vertex, part) → new vertex
+  std::vector<char> split(group_size.size(), 0);
+  for (size_t i = 0; i < map.welded.size(); ++i) {
+    int& w = map.welded[i];
+    if (w < 0) continue;
+    int part = -1;
+    if (group_size[w] > 1 && undo[w]) part = static_cast<int>(i);
+    else if (fan[i] >= 0) part = fan[i];
+    if (part >= 0) split[w] = 1;
+    w = renumber.try_emplace({w, part}, static_cast<int>(renumber.size())).first->second;
+  }
+  map.num_welded = static_cast<int>(renumber.size());
+  return static_cast<int>(std::count(split.begin(), split.end(), 1));
+}
+
+}  // namespace sk

@@ -1,0 +1,534 @@
+#include "core/io/gltf.h"
+#include "core/io/gltf/source.h"
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string_view>
+
+#include "core/base/atomic_file.h"
+#include "core/base/error.h"
+#include "core/io/gltf/accessor.h"
+#include "core/io/gltf/quads.h"
+#include "core/io/gltf/weld.h"
+#include "core/io/io.h"
+
+namespace sk {
+namespace {
+
+namespace fs = std::filesystem;
+
+// ---- file access: external files must stay inside the glTF file's folder ----
+
+struct FolderGuard {
+  fs::path folder;  // canonical
+  std::string refused;
+};
+
+bool inside(const fs::path& folder, const fs::path& path) {
+  std::error_code ec;
+  const fs::path candidate = path.is_absolute() ? path : folder / path;
+  const fs::path resolved = fs::weakly_canonical(candidate, ec);
+  if (ec) return false;
+  auto f = folder.begin(), c = resolved.begin();
+  for (; f != folder.end(); ++f, ++c)
+    if (c == resolved.end() || *f != *c) return false;
+  return true;
+}
+
+// Files outside the folder are reported as missing and never read: a buffer there makes the load
+// fail (reported as refused), an image there only stays unread (images are never decoded).
+bool guarded_exists(const std::string& path, void* user) {
+  auto* guard = static_cast<FolderGuard*>(user);
+  if (!inside(guard->folder, path)) {
+    guard->refused = path;
+    return false;
+  }
+  std::error_code ec;
+  const fs::path candidate = fs::path(path).is_absolute() ? fs::path(path) : guard->folder / path;
+  return fs::is_regular_file(candidate, ec);
+}
+
+std::string unexpanded(const std::string& path, void*) { return path; }
+
+bool guarded_read(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                  void* user) {
+  auto* guard = static_cast<FolderGuard*>(user);
+  if (!inside(guard->folder, path)) {
+    guard->refused = path;
+    if (err) *err += "refused '" + path + "' outside the file's folder\n";
+    return false;
+  }
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (ec || size > (uintmax_t{1} << 31)) {
+    if (err) *err += "cannot read '" + path + "'\n";
+    return false;
+  }
+  std::ifstream in(path, std::ios::binary);
+  out->resize(size);
+  in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size));
+  return static_cast<bool>(in);
+}
+
+bool refuse_write(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err += "writing through tinygltf is disabled\n";
+  return false;
+}
+
+std::string base64(const unsigned char* data, size_t size) {
+  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((size + 2) / 3 * 4);
+  for (size_t i = 0; i < size; i += 3) {
+    const size_t n = std::min<size_t>(3, size - i);
+    uint32_t chunk = uint32_t{data[i]} << 16;
+    if (n > 1) chunk |= uint32_t{data[i + 1]} << 8;
+    if (n > 2) chunk |= data[i + 2];
+    out += alphabet[(chunk >> 18) & 63];
+    out += alphabet[(chunk >> 12) & 63];
+    out += n > 1 ? alphabet[(chunk >> 6) & 63] : '=';
+    out += n > 2 ? alphabet[chunk & 63] : '=';
+  }
+  return out;
+}
+
+// Images are not decoded: an embedded (data URI) image is kept as a data URI, external ones
+// keep their URI, images in buffer views keep the view.
+bool keep_image_bytes(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                      const unsigned char* bytes, int size, void*) {
+  if (image->uri.empty() && image->bufferView < 0 && bytes && size > 0) {
+    std::string mime = image->mimeType;
+    if (mime.empty()) mime = size > 3 && bytes[0] == 0x89 && bytes[1] == 'P' ? "image/png" : "image/jpeg";
+    image->uri = "data:" + mime + ";base64," + base64(bytes, static_cast<size_t>(size));
+  }
+  return true;
+}
+
+std::string first_line(const std::string& text) {
+  std::string line = text.substr(0, text.find('\n'));
+  while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+  return line;
+}
+
+bool model_is_binary(const std::string& path) { return lower_extension(path) == ".glb"; }
+
+// Deepest bracket nesting of JSON text (outside strings). tinygltf converts JSON to its Value
+// type recursively, so very deep nesting would overflow the stack before any check of ours runs.
+int json_nesting_depth(std::string_view json) {
+  int depth = 0, deepest = 0;
+  bool in_string = false, escaped = false;
+  for (char c : json) {
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
+// Refuses inputs tinygltf cannot parse safely: empty files and JSON nested too deeply.
+void check_parsable(const std::string& path, bool binary) {
+  const std::string bytes = read_file_bytes(path);
+  if (bytes.empty()) throw Error(path, "file is empty");
+  std::string_view json = bytes;
+  if (binary && bytes.size() >= 20) {  // GLB: the JSON chunk follows the 12-byte header
+    uint32_t length = 0;
+    std::memcpy(&length, bytes.data() + 12, 4);
+    json = json.substr(20, length);
+  }
+  constexpr int kMaxDepth = 256;
+  if (json_nesting_depth(json) > kMaxDepth)
+    throw Error(path, "JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
+}
+
+tinygltf::Model read_model(const std::string& path, std::vector<std::string>& warnings) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw Error(path, "cannot open file");
+  check_parsable(path, model_is_binary(path));
+  FolderGuard guard{fs::weakly_canonical(fs::absolute(path).parent_path(), ec), {}};
+  tinygltf::TinyGLTF loader;
+  loader.SetFsCallbacks({guarded_exists, unexpanded, guarded_read, refuse_write, &guard});
+  loader.SetImageLoader(keep_image_bytes, nullptr);
+  tinygltf::Model model;
+  std::string err, warn;
+  bool ok = false;
+  try {
+    ok = model_is_binary(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
+                               : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+  } catch (const std::exception& e) {  // tinygltf's own bounds checks throw std::out_of_range
+    throw Error(path, std::string("not a valid glTF file (") + e.what() + ")");
+  }
+  if (!ok && !guard.refused.empty())
+    throw Error(path, "refers to '" + guard.refused + "' outside the file's folder");
+  if (!ok) throw Error(path, err.empty() ? "not a valid glTF file" : first_line(err));
+  if (!guard.refused.empty())
+    warnings.push_back("did not read '" + guard.refused + "' (outside the file's folder)");
+  for (std::stringstream lines(warn); std::getline(lines, warn);)
+    if (!warn.empty()) warnings.push_back(warn);
+  return model;
+}
+
+// ---- which meshes, which names ----
+
+std::vector<int> scene_meshes(const tinygltf::Model& model, const std::string& path) {
+  std::vector<int> meshes;
+  auto add_mesh = [&](int mesh) {
+    if (mesh < 0) return;
+    if (mesh >= static_cast<int>(model.meshes.size()))
+      throw Error(path, "a node refers to missing mesh " + std::to_string(mesh));
+    if (std::find(meshes.begin(), meshes.end(), mesh) == meshes.end()) meshes.push_back(mesh);
+  };
+  if (model.scenes.empty()) {
+    for (size_t m = 0; m < model.meshes.size(); ++m) add_mesh(static_cast<int>(m));
+    return meshes;
+  }
+  const int scene = model.defaultScene >= 0 ? model.defaultScene : 0;
+  if (scene >= static_cast<int>(model.scenes.size()))
+    throw Error(path, "default scene " + std::to_string(scene) + " does not exist");
+  std::vector<int> stack(model.scenes[scene].nodes.rbegin(), model.scenes[scene].nodes.rend());
+  std::vector<char> visited(model.nodes.size(), 0);
+  while (!stack.empty()) {
+    const int node = stack.back();
+    stack.pop_back();
+    if (node < 0 || node >= static_cast<int>(model.nodes.size()))
+      throw Error(path, "scene refers to missing node " + std::to_string(node));
+    if (visited[node]) throw Error(path, "node " + std::to_string(node) + " appears twice in the scene graph");
+    visited[node] = 1;
+    add_mesh(model.nodes[node].mesh);
+    const auto& children = model.nodes[node].children;
+    stack.insert(stack.end(), children.rbegin(), children.rend());
+  }
+  return meshes;
+}
+
+// Blender's order: extras.targetNames[i], else the first primitive's target POSITION accessor
+// name, else "target_<i>"; made unique within the mesh.
+std::vector<std::string> target_names(const tinygltf::Model& model, const tinygltf::Mesh& mesh,
+                                      size_t count, std::vector<std::string>& warnings) {
+  std::vector<std::string> names(count);
+  if (mesh.extras.Has("targetNames")) {  // Has() is false for non-object extras
+    const tinygltf::Value& listed = mesh.extras.Get("targetNames");
+    if (!listed.IsArray() || listed.ArrayLen() != count)
+      warnings.push_back("mesh '" + mesh.name + "': extras.targetNames does not list one name per target");
+    for (size_t i = 0; listed.IsArray() && i < std::min(count, listed.ArrayLen()); ++i)
+      if (listed.Get(static_cast<int>(i)).IsString()) names[i] = listed.Get(static_cast<int>(i)).Get<std::string>();
+  }
+  std::set<std::string> used;
+  for (size_t i = 0; i < count; ++i) {
+    if (names[i].empty() && !mesh.primitives.empty() && i < mesh.primitives[0].targets.size()) {
+      auto it = mesh.primitives[0].targets[i].find("POSITION");
+      if (it != mesh.primitives[0].targets[i].end() && it->second >= 0 &&
+          it->second < static_cast<int>(model.accessors.size()))
+        names[i] = model.accessors[it->second].name;
+    }
+    if (names[i].empty()) names[i] = "target_" + std::to_string(i);
+    std::string unique = names[i];
+    for (int k = 2; used.count(unique); ++k) unique = names[i] + "_" + std::to_string(k);
+    names[i] = unique;
+    used.insert(unique);
+  }
+  return names;
+}
+
+// ---- primitives ----
+
+// glTF requires float POSITION (and target POSITION) unless KHR_mesh_quantization is used.
+void check_position_type(const tinygltf::Model& model, int accessor, const std::string& path,
+                         const std::string& what) {
+  const bool quantized = std::find(model.extensionsUsed.begin(), model.extensionsUsed.end(),
+                                   "KHR_mesh_quantization") != model.extensionsUsed.end();
+  if (!quantized && model.accessors[accessor].componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+    throw Error(path, what + " is not float (componentType " +
+                          std::to_string(model.accessors[accessor].componentType) +
+                          ") and the file does not use KHR_mesh_quantization");
+}
+
+Positions as_positions(const AccessorValues& values, const std::string& path, const std::string& what) {
+  if (values.components != 3) throw Error(path, what + " is not VEC3");
+  Positions p(values.count, 3);
+  std::copy(values.values.begin(), values.values.end(), p.data());
+  return p;
+}
+
+std::vector<Triangle> primitive_triangles(const tinygltf::Model& model, const tinygltf::Primitive& prim,
+                                          int vertex_count, const std::string& path,
+                                          const std::string& what) {
+  std::vector<uint32_t> idx;
+  if (prim.indices >= 0) {
+    idx = read_indices(model, prim.indices, vertex_count, path);
+  } else {
+    idx.resize(static_cast<size_t>(vertex_count));
+    for (int i = 0; i < vertex_count; ++i) idx[i] = static_cast<uint32_t>(i);
+  }
+  std::vector<Triangle> tris;
+  const size_t n = idx.size();
+  auto add = [&](uint32_t a, uint32_t b, uint32_t c) {
+    tris.push_back({static_cast<int>(a), static_cast<int>(b), static_cast<int>(c)});
+  };
+  if (prim.mode == TINYGLTF_MODE_TRIANGLES) {
+    if (n % 3 != 0) throw Error(path, what + "index count " + std::to_string(n) + " is not a multiple of 3");
+    for (size_t i = 0; i + 2 < n; i += 3) add(idx[i], idx[i + 1], idx[i + 2]);
+  } else if (prim.mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+    for (size_t i = 0; i + 2 < n; ++i)
+      i % 2 ? add(idx[i + 1], idx[i], idx[i + 2]) : add(idx[i], idx[i + 1], idx[i + 2]);
+  } else {
+    for (size_t i = 1; i + 1 < n; ++i) add(idx[0], idx[i], idx[i + 1]);
+  }
+  return tris;
+}
+
+bool uses_ngon_encoding(const tinygltf::Model& model, const tinygltf::Primitive& prim) {
+  return prim.extensions.count("FB_ngon_encoding") ||
+         std::count(model.extensionsUsed.begin(), model.extensionsUsed.end(), "FB_ngon_encoding");
+}
+
+// Our own writer lists the faces whose fan had to start at their second vertex.
+void undo_fan_rotations(const tinygltf::Mesh& mesh, std::vector<std::vector<int>>& polygons) {
+  const tinygltf::Value& rotated = mesh.extras.Get(kRotatedFacesKey);
+  if (!rotated.IsArray()) return;
+  for (size_t k = 0; k < rotated.ArrayLen(); ++k) {
+    const tinygltf::Value& f = rotated.Get(static_cast<int>(k));
+    if (!f.IsInt() || f.Get<int>() < 0 || f.Get<int>() >= static_cast<int>(polygons.size())) continue;
+    auto& polygon = polygons[f.Get<int>()];
+    std::rotate(polygon.begin(), polygon.end() - 1, polygon.end());
+  }
+}
+
+struct ReadPrimitive {
+  GltfPrimitiveLayout layout;
+  std::vector<Triangle> triangles;  // file vertex indices
+  std::vector<Positions> deltas;    // per mesh target
+  bool ngon = false;
+};
+
+// The triangle primitives of one mesh, validated and read.
+struct MeshPrimitives {
+  std::vector<ReadPrimitive> prims;
+  size_t target_count = 0;
+  int skipped = 0;  // point and line primitives
+};
+
+ReadPrimitive read_primitive(const tinygltf::Model& model, int m, int p, const std::string& path) {
+  const tinygltf::Primitive& prim = model.meshes[m].primitives[p];
+  const std::string what = "mesh " + std::to_string(m) + " primitive " + std::to_string(p) + ": ";
+  if (prim.mode < TINYGLTF_MODE_TRIANGLES || prim.mode > TINYGLTF_MODE_TRIANGLE_FAN)
+    throw Error(path, what + "invalid mode " + std::to_string(prim.mode));
+  auto position = prim.attributes.find("POSITION");
+  if (position == prim.attributes.end()) throw Error(path, what + "has no POSITION attribute");
+  ReadPrimitive read;
+  read.layout.mesh = m;
+  read.layout.primitive = p;
+  read.layout.file_positions =
+      as_positions(read_accessor(model, position->second, path), path, what + "POSITION");
+  check_position_type(model, position->second, path, what + "POSITION");
+  const Eigen::Index count = read.layout.file_positions.rows();
+  for (const auto& target : prim.targets) {
+    auto t = target.find("POSITION");
+    if (t == target.end()) {
+      read.deltas.push_back(Positions::Zero(count, 3));  // the target leaves positions alone
+      continue;
+    }
+    read.deltas.push_back(as_positions(read_accessor(model, t->second, path), path, what + "target POSITION"));
+    check_position_type(model, t->second, path, what + "target POSITION");
+    if (read.deltas.back().rows() != count)
+      throw Error(path, what + "a morph target has " + std::to_string(read.deltas.back().rows()) +
+                            " vertices, POSITION has " + std::to_string(count));
+  }
+  read.triangles = primitive_triangles(model, prim, static_cast<int>(count), path, what);
+  read.ngon = uses_ngon_encoding(model, prim);
+  return read;
+}
+
+MeshPrimitives read_mesh(const tinygltf::Model& model, int m, const std::string& path) {
+  MeshPrimitives out;
+  const auto& primitives = model.meshes[m].primitives;
+  for (size_t p = 0; p < primitives.size(); ++p) {
+    if (primitives[p].mode >= TINYGLTF_MODE_POINTS && primitives[p].mode < TINYGLTF_MODE_TRIANGLES) {
+      ++out.skipped;
+      continue;
+    }
+    ReadPrimitive read = read_primitive(model, m, static_cast<int>(p), path);
+    if (out.prims.empty()) out.target_count = read.deltas.size();
+    if (read.deltas.size() != out.target_count)
+      throw Error(path, "mesh " + std::to_string(m) + " primitive " + std::to_string(p) + ": has " +
+                            std::to_string(read.deltas.size()) + " morph targets, its first primitive " +
+                            std::to_string(out.target_count));
+    out.prims.push_back(std::move(read));
+  }
+  return out;
+}
+
+// Welds a mesh's vertices on position + every target delta, except where that would make the
+// mesh non-manifold (coincident vertices of separate parts). A mesh marked as being in document
+// layout (our own fresh scenes) keeps every vertex, used or not, and welds none.
+WeldMap weld_mesh(const MeshPrimitives& mesh, bool document_layout, int& file_vertex_count,
+                  int& undone_welds) {
+  const int key_size = 3 * static_cast<int>(1 + mesh.target_count) + (document_layout ? 1 : 0);
+  std::vector<double> keys;
+  std::vector<char> use;
+  for (const ReadPrimitive& read : mesh.prims) {
+    const auto& x = read.layout.file_positions;
+    std::vector<char> used(static_cast<size_t>(x.rows()), document_layout ? 1 : 0);
+    for (const Triangle& t : read.triangles)
+      for (int v : t) used[v] = 1;
+    for (Eigen::Index i = 0; i < x.rows(); ++i) {
+      for (int c = 0; c < 3; ++c) keys.push_back(x(i, c));
+      for (const Positions& d : read.deltas)
+        for (int c = 0; c < 3; ++c) keys.push_back(d(i, c));
+      if (document_layout) keys.push_back(static_cast<double>(use.size() + static_cast<size_t>(i)));
+    }
+    use.insert(use.end(), used.begin(), used.end());
+    file_vertex_count += static_cast<int>(std::count(used.begin(), used.end(), 1));
+  }
+  WeldMap weld = weld_equal_keys(keys, key_size, use);
+  std::vector<Triangle> triangles;  // over the concatenated input vertices
+  int base = 0;
+  for (const ReadPrimitive& read : mesh.prims) {
+    for (const Triangle& t : read.triangles) triangles.push_back({base + t[0], base + t[1], base + t[2]});
+    base += static_cast<int>(read.layout.file_positions.rows());
+  }
+  undone_welds += undo_nonmanifold_welds(weld, triangles);
+  return weld;
+}
+
+// Document under construction: meshes appended one after the other.
+struct Assembly {
+  std::vector<double> rest;                        // xyz per document vertex
+  std::vector<std::string> sculpt_names;           // document order
+  std::vector<std::vector<double>> sculpt_deltas;  // per sculpt, xyz per document vertex
+  std::vector<std::vector<int>> faces;
+  int degenerate = 0;
+
+  // Document sculpt of each of the mesh's targets (same name → same sculpt across meshes).
+  std::vector<int> sculpts_for(const std::vector<std::string>& names) {
+    std::vector<int> index;
+    for (const std::string& name : names) {
+      auto it = std::find(sculpt_names.begin(), sculpt_names.end(), name);
+      if (it == sculpt_names.end()) {
+        sculpt_names.push_back(name);
+        sculpt_deltas.emplace_back(rest.size(), 0.0);
+        it = sculpt_names.end() - 1;
+      }
+      index.push_back(static_cast<int>(it - sculpt_names.begin()));
+    }
+    return index;
+  }
+
+  void add_mesh(const tinygltf::Mesh& mesh, MeshPrimitives& read, const WeldMap& weld,
+                const std::vector<int>& sculpt_of_target, bool document_layout,
+                std::vector<GltfPrimitiveLayout>& layouts) {
+    const int offset = static_cast<int>(rest.size() / 3);
+    rest.resize(rest.size() + 3 * static_cast<size_t>(weld.num_welded));
+    for (auto& d : sculpt_deltas) d.resize(rest.size(), 0.0);
+    size_t base = 0;
+    for (ReadPrimitive& prim : read.prims) {
+      const auto& x = prim.layout.file_positions;
+      prim.layout.to_document.assign(static_cast<size_t>(x.rows()), -1);
+      for (Eigen::Index i = 0; i < x.rows(); ++i) {
+        const int w = weld.welded[base + static_cast<size_t>(i)];
+        if (w < 0) continue;
+        const int v = offset + w;
+        prim.layout.to_document[i] = v;
+        for (int c = 0; c < 3; ++c) rest[3 * v + c] = x(i, c);
+        for (size_t t = 0; t < prim.deltas.size(); ++t)
+          for (int c = 0; c < 3; ++c) sculpt_deltas[sculpt_of_target[t]][3 * v + c] = prim.deltas[t](i, c);
+      }
+      base += static_cast<size_t>(x.rows());
+      add_faces(mesh, prim, document_layout);
+      layouts.push_back(std::move(prim.layout));
+    }
+  }
+
+  void add_faces(const tinygltf::Mesh& mesh, const ReadPrimitive& prim, bool document_layout) {
+    std::vector<Triangle> welded;
+    const auto& map = prim.layout.to_document;
+    for (const Triangle& t : prim.triangles) {
+      const Triangle w{map[t[0]], map[t[1]], map[t[2]]};
+      if (w[0] == w[1] || w[1] == w[2] || w[0] == w[2]) {
+        ++degenerate;  // corners welded together
+        continue;
+      }
+      welded.push_back(w);
+    }
+    const Eigen::Map<const Positions> x(rest.data(), static_cast<Eigen::Index>(rest.size() / 3), 3);
+    auto polygons = prim.ngon ? decode_ngon_fans(welded) : pair_consecutive_triangles(welded, x);
+    if (document_layout) undo_fan_rotations(mesh, polygons);
+    faces.insert(faces.end(), std::make_move_iterator(polygons.begin()), std::make_move_iterator(polygons.end()));
+  }
+};
+
+std::vector<int> meshes_to_read(const tinygltf::Model& model, const std::string& path,
+                                std::vector<std::string>& warnings) {
+  std::vector<int> meshes = scene_meshes(model, path);
+  if (meshes.empty() && !model.meshes.empty()) {
+    warnings.push_back("the scene shows no mesh; reading all " + std::to_string(model.meshes.size()) +
+                       " meshes of the file");
+    for (size_t m = 0; m < model.meshes.size(); ++m) meshes.push_back(static_cast<int>(m));
+  }
+  if (meshes.empty()) throw Error(path, "the file has no meshes");
+  return meshes;
+}
+
+}  // namespace
+
+Document read_gltf(const std::string& path) {
+  Document doc;
+  doc.path = path;
+  auto source = std::make_shared<GltfSource>();
+  source->model = read_model(path, doc.warnings);
+  source->folder = fs::absolute(path).parent_path().string();
+  const tinygltf::Model& model = source->model;
+  source->target_names.resize(model.meshes.size());
+
+  Assembly assembly;
+  int skipped_primitives = 0, undone_welds = 0;
+  for (int m : meshes_to_read(model, path, doc.warnings)) {
+    const tinygltf::Mesh& mesh = model.meshes[m];
+    MeshPrimitives read = read_mesh(model, m, path);
+    skipped_primitives += read.skipped;
+    if (read.prims.empty()) continue;
+    source->target_names[m] = target_names(model, mesh, read.target_count, doc.warnings);
+    const bool document_layout = mesh.extras.IsObject() && mesh.extras.Has(kDocumentLayoutKey);
+    const WeldMap weld = weld_mesh(read, document_layout, source->file_vertex_count, undone_welds);
+    assembly.add_mesh(mesh, read, weld, assembly.sculpts_for(source->target_names[m]),
+                      document_layout, source->primitives);
+  }
+  if (assembly.faces.empty())
+    throw Error(path, skipped_primitives ? "the scene's meshes hold only point/line primitives; sculptkit needs triangles"
+                                         : "no triangle primitives in the scene's meshes");
+  if (skipped_primitives)
+    doc.warnings.push_back("skipped " + std::to_string(skipped_primitives) + " point/line primitive(s)");
+  if (undone_welds)
+    doc.warnings.push_back("kept " + std::to_string(undone_welds) +
+                           " groups of coincident vertices apart: welding them would make the mesh non-manifold");
+  if (assembly.degenerate)
+    doc.warnings.push_back("skipped " + std::to_string(assembly.degenerate) +
+                           " triangle(s) whose corners weld together");
+
+  const int n = static_cast<int>(assembly.rest.size() / 3);
+  doc.rest = Eigen::Map<const Positions>(assembly.rest.data(), n, 3);
+  for (size_t s = 0; s < assembly.sculpt_names.size(); ++s)
+    doc.sculpts.push_back({assembly.sculpt_names[s],
+                           doc.rest + Eigen::Map<const Positions>(assembly.sculpt_deltas[s].data(), n, 3)});
+  doc.topology = std::make_shared<Topology>(n, assembly.faces, path);
+  doc.format = model_is_binary(path) ? FileFormat::glb : FileFormat::gltf;
+  doc.gltf = std::move(source);
+  return doc;
+}
+
+int gltf_file_vertex_count(const Document& doc) {
+  return doc.gltf ? doc.gltf->file_vertex_count : 0;
+}
+
+}  // namespace sk

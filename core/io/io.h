@@ -1,0 +1,42 @@
+// Loading and saving documents: OBJ (lossless quads) and glTF 2.0 (.gltf/.glb, morph targets).
+// Every failure throws sk::Error naming the file; writes are atomic (temp file + rename).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/mesh/document.h"
+
+namespace sk {
+
+// The extension of `path`, lower-cased, with its dot (".glb"); "" when there is none.
+std::string lower_extension(const std::string& path);
+
+// Inputs: path ending in .obj, .gltf or .glb (case-insensitive). Output: document with welded
+// vertices (glTF), quads recovered where unambiguous, morph targets as named full-position
+// sculpts. Non-fatal problems go to Document::warnings.
+Document load_document(const std::string& path);
+
+// Inputs: a rest file and sculpt files of the same connectivity (any format load_document reads;
+// the usual case is one OBJ per sculpt). Output: the rest document with one sculpt per file, in
+// order, named after the file's stem. Throws sk::Error naming the first sculpt file whose
+// connectivity differs from the rest, or whose name repeats another's.
+Document load_sculpt_set(const std::string& rest_path, const std::vector<std::string>& sculpt_paths);
+
+struct SaveOptions {
+  bool normal_deltas = false;      // glTF: also write NORMAL morph deltas
+  bool sparse = false;             // glTF: sparse accessors for targets that move few vertices
+  bool allow_overwrite_input = false;  // refuse to replace doc.path unless set
+};
+
+// Writes the document to `path`; the format follows the extension (.obj writes the rest shape
+// with the input's side lines preserved; .gltf/.glb write rest + sculpts as morph targets and keep
+// the rest of the input scene). Throws sk::Error when path is the input file and
+// allow_overwrite_input is false.
+void save_document(const Document& doc, const std::string& path, const SaveOptions& options = {});
+
+// Writes one shape as an OBJ in the document's own layout: for an OBJ-loaded document only the
+// `v` lines change (vt/vn/g/o/usemtl/mtllib/f preserved byte for byte); otherwise a plain OBJ of
+// the document's polygons.
+void write_obj_shape(const Document& doc, const Positions& positions, const std::string& path);
+
+}  // namespace sk

@@ -1,0 +1,250 @@
+#include "core/io/obj.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <string_view>
+
+#include "core/base/atomic_file.h"
+#include "core/base/error.h"
+
+namespace sk {
+namespace {
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
+// Splits a line (without its terminator) into whitespace-separated tokens up to a '#' comment.
+struct Token {
+  std::string_view text;
+  size_t offset;  // position of the token in the whole file
+};
+
+std::vector<Token> tokenize(std::string_view line, size_t line_offset) {
+  std::vector<Token> tokens;
+  size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && is_space(line[i])) ++i;
+    if (i >= line.size() || line[i] == '#') break;
+    size_t start = i;
+    while (i < line.size() && !is_space(line[i]) && line[i] != '#') ++i;
+    tokens.push_back({line.substr(start, i - start), line_offset + start});
+  }
+  return tokens;
+}
+
+std::string at_line(size_t line) { return "line " + std::to_string(line) + ": "; }
+
+double parse_coordinate(std::string_view text, size_t line, const std::string& path) {
+  std::string_view digits = text;
+  if (!digits.empty() && digits[0] == '+') digits.remove_prefix(1);
+  double value = 0;
+  auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+  if (ec != std::errc() || end != digits.data() + digits.size())
+    throw Error(path, at_line(line) + "bad vertex coordinate '" + std::string(text) + "'");
+  if (!std::isfinite(value))
+    throw Error(path, at_line(line) + "vertex coordinate '" + std::string(text) +
+                          "' is not a finite number");
+  return value;
+}
+
+// Vertex index of a face corner "v", "v/t", "v//n" or "v/t/n": 1-based, or negative (relative).
+long parse_corner(std::string_view token, size_t line, const std::string& path) {
+  std::string_view index = token.substr(0, token.find('/'));
+  long value = 0;
+  auto [end, ec] = std::from_chars(index.data(), index.data() + index.size(), value);
+  if (ec != std::errc() || end != index.data() + index.size() || index.empty())
+    throw Error(path, at_line(line) + "bad face corner '" + std::string(token) + "'");
+  if (value == 0) throw Error(path, at_line(line) + "face uses vertex index 0 (OBJ is 1-based)");
+  return value;
+}
+
+void check_encoding(const std::string& bytes, const std::string& path) {
+  if (bytes.empty()) throw Error(path, "file is empty");
+  if (bytes.size() >= 2 && ((bytes[0] == '\xFF' && bytes[1] == '\xFE') ||
+                            (bytes[0] == '\xFE' && bytes[1] == '\xFF')))
+    throw Error(path, "file is UTF-16 text; save it as UTF-8 or ASCII");
+  size_t nul = bytes.find('\0');
+  if (nul != std::string::npos) {
+    size_t line = 1 + static_cast<size_t>(std::count(bytes.begin(), bytes.begin() + nul, '\n'));
+    throw Error(path, at_line(line) + "NUL byte: not a text OBJ file (binary or UTF-16?)");
+  }
+}
+
+void check_material_library(std::string_view rest, size_t line, const std::string& path,
+                            std::vector<std::string>& warnings) {
+  namespace fs = std::filesystem;
+  const fs::path folder = fs::path(path).parent_path();
+  auto exists = [&](std::string_view name) {
+    std::error_code ec;
+    return fs::exists(folder / std::string(name), ec);
+  };
+  std::string_view trimmed = rest;
+  while (!trimmed.empty() && is_space(trimmed.front())) trimmed.remove_prefix(1);
+  while (!trimmed.empty() && is_space(trimmed.back())) trimmed.remove_suffix(1);
+  if (trimmed.empty() || exists(trimmed)) return;
+  for (const Token& t : tokenize(trimmed, 0))
+    if (!exists(t.text))
+      warnings.push_back(at_line(line) + "material library '" + std::string(t.text) +
+                         "' not found next to the file");
+}
+
+struct PendingFace {
+  std::vector<long> corners;  // resolved 1-based indices (may exceed the count until the end)
+  size_t line;
+};
+
+}  // namespace
+
+Document parse_obj(std::string bytes, const std::string& path) {
+  check_encoding(bytes, path);
+  auto source = std::make_shared<ObjSource>();
+  std::vector<double> coords;
+  std::vector<PendingFace> faces;
+  Document doc;
+  size_t skipped_faces = 0, first_skipped_line = 0;
+
+  size_t pos = bytes.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // UTF-8 byte order mark
+  for (size_t line = 1; pos < bytes.size(); ++line) {
+    size_t end = bytes.find('\n', pos);
+    if (end == std::string::npos) end = bytes.size();
+    const std::string_view text(bytes.data() + pos, end - pos);
+    const size_t line_offset = pos;
+    pos = end + 1;
+    if (text.size() > 7 && text.substr(0, 6) == "mtllib" && is_space(text[6])) {
+      check_material_library(text.substr(7), line, path, doc.warnings);
+      continue;
+    }
+    if (text.size() < 2 || !is_space(text[1])) {
+      if (text == "v") throw Error(path, at_line(line) + "vertex needs x y z coordinates");
+      if (text.size() == 1 && text[0] == 'f') {  // bare "f"
+        ++skipped_faces;
+        if (!first_skipped_line) first_skipped_line = line;
+      }
+      continue;
+    }
+    if (text[0] == 'v') {
+      auto tokens = tokenize(text.substr(1), line_offset + 1);
+      if (tokens.size() < 3) throw Error(path, at_line(line) + "vertex needs x y z coordinates");
+      for (int k = 0; k < 3; ++k) coords.push_back(parse_coordinate(tokens[k].text, line, path));
+      source->coord_begin.push_back(tokens[0].offset);
+      source->coord_end.push_back(tokens[2].offset + tokens[2].text.size());
+    } else if (text[0] == 'f') {
+      auto tokens = tokenize(text.substr(1), 0);
+      if (tokens.size() < 3) {
+        ++skipped_faces;
+        if (!first_skipped_line) first_skipped_line = line;
+        continue;
+      }
+      PendingFace face{{}, line};
+      const long count = static_cast<long>(coords.size() / 3);
+      for (const Token& t : tokens) {
+        long index = parse_corner(t.text, line, path);
+        if (index < 0) {
+          index += count + 1;
+          if (index < 1)
+            throw Error(path, at_line(line) + "relative vertex index " + std::string(t.text) +
+                                  " points before the first vertex");
+        }
+        face.corners.push_back(index);
+      }
+      faces.push_back(std::move(face));
+    }
+  }
+  const long num_vertices = static_cast<long>(coords.size() / 3);
+  if (num_vertices == 0) throw Error(path, "no vertices (no 'v' lines)");
+  if (faces.empty()) throw Error(path, "no faces (no 'f' lines with 3 or more vertices)");
+  if (skipped_faces)
+    doc.warnings.push_back("skipped " + std::to_string(skipped_faces) +
+                           " face line(s) with fewer than 3 vertices (first at line " +
+                           std::to_string(first_skipped_line) + ")");
+
+  std::vector<std::vector<int>> face_lists;
+  face_lists.reserve(faces.size());
+  for (const PendingFace& face : faces) {
+    std::vector<int> list;
+    list.reserve(face.corners.size());
+    for (long index : face.corners) {
+      if (index > num_vertices)
+        throw Error(path, at_line(face.line) + "face uses vertex " + std::to_string(index) +
+                              " but the file has " + std::to_string(num_vertices) + " vertices");
+      list.push_back(static_cast<int>(index - 1));
+    }
+    face_lists.push_back(std::move(list));
+  }
+
+  source->bytes = std::move(bytes);
+  source->parsed = Eigen::Map<const Positions>(coords.data(), num_vertices, 3);
+  doc.path = path;
+  doc.format = FileFormat::obj;
+  doc.rest = source->parsed;
+  doc.topology = std::make_shared<Topology>(static_cast<int>(num_vertices), face_lists, path);
+  if (int isolated = doc.topology->num_isolated_vertices(); isolated > 0)
+    doc.warnings.push_back(std::to_string(isolated) + " vertices are used by no face");
+  if (!doc.topology->non_manifold_faces().empty())
+    doc.warnings.push_back(std::to_string(doc.topology->non_manifold_faces().size()) +
+                           " non-manifold or inconsistently oriented faces");
+  doc.obj = std::move(source);
+  return doc;
+}
+
+Document read_obj(const std::string& path) { return parse_obj(read_file_bytes(path), path); }
+
+namespace {
+
+void append_number(std::string& out, double value) {
+  char buffer[32];
+  auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  out.append(buffer, end);
+}
+
+void append_xyz(std::string& out, const Positions& positions, Eigen::Index row) {
+  for (int k = 0; k < 3; ++k) {
+    if (k) out += ' ';
+    append_number(out, positions(row, k));
+  }
+}
+
+bool same_bits(double a, double b) { return a == b && std::signbit(a) == std::signbit(b); }
+
+}  // namespace
+
+std::string format_obj_shape(const ObjSource& source, const Positions& positions) {
+  const size_t n = source.coord_begin.size();
+  std::string out;
+  out.reserve(source.bytes.size() + n * 8);
+  size_t copied = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const auto row = static_cast<Eigen::Index>(i);
+    bool unchanged = true;
+    for (int k = 0; k < 3; ++k)
+      unchanged = unchanged && same_bits(positions(row, k), source.parsed(row, k));
+    if (unchanged) continue;  // the original text stays in the copied span
+    out.append(source.bytes, copied, source.coord_begin[i] - copied);
+    append_xyz(out, positions, row);
+    copied = source.coord_end[i];
+  }
+  out.append(source.bytes, copied, std::string::npos);
+  return out;
+}
+
+std::string format_plain_obj(const Topology& topology, const Positions& positions) {
+  std::string out = "# written by sculptkit\n";
+  out.reserve(static_cast<size_t>(positions.rows()) * 40 + topology.face_vertices().size() * 8);
+  for (Eigen::Index i = 0; i < positions.rows(); ++i) {
+    out += "v ";
+    append_xyz(out, positions, i);
+    out += '\n';
+  }
+  for (int f = 0; f < topology.num_faces(); ++f) {
+    out += 'f';
+    for (int v : topology.face(f)) {
+      out += ' ';
+      out += std::to_string(v + 1);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace sk

@@ -1,0 +1,37 @@
+// Wavefront OBJ reading and writing that keeps the file as it is: polygons exactly as written,
+// vertex order kept, and every line except the `v` lines reproduced byte for byte on write.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/mesh/document.h"
+
+namespace sk {
+
+// What a writer needs to reproduce an OBJ file: its bytes and where each `v` line's coordinates
+// sit in them.
+struct ObjSource {
+  std::string bytes;  // the whole input file
+  // Vertex i's coordinates occupy bytes [coord_begin[i], coord_end[i]) (from the first digit of x
+  // to the end of z); everything before and after, including `w`, colours and comments, is kept.
+  std::vector<size_t> coord_begin, coord_end;
+  Positions parsed;  // the positions as read, so unchanged vertices keep their original text
+};
+
+// Inputs: OBJ text and the name used in messages (and to resolve mtllib). Output: document with
+// format obj, the file's faces and vertex order, `obj` set. Throws sk::Error(path, "line N: ...")
+// on malformed input; non-fatal problems go to Document::warnings.
+Document parse_obj(std::string bytes, const std::string& path);
+
+// Reads the file at `path` and parses it.
+Document read_obj(const std::string& path);
+
+// Inputs: positions (rows = the source's vertex count). Output: the source's bytes with the `v`
+// coordinates replaced; vertices equal to the parsed ones keep their original text. Numbers are
+// printed in shortest round-trip form, so parsing the result gives `positions` exactly.
+std::string format_obj_shape(const ObjSource& source, const Positions& positions);
+
+// Plain OBJ (v + f lines, 1-based) of a topology and positions, for documents not read from OBJ.
+std::string format_plain_obj(const Topology& topology, const Positions& positions);
+
+}  // namespace sk

@@ -1,0 +1,92 @@
+// The interactive solver layer of Bandage: minimise ½ XᵀAX over the rows X_F of a free set F with
+// every other row fixed, i.e. solve A_FF X_F = −A_FC X_C (3 columns in one call), for a global
+// symmetric matrix A that never changes while F changes with every brush dab.
+//
+// Precompute/solve split and cache (keyed on the free set; A is fixed per object):
+// - solve_only: F unchanged (new positions, e.g. another sculpt): back-substitution only.
+// - update:     F changed by a few rows inside the cached region: the simplicial LDLᵀ factor is
+//               modified in place, CHOLMOD rowdel per removed and rowadd per added vertex.
+// - refactor:   first solve, a jump, a large change or growth past the region: a new region
+//               S = F + (margin − 1) rings of A's graph is factored from scratch (the next
+//               ring only enters the right-hand side), ordered with AMD, or METIS for
+//               regions ≥ 3k; supernodal with the system BLAS, then converted to simplicial
+//               LDLᵀ for later updates).
+// The factor is always of the embedding A_S(F): A_FF on F and the identity on S∖F, stored in
+// the fixed sparsity pattern of A_SS so row modifications never need a new symbolic analysis.
+// Why: a dab changes a few dozen rows, and a row update costs a small fraction of a factorization
+// up to a break-even change size (measured by the Bandage benchmarks, figures in the README).
+//
+// Threading contract: a DirichletSolver is self-contained and NOT thread-safe. Use one per
+// document on one thread at a time (it may be moved between threads between calls). solve() is
+// synchronous; callers wanting "newest request wins" run it on a worker thread and simply pass the
+// newest free set: skipping intermediate sets is always valid (the difference is just larger).
+#pragma once
+#include <Eigen/SparseCore>
+#include <span>
+#include <vector>
+
+#include "core/mesh/mesh.h"
+#include "core/numerics/sparse_cholesky.h"
+
+namespace sk {
+
+enum class DirichletUpdate { none, solve_only, update, refactor };
+const char* dirichlet_update_name(DirichletUpdate update);
+
+struct DirichletStats {
+  DirichletUpdate update = DirichletUpdate::none;
+  int free_vertices = 0;
+  int added = 0, removed = 0;  // rows modified in place (update) or the change size (refactor)
+  int region_vertices = 0;     // |S|, the size of the factored system
+  long factor_entries = 0;
+  double factor_ms = 0;  // refactorization or row modifications
+  double solve_ms = 0;   // right-hand side + back-substitution
+};
+
+struct DirichletOptions {
+  // Rings of A's graph around F: the outermost carries the fixed values coupled to F through the
+  // right-hand side; the inner ones are factored as identity rows, room to grow by row adds
+  // before a refactor is needed.
+  int margin_rings = 2;
+};
+
+class DirichletSolver {
+ public:
+  // Inputs: A symmetric n×n (full storage) that is positive definite on every principal
+  // submatrix A_FF the caller will ask for.
+  explicit DirichletSolver(Eigen::SparseMatrix<double> A, DirichletOptions options = {});
+
+  // Inputs: free (sorted, unique, non-empty, < n), current (n×3, fixed rows read from here).
+  // Output: rows F of `out` (n×3) are set to the minimiser; no other row is touched.
+  // Throws std::runtime_error if A_FF is not positive definite.
+  void solve(std::span<const int> free, const Positions& current, Positions& out,
+             DirichletStats* stats = nullptr);
+
+  // Back-substitution with a given right-hand side on the free set of the last solve():
+  // rows F of `out` (n×3) become A_FF⁻¹ rhs_F (rows F of `rhs`, n×3, are read). Requires a
+  // successful solve(); costs what a solve-only call costs.
+  void solve_free_rhs(const Positions& rhs, Positions& out);
+
+ private:
+  void refactor(std::span<const int> free);
+  // Row updates for a change inside the region; false if the change must be refactored instead.
+  bool try_update(std::span<const int> free, int& added, int& removed);
+  void grow_region(std::span<const int> free);
+  Eigen::SparseMatrix<double> embedded_region_matrix() const;
+  void solve_region(const Positions& current, Positions& out);
+  void back_substitute(const Eigen::MatrixXd& region_rhs, Positions& out);
+
+  Eigen::SparseMatrix<double> A_;
+  DirichletOptions options_;
+  SparseCholesky cholesky_;
+  bool cholesky_metis_ = false;  // ordering cholesky_ was built with
+  bool have_factor_ = false;
+  std::vector<int> free_;         // current F (global, sorted)
+  int free_at_refactor_ = 0;      // |F| when the region was built
+  std::vector<int> region_;       // S, the factored rows (global, sorted)
+  std::vector<int> coupling_;     // the ring around S: fixed, coupled through the RHS only
+  std::vector<int> local_;        // global → index in region_, −1 outside
+  std::vector<char> local_free_;  // per region vertex
+};
+
+}  // namespace sk

@@ -1,0 +1,221 @@
+#include "core/tools/relax/relax.h"
+
+#include <algorithm>
+#include <barrier>
+#include <cmath>
+
+#include "core/base/enum_names.h"
+#include "core/base/error.h"
+#include "core/geometry/decal_map.h"
+#include "core/numerics/parallel.h"
+#include "core/tools/relax/relax_region.h"
+#include "core/tools/relax/relax_sweeps.h"
+
+namespace sk {
+
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+namespace {
+
+constexpr EnumName<RelaxSolver> kRelaxSolvers[] = {
+    {RelaxSolver::explicit_sweeps, "explicit"}, {RelaxSolver::implicit_local_global, "implicit"}};
+
+constexpr int kMinVerticesPerThread = 2048;
+
+void check_finite(const Positions& x, const std::string& where) {
+  if (!x.allFinite()) throw Error(where, "positions contain NaN or infinite values");
+}
+
+}  // namespace
+
+RelaxSolver parse_relax_solver(const std::string& name, const std::string& where) {
+  return parse_enum<RelaxSolver>(name, kRelaxSolvers, "relax solver", where);
+}
+
+const char* relax_solver_name(RelaxSolver solver) {
+  return enum_name<RelaxSolver>(solver, kRelaxSolvers);
+}
+
+Relaxer::~Relaxer() = default;
+
+Relaxer::Relaxer(TopologyPtr topology, const Positions& rest) : topology_(std::move(topology)) {
+  const Topology& t = *topology_;
+  const int n = t.num_vertices();
+  if (rest.rows() != n)
+    throw Error("relax rest", "has " + std::to_string(rest.rows()) + " vertices, topology has " +
+                                  std::to_string(n));
+  check_finite(rest, "relax rest");
+  row_start_ = t.ring_start();
+  neighbour_ = t.ring_vertices();
+  const size_t entries = neighbour_.size();
+  weight_.resize(entries);
+  weighted_rest_edge_.resize(entries);
+  rest_spoke_.resize(entries);
+  rest_delta_.assign(n, Vector3d::Zero());
+  rest_normal_.assign(n, Vector3d::Zero());
+  rest_chart_delta_.assign(n, Vector2d::Zero());
+  normal_weight_.assign(n, 0.0);
+  closed_ring_.assign(n, 0);
+  local_index_.assign(n, -1);
+  std::vector<Vector3d> edges;
+  for (int v = 0; v < n; ++v) {
+    const DecalMap map = decal_map(t, rest, v);
+    bool uniform = false;
+    const std::vector<double> w = span_aware_weights(map, &uniform);
+    const auto ring = t.ring(v);
+    const int valence = static_cast<int>(ring.size());
+    closed_ring_[v] = !t.is_boundary_vertex(v);
+    uniform_fallbacks_ += uniform;
+    edges.resize(valence);
+    double spread = 0.0;
+    for (int k = 0; k < valence; ++k) {
+      const int e = row_start_[v] + k;
+      edges[k] = (rest.row(ring[k]) - rest.row(v)).transpose();
+      weight_[e] = w[k];
+      weighted_rest_edge_[e] = w[k] * edges[k];
+      rest_spoke_[e] = map.spokes[k];
+      rest_delta_[v] += weighted_rest_edge_[e];
+      rest_chart_delta_[v] += w[k] * map.spokes[k];
+      spread += w[k] * edges[k].squaredNorm();
+    }
+    rest_normal_[v] = ring_normal(edges.data(), valence, closed_ring_[v]);
+    // λ_i equal to the in-plane covariance scale keeps C_i well conditioned; on degenerate rings
+    // (no normal) a tiny isotropic term still gives a unique rotation.
+    normal_weight_[v] = 0.5 * spread;
+  }
+}
+
+const Relaxer::Region& Relaxer::region_for(const VertexWeights& selection, bool pin_border) {
+  if (region_ && region_->pin_border == pin_border && region_->selection.size() == selection.size() &&
+      std::equal(selection.begin(), selection.end(), region_->selection.begin()))
+    return *region_;
+  const Topology& t = *topology_;
+  const int n = t.num_vertices();
+  region_ = std::make_unique<Region>();
+  Region& r = *region_;
+  r.selection = selection;
+  r.pin_border = pin_border;
+  for (int v = 0; v < n; ++v) {
+    if (!(selection[v] > 0) || row_start_[v + 1] == row_start_[v]) continue;
+    bool border = false;
+    for (int j : t.ring(v)) border |= !(selection[j] > 0);
+    if (border && pin_border) {
+      ++r.pinned_border;
+      continue;
+    }
+    local_index_[v] = static_cast<int>(r.vertices.size());
+    r.vertices.push_back(v);
+  }
+  r.moving = static_cast<int>(r.vertices.size());
+  r.row_start.reserve(r.moving + 1);
+  r.row_start.push_back(0);
+  for (int li = 0; li < r.moving; ++li) {
+    const int v = r.vertices[li];
+    for (int e = row_start_[v]; e < row_start_[v + 1]; ++e) {
+      const int j = neighbour_[e];
+      if (local_index_[j] < 0) {
+        local_index_[j] = static_cast<int>(r.vertices.size());
+        r.vertices.push_back(j);
+      }
+      r.col.push_back(local_index_[j]);
+      r.weight.push_back(weight_[e]);
+      r.weighted_rest_edge.push_back(weighted_rest_edge_[e]);
+      r.rest_spoke.push_back(rest_spoke_[e]);
+    }
+    r.row_start.push_back(static_cast<int>(r.col.size()));
+    r.rest_delta.push_back(rest_delta_[v]);
+    r.rest_normal.push_back(rest_normal_[v]);
+    r.rest_chart_delta.push_back(rest_chart_delta_[v]);
+    r.normal_weight.push_back(normal_weight_[v]);
+    r.strength.push_back(std::min(selection[v], 1.0));
+    r.closed.push_back(closed_ring_[v]);
+    int strongest = 0;
+    for (int k = 1; k < row_start_[v + 1] - row_start_[v]; ++k)
+      if (weight_[row_start_[v] + k] > weight_[row_start_[v] + strongest]) strongest = k;
+    r.strongest.push_back(strongest);
+  }
+  for (int v : r.vertices) local_index_[v] = -1;
+  return r;
+}
+
+void Relaxer::run_explicit(const Region& r, Buffers& x, const RelaxOptions& o,
+                           RelaxStats& stats) {
+  rotation_.resize(r.moving);
+  target_.assign(r.moving, Vector3d::Zero());
+  const int threads = team_size(o.threads, r.moving, kMinVerticesPerThread);
+  std::vector<int> steps(threads, 0);
+  std::barrier sync(threads);
+  auto work = [&](int t) {
+    const int begin = chunk_begin(r.moving, t, threads);
+    const int end = chunk_begin(r.moving, t + 1, threads);
+    for (int sweep = 0; sweep < o.iterations; ++sweep) {
+      const double* in = x[sweep & 1].data();
+      double* out = x[(sweep + 1) & 1].data();
+      // With α = 0 the rotations do not enter the update (target stays 0).
+      const bool refit = o.alpha > 0 && sweep % std::max(o.rotation_interval, 1) == 0;
+      if (refit && o.volume == 0)
+        steps[t] += refit_sweep(r, in, out, begin, end, o.alpha, o.step, sweep == 0,
+                                rotation_.data(), target_.data());
+      else if (refit || o.volume > 0)
+        steps[t] += fitting_sweep(r, in, out, begin, end,
+                                  {o.alpha, o.step, o.volume, refit, sweep == 0},
+                                  rotation_.data(), target_.data());
+      else
+        plain_sweep(r, in, out, begin, end, target_.data(), o.step);
+      sync.arrive_and_wait();
+    }
+  };
+  run_team(threads, work);
+  for (int s : steps) stats.rotation_steps += s;
+  if (o.iterations % 2 == 1) std::swap(x[0], x[1]);
+}
+
+void Relaxer::relax_in_place(Positions& shape, const VertexWeights& selection,
+                             const RelaxOptions& o, RelaxStats* stats_out) {
+  const int n = topology_->num_vertices();
+  if (shape.rows() != n)
+    throw Error("relax mesh", "has " + std::to_string(shape.rows()) +
+                                  " vertices, the rest has " + std::to_string(n));
+  if (selection.size() != n)
+    throw Error("relax selection", "has " + std::to_string(selection.size()) +
+                                       " weights for " + std::to_string(n) + " vertices");
+  if (!selection.allFinite()) throw Error("relax selection", "contains NaN or infinite weights");
+  if (o.iterations < 0 || o.implicit_steps < 0 || !(o.step > 0 && o.step <= 1) ||
+      !(o.alpha >= 0 && o.alpha <= 1) || !(o.volume >= 0 && o.volume <= 1))
+    throw Error("relax options",
+                "need iterations >= 0, 0 < step <= 1, alpha and volume in [0, 1]");
+  const Region& region = region_for(selection, o.pin_border);
+  RelaxStats stats;
+  stats.moving_vertices = region.moving;
+  stats.pinned_border_vertices = region.pinned_border;
+  const size_t local = region.vertices.size();
+  for (auto& b : positions_) {
+    b.resize(3 * local);
+    for (size_t li = 0; li < local; ++li)
+      for (int c = 0; c < 3; ++c) b[3 * li + c] = shape(region.vertices[li], c);
+  }
+  for (double x : positions_[0])
+    if (!std::isfinite(x)) throw Error("relax mesh", "positions contain NaN or infinite values");
+  if (region.moving > 0) {
+    if (o.solver == RelaxSolver::implicit_local_global)
+      run_implicit(region, positions_, o, stats);
+    else
+      run_explicit(region, positions_, o, stats);
+    const std::vector<double>& x = positions_[0];
+    for (double xi : x)
+      if (!std::isfinite(xi)) throw Error("relax", "numerical failure (non-finite result)");
+    for (int i = 0; i < region.moving; ++i)
+      shape.row(region.vertices[i]) << x[3 * i], x[3 * i + 1], x[3 * i + 2];
+  }
+  if (stats_out) *stats_out = stats;
+}
+
+Positions Relaxer::relax(const Positions& current, const VertexWeights& selection,
+                         const RelaxOptions& options, RelaxStats* stats) {
+  Positions result = current;
+  relax_in_place(result, selection, options, stats);
+  return result;
+}
+
+}  // namespace sk

@@ -1,0 +1,546 @@
+#include "core/tools/transfer/transfer.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <utility>
+
+#include "core/base/enum_names.h"
+#include "core/base/error.h"
+#include "core/numerics/parallel.h"
+#include "core/numerics/rotation.h"
+
+namespace sk {
+namespace {
+
+// Face and vertex loops run in parallel from this many items per thread.
+constexpr int kMinItemsPerThread = 4096;
+
+// The augmentation column √area·n̂ = a/√|a| of a polygon with vector area a (zero if flat).
+Eigen::Vector3d scaled_normal(const Eigen::Vector3d& vector_area) {
+  const double area = vector_area.norm();
+  return area > 0 ? Eigen::Vector3d(vector_area / std::sqrt(area)) : Eigen::Vector3d::Zero();
+}
+
+// Edge vectors plus the scaled normal: the 3×(n+1) matrix every per-face fit uses.
+Eigen::Matrix3Xd augmented_edges(const Topology& topology, const Positions& x, int f) {
+  const int n = topology.face_size(f);
+  Eigen::Matrix3Xd a(3, n + 1);
+  a.leftCols(n) = face_edge_vectors(topology, x, f);
+  a.col(n) = scaled_normal(face_vector_area(topology, x, f));
+  return a;
+}
+
+// A face is degenerate when its augmented edges do not span 3-D robustly (zero area,
+// collapsed or collinear edges): the Gram matrix's eigenvalue ratio falls below 1e-12.
+bool is_degenerate(const Eigen::Matrix3d& gram) {
+  if (!gram.allFinite()) return true;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(gram, Eigen::EigenvaluesOnly);
+  const Eigen::Vector3d lambda = eigen.eigenvalues();
+  return !(lambda(2) > 0) || lambda(0) <= 1e-12 * lambda(2);
+}
+
+void label_components(TransferTarget& t) {
+  std::vector<char> weighted(t.face_weight.size());
+  for (size_t f = 0; f < weighted.size(); ++f) weighted[f] = t.face_weight[f] != 0;
+  t.num_components = connected_components(*t.topology, weighted, t.component);
+  t.pinned_vertex.assign(t.num_components, -1);
+  for (int v = t.topology->num_vertices() - 1; v >= 0; --v)
+    t.pinned_vertex[t.component[v]] = v;  // lowest index of the component
+}
+
+void build_incidence(TransferTarget& t) {
+  const Topology& topo = *t.topology;
+  const auto& start = topo.face_start();
+  std::vector<int> count(topo.num_vertices() + 1, 0);
+  for (int f = 0; f < topo.num_faces(); ++f)
+    if (t.face_weight[f] != 0)
+      for (int v : topo.face(f)) count[v + 1] += 2;  // each corner starts one edge, ends one
+  std::partial_sum(count.begin(), count.end(), count.begin());
+  t.incidence_start = count;
+  const int total = count.back();
+  t.incidence_slot.resize(total);
+  t.incidence_sign.resize(total);
+  for (int f = 0; f < topo.num_faces(); ++f) {
+    if (t.face_weight[f] == 0) continue;
+    auto fv = topo.face(f);
+    const int n = static_cast<int>(fv.size());
+    for (int k = 0; k < n; ++k) {
+      const int slot = start[f] + k;
+      for (auto [v, sign] : {std::pair{fv[k], -1}, std::pair{fv[(k + 1) % n], +1}}) {
+        int at = count[v]++;
+        t.incidence_slot[at] = slot;
+        t.incidence_sign[at] = static_cast<signed char>(sign);
+      }
+    }
+  }
+}
+
+// Lower triangle of K = Σ_f w_f D_fᵀ D_f, a weighted graph Laplacian over polygon edges.
+Eigen::SparseMatrix<double> assemble_laplacian(const TransferTarget& t) {
+  const Topology& topo = *t.topology;
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(topo.face_vertices().size() * 3 + topo.num_vertices());
+  for (int v = 0; v < topo.num_vertices(); ++v) entries.emplace_back(v, v, 0.0);  // full diagonal
+  for (int f = 0; f < topo.num_faces(); ++f) {
+    const double w = t.face_weight[f];
+    if (w == 0) continue;
+    auto fv = topo.face(f);
+    const size_t n = fv.size();
+    for (size_t k = 0; k < n; ++k) {
+      const int a = fv[k], b = fv[(k + 1) % n];
+      entries.emplace_back(a, a, w);
+      entries.emplace_back(b, b, w);
+      entries.emplace_back(std::max(a, b), std::min(a, b), -w);
+    }
+  }
+  Eigen::SparseMatrix<double> K(topo.num_vertices(), topo.num_vertices());
+  K.setFromTriplets(entries.begin(), entries.end());
+  return K;
+}
+
+// The principal submatrix K_MM of the lower-triangular K for the ascending vertex list M.
+Eigen::SparseMatrix<double> restrict_matrix(const Eigen::SparseMatrix<double>& K,
+                                            const std::vector<int>& M) {
+  std::vector<int> index(K.rows(), -1);
+  for (size_t i = 0; i < M.size(); ++i) index[M[i]] = static_cast<int>(i);
+  std::vector<Eigen::Triplet<double>> entries;
+  for (size_t j = 0; j < M.size(); ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(K, M[j]); it; ++it)
+      if (index[it.row()] >= 0) entries.emplace_back(index[it.row()], static_cast<int>(j), it.value());
+  Eigen::SparseMatrix<double> sub(static_cast<int>(M.size()), static_cast<int>(M.size()));
+  sub.setFromTriplets(entries.begin(), entries.end());
+  return sub;
+}
+
+// K with the pinned vertex of each component replaced by an identity row and column, which
+// removes the translation null space.
+Eigen::SparseMatrix<double> pin_components(const TransferTarget& t) {
+  std::vector<char> pinned(t.laplacian.rows(), 0);
+  for (int v : t.pinned_vertex) pinned[v] = 1;
+  Eigen::SparseMatrix<double> K = t.laplacian;
+  for (int col = 0; col < K.outerSize(); ++col)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(K, col); it; ++it)
+      if (pinned[it.row()] || pinned[col]) it.valueRef() = it.row() == col ? 1.0 : 0.0;
+  K.prune(0.0);
+  return K;
+}
+
+// Per-call data that depends on the source rest: per face, R_f and Q_f = P_f R_fᵀ with
+// P_f = Āᵀ(ĀĀᵀ)⁻¹ the pseudo-inverse of the source rest's augmented edges, so that
+// F_f = R_f Σ_k b_k q_kᵀ over the sculpt's augmented edge columns b_k.
+struct SourceFrames {
+  std::vector<Eigen::Matrix3d> rotation;
+  std::vector<double> q;  // rows of Q_f, 3 doubles each, face f starts at 3·(face_start[f] + f)
+  std::vector<char> degenerate;
+  // Source-degenerate faces in fill order, each with the faces whose mean transform it takes.
+  std::vector<int> fill_face, fill_start{0}, fill_donor;
+  int num_degenerate = 0;
+};
+
+void fill_order(const Topology& topo, const TransferTarget& target, SourceFrames& s) {
+  std::vector<char> known(topo.num_faces());
+  std::vector<int> pending;
+  for (int f = 0; f < topo.num_faces(); ++f) {
+    known[f] = !s.degenerate[f];
+    if (s.degenerate[f] && target.face_weight[f] != 0) pending.push_back(f);
+  }
+  s.num_degenerate = static_cast<int>(pending.size());
+  // Layer by layer: a face takes the mean of the vertex-adjacent faces known before this layer.
+  while (!pending.empty()) {
+    std::vector<int> next, layer;
+    for (int f : pending) {
+      const size_t before = s.fill_donor.size();
+      for (int v : topo.face(f))
+        for (int g : topo.vertex_faces(v))
+          if (g != f && known[g] && target.face_weight[g] != 0) s.fill_donor.push_back(g);
+      std::sort(s.fill_donor.begin() + before, s.fill_donor.end());
+      s.fill_donor.erase(std::unique(s.fill_donor.begin() + before, s.fill_donor.end()),
+                         s.fill_donor.end());
+      if (s.fill_donor.size() == before) {
+        next.push_back(f);
+        continue;
+      }
+      s.fill_face.push_back(f);
+      s.fill_start.push_back(static_cast<int>(s.fill_donor.size()));
+      layer.push_back(f);
+    }
+    if (layer.empty()) break;  // regions with no valid face at all keep F = I
+    for (int f : layer) known[f] = 1;
+    pending.swap(next);
+  }
+}
+
+SourceFrames prepare_source(const TransferTarget& target, const Positions& source_rest,
+                            TransferMethod method, int threads) {
+  const Topology& topo = *target.topology;
+  const auto& start = topo.face_start();
+  SourceFrames s;
+  s.rotation.assign(topo.num_faces(), Eigen::Matrix3d::Identity());
+  s.q.assign(3 * (start.back() + topo.num_faces()), 0.0);
+  s.degenerate.assign(topo.num_faces(), 0);
+  parallel_for(topo.num_faces(), threads, kMinItemsPerThread, [&](int begin, int end) {
+    for (int f = begin; f < end; ++f) {
+      if (target.face_weight[f] == 0) continue;
+      const Eigen::Matrix3Xd a = augmented_edges(topo, source_rest, f);
+      const Eigen::Matrix3d gram = a * a.transpose();
+      if (is_degenerate(gram)) {
+        s.degenerate[f] = 1;
+        continue;
+      }
+      const int n = topo.face_size(f);
+      Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+      if (method == TransferMethod::pixar) {
+        Eigen::Matrix3Xd b(3, n + 1);
+        b.leftCols(n) = target.rest_edges.middleCols(start[f], n);
+        b.col(n) = target.rest_normals.col(f);
+        R = closest_rotation(b * a.transpose());
+      }
+      s.rotation[f] = R;
+      const Eigen::MatrixX3d Q = a.transpose() * gram.inverse() * R.transpose();
+      double* q = s.q.data() + 3 * (start[f] + f);
+      for (int k = 0; k <= n; ++k)
+        for (int c = 0; c < 3; ++c) q[3 * k + c] = Q(k, c);
+    }
+  });
+  fill_order(topo, target, s);
+  return s;
+}
+
+// g_slot = w_f (F_f dX̄ − dX̄) for the edges of face f: its wanted change of each rest edge.
+void edge_changes(const TransferTarget& target, int f, const Eigen::Matrix3d& F, Eigen::Matrix3Xd& g) {
+  const int first = target.topology->face_start()[f], n = target.topology->face_size(f);
+  const Eigen::Matrix3d change = target.face_weight[f] * (F - Eigen::Matrix3d::Identity());
+  g.middleCols(first, n).noalias() = change * target.rest_edges.middleCols(first, n);
+}
+
+// F_f for every weighted face of one sculpt (identity where nothing can be inferred) and the
+// resulting edge changes g (3 per corner slot; zero for weight-0 faces).
+void face_transforms(const TransferTarget& target, const SourceFrames& s, const Positions& sculpt,
+                     int threads, std::vector<Eigen::Matrix3d>& F, Eigen::Matrix3Xd& g) {
+  const Topology& topo = *target.topology;
+  const auto& start = topo.face_start();
+  F.resize(topo.num_faces());
+  g.resize(3, start.back());
+  parallel_for(topo.num_faces(), threads, kMinItemsPerThread, [&](int begin, int end) {
+    for (int f = begin; f < end; ++f) {
+      F[f].setIdentity();
+      if (target.face_weight[f] == 0 || s.degenerate[f]) {
+        g.middleCols(start[f], topo.face_size(f)).setZero();
+        continue;
+      }
+      auto fv = topo.face(f);
+      const int n = static_cast<int>(fv.size());
+      const double* q = s.q.data() + 3 * (start[f] + f);
+      Eigen::Matrix3d fit = Eigen::Matrix3d::Zero();  // F̄_f = Σ_k b_k p_kᵀ, here already · Rᵀ
+      for (int k = 0; k < n; ++k) {
+        const Eigen::Vector3d edge = (sculpt.row(fv[(k + 1) % n]) - sculpt.row(fv[k])).transpose();
+        fit += edge * Eigen::Map<const Eigen::RowVector3d>(q + 3 * k);
+      }
+      fit += scaled_normal(face_vector_area(topo, sculpt, f)) *
+             Eigen::Map<const Eigen::RowVector3d>(q + 3 * n);
+      F[f] = s.rotation[f] * fit;
+      edge_changes(target, f, F[f], g);
+    }
+  });
+  for (size_t i = 0; i < s.fill_face.size(); ++i) {
+    Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
+    for (int j = s.fill_start[i]; j < s.fill_start[i + 1]; ++j) sum += F[s.fill_donor[j]];
+    F[s.fill_face[i]] = sum / double(s.fill_start[i + 1] - s.fill_start[i]);
+    edge_changes(target, s.fill_face[i], F[s.fill_face[i]], g);
+  }
+}
+
+// Right-hand side r of K u = Σ_f w_f D_fᵀ (F_f dX̄_f − dX̄_f)ᵀ (displacement form, so a sculpt
+// that moves nothing gives exactly zero) into columns [column, column + 3) of rhs.
+void assemble_rhs(const TransferTarget& target, const Eigen::Matrix3Xd& g, int threads,
+                  Eigen::MatrixXd& rhs, int column) {
+  const int nv = target.topology->num_vertices();
+  parallel_for(nv, threads, kMinItemsPerThread, [&](int begin, int end) {
+    for (int v = begin; v < end; ++v) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (int i = target.incidence_start[v]; i < target.incidence_start[v + 1]; ++i)
+        sum += target.incidence_sign[i] * g.col(target.incidence_slot[i]);
+      rhs.block<1, 3>(v, column) = sum.transpose();
+    }
+  });
+}
+
+// Solves the pinned K (one vertex per component held at u = 0) for every column of rhs.
+Eigen::MatrixXd solve_shared(const TransferTarget& target, Eigen::MatrixXd& rhs) {
+  Eigen::MatrixXd pinned_rows(target.pinned_vertex.size(), rhs.cols());
+  for (size_t i = 0; i < target.pinned_vertex.size(); ++i) {
+    pinned_rows.row(i) = rhs.row(target.pinned_vertex[i]);
+    rhs.row(target.pinned_vertex[i]).setZero();
+  }
+  Eigen::MatrixXd u = target.factor->solve(rhs);
+  for (size_t i = 0; i < target.pinned_vertex.size(); ++i)
+    rhs.row(target.pinned_vertex[i]) = pinned_rows.row(i);
+  return u;
+}
+
+// Vertices of each component, CSR.
+struct ComponentLists {
+  std::vector<int> start, vertices;
+};
+
+ComponentLists list_components(const TransferTarget& t) {
+  ComponentLists lists;
+  lists.start.assign(t.num_components + 1, 0);
+  for (int c : t.component) ++lists.start[c + 1];
+  std::partial_sum(lists.start.begin(), lists.start.end(), lists.start.begin());
+  lists.vertices.resize(t.component.size());
+  std::vector<int> at(lists.start.begin(), lists.start.end() - 1);
+  for (int v = 0; v < static_cast<int>(t.component.size()); ++v)
+    lists.vertices[at[t.component[v]]++] = v;
+  return lists;
+}
+
+// R_c: the rotation best mapping the source rest component onto the target rest component.
+std::vector<Eigen::Matrix3d> component_rotations(const TransferTarget& t, const ComponentLists& lists,
+                                                 const Positions& source_rest, TransferMethod method) {
+  std::vector<Eigen::Matrix3d> rotations(t.num_components, Eigen::Matrix3d::Identity());
+  if (method != TransferMethod::pixar) return rotations;
+  for (int c = 0; c < t.num_components; ++c) {
+    const int begin = lists.start[c], end = lists.start[c + 1];
+    Eigen::RowVector3d source_mean = Eigen::RowVector3d::Zero(), target_mean = source_mean;
+    for (int i = begin; i < end; ++i) {
+      source_mean += source_rest.row(lists.vertices[i]);
+      target_mean += t.rest.row(lists.vertices[i]);
+    }
+    source_mean /= end - begin;
+    target_mean /= end - begin;
+    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+    for (int i = begin; i < end; ++i) {
+      const int v = lists.vertices[i];
+      H += (t.rest.row(v) - target_mean).transpose() * (source_rest.row(v) - source_mean);
+    }
+    rotations[c] = closest_rotation(H);
+  }
+  return rotations;
+}
+
+enum class PartKind : char { untouched, anchored, free };
+
+// How one sculpt treats each component (see the rule in transfer.h).
+struct SculptPlan {
+  std::vector<PartKind> kind;  // per component
+  // Ascending, in anchored components: the moved vertices (held mode) or the static ones.
+  std::vector<int> subset;
+  bool hold_static = true;
+  bool needs_shared_factor = false;
+};
+
+SculptPlan plan_sculpt(const TransferTarget& t, const ComponentLists& lists,
+                       const Positions& source_rest, const Positions& sculpt, double tolerance,
+                       bool hold_static) {
+  SculptPlan plan;
+  plan.hold_static = hold_static;
+  plan.kind.assign(t.num_components, PartKind::untouched);
+  std::vector<char> is_static(t.component.size());
+  for (int c = 0; c < t.num_components; ++c) {
+    int num_static = 0;
+    for (int i = lists.start[c]; i < lists.start[c + 1]; ++i) {
+      const int v = lists.vertices[i];
+      is_static[v] = (sculpt.row(v) - source_rest.row(v)).norm() <= tolerance;
+      num_static += is_static[v];
+    }
+    const int size = lists.start[c + 1] - lists.start[c];
+    plan.kind[c] = num_static == size ? PartKind::untouched
+                   : num_static > 0   ? PartKind::anchored
+                                      : PartKind::free;
+    plan.needs_shared_factor |= plan.kind[c] == PartKind::free ||
+                                (plan.kind[c] == PartKind::anchored && !hold_static);
+  }
+  for (int v = 0; v < static_cast<int>(is_static.size()); ++v)
+    if (bool(is_static[v]) != hold_static && plan.kind[t.component[v]] == PartKind::anchored)
+      plan.subset.push_back(v);
+  return plan;
+}
+
+// Solves K_MM u_M = r_M for the moved vertices M of anchored parts (static ones stay at u = 0),
+// with factorizations cached per distinct moved set.
+class AnchoredSolver {
+ public:
+  explicit AnchoredSolver(const TransferTarget& target) : target_(target) {}
+
+  void solve(const std::vector<int>& moved, const Eigen::MatrixXd& rhs, int column, Eigen::MatrixXd& u) {
+    SparseCholesky& factor = factor_for(moved);
+    Eigen::MatrixXd b(moved.size(), 3);
+    for (size_t i = 0; i < moved.size(); ++i) b.row(i) = rhs.block<1, 3>(moved[i], column);
+    const Eigen::MatrixXd x = factor.solve(b);
+    for (size_t i = 0; i < moved.size(); ++i) u.block<1, 3>(moved[i], column) = x.row(i);
+  }
+
+ private:
+  SparseCholesky& factor_for(const std::vector<int>& moved) {
+    auto it = cache_.find(moved);
+    if (it != cache_.end()) return *it->second;
+    if (cache_.size() >= 8) cache_.clear();  // bounds memory; sculpts rarely share moved sets
+    auto factor = std::make_unique<SparseCholesky>();
+    if (!factor->factor(restrict_matrix(target_.laplacian, moved)))
+      throw Error("transfer", "restricted system is not positive definite: " + factor->failure());
+    return *(cache_[moved] = std::move(factor));
+  }
+
+  const TransferTarget& target_;
+  std::map<std::vector<int>, std::unique_ptr<SparseCholesky>> cache_;
+};
+
+// Final positions from the solved displacements u: untouched parts keep the rest, anchored parts
+// take u as solved (0 on static vertices) or, without holding, are shifted so their static
+// vertices' mean displacement is zero; free parts get the translation rule; then the mask.
+Positions place_components(const TransferTarget& t, const ComponentLists& lists, const SculptPlan& plan,
+                           const std::vector<Eigen::Matrix3d>& rotations, const Positions& source_rest,
+                           const Positions& sculpt, const Eigen::MatrixXd& u, int column,
+                           const Eigen::VectorXd& mask) {
+  Positions out = t.rest;
+  for (int c = 0; c < t.num_components; ++c) {
+    if (plan.kind[c] == PartKind::untouched) continue;  // target rest, bit for bit
+    const int begin = lists.start[c], end = lists.start[c + 1];
+    Eigen::RowVector3d shift = Eigen::RowVector3d::Zero();
+    if (plan.kind[c] == PartKind::anchored && !plan.hold_static) {
+      int num_static = 0;
+      for (int i = begin; i < end; ++i)
+        if (std::binary_search(plan.subset.begin(), plan.subset.end(), lists.vertices[i])) {
+          shift -= u.block<1, 3>(lists.vertices[i], column);
+          ++num_static;
+        }
+      shift /= num_static;
+    } else if (plan.kind[c] == PartKind::free) {
+      Eigen::RowVector3d sum_u = shift, sum_d = shift;
+      for (int i = begin; i < end; ++i) {
+        const int v = lists.vertices[i];
+        sum_u += u.block<1, 3>(v, column);
+        sum_d += sculpt.row(v) - source_rest.row(v);
+      }
+      shift = ((rotations[c] * sum_d.transpose()).transpose() - sum_u) / double(end - begin);
+    }
+    for (int i = begin; i < end; ++i) {
+      const int v = lists.vertices[i];
+      Eigen::RowVector3d displacement = u.block<1, 3>(v, column) + shift;
+      if (mask.size() > 0) displacement *= mask[v];
+      out.row(v) = t.rest.row(v) + displacement;
+    }
+  }
+  return out;
+}
+
+void check_rows(const Positions& x, int rows, const std::string& where, const std::string& what) {
+  if (x.rows() != rows)
+    throw Error(where, what + " has " + std::to_string(x.rows()) + " vertices, expected " +
+                           std::to_string(rows));
+  if (!x.allFinite()) throw Error(where, what + " has non-finite coordinates");
+}
+
+}  // namespace
+
+constexpr EnumName<TransferMethod> kTransferMethods[] = {{TransferMethod::pixar, "pixar"},
+                                                          {TransferMethod::sp04, "sp04"}};
+
+TransferMethod parse_transfer_method(const std::string& name, const std::string& where) {
+  return parse_enum<TransferMethod>(name, kTransferMethods, "transfer method", where);
+}
+
+const char* transfer_method_name(TransferMethod method) {
+  return enum_name<TransferMethod>(method, kTransferMethods);
+}
+
+TransferTarget precompute_transfer_target(TopologyPtr topology, const Positions& target_rest,
+                                          const std::string& target_name) {
+  if (!topology) throw Error(target_name, "no connectivity");
+  check_rows(target_rest, topology->num_vertices(), target_name, "target rest");
+  TransferTarget t;
+  t.topology = std::move(topology);
+  t.rest = target_rest;
+  const Topology& topo = *t.topology;
+  const auto& start = topo.face_start();
+  t.rest_edges.resize(3, start.back());
+  t.rest_normals.resize(3, topo.num_faces());
+  t.face_weight.assign(topo.num_faces(), 1.0);
+  parallel_for(topo.num_faces(), 0, kMinItemsPerThread, [&](int begin, int end) {
+    for (int f = begin; f < end; ++f) {
+      const Eigen::Matrix3Xd a = augmented_edges(topo, t.rest, f);
+      const int n = topo.face_size(f);
+      t.rest_edges.middleCols(start[f], n) = a.leftCols(n);
+      t.rest_normals.col(f) = a.col(n);
+      if (is_degenerate(a * a.transpose())) t.face_weight[f] = 0.0;
+    }
+  });
+  t.num_degenerate_faces =
+      static_cast<int>(std::count(t.face_weight.begin(), t.face_weight.end(), 0.0));
+  label_components(t);
+  build_incidence(t);
+  t.laplacian = assemble_laplacian(t);
+  t.factor = std::make_unique<SparseCholesky>();
+  if (!t.factor->factor(pin_components(t)))
+    throw Error(target_name, "transfer matrix factorization failed: " + t.factor->failure());
+  return t;
+}
+
+TransferResult transfer_sculpts(const TransferTarget& target, const Positions& source_rest,
+                                std::span<const Positions* const> source_sculpts,
+                                const TransferOptions& options, const TransferProgress& progress) {
+  const int nv = target.topology->num_vertices();
+  check_rows(source_rest, nv, "source", "source rest");
+  for (size_t i = 0; i < source_sculpts.size(); ++i)
+    check_rows(*source_sculpts[i], nv, "source", "sculpt " + std::to_string(i));
+  if (options.mask.size() != 0 && options.mask.size() != nv)
+    throw Error("mask", "has " + std::to_string(options.mask.size()) + " weights, expected " +
+                            std::to_string(nv));
+  const int threads = options.threads;
+  const SourceFrames frames = prepare_source(target, source_rest, options.method, threads);
+  const ComponentLists lists = list_components(target);
+  const auto rotations = component_rotations(target, lists, source_rest, options.method);
+  const double tolerance = options.static_tolerance * bounding_box_diagonal(source_rest);
+
+  TransferResult result;
+  result.degenerate_target_faces = target.num_degenerate_faces;
+  result.degenerate_source_faces = frames.num_degenerate;
+  const int total = static_cast<int>(source_sculpts.size());
+  const int block = std::max(1, options.sculpts_per_solve);
+  std::vector<Eigen::Matrix3d> F;
+  Eigen::Matrix3Xd g;
+  int steps_done = 0;
+  auto report = [&] {
+    ++steps_done;
+    return !progress || progress(double(steps_done) / (2.0 * total));
+  };
+  AnchoredSolver anchored(target);
+  for (int first = 0; first < total; first += block) {
+    const int count = std::min(block, total - first);
+    Eigen::MatrixXd rhs(nv, 3 * count);
+    std::vector<SculptPlan> plans;
+    bool needs_shared_factor = false;
+    for (int j = 0; j < count; ++j) {
+      const Positions& sculpt = *source_sculpts[first + j];
+      plans.push_back(plan_sculpt(target, lists, source_rest, sculpt, tolerance,
+                                  options.hold_static_vertices));
+      needs_shared_factor |= plans.back().needs_shared_factor;
+      face_transforms(target, frames, sculpt, threads, F, g);
+      assemble_rhs(target, g, threads, rhs, 3 * j);
+      if (!report()) return result.cancelled = true, result;
+    }
+    Eigen::MatrixXd u = needs_shared_factor ? solve_shared(target, rhs)
+                                            : Eigen::MatrixXd::Zero(nv, 3 * count);
+    for (int j = 0; j < count; ++j) {
+      const Positions& sculpt = *source_sculpts[first + j];
+      if (plans[j].hold_static && !plans[j].subset.empty()) {
+        anchored.solve(plans[j].subset, rhs, 3 * j, u);
+        for (int v = 0; v < nv; ++v)  // static vertices of anchored parts: exactly zero
+          if (plans[j].kind[target.component[v]] == PartKind::anchored &&
+              !std::binary_search(plans[j].subset.begin(), plans[j].subset.end(), v))
+            u.block<1, 3>(v, 3 * j).setZero();
+      }
+      result.sculpts.push_back(place_components(target, lists, plans[j], rotations, source_rest,
+                                                sculpt, u, 3 * j, options.mask));
+      if (!report() && first + j + 1 < total) return result.cancelled = true, result;
+    }
+  }
+  return result;
+}
+
+}  // namespace sk

@@ -1,0 +1,105 @@
+// Sculpt Transfer (Pixar, "Sculpt Processing for Character Rigging", §2): refit a source
+// character's sculpts onto a target character with the same connectivity but a different shape
+// and world orientation. Precompute once per target (the factored edge Laplacian K), then solve
+// any number of sculpts by back-substitution, many right-hand sides per CHOLMOD call.
+//
+// Per face f (triangles, quads and n-gons alike), with edge matrices dȲ (source rest),
+// dY (source sculpt), dX̄ (target rest), each augmented by the column √area·n̂:
+//   F̄_f = argmin ‖[dY|√a n̂] − F [dȲ|√ā n̂̄]‖²   (full rank even for planar polygons)
+//   R_f = closest rotation of [dX̄|·][dȲ|·]ᵀ    (Kabsch, never a reflection; pixar only)
+//   F_f = R_f F̄_f R_fᵀ  (pixar)  or  F̄_f  (sp04, Sumner–Popović 2004)
+//   X   = argmin Σ_f w_f ‖dX_f − F_f dX̄_f‖²,  K = Σ_f w_f D_fᵀD_f factored once per target.
+//
+// Static vertices and translation (K has a 3-D null space per connected component): per
+// component of the weighted face graph, with d_i = source displacement of vertex i and
+// "static" = |d_i| ≤ tol:
+//   - every vertex static → the component is the target rest, bit for bit;
+//   - some static        → the static vertices are held exactly at the target rest (Dirichlet)
+//                          and the moved ones solved with K restricted to them (one extra
+//                          factorization per distinct moved set, typically small and local);
+//   - none static        → solved with the shared factor, then translated so the component's
+//                          mean displacement is R_c·mean(d_i), R_c the Kabsch rotation of the
+//                          source component onto the target's (identity for sp04): a rigidly
+//                          moved part moves by the rotated displacement.
+#pragma once
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/mesh/mesh.h"
+#include "core/numerics/sparse_cholesky.h"
+
+namespace sk {
+
+enum class TransferMethod { pixar, sp04 };
+
+// "pixar" / "sp04"; throws sk::Error naming `where` for anything else.
+TransferMethod parse_transfer_method(const std::string& name, const std::string& where);
+const char* transfer_method_name(TransferMethod method);
+
+struct TransferOptions {
+  TransferMethod method = TransferMethod::pixar;
+  // A source vertex is static when it moves at most this × the source rest's bbox diagonal.
+  double static_tolerance = 1e-9;
+  // Optional per-target-vertex weights in [0, 1] (empty = 1 everywhere): output = rest +
+  // mask · (transferred − rest).
+  Eigen::VectorXd mask;
+  // true: static vertices of partly moved parts stay exactly at the target rest (one extra, local
+  // factorization per distinct moved set). false: every sculpt uses only the shared factor and
+  // the static vertices just fix the part's translation (their mean displacement is zero); they
+  // may then drift slightly (a few percent of the motion on a face's jawOpen).
+  bool hold_static_vertices = true;
+  // Sculpts back-substituted per CHOLMOD call (3 columns each); bounds the RHS memory.
+  int sculpts_per_solve = 32;
+  int threads = 0;  // face/vertex loops; 0 = hardware concurrency
+};
+
+// Called after each sculpt is assembled and after each block is solved, with the fraction of
+// the work done in [0, 1]. Return false to cancel; the solve stops at the next call.
+using TransferProgress = std::function<bool(double fraction)>;
+
+// Everything that depends only on the target: connectivity, rest, face weights and the factor.
+struct TransferTarget {
+  TopologyPtr topology;
+  Positions rest;
+  std::vector<double> face_weight;  // 1, or 0 for a degenerate target face
+  int num_degenerate_faces = 0;
+  // Connected components of the weighted face graph (what K's null space follows).
+  std::vector<int> component;  // per vertex
+  int num_components = 0;
+  std::vector<int> pinned_vertex;  // per component: the vertex held at u = 0 in the solve
+  // Target rest edge vectors, 3 per corner slot (slot = face_start[f] + k is edge k of f).
+  Eigen::Matrix3Xd rest_edges;
+  Eigen::Matrix3Xd rest_normals;  // per face √area·n̂ (the augmentation column)
+  // Per vertex: the weighted edge slots it ends (+1) or starts (−1), as CSR.
+  std::vector<int> incidence_start;
+  std::vector<int> incidence_slot;
+  std::vector<signed char> incidence_sign;
+  Eigen::SparseMatrix<double> laplacian;   // K, lower triangle
+  std::unique_ptr<SparseCholesky> factor;  // K with one row/column pinned per component
+};
+
+// Inputs: target topology and rest positions (rows = topology vertices). Output: the factored
+// precompute. Throws sk::Error naming `target_name` on a size mismatch or a failed factorization.
+TransferTarget precompute_transfer_target(TopologyPtr topology, const Positions& target_rest,
+                                          const std::string& target_name = "target");
+
+struct TransferResult {
+  std::vector<Positions> sculpts;  // target-shaped sculpts, in input order (fewer if cancelled)
+  bool cancelled = false;
+  int degenerate_target_faces = 0;  // weight 0 in K
+  int degenerate_source_faces = 0;  // took the mean transform of their nearest valid neighbours
+};
+
+// Inputs: the target precompute, the source rest (same vertex count) and source sculpts (full
+// positions). Output: transferred sculpts. Throws sk::Error on size mismatches.
+TransferResult transfer_sculpts(const TransferTarget& target, const Positions& source_rest,
+                                std::span<const Positions* const> source_sculpts,
+                                const TransferOptions& options = {},
+                                const TransferProgress& progress = {});
+
+}  // namespace sk

@@ -1,0 +1,133 @@
+// The app's autosave: what it writes (through core/recovery) restores the last applied edit bit
+// for bit; broken recovery files give one clear error naming the file; the autosave clock.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "core/base/atomic_file.h"
+#include "app/ui/autosave.h"
+#include "app/ui/document_session.h"
+#include "core/base/error.h"
+#include "core/mesh/primitives.h"
+#include "core/io/recovery.h"
+#include "tests/support/test_support.h"
+
+namespace {
+
+sk::Document sphere_document() {
+  sk::Mesh m = sk::make_quad_sphere(4);
+  sk::Document d;
+  d.path = "/somewhere/character.glb";
+  d.format = sk::FileFormat::glb;
+  d.topology = m.topology;
+  d.rest = m.positions;
+  d.sculpts.push_back({"inflate", m.positions * 1.1});
+  d.sculpts.push_back({"flat", m.positions.array() * 0.5});
+  return d;
+}
+
+// A session after the user painted a selection and applied a tool to the second sculpt: the
+// edit moves a few vertices by amounts no decimal round trip would keep exactly.
+sk::ui::DocumentSession session_with_applied_edit() {
+  sk::ui::DocumentSession session(sphere_document());
+  session.set_active_sculpt(1);
+  sk::VertexWeights sel = sk::VertexWeights::Zero(session.num_vertices());
+  sel[5] = 0.75;
+  sel[9] = 1.0 / 3.0;
+  session.set_selection(sel, "Paint selection");
+  sk::Positions edited = session.document().sculpts[1].positions;
+  for (int v : {5, 9, 17}) edited.row(v) += Eigen::RowVector3d(std::sqrt(2.0), -1e-13, std::nextafter(0.1, 1.0));
+  EXPECT_EQ(session.set_sculpt_positions(1, edited, "Bandage"), "");
+  return session;
+}
+
+TEST(UiAutosave, RestoreGivesBackTheLastAppliedEditExactly) {
+  const std::string dir = sk::test::make_temp_dir("ui_autosave_restore");
+  const std::string path = dir + "/state/sculptkit/recovery.skr";  // folder does not exist yet
+  const sk::ui::DocumentSession session = session_with_applied_edit();
+  ASSERT_TRUE(session.modified());
+  sk::ui::write_autosave(path, session.document(), session.selection(), session.active_sculpt());
+
+  const sk::RecoveryState r = sk::read_recovery(path);
+  const sk::Document& doc = session.document();
+  EXPECT_EQ(r.document.path, doc.path);
+  EXPECT_EQ(r.document.format, doc.format);
+  EXPECT_TRUE(r.document.topology->same_connectivity(*doc.topology));
+  EXPECT_EQ(r.document.rest, doc.rest);
+  ASSERT_EQ(r.document.sculpts.size(), doc.sculpts.size());
+  for (size_t k = 0; k < doc.sculpts.size(); ++k) {
+    EXPECT_EQ(r.document.sculpts[k].name, doc.sculpts[k].name);
+    EXPECT_EQ(r.document.sculpts[k].positions, doc.sculpts[k].positions) << doc.sculpts[k].name;
+  }
+  EXPECT_NE(r.document.sculpts[1].positions, sphere_document().sculpts[1].positions);  // the edit is in
+  EXPECT_EQ(r.selection, session.selection());
+  EXPECT_EQ(r.active_sculpt, 1);
+}
+
+TEST(UiAutosave, LaterAutosaveReplacesTheEarlierOne) {
+  const std::string dir = sk::test::make_temp_dir("ui_autosave_replace");
+  const std::string path = dir + "/recovery.skr";
+  sk::ui::DocumentSession session = session_with_applied_edit();
+  sk::ui::write_autosave(path, session.document(), session.selection(), session.active_sculpt());
+  session.undo();  // back to the loaded sculpt; the next autosave must say so
+  sk::ui::write_autosave(path, session.document(), session.selection(), session.active_sculpt());
+  EXPECT_EQ(sk::read_recovery(path).document.sculpts[1].positions, sphere_document().sculpts[1].positions);
+}
+
+TEST(UiAutosave, CorruptRecoveryFileIsOneClearErrorNamingIt) {
+  const std::string dir = sk::test::make_temp_dir("ui_autosave_corrupt");
+  const std::string path = dir + "/recovery.skr";
+  const sk::ui::DocumentSession session = session_with_applied_edit();
+  sk::ui::write_autosave(path, session.document(), session.selection(), session.active_sculpt());
+  const std::string bytes = sk::read_file_bytes(path);
+  std::vector<std::string> broken;
+  for (size_t cut : {bytes.size() - 1, bytes.size() / 2, size_t(30), size_t(3)}) broken.push_back(bytes.substr(0, cut));
+  for (size_t at : {size_t(40), bytes.size() / 2, bytes.size() - 20}) {
+    std::string flipped = bytes;
+    flipped[at] = static_cast<char>(flipped[at] ^ 0x10);
+    broken.push_back(flipped);
+  }
+  broken.push_back("v 0 0 0\n");
+  broken.push_back("");
+  for (const std::string& content : broken) {
+    sk::write_file_atomic(path, content);
+    try {
+      sk::read_recovery(path);
+      ADD_FAILURE() << "a broken file of " << content.size() << " bytes was accepted";
+    } catch (const sk::Error& e) {
+      EXPECT_EQ(e.where(), path);
+      const std::string message = e.what();
+      EXPECT_NE(message.find("recovery"), std::string::npos) << message;
+      EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+  }
+  EXPECT_THROW(sk::read_recovery(dir + "/none.skr"), sk::Error);
+}
+
+TEST(UiAutosave, FailedAutosaveKeepsThePreviousRecoveryFile) {
+  const std::string dir = sk::test::make_temp_dir("ui_autosave_failed");
+  const std::string path = dir + "/recovery.skr";
+  const sk::ui::DocumentSession session = session_with_applied_edit();
+  sk::ui::write_autosave(path, session.document(), session.selection(), session.active_sculpt());
+  const std::string before = sk::read_file_bytes(path);
+  sk::Document bad = session.document();
+  bad.sculpts[0].positions(3, 1) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(sk::ui::write_autosave(path, bad, session.selection(), 0), sk::Error);
+  EXPECT_EQ(sk::read_file_bytes(path), before);
+}
+
+TEST(UiAutosave, ClockFiresOncePerIntervalAndOnlyWhenChanged) {
+  sk::ui::AutosaveClock clock(60.0);
+  clock.mark_clean(0.0, 7);
+  EXPECT_FALSE(clock.due(120.0, 7));  // unchanged since load
+  EXPECT_FALSE(clock.due(30.0, 8));   // changed but interval not over
+  EXPECT_TRUE(clock.due(61.0, 8));
+  clock.mark_written(61.0, 8);
+  EXPECT_FALSE(clock.due(200.0, 8));
+  EXPECT_FALSE(clock.due(100.0, 9));
+  EXPECT_TRUE(clock.due(121.0, 9));
+}
+
+}  // namespace

@@ -1,0 +1,175 @@
+// DocumentSession: undo/redo of every edit, selection surviving sculpt switches, unsaved state.
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "app/ui/document_session.h"
+#include "core/mesh/primitives.h"
+
+namespace {
+
+using sk::ui::DocumentSession;
+
+sk::Document grid_document(int sculpts) {
+  sk::Mesh m = sk::make_quad_grid(4, 3);
+  sk::Document doc;
+  doc.topology = m.topology;
+  doc.rest = m.positions;
+  for (int k = 0; k < sculpts; ++k) {
+    sk::Positions p = m.positions;
+    p.col(2).array() += 0.5 * (k + 1);
+    std::string name = "s";
+    name += std::to_string(k);
+    doc.sculpts.push_back({name, p});
+  }
+  return doc;
+}
+
+TEST(UiSession, SelectionSurvivesSwitchingSculpts) {
+  DocumentSession s(grid_document(2));
+  sk::VertexWeights w = sk::VertexWeights::Zero(s.num_vertices());
+  w[3] = 1;
+  w[7] = 0.25;
+  s.set_selection(w, "Select");
+  s.set_active_sculpt(1);
+  s.set_active_sculpt(-1);
+  s.set_active_sculpt(0);
+  EXPECT_EQ(s.selection(), w);
+}
+
+TEST(UiSession, StrokeIsOneUndoStepAndRestoresBitForBit) {
+  DocumentSession s(grid_document(1));
+  const sk::VertexWeights before = s.selection();
+  s.begin_stroke();
+  for (int dab = 0; dab < 5; ++dab) s.selection_for_stroke()[dab] = 0.1 * (dab + 1);
+  s.end_stroke();
+  const sk::VertexWeights after = s.selection();
+  EXPECT_EQ(s.history().size(), 1u);
+  s.undo();
+  EXPECT_EQ(s.selection(), before);
+  s.redo();
+  EXPECT_EQ(s.selection(), after);
+}
+
+TEST(UiSession, StrokeThatChangesNothingRecordsNothing) {
+  DocumentSession s(grid_document(1));
+  s.begin_stroke();
+  s.selection_for_stroke()[0] = 0.0;  // already zero
+  s.end_stroke();
+  EXPECT_FALSE(s.history().can_undo());
+  EXPECT_FALSE(s.modified());
+}
+
+TEST(UiSession, ShapeEditUndoRedoAndOnlyChangedRowsStored) {
+  DocumentSession s(grid_document(2));
+  const sk::Positions original = s.document().sculpts[1].positions;
+  sk::Positions edited = original;
+  edited.row(4) += Eigen::RowVector3d(1, 2, 3);
+  ASSERT_EQ(s.set_sculpt_positions(1, edited, "Bandage"), "");
+  EXPECT_EQ(s.document().sculpts[1].positions, edited);
+  EXPECT_EQ(s.history().undo_label(), "Bandage");
+  s.undo();
+  EXPECT_EQ(s.document().sculpts[1].positions, original);
+  EXPECT_EQ(s.document().sculpts[0].positions, grid_document(2).sculpts[0].positions);
+  s.redo();
+  EXPECT_EQ(s.document().sculpts[1].positions, edited);
+}
+
+TEST(UiSession, ResetToRestIsUndoable) {
+  DocumentSession s(grid_document(1));
+  const sk::Positions sculpted = s.document().sculpts[0].positions;
+  ASSERT_EQ(s.reset_sculpt_to_rest(0), "");
+  EXPECT_EQ(s.document().sculpts[0].positions, s.document().rest);
+  s.undo();
+  EXPECT_EQ(s.document().sculpts[0].positions, sculpted);
+}
+
+TEST(UiSession, AddCopyDeleteRenameUndoRestoreTheList) {
+  DocumentSession s(grid_document(2));
+  const auto names = [&] {
+    std::vector<std::string> n;
+    for (const auto& sc : s.document().sculpts) n.push_back(sc.name);
+    return n;
+  };
+  ASSERT_EQ(s.copy_sculpt(0), "");
+  EXPECT_EQ(names(), (std::vector<std::string>{"s0", "s1", "s0_copy"}));
+  EXPECT_EQ(s.active_sculpt(), 2);
+  EXPECT_EQ(s.document().sculpts[2].positions, s.document().sculpts[0].positions);
+  ASSERT_EQ(s.rename_sculpt(2, "smile"), "");
+  EXPECT_NE(s.rename_sculpt(2, "s1"), "");  // duplicate refused
+  EXPECT_NE(s.rename_sculpt(2, ""), "");
+  ASSERT_EQ(s.delete_sculpt(0), "");
+  EXPECT_EQ(names(), (std::vector<std::string>{"s1", "smile"}));
+  s.undo();
+  EXPECT_EQ(names(), (std::vector<std::string>{"s0", "s1", "smile"}));
+  EXPECT_EQ(s.document().sculpts[0].positions, grid_document(2).sculpts[0].positions);
+  s.undo();
+  EXPECT_EQ(names(), (std::vector<std::string>{"s0", "s1", "s0_copy"}));
+  s.undo();
+  EXPECT_EQ(names(), (std::vector<std::string>{"s0", "s1"}));
+  EXPECT_LE(s.active_sculpt(), 1);
+  s.redo();
+  s.redo();
+  s.redo();
+  EXPECT_EQ(names(), (std::vector<std::string>{"s1", "smile"}));
+}
+
+TEST(UiSession, AddedSculptsGetUniqueNamesAndWrongSizeIsRefused) {
+  DocumentSession s(grid_document(1));
+  sk::Positions p = s.document().rest;
+  std::vector<sk::Sculpt> batch{{"s0", p}, {"s0", p}, {"new", p}};
+  ASSERT_EQ(s.add_sculpts(batch, "Transfer"), "");
+  ASSERT_EQ(s.document().sculpts.size(), 4u);
+  EXPECT_EQ(s.document().sculpts[1].name, "s0_2");
+  EXPECT_EQ(s.document().sculpts[2].name, "s0_3");
+  EXPECT_EQ(s.document().sculpts[3].name, "new");
+  sk::Positions wrong(3, 3);
+  EXPECT_NE(s.add_sculpt({"bad", wrong}), "");
+  EXPECT_EQ(s.document().sculpts.size(), 4u);
+  s.undo();  // the whole transfer batch is one step
+  EXPECT_EQ(s.document().sculpts.size(), 1u);
+}
+
+TEST(UiSession, ModifiedFollowsSavedState) {
+  DocumentSession s(grid_document(1));
+  EXPECT_FALSE(s.modified());
+  sk::VertexWeights w = sk::VertexWeights::Ones(s.num_vertices());
+  s.set_selection(w, "All");
+  EXPECT_TRUE(s.modified());
+  s.mark_saved("/tmp/x.glb");
+  EXPECT_FALSE(s.modified());
+  s.undo();
+  EXPECT_TRUE(s.modified());
+  s.redo();
+  EXPECT_FALSE(s.modified());  // back at the saved state
+  s.undo();
+  s.rename_sculpt(0, "other");  // new branch: the saved state is gone from the history
+  EXPECT_TRUE(s.modified());
+}
+
+TEST(UiSession, PreviewWeightBlendsTowardsRest) {
+  DocumentSession s(grid_document(1));
+  s.set_preview_weight(0.5);
+  const sk::Positions shown = s.display_positions();
+  const sk::Positions expected =
+      0.5 * (s.document().rest + s.document().sculpts[0].positions);
+  EXPECT_LT((shown - expected).cwiseAbs().maxCoeff(), 1e-12);
+  s.set_active_sculpt(-1);
+  EXPECT_EQ(s.display_positions(), s.document().rest);
+}
+
+TEST(UiSession, UndoBudgetDropsOldestButKeepsNewest) {
+  sk::ui::UndoStack stack(100);
+  int value = 0;
+  for (int k = 1; k <= 5; ++k) {
+    value = k;
+    stack.push({"set", [&value, k] { value = k - 1; }, [&value, k] { value = k; }, 40});
+  }
+  EXPECT_EQ(stack.size(), 2u);  // 2 × 40 ≤ 100 < 3 × 40
+  stack.undo();
+  stack.undo();
+  EXPECT_EQ(value, 3);
+  EXPECT_FALSE(stack.can_undo());
+}
+
+}  // namespace
