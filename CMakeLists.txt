@@ -46,10 +46,15 @@ file(GLOB SK_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/ui/*.cpp)
 add_library(sculptkit_ui STATIC ${SK_UI_SOURCES})
 target_link_libraries(sculptkit_ui PUBLIC sculptkit_core)
 
+# ---- what both programs share (argument parsing) ----
+file(GLOB SK_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/common/*.cpp)
+add_library(sculptkit_common STATIC ${SK_COMMON_SOURCES})
+target_include_directories(sculptkit_common PUBLIC ${CMAKE_SOURCE_DIR})
+
 # ---- batch tool: links only the core ----
 file(GLOB SK_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/cli/*.cpp)
 add_executable(sculptkit-cli ${SK_CLI_SOURCES})
-target_link_libraries(sculptkit-cli PRIVATE sculptkit_core)
+target_link_libraries(sculptkit-cli PRIVATE sculptkit_core sculptkit_common)
 
 if(SK_BUILD_GUI)
   file(GLOB SK_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/render/*.cpp)
@@ -59,7 +64,7 @@ if(SK_BUILD_GUI)
 
   file(GLOB SK_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/gui/*.cpp)
   add_executable(sculptkit ${SK_GUI_SOURCES})
-  target_link_libraries(sculptkit PRIVATE sculptkit_ui sculptkit_render sk::imgui_glfw_gl3)
+  target_link_libraries(sculptkit PRIVATE sculptkit_ui sculptkit_render sculptkit_common sk::imgui_glfw_gl3)
 endif()
 
 # Reference implementations that tests and benchmarks compare against; not part of the product.

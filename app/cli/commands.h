@@ -3,7 +3,7 @@
 #pragma once
 #include <string>
 
-#include "app/cli/args.h"
+#include "app/common/args.h"
 
 namespace sk::cli {
 

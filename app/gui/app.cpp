@@ -10,11 +10,21 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "app/gui/gl_matrix.h"
 #include "core/base/error.h"
 #include "core/samples/procedural_arm.h"
 #include "core/mesh/primitives.h"
 
 namespace sk::gui {
+
+// The command table speaks GLFW's key codes and modifier bits.
+static_assert(ui::key::enter == GLFW_KEY_ENTER && ui::key::escape == GLFW_KEY_ESCAPE);
+static_assert(ui::key::left == GLFW_KEY_LEFT && ui::key::right == GLFW_KEY_RIGHT);
+static_assert(ui::key::kp_1 == GLFW_KEY_KP_1 && ui::key::kp_3 == GLFW_KEY_KP_3 && ui::key::kp_7 == GLFW_KEY_KP_7);
+static_assert(ui::key::kp_enter == GLFW_KEY_KP_ENTER);
+static_assert(ui::key::left_bracket == GLFW_KEY_LEFT_BRACKET && ui::key::right_bracket == GLFW_KEY_RIGHT_BRACKET);
+static_assert('A' == GLFW_KEY_A && 'Z' == GLFW_KEY_Z && '1' == GLFW_KEY_1);
+static_assert(ui::kModShift == GLFW_MOD_SHIFT && ui::kModCtrl == GLFW_MOD_CONTROL);
 
 namespace {
 
@@ -81,12 +91,14 @@ Document sample_document(const std::string& sample) {
 App::App(AppOptions options) : options_(std::move(options)) {
   start_time_ = std::chrono::steady_clock::now();
   recovery_path_ = ui::default_recovery_path();
+  autosave_ = ui::AutosaveClock(options_.autosave_seconds);
   try {
     recent_.load(ui::config_dir() + "/recent.txt");
   } catch (const std::exception& e) {
     status(e.what());
   }
   init_window();
+  bind_commands();
   Document doc;
   bool loaded = false;
   if (!options_.file.empty()) {
@@ -123,9 +135,7 @@ App::App(AppOptions options) : options_(std::move(options)) {
 
 App::~App() {
   tool_.cancel();
-  transfer_.reset();
-  transfer_source_view_.reset();
-  transfer_target_view_.reset();
+  transfer_.release();
   view_.reset();
   programs_.reset();
   ImGui_ImplOpenGL3_Shutdown();
@@ -189,8 +199,7 @@ double App::now_s() const {
 }
 
 bool App::working() const {
-  const bool transfer_running = transfer_ && transfer_->state() == ui::TransferDialog::State::running;
-  return tool_.busy() || request_pending_latency_ || transfer_running || painting_ || navigating_ ||
+  return tool_.busy() || request_pending_latency_ || transfer_.running() || painting_ || navigating_ ||
          !options_.screenshot.empty();
 }
 
@@ -267,6 +276,50 @@ void App::frame() {
   vp_w_ = std::max(1.0, double(io.DisplaySize.x) - kPanelWidth);
   vp_h_ = std::max(1.0, double(io.DisplaySize.y) - menu_h - kStatusHeight);
 
+  poll_workers();
+  if (!transfer_.previewing()) {
+    camera_.width = vp_w_;
+    camera_.height = vp_h_;
+    update_picking();
+    handle_viewport_input();
+  } else {
+    camera_.width = vp_w_ / 2;
+    camera_.height = vp_h_;
+    handle_viewport_input();
+  }
+  handle_shortcuts();
+  draw_ui();
+  // One live solve per frame for whatever changed the selection (strokes, shortcuts, menus).
+  if (live_resolve_.tick(*session_, tool_, settings_)) note_solve_request();
+  autosave_tick(false);
+
+  ImGui::Render();
+  // The dialog may have closed (Accept, Back) while drawing the UI.
+  const bool show_pair = transfer_.previewing();
+  glViewport(0, 0, fb_w, fb_h);
+  glClearColor(0.12f, 0.12f, 0.13f, 1.f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (show_pair)
+    render_transfer_viewports();
+  else
+    render_viewports();
+  if (!options_.screenshot.empty() && frame_index_ >= 5 && !tool_.busy()) {
+    // The whole window, as a person sees it.
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    try {
+      render::write_framebuffer_png(options_.screenshot, 0, 0, fb_w, fb_h);
+      std::printf("sculptkit: wrote %s\n", options_.screenshot.c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "sculptkit: error: %s\n", e.what());
+    }
+    options_.screenshot.clear();
+    quit_ = true;
+    return;
+  }
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+void App::poll_workers() {
   if (tool_.poll()) {
     ++preview_version_;
     solve_ms_history_.push_back(tool_.last_solve_ms());
@@ -286,60 +339,8 @@ void App::frame() {
     tool_.cancel();
     ++preview_version_;
   }
-  if (transfer_) {
-    const auto before = transfer_->state();
-    transfer_->poll();
-    if (before == ui::TransferDialog::State::running && transfer_->state() == ui::TransferDialog::State::preview)
-      status("transfer preview: " + std::to_string(transfer_->results().size()) + " sculpts");
-    else if (before == ui::TransferDialog::State::running)
-      if (transfer_->state() == ui::TransferDialog::State::ready) status(transfer_->message());
-  }
+  if (const auto line = transfer_.poll()) status(*line);
 
-  if (!transfer_previewing()) {
-    camera_.width = vp_w_;
-    camera_.height = vp_h_;
-    update_picking();
-    handle_viewport_input();
-  } else {
-    camera_.width = vp_w_ / 2;
-    camera_.height = vp_h_;
-    handle_viewport_input();
-  }
-  // One live solve per frame, however many dabs the stroke laid down.
-  if (selection_changed_by_dab_ && tool_.kind() != ui::ToolKind::none && settings_.live) request_live_solve();
-  selection_changed_by_dab_ = false;
-  handle_shortcuts();
-  draw_ui();
-  autosave_tick(false);
-
-  ImGui::Render();
-  // The dialog may have closed (Accept, Back) while drawing the UI.
-  const bool show_pair = transfer_previewing();
-  glViewport(0, 0, fb_w, fb_h);
-  glClearColor(0.12f, 0.12f, 0.13f, 1.f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (show_pair)
-    draw_transfer_viewports();
-  else
-    render_viewports();
-  if (!options_.screenshot.empty() && frame_index_ >= 5 && !tool_.busy()) {
-    // The whole window, as a person sees it.
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    try {
-      render::write_framebuffer_png(options_.screenshot, 0, 0, fb_w, fb_h);
-      std::printf("sculptkit: wrote %s\n", options_.screenshot.c_str());
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "sculptkit: error: %s\n", e.what());
-    }
-    options_.screenshot.clear();
-    quit_ = true;
-    return;
-  }
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-}
-
-bool App::transfer_previewing() const {
-  return transfer_open_ && transfer_ && transfer_->state() == ui::TransferDialog::State::preview;
 }
 
 const Positions& App::shown_positions(Positions& scratch) const {
@@ -376,6 +377,15 @@ void App::render_viewports() {
   render::DrawOptions options = draw_;
   options.show_heat = heat_map_;
   view_->renderer.draw(*programs_, view.data(), projection.data(), options);
+  glDisable(GL_SCISSOR_TEST);
+  glViewport(0, 0, fb.width, fb.height);
+}
+
+void App::render_transfer_viewports() {
+  const FramebufferScale fb = framebuffer_scale();
+  const double half = vp_w_ / 2;
+  transfer_.render(*programs_, camera_, half, vp_h_, draw_,
+                   [&](int side) { place_viewport(fb, vp_x_ + side * half, half, side == 0 ? 2 : 0); });
   glDisable(GL_SCISSOR_TEST);
   glViewport(0, 0, fb.width, fb.height);
 }
@@ -421,7 +431,7 @@ void App::handle_viewport_input() {
   const double mx = io.MousePos.x, my = io.MousePos.y;
   const double lx = mx - vp_x_, ly = my - vp_y_;
   const bool in_viewport = lx >= 0 && ly >= 0 && lx < vp_w_ && ly < vp_h_ && !io.WantCaptureMouse;
-  const bool transfer_preview = transfer_previewing();
+  const bool transfer_preview = transfer_.previewing();
   // In the side-by-side preview both halves share one camera: map the cursor into its half.
   const double cx = transfer_preview ? std::fmod(lx, vp_w_ / 2) : lx;
 
@@ -474,41 +484,20 @@ void App::handle_viewport_input() {
 }
 
 void App::paint_dab(double mx, double my, bool first) {
-  const double spacing = std::max(2.0, brush_radius_px_ * 0.25);
-  const double gap = std::hypot(mx - last_dab_x_, my - last_dab_y_);
-  if (!first && gap < spacing) return;
-  // A fast stroke moves many pixels per frame: fill the segment with evenly spaced dabs.
-  if (!first && gap > 2 * spacing) {
-    const int steps = std::min(64, static_cast<int>(gap / spacing));
-    const double x0 = last_dab_x_, y0 = last_dab_y_;
-    for (int k = 1; k < steps; ++k) {
-      const double t = double(k) / steps;
-      paint_dab(x0 + t * (mx - x0), y0 + t * (my - y0), true);
-    }
-  }
-  const ui::Ray ray = camera_.ray_through(mx, my);
-  const auto hit = picker_ ? picker_->cast(ray.origin, ray.direction) : std::nullopt;
-  if (!hit) return;
-  last_dab_x_ = mx;
-  last_dab_y_ = my;
   const ImGuiIO& io = ImGui::GetIO();
-  BrushDab dab;
-  dab.centre = hit->point;
-  dab.radius = brush_radius_px_ * camera_.world_per_pixel(camera_.project(hit->point).z());
-  dab.strength = brush_strength_;
-  dab.falloff = brush_falloff_;
-  dab.mode = io.KeyCtrl ? BrushMode::subtract : io.KeyShift ? BrushMode::smooth : BrushMode::add;
-  if (symmetry_ && mirror_axis_built_ != symmetry_axis_) {
-    mirror_ = mirror_map(session_->document().rest, symmetry_axis_,
-                         1e-4 * bounding_box_diagonal(session_->document().rest));
-    mirror_axis_built_ = symmetry_axis_;
+  const BrushMode mode = ui::BrushController::mode_for(io.KeyCtrl, io.KeyShift);
+  for (const Eigen::Vector2d& point : brush_.dab_points(mx, my, first)) {
+    const ui::Ray ray = camera_.ray_through(point.x(), point.y());
+    const auto hit = picker_ ? picker_->cast(ray.origin, ray.direction) : std::nullopt;
+    if (!hit) continue;
+    brush_.landed(point.x(), point.y());
+    const BrushDab dab = brush_.dab(hit->point, camera_.world_per_pixel(camera_.project(hit->point).z()), mode);
+    // The dab measures distances on the shape the user sees (no copy unless a partial weight blends).
+    Positions scratch;
+    const Positions& shape = shown_positions(scratch);
+    apply_dab(session_->selection_for_stroke(), *session_->document().topology, shape, dab,
+              brush_.mirror(session_->document().rest));
   }
-  // The dab measures distances on the shape the user sees (no copy unless a partial weight blends).
-  Positions scratch;
-  const Positions& shape = shown_positions(scratch);
-  const auto changed = apply_dab(session_->selection_for_stroke(), *session_->document().topology,
-                                 shape, dab, symmetry_ ? &mirror_ : nullptr);
-  if (!changed.empty()) selection_changed_by_dab_ = true;
 }
 
 void App::on_key(int key, int action, int mods) {
@@ -525,46 +514,7 @@ bool App::key_tapped(int key) const {
 void App::handle_shortcuts() {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
-  for (const auto& [key, mods] : frame_keys_) {
-    const bool ctrl = mods & GLFW_MOD_CONTROL, shift = mods & GLFW_MOD_SHIFT;
-    if (ctrl) {
-      switch (key) {
-        case GLFW_KEY_Z: shift ? redo() : undo(); break;
-        case GLFW_KEY_Y: redo(); break;
-        case GLFW_KEY_O: request({ui::PendingAction::open_file, ""}); break;
-        case GLFW_KEY_S: save(); break;
-        case GLFW_KEY_E:
-          browse_for_ = BrowseFor::save_as;
-          browser_popup_pending_ = true;
-          break;
-        case GLFW_KEY_T: open_transfer_dialog(); break;
-        case GLFW_KEY_Q: request({ui::PendingAction::quit, ""}); break;
-        case GLFW_KEY_I: invert(); break;
-        case GLFW_KEY_D: select_all(false); break;
-        case GLFW_KEY_A: select_all(true); break;
-        default: break;
-      }
-      continue;
-    }
-    switch (key) {
-      case GLFW_KEY_LEFT_BRACKET: brush_radius_px_ = std::max(3.0, brush_radius_px_ / 1.2); break;
-      case GLFW_KEY_RIGHT_BRACKET: brush_radius_px_ = std::min(600.0, brush_radius_px_ * 1.2); break;
-      case GLFW_KEY_X: symmetry_ = !symmetry_; break;
-      case GLFW_KEY_F: frame_view(); break;
-      case GLFW_KEY_1: case GLFW_KEY_KP_1: camera_.set_preset(ui::ViewPreset::front); break;
-      case GLFW_KEY_3: case GLFW_KEY_KP_3: camera_.set_preset(ui::ViewPreset::right); break;
-      case GLFW_KEY_7: case GLFW_KEY_KP_7: camera_.set_preset(ui::ViewPreset::top); break;
-      case GLFW_KEY_W: draw_.wireframe = !draw_.wireframe; break;
-      case GLFW_KEY_H: heat_map_ = !heat_map_; break;
-      case GLFW_KEY_B: start_tool(ui::ToolKind::bandage); break;
-      case GLFW_KEY_R: start_tool(ui::ToolKind::relax); break;
-      case GLFW_KEY_ENTER: case GLFW_KEY_KP_ENTER: apply_tool(); break;
-      case GLFW_KEY_ESCAPE: cancel_tool(); break;
-      case GLFW_KEY_G: grow(!shift); break;
-      case GLFW_KEY_L: select_connected_under_cursor(); break;
-      default: break;
-    }
-  }
+  for (const auto& [key, mods] : frame_keys_) commands_.handle_key(key, mods);
 }
 
 void App::autosave_tick(bool force) {
@@ -586,12 +536,7 @@ void App::autosave_tick(bool force) {
 void App::on_drop(const std::vector<std::string>& paths) {
   ++input_events_;
   if (paths.empty()) return;
-  if (transfer_open_ && transfer_ && transfer_->state() == ui::TransferDialog::State::choosing) {
-    // Dropped on the transfer dialog: first file is the source, a second the target.
-    transfer_->source_path = paths[0];
-    if (paths.size() > 1) transfer_->target_path = paths[1];
-    return;
-  }
+  if (transfer_.take_drop(paths)) return;
   request({ui::PendingAction::open_file, paths[0]});
 }
 

@@ -1,7 +1,6 @@
 // The sculptkit window: GLFW + Dear ImGui front end over the headless state in app/ui.
 #pragma once
 #include <Eigen/Core>
-#include <array>
 #include <chrono>
 #include <deque>
 #include <memory>
@@ -9,18 +8,20 @@
 #include <string>
 #include <vector>
 
-#include "app/ui/autosave.h"
-#include "app/ui/camera.h"
-#include "app/ui/document_session.h"
-#include "app/ui/file_browser.h"
+#include "app/gui/file_popup.h"
 #include "app/gui/gl_mesh_view.h"
-#include "core/io/io.h"
+#include "app/gui/transfer_window.h"
+#include "app/ui/autosave.h"
+#include "app/ui/brush_controller.h"
+#include "app/ui/camera.h"
+#include "app/ui/commands.h"
+#include "app/ui/document_session.h"
+#include "app/ui/live_resolve.h"
 #include "app/ui/live_tool.h"
-#include "core/geometry/raycast.h"
 #include "app/ui/recent_files.h"
-#include "core/mesh/selection_ops.h"
-#include "app/ui/transfer_dialog.h"
 #include "app/ui/unsaved_prompt.h"
+#include "core/geometry/raycast.h"
+#include "core/io/io.h"
 
 struct GLFWwindow;
 
@@ -30,13 +31,6 @@ namespace sk::gui {
 inline constexpr float kPanelWidth = 300.f;
 inline constexpr float kStatusHeight = 26.f;
 
-// Column-major float copy of `m`, as GL wants it.
-inline std::array<float, 16> to_gl(const Eigen::Matrix4d& m) {
-  std::array<float, 16> out;
-  Eigen::Map<Eigen::Matrix4f>(out.data()) = m.cast<float>();
-  return out;
-}
-
 struct AppOptions {
   std::string file;             // open at start ("" = bundled sample)
   int width = 1280, height = 800;
@@ -45,6 +39,8 @@ struct AppOptions {
   std::string sculpt;           // make this sculpt active at start ("" = rest)
   std::string view;             // start view: "front" (default), "side" or "top"
   bool print_stats = false;     // frame/solve timing summary on exit
+  double autosave_seconds = 60; // recovery-copy interval while the document changes
+  bool list_shortcuts = false;  // print the command table's key chords and exit
   std::string executable;
 };
 
@@ -65,6 +61,7 @@ class App {
   // app.cpp: lifecycle, frame, input, viewport
   void init_window();
   void frame();
+  void poll_workers();
   void handle_viewport_input();
   void handle_shortcuts();
   void paint_dab(double mx, double my, bool first);
@@ -72,7 +69,6 @@ class App {
   // The shape the viewport shows (tool preview, else the session's display shape): a reference to
   // stored positions, or to `scratch` filled with a blend only when a partial weight needs one.
   const Positions& shown_positions(Positions& scratch) const;
-  bool transfer_previewing() const;  // the transfer dialog shows its side-by-side preview
   struct FramebufferScale {
     int width = 0, height = 0, window_height = 0;
     double scale = 1.0;  // framebuffer pixels per window pixel
@@ -82,12 +78,17 @@ class App {
   // framebuffer pixels narrower on the right, with the backdrop drawn in it.
   void place_viewport(const FramebufferScale& fb, double x, double w, int trim) const;
   void render_viewports();
+  void render_transfer_viewports();
   void frame_view();
   void autosave_tick(bool force);
   double now_s() const;
   bool working() const;  // a solve, transfer, stroke or capture needs frames without input
+  bool key_tapped(int key) const;  // pressed this frame (even if released)
 
-  // app_document.cpp: documents and files
+  // app_commands.cpp: the command table's actions
+  void bind_commands();
+
+  // app_document.cpp: documents, files, tools and selection edits
   void set_document(Document doc, const std::string& note);
   void open_file(const std::string& path);
   bool save_to(const std::string& path, bool overwrite_ok);
@@ -95,10 +96,12 @@ class App {
   bool can_save_in_place() const;  // has a path, and its format keeps every sculpt
   void request(const ui::PendingAction& action);
   void perform(const ui::PendingAction& action);
+  void on_file_chosen(const FileChoice& choice);
+  void on_transfer_accepted(TransferWindow::Accepted accepted);
   void start_tool(ui::ToolKind kind);
+  void note_solve_request();
   void apply_tool();
   void cancel_tool();
-  void request_live_solve();
   void undo();
   void redo();
   void select_all(bool on);
@@ -111,24 +114,23 @@ class App {
   // app_panels.cpp: ImGui
   void draw_ui();
   void draw_menu_bar();
+  void draw_menu(const char* title, ui::Menu menu);
+  void draw_help_menu();
   void draw_tool_panel();
+  void draw_brush_section();
+  void draw_tool_section(ui::ToolKind kind);
   void draw_sculpt_list();
   void draw_status_bar();
   void draw_brush_cursor();
   void draw_dialogs();
-  void draw_file_browser();
-  void draw_export_options();
-
-  // app_transfer.cpp
-  void open_transfer_dialog();
-  void draw_transfer_dialog();
-  void sync_transfer_preview();
-  void draw_transfer_viewports();
+  void draw_recovery_offer();
+  void draw_unsaved_prompt();
 
   AppOptions options_;
   GLFWwindow* window_ = nullptr;
   std::unique_ptr<render::MeshPrograms> programs_;
   std::string shader_dir_;
+  ui::CommandSet commands_;
 
   std::unique_ptr<ui::DocumentSession> session_;
   std::unique_ptr<GlMeshView> view_;
@@ -140,16 +142,9 @@ class App {
   // viewport rectangle in window pixels (origin top-left)
   double vp_x_ = 0, vp_y_ = 0, vp_w_ = 1, vp_h_ = 1;
 
-  // brush
-  double brush_radius_px_ = 40, brush_strength_ = 0.6;
-  Falloff brush_falloff_ = Falloff::smooth;
-  bool symmetry_ = false;
-  int symmetry_axis_ = 0;
-  std::vector<int> mirror_;
-  int mirror_axis_built_ = -1;
+  // brush and viewport gestures
+  ui::BrushController brush_;
   bool painting_ = false, navigating_ = false;
-  bool selection_changed_by_dab_ = false;
-  double last_dab_x_ = -1e9, last_dab_y_ = -1e9;
   std::optional<RayHit> hover_hit_;
   int nav_button_ = -1;
   bool nav_alt_ = false;
@@ -158,6 +153,7 @@ class App {
   // tools
   ui::LiveTool tool_;
   ui::ToolSettings settings_;
+  ui::LiveResolve live_resolve_;
   std::uint64_t preview_version_ = 0;
   std::deque<double> solve_ms_history_, latency_ms_history_;
   std::chrono::steady_clock::time_point last_request_time_;
@@ -178,13 +174,7 @@ class App {
   ui::RecentFiles recent_;
   ui::UnsavedPrompt unsaved_;
   bool prompt_popup_pending_ = false;
-  enum class BrowseFor { none, open, save_as, transfer_source, transfer_target, transfer_sculpt_obj };
-  BrowseFor browse_for_ = BrowseFor::none;
-  ui::FileBrowser browser_{{".gltf", ".glb", ".obj"}};
-  bool browser_popup_pending_ = false;
-  std::string browser_error_;
-  SaveOptions export_options_;
-  bool export_glb_ = true;
+  FilePopup files_;
   bool quit_ = false;
 
   // autosave / recovery
@@ -193,18 +183,12 @@ class App {
   bool offer_recovery_ = false;
 
   // transfer
-  std::unique_ptr<ui::TransferDialog> transfer_;
-  bool transfer_open_ = false;
-  std::unique_ptr<GlMeshView> transfer_source_view_, transfer_target_view_;
-  int transfer_view_step_ = -1;
-  Eigen::Matrix4d transfer_align_ = Eigen::Matrix4d::Identity();
-  bool transfer_view_heat_ = false;
-  std::optional<std::pair<Document, std::vector<Sculpt>>> accepted_transfer_;
+  TransferWindow transfer_;
+  std::optional<TransferWindow::Accepted> accepted_transfer_;
 
   // run
   std::vector<std::pair<int, int>> key_presses_;  // (key, mods) since the last frame
   std::vector<std::pair<int, int>> frame_keys_;   // the presses this frame handles
-  bool key_tapped(int key) const;                  // pressed this frame (even if released)
   int frame_index_ = 0;
   int input_events_ = 0, quiet_frames_ = 0;
   static constexpr int kSettleFrames = 3;

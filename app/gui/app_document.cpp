@@ -1,4 +1,5 @@
-// Documents, files, tools and selection commands of the app.
+// Documents, files, tools and selection edits of the app. Selection edits only edit: the frame
+// re-solves a live tool once for whatever changed the selection (ui::LiveResolve).
 #include <cstdio>
 #include <filesystem>
 
@@ -26,7 +27,7 @@ void App::set_document(Document doc, const std::string& note) {
   for (const std::string& w : doc.warnings) status("warning: " + w);
   session_ = std::make_unique<ui::DocumentSession>(std::move(doc));
   picker_.reset();
-  mirror_axis_built_ = -1;
+  brush_.forget_mesh();
   view_->sync = {};
   ++preview_version_;
   camera_.set_preset(ui::ViewPreset::front);
@@ -54,7 +55,7 @@ void App::open_file(const std::string& path) {
 
 bool App::save_to(const std::string& path, bool overwrite_ok) {
   try {
-    SaveOptions options = export_options_;
+    SaveOptions options = files_.export_options();
     options.allow_overwrite_input = overwrite_ok;
     save_document(session_->document(), path, options);
   } catch (const std::exception& e) {
@@ -79,8 +80,7 @@ bool App::can_save_in_place() const {
 
 void App::save() {
   if (!can_save_in_place()) {
-    browse_for_ = BrowseFor::save_as;
-    browser_popup_pending_ = true;
+    files_.open(FilePurpose::save_as);
     return;
   }
   save_to(session_->document().path, true);
@@ -96,8 +96,7 @@ void App::perform(const ui::PendingAction& action) {
     case ui::PendingAction::quit: quit_ = true; break;
     case ui::PendingAction::open_file:
       if (action.path.empty()) {
-        browse_for_ = BrowseFor::open;
-        browser_popup_pending_ = true;
+        files_.open(FilePurpose::open);
       } else {
         open_file(action.path);
       }
@@ -128,6 +127,25 @@ void App::perform(const ui::PendingAction& action) {
   }
 }
 
+void App::on_file_chosen(const FileChoice& choice) {
+  switch (choice.purpose) {
+    case FilePurpose::open: open_file(choice.path); break;
+    case FilePurpose::save_as: save_to(choice.path, choice.path == session_->document().path); break;
+    default: transfer_.set_file(choice); break;
+  }
+}
+
+void App::on_transfer_accepted(TransferWindow::Accepted accepted) {
+  status("accepted " + std::to_string(accepted.second.size()) + " transferred sculpts");
+  if (accepted.first.topology == session_->document().topology && accepted.first.rest == session_->document().rest) {
+    if (auto m = session_->add_sculpts(std::move(accepted.second), "Transfer sculpts"); !m.empty()) show_error(m);
+    else autosave_tick(true);
+  } else {
+    accepted_transfer_ = std::move(accepted);
+    request({ui::PendingAction::new_document, ""});
+  }
+}
+
 void App::start_tool(ui::ToolKind kind) {
   if (session_->active_sculpt() < 0) {
     show_error("choose a sculpt first: " + std::string(ui::tool_name(kind)) +
@@ -141,14 +159,12 @@ void App::start_tool(ui::ToolKind kind) {
   }
   if (tool_.kind() != kind) tool_.cancel();
   tool_.request(kind, session_->active_positions(), session_->selection(), settings_);
-  last_request_time_ = std::chrono::steady_clock::now();
-  request_pending_latency_ = true;
+  live_resolve_.requested(*session_);
+  note_solve_request();
   status(std::string(ui::tool_name(kind)) + " solving…");
 }
 
-void App::request_live_solve() {
-  if (tool_.kind() == ui::ToolKind::none) return;
-  tool_.request(tool_.kind(), session_->active_positions(), session_->selection(), settings_);
+void App::note_solve_request() {
   last_request_time_ = std::chrono::steady_clock::now();
   request_pending_latency_ = true;
 }
@@ -199,7 +215,6 @@ void App::select_all(bool on) {
   session_->set_selection(on ? VertexWeights::Ones(session_->num_vertices())
                              : VertexWeights::Zero(session_->num_vertices()),
                           on ? "Select all" : "Clear selection");
-  if (tool_.kind() != ui::ToolKind::none && settings_.live && on) request_live_solve();
 }
 
 void App::grow(bool grow_it) {
@@ -207,14 +222,12 @@ void App::grow(bool grow_it) {
   if (grow_it) grow_selection(w, *session_->document().topology);
   else shrink_selection(w, *session_->document().topology);
   session_->set_selection(std::move(w), grow_it ? "Grow selection" : "Shrink selection");
-  if (tool_.kind() != ui::ToolKind::none && settings_.live) request_live_solve();
 }
 
 void App::invert() {
   VertexWeights w = session_->selection();
   invert_selection(w);
   session_->set_selection(std::move(w), "Invert selection");
-  if (tool_.kind() != ui::ToolKind::none && settings_.live) request_live_solve();
 }
 
 void App::select_connected_under_cursor() {

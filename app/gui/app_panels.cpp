@@ -16,6 +16,15 @@ void tooltip(const char* text) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
 }
 
+// A command's help text and shortcut, for the widget just drawn.
+void command_tooltip(ui::CommandId id) {
+  if (!ImGui::IsItemHovered()) return;
+  const ui::Command& c = ui::command(id);
+  const std::string keys = ui::shortcut_text(c);
+  if (keys.empty()) ImGui::SetTooltip("%s", c.help);
+  else ImGui::SetTooltip("%s (%s)", c.help, keys.c_str());
+}
+
 }  // namespace
 
 void App::draw_ui() {
@@ -24,76 +33,53 @@ void App::draw_ui() {
   draw_status_bar();
   draw_brush_cursor();
   draw_dialogs();
-  if (transfer_open_) draw_transfer_dialog();
+  TransferWindow::Events events = transfer_.draw(*session_, [this](int key) { return key_tapped(key); });
+  if (events.browse) files_.open(*events.browse);
+  if (events.accepted) on_transfer_accepted(std::move(*events.accepted));
 }
 
 void App::draw_menu_bar() {
   if (!ImGui::BeginMainMenuBar()) return;
-  if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("Open...", "Ctrl+O")) request({ui::PendingAction::open_file, ""});
-    if (ImGui::BeginMenu("Open Recent", !recent_.paths().empty())) {
+  draw_menu("File", ui::Menu::file);
+  draw_menu("Edit", ui::Menu::edit);
+  draw_menu("View", ui::Menu::view);
+  draw_menu("Tools", ui::Menu::tools);
+  draw_help_menu();
+  ImGui::EndMainMenuBar();
+}
+
+// One menu, straight from the command table (plus Open Recent after Open).
+void App::draw_menu(const char* title, ui::Menu menu) {
+  if (!ImGui::BeginMenu(title)) return;
+  for (const ui::Command* c : ui::menu_commands(menu)) {
+    if (c->separator_before) ImGui::Separator();
+    std::string label = c->label;
+    if (c->id == ui::CommandId::undo) label += " " + session_->history().undo_label();
+    if (c->id == ui::CommandId::redo) label += " " + session_->history().redo_label();
+    const std::string keys = ui::shortcut_text(*c);
+    const bool checked = commands_.checked(c->id).value_or(false);
+    if (ImGui::MenuItem(label.c_str(), keys.empty() ? nullptr : keys.c_str(), checked, commands_.enabled(c->id)))
+      commands_.run(c->id);
+    command_tooltip(c->id);
+    if (c->id == ui::CommandId::open_file && ImGui::BeginMenu("Open Recent", !recent_.paths().empty())) {
       for (const std::string& p : recent_.paths())
         if (ImGui::MenuItem(p.c_str())) request({ui::PendingAction::open_file, p});
       ImGui::EndMenu();
     }
-    if (ImGui::MenuItem("Save", "Ctrl+S")) save();
-    if (ImGui::MenuItem("Export glTF morph targets...", "Ctrl+E")) {
-      browse_for_ = BrowseFor::save_as;
-      browser_popup_pending_ = true;
-    }
-    ImGui::Separator();
-    if (ImGui::MenuItem("Sculpt Transfer...", "Ctrl+T")) open_transfer_dialog();
-    ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) request({ui::PendingAction::quit, ""});
-    ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("Edit")) {
-    const std::string undo_text = "Undo " + session_->history().undo_label();
-    const std::string redo_text = "Redo " + session_->history().redo_label();
-    if (ImGui::MenuItem(undo_text.c_str(), "Ctrl+Z", false, session_->history().can_undo())) undo();
-    if (ImGui::MenuItem(redo_text.c_str(), "Ctrl+Shift+Z", false, session_->history().can_redo())) redo();
-    ImGui::Separator();
-    if (ImGui::MenuItem("Select all", "Ctrl+A")) select_all(true);
-    if (ImGui::MenuItem("Clear selection", "Ctrl+D")) select_all(false);
-    if (ImGui::MenuItem("Invert selection", "Ctrl+I")) invert();
-    if (ImGui::MenuItem("Grow selection", "G")) grow(true);
-    if (ImGui::MenuItem("Shrink selection", "Shift+G")) grow(false);
-    if (ImGui::MenuItem("Select connected part", "L (under cursor)")) select_connected_under_cursor();
-    ImGui::EndMenu();
-  }
-  if (ImGui::BeginMenu("View")) {
-    if (ImGui::MenuItem("Frame selection / mesh", "F")) frame_view();
-    if (ImGui::MenuItem("Front", "1 / Num1")) camera_.set_preset(ui::ViewPreset::front);
-    if (ImGui::MenuItem("Side", "3 / Num3")) camera_.set_preset(ui::ViewPreset::right);
-    if (ImGui::MenuItem("Top", "7 / Num7")) camera_.set_preset(ui::ViewPreset::top);
-    ImGui::Separator();
-    ImGui::MenuItem("Wireframe (polygon edges)", "W", &draw_.wireframe);
-    ImGui::MenuItem("Flat shading", nullptr, &draw_.flat_shading);
-    ImGui::MenuItem("Selection overlay", nullptr, &draw_.show_selection);
-    ImGui::MenuItem("Displacement heat map", "H", &heat_map_);
-    ImGui::EndMenu();
-  }
-  if (ImGui::BeginMenu("Tools")) {
-    if (ImGui::MenuItem("Bandage", "B")) start_tool(ui::ToolKind::bandage);
-    if (ImGui::MenuItem("Relax", "R")) start_tool(ui::ToolKind::relax);
-    if (ImGui::MenuItem("Apply", "Enter", false, tool_.kind() != ui::ToolKind::none)) apply_tool();
-    if (ImGui::MenuItem("Cancel", "Esc", false, tool_.kind() != ui::ToolKind::none)) cancel_tool();
-    ImGui::Separator();
-    ImGui::MenuItem("Live mode", nullptr, &settings_.live);
-    ImGui::MenuItem("X symmetry", "X", &symmetry_);
-    ImGui::EndMenu();
-  }
-  if (ImGui::BeginMenu("Help")) {
-    ImGui::TextUnformatted("Paint: LMB on the mesh (Ctrl subtracts, Shift smooths)");
-    ImGui::TextUnformatted("Brush radius: [ and ]      Symmetry: X");
-    ImGui::TextUnformatted("Orbit: LMB on background or Alt+LMB");
-    ImGui::TextUnformatted("Pan: MMB or Alt+MMB       Zoom: wheel (to cursor) or Alt+RMB");
-    ImGui::TextUnformatted("Bandage: B   Relax: R   Apply: Enter   Cancel: Esc");
-    ImGui::Separator();
-    ImGui::TextUnformatted("sculptkit - Sculpt Processing for Character Rigging");
-    ImGui::EndMenu();
-  }
-  ImGui::EndMainMenuBar();
+  ImGui::EndMenu();
+}
+
+void App::draw_help_menu() {
+  if (!ImGui::BeginMenu("Help")) return;
+  ImGui::TextUnformatted("Paint: LMB on the mesh (Ctrl subtracts, Shift smooths)");
+  ImGui::TextUnformatted("Orbit: LMB on background or Alt+LMB");
+  ImGui::TextUnformatted("Pan: MMB or Alt+MMB       Zoom: wheel (to cursor) or Alt+RMB");
+  ImGui::Separator();
+  for (const std::string& line : ui::help_lines()) ImGui::TextUnformatted(line.c_str());
+  ImGui::Separator();
+  ImGui::TextUnformatted("sculptkit - Sculpt Processing for Character Rigging");
+  ImGui::EndMenu();
 }
 
 void App::draw_tool_panel() {
@@ -105,56 +91,9 @@ void App::draw_tool_panel() {
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                    ImGuiWindowFlags_NoTitleBar);
 
-  if (ImGui::CollapsingHeader("Selection brush", ImGuiTreeNodeFlags_DefaultOpen)) {
-    float radius = static_cast<float>(brush_radius_px_);
-    if (ImGui::SliderFloat("Radius px", &radius, 3.f, 600.f, "%.0f", ImGuiSliderFlags_Logarithmic))
-      brush_radius_px_ = radius;
-    tooltip("Brush radius on screen ([ and ])");
-    float strength = static_cast<float>(brush_strength_);
-    if (ImGui::SliderFloat("Strength", &strength, 0.01f, 1.f)) brush_strength_ = strength;
-    int falloff = static_cast<int>(brush_falloff_);
-    if (ImGui::Combo("Falloff", &falloff, "smooth\0linear\0constant\0"))
-      brush_falloff_ = static_cast<Falloff>(falloff);
-    ImGui::Checkbox("Symmetry", &symmetry_);
-    tooltip("Mirror every dab across the plane (X); vertices matched by mirrored rest position");
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(-1);
-    ImGui::Combo("##axis", &symmetry_axis_, "X plane\0Y plane\0Z plane\0");
-    if (ImGui::Button("Grow")) grow(true);
-    tooltip("G");
-    ImGui::SameLine();
-    if (ImGui::Button("Shrink")) grow(false);
-    tooltip("Shift+G");
-    ImGui::SameLine();
-    if (ImGui::Button("Invert")) invert();
-    tooltip("Ctrl+I");
-    ImGui::SameLine();
-    if (ImGui::Button("Clear")) select_all(false);
-    tooltip("Ctrl+D");
-    ImGui::TextDisabled("Ctrl subtracts, Shift smooths");
-  }
+  draw_brush_section();
 
   const bool live_tool = tool_.kind() != ui::ToolKind::none;
-  auto tool_buttons = [&](ui::ToolKind kind, const char* key) {
-    const bool active = tool_.kind() == kind;
-    const std::string run_label = std::string(active ? "Re-solve" : "Start") + "##" + ui::tool_name(kind);
-    if (ImGui::Button(run_label.c_str())) start_tool(kind);
-    tooltip(key);
-    ImGui::SameLine();
-    ImGui::BeginDisabled(!active || !tool_.preview());
-    if (ImGui::Button((std::string("Apply##") + ui::tool_name(kind)).c_str())) apply_tool();
-    ImGui::EndDisabled();
-    tooltip("Enter: commit into the active sculpt");
-    ImGui::SameLine();
-    ImGui::BeginDisabled(!active);
-    if (ImGui::Button((std::string("Cancel##") + ui::tool_name(kind)).c_str())) cancel_tool();
-    ImGui::EndDisabled();
-    tooltip("Esc");
-    if (active) {
-      ImGui::SameLine();
-      ImGui::TextColored(ImVec4(1, 0.6f, 0.2f, 1), tool_.busy() ? "solving" : "live");
-    }
-  };
   if (ImGui::CollapsingHeader("Bandage  (B)", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::SliderInt("Continuity", &settings_.bandage.power, 1, 3,
                      settings_.bandage.power == 1 ? "C0 membrane" : settings_.bandage.power == 2 ? "C1 thin plate" : "C2");
@@ -164,7 +103,7 @@ void App::draw_tool_panel() {
       settings_.bandage.laplacian = static_cast<LaplacianKind>(lap);
     ImGui::Checkbox("Keep volume", &settings_.bandage.keep_volume);
     tooltip("Inflate the fill smoothly so the part gets its rest volume back");
-    tool_buttons(ui::ToolKind::bandage, "B: fill the painted region with the smooth surface");
+    draw_tool_section(ui::ToolKind::bandage);
   }
   if (ImGui::CollapsingHeader("Relax  (R)", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::SliderInt("Iterations", &settings_.relax.iterations, 1, 200);
@@ -180,14 +119,68 @@ void App::draw_tool_panel() {
     if (ImGui::Checkbox("Implicit solve", &implicit))
       settings_.relax.solver = implicit ? RelaxSolver::implicit_local_global : RelaxSolver::explicit_sweeps;
     tooltip("Reaches the fixed point at once (slid edge loops); costs a factorization per region");
-    tool_buttons(ui::ToolKind::relax, "R: relax the painted region towards the rest detail");
+    draw_tool_section(ui::ToolKind::relax);
   }
   ImGui::Checkbox("Live mode", &settings_.live);
-  tooltip("Re-solve after every dab in a worker thread; the viewport shows the newest result");
+  command_tooltip(ui::CommandId::live_mode);
   if (live_tool && !tool_.last_note().empty()) ImGui::TextDisabled("%s", tool_.last_note().c_str());
 
   draw_sculpt_list();
   ImGui::End();
+}
+
+void App::draw_brush_section() {
+  if (!ImGui::CollapsingHeader("Selection brush", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  float radius = static_cast<float>(brush_.radius_px());
+  if (ImGui::SliderFloat("Radius px", &radius, float(ui::BrushController::kMinRadiusPx),
+                         float(ui::BrushController::kMaxRadiusPx), "%.0f", ImGuiSliderFlags_Logarithmic))
+    brush_.set_radius_px(radius);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Brush radius on screen (%s and %s)",
+                      ui::shortcut_text(ui::command(ui::CommandId::brush_smaller)).c_str(),
+                      ui::shortcut_text(ui::command(ui::CommandId::brush_larger)).c_str());
+  float strength = static_cast<float>(brush_.strength);
+  if (ImGui::SliderFloat("Strength", &strength, 0.01f, 1.f)) brush_.strength = strength;
+  int falloff = static_cast<int>(brush_.falloff);
+  if (ImGui::Combo("Falloff", &falloff, "smooth\0linear\0constant\0")) brush_.falloff = static_cast<Falloff>(falloff);
+  ImGui::Checkbox("Symmetry", &brush_.symmetry);
+  command_tooltip(ui::CommandId::symmetry);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1);
+  ImGui::Combo("##axis", &brush_.symmetry_axis, "X plane\0Y plane\0Z plane\0");
+  auto button = [this](const char* label, ui::CommandId id, bool same_line) {
+    if (same_line) ImGui::SameLine();
+    if (ImGui::Button(label)) commands_.run(id);
+    command_tooltip(id);
+  };
+  button("Grow", ui::CommandId::grow_selection, false);
+  button("Shrink", ui::CommandId::shrink_selection, true);
+  button("Invert", ui::CommandId::invert_selection, true);
+  button("Clear", ui::CommandId::clear_selection, true);
+  ImGui::TextDisabled("Ctrl subtracts, Shift smooths");
+}
+
+// Start / Re-solve, Apply and Cancel of one tool, with its state.
+void App::draw_tool_section(ui::ToolKind kind) {
+  const bool active = tool_.kind() == kind;
+  const char* name = ui::tool_name(kind);
+  const std::string run_label = std::string(active ? "Re-solve" : "Start") + "##" + name;
+  if (ImGui::Button(run_label.c_str())) start_tool(kind);
+  command_tooltip(kind == ui::ToolKind::bandage ? ui::CommandId::bandage : ui::CommandId::relax);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!active || !tool_.preview());
+  if (ImGui::Button((std::string("Apply##") + name).c_str())) apply_tool();
+  ImGui::EndDisabled();
+  command_tooltip(ui::CommandId::apply_tool);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!active);
+  if (ImGui::Button((std::string("Cancel##") + name).c_str())) cancel_tool();
+  ImGui::EndDisabled();
+  command_tooltip(ui::CommandId::cancel_tool);
+  if (active) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(1, 0.6f, 0.2f, 1), tool_.busy() ? "solving" : "live");
+  }
 }
 
 void App::draw_sculpt_list() {
@@ -262,7 +255,7 @@ void App::draw_status_bar() {
   ImGui::Text("%d verts  %d faces (%d quads)  %zu sculpts%s | %s | %s%s | solve %.1f ms | frame %.1f ms | %s",
               t.num_vertices(), t.num_faces(), num_quads_, session_->document().sculpts.size(),
               session_->modified() ? " *" : "", shape.c_str(), ui::tool_name(tool_.kind()),
-              symmetry_ ? " +X sym" : "", tool_.last_solve_ms(), frame_work_ms_, status_.c_str());
+              brush_.symmetry ? " +X sym" : "", tool_.last_solve_ms(), frame_work_ms_, status_.c_str());
   ImGui::End();
   ImGui::PopStyleVar();
 }
@@ -275,7 +268,7 @@ void App::draw_brush_cursor() {
   const ImU32 colour = ImGui::GetIO().KeyCtrl    ? IM_COL32(120, 170, 255, 220)
                        : ImGui::GetIO().KeyShift ? IM_COL32(200, 200, 200, 220)
                                                  : IM_COL32(255, 150, 60, 230);
-  const float r = static_cast<float>(brush_radius_px_);
+  const float r = static_cast<float>(brush_.radius_px());
   draw->AddCircle(m, r, IM_COL32(0, 0, 0, 120), 64, 3.f);
   draw->AddCircle(m, r, colour, 64, 1.5f);
   draw->AddCircleFilled(m, 2.f, colour);
@@ -295,6 +288,13 @@ void App::draw_dialogs() {
     ImGui::EndPopup();
   }
 
+  draw_unsaved_prompt();
+  draw_recovery_offer();
+  if (const auto choice = files_.draw(session_->document().path, [this](int key) { return key_tapped(key); }))
+    on_file_chosen(*choice);
+}
+
+void App::draw_unsaved_prompt() {
   if (prompt_popup_pending_) {
     ImGui::OpenPopup("Unsaved changes");
     prompt_popup_pending_ = false;
@@ -321,7 +321,9 @@ void App::draw_dialogs() {
     }
     ImGui::EndPopup();
   }
+}
 
+void App::draw_recovery_offer() {
   if (offer_recovery_) {
     ImGui::OpenPopup("Restore unsaved work?");
     offer_recovery_ = false;
@@ -341,99 +343,6 @@ void App::draw_dialogs() {
     }
     ImGui::EndPopup();
   }
-  draw_file_browser();
-}
-
-void App::draw_export_options() {
-  ImGui::Checkbox("Normal deltas", &export_options_.normal_deltas);
-  tooltip("Also write NORMAL morph deltas (some importers recompute normals anyway)");
-  ImGui::SameLine();
-  ImGui::Checkbox("Sparse accessors", &export_options_.sparse);
-  tooltip("Smaller files for local sculpts; some importers do not support sparse morph targets");
-  ImGui::SameLine();
-  if (ImGui::RadioButton(".glb", export_glb_)) export_glb_ = true;
-  ImGui::SameLine();
-  if (ImGui::RadioButton(".gltf", !export_glb_)) export_glb_ = false;
-  // Keep the typed name's extension in step with the format choice.
-  std::filesystem::path name(browser_.file_name);
-  const std::string ext = export_glb_ ? ".glb" : ".gltf";
-  if (!browser_.file_name.empty() && name.extension() != ext &&
-      (name.extension() == ".glb" || name.extension() == ".gltf" || name.extension().empty()))
-    browser_.file_name = name.replace_extension(ext).string();
-}
-
-void App::draw_file_browser() {
-  if (browser_popup_pending_) {
-    browser_popup_pending_ = false;
-    browser_error_.clear();
-    const std::string& doc_path = session_->document().path;
-    if (!doc_path.empty()) browser_.open(doc_path);
-    if (browse_for_ == BrowseFor::save_as) {
-      std::filesystem::path p(doc_path.empty() ? "sculpts.glb" : doc_path);
-      browser_.file_name = p.filename().replace_extension(export_glb_ ? ".glb" : ".gltf").string();
-    } else if (browse_for_ == BrowseFor::open) {
-      browser_.file_name.clear();
-    }
-    browser_.refresh();
-    ImGui::OpenPopup("File");
-  }
-  ImGui::SetNextWindowSize(ImVec2(640, 460), ImGuiCond_Appearing);
-  if (!ImGui::BeginPopupModal("File", nullptr)) return;
-  const char* title = browse_for_ == BrowseFor::open               ? "Open glTF / GLB / OBJ"
-                      : browse_for_ == BrowseFor::save_as          ? "Export glTF morph targets"
-                      : browse_for_ == BrowseFor::transfer_source  ? "Transfer source"
-                      : browse_for_ == BrowseFor::transfer_target  ? "Transfer target"
-                                                                   : "Sculpt OBJ";
-  ImGui::TextUnformatted(title);
-  if (ImGui::Button("Up")) browser_error_ = browser_.up();
-  ImGui::SameLine();
-  ImGui::TextUnformatted(browser_.folder().c_str());
-  bool double_clicked_file = false;
-  ImGui::BeginChild("entries", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * 3), true);
-  for (const ui::BrowserEntry& e : browser_.entries()) {
-    const std::string label = (e.is_directory ? "[dir] " : "      ") + e.name;
-    if (ImGui::Selectable(label.c_str(), !e.is_directory && e.name == browser_.file_name,
-                          ImGuiSelectableFlags_AllowDoubleClick)) {
-      const ui::BrowserEntry copy = e;  // activate() may rebuild entries()
-      browser_error_ = browser_.activate(copy);
-      double_clicked_file = !copy.is_directory && ImGui::IsMouseDoubleClicked(0);
-      break;
-    }
-  }
-  ImGui::EndChild();
-  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-  const bool enter = ImGui::InputText("File", &browser_.file_name, ImGuiInputTextFlags_EnterReturnsTrue) ||
-                     key_tapped(GLFW_KEY_ENTER) || key_tapped(GLFW_KEY_KP_ENTER);
-  if (browse_for_ == BrowseFor::save_as) draw_export_options();
-  if (!browser_error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", browser_error_.c_str());
-  const bool ok = ImGui::Button(browse_for_ == BrowseFor::save_as ? "Export" : "Open") || enter ||
-                  double_clicked_file;
-  ImGui::SameLine();
-  const bool cancel = ImGui::Button("Cancel") || key_tapped(GLFW_KEY_ESCAPE);
-  if (ok) {
-    const std::string path = browser_.chosen_path();
-    if (path.empty()) {
-      browser_error_ = "type or pick a file name";
-    } else if (std::filesystem::is_directory(path)) {
-      browser_error_ = browser_.open(path);
-      browser_.file_name.clear();
-    } else {
-      ImGui::CloseCurrentPopup();
-      switch (browse_for_) {
-        case BrowseFor::open: open_file(path); break;
-        case BrowseFor::save_as: save_to(path, path == session_->document().path); break;
-        case BrowseFor::transfer_source: if (transfer_) transfer_->source_path = path; break;
-        case BrowseFor::transfer_target: if (transfer_) transfer_->target_path = path; break;
-        case BrowseFor::transfer_sculpt_obj: if (transfer_) transfer_->source_sculpt_objs.push_back(path); break;
-        case BrowseFor::none: break;
-      }
-      browse_for_ = BrowseFor::none;
-    }
-  } else if (cancel) {
-    ImGui::CloseCurrentPopup();
-    browse_for_ = BrowseFor::none;
-  }
-  ImGui::EndPopup();
 }
 
 }  // namespace sk::gui

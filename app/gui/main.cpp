@@ -1,13 +1,21 @@
-// sculptkit [FILE] [--window WxH] [--screenshot OUT.png] [--sample arm|sphere:N] [--sculpt NAME] [--view V] [--stats]
+// sculptkit [FILE] [--window WxH] [--screenshot OUT.png] [--sample arm|sphere:N] [--sculpt NAME]
+//           [--view V] [--autosave-seconds S] [--stats] [--list-shortcuts]
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <string>
+#include <vector>
 
+#include "app/common/args.h"
 #include "app/gui/app.h"
+#include "app/ui/commands.h"
 #include "core/numerics/blas_info.h"
 
 namespace {
+
+using sk::cli::Args;
+using sk::cli::UsageError;
 
 constexpr const char* kUsage =
     "usage: sculptkit [FILE] [--window WxH] [--screenshot OUT.png] [--sample arm|sphere:N] [--stats]\n"
@@ -17,62 +25,71 @@ constexpr const char* kUsage =
     "  --sample       generated document when no FILE is given (sphere:N = quad sphere, 6N^2+2 vertices)\n"
     "  --sculpt       make the sculpt NAME active at start (e.g. for --screenshot)\n"
     "  --view         start from the front, side or top view\n"
-    "  --stats        print frame time and live-solve latency medians on exit\n";
+    "  --autosave-seconds S  write the recovery copy every S seconds when changed (default 60)\n"
+    "  --stats        print frame time and live-solve latency medians on exit\n"
+    "  --list-shortcuts  print every keyboard shortcut (X keysym, command) and exit\n";
 
-bool parse(int argc, char** argv, sk::gui::AppOptions& o) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
-    if (a == "--help" || a == "-h") {
-      std::fputs(kUsage, stdout);
-      std::exit(0);
-    } else if (a == "--window") {
-      const char* v = value();
-      if (!v || std::sscanf(v, "%dx%d", &o.width, &o.height) != 2 || o.width < 200 || o.height < 150) {
-        std::fprintf(stderr, "sculptkit: error: --window: expected WxH (at least 200x150)\n");
-        return false;
-      }
-    } else if (a == "--screenshot") {
-      const char* v = value();
-      if (!v) { std::fprintf(stderr, "sculptkit: error: --screenshot: missing file name\n"); return false; }
-      o.screenshot = v;
-    } else if (a == "--sample") {
-      const char* v = value();
-      if (!v) { std::fprintf(stderr, "sculptkit: error: --sample: missing value\n"); return false; }
-      o.sample = v;
-    } else if (a == "--sculpt") {
-      const char* v = value();
-      if (!v) { std::fprintf(stderr, "sculptkit: error: --sculpt: missing name\n"); return false; }
-      o.sculpt = v;
-    } else if (a == "--view") {
-      const char* v = value();
-      const std::string view = v ? v : "";
-      if (view != "front" && view != "side" && view != "top") {
-        std::fprintf(stderr, "sculptkit: error: --view: expected front, side or top\n");
-        return false;
-      }
-      o.view = view;
-    } else if (a == "--stats") {
-      o.print_stats = true;
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "sculptkit: error: unknown option %s\n%s", a.c_str(), kUsage);
-      return false;
-    } else if (o.file.empty()) {
-      o.file = a;
-    } else {
-      std::fprintf(stderr, "sculptkit: error: only one FILE may be given\n");
-      return false;
-    }
+// The value of `name`; a missing value is reported as `name: problem`.
+std::optional<std::string> option(Args& args, const std::vector<std::string>& argv, const std::string& name,
+                                  const std::string& problem) {
+  if (!argv.empty() && argv.back() == name) throw UsageError(name + ": " + problem);
+  return args.value(name);
+}
+
+sk::gui::AppOptions parse(const std::vector<std::string>& argv) {
+  Args args(argv);
+  sk::gui::AppOptions o;
+  if (auto v = option(args, argv, "--window", "expected WxH (at least 200x150)")) {
+    if (std::sscanf(v->c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 200 || o.height < 150)
+      throw UsageError("--window: expected WxH (at least 200x150)");
   }
-  return true;
+  if (auto v = option(args, argv, "--screenshot", "missing file name")) o.screenshot = *v;
+  if (auto v = option(args, argv, "--sample", "missing value")) o.sample = *v;
+  if (auto v = option(args, argv, "--sculpt", "missing name")) o.sculpt = *v;
+  if (auto v = option(args, argv, "--view", "expected front, side or top")) {
+    if (*v != "front" && *v != "side" && *v != "top") throw UsageError("--view: expected front, side or top");
+    o.view = *v;
+  }
+  if (auto v = option(args, argv, "--autosave-seconds", "expected a positive number")) {
+    char* end = nullptr;
+    o.autosave_seconds = std::strtod(v->c_str(), &end);
+    if (end == v->c_str() || *end != '\0' || !(o.autosave_seconds > 0) || !std::isfinite(o.autosave_seconds))
+      throw UsageError("--autosave-seconds: expected a positive number");
+  }
+  o.print_stats = args.flag("--stats");
+  o.list_shortcuts = args.flag("--list-shortcuts");
+  const auto files = args.positionals();
+  if (files.size() > 1) throw UsageError("only one FILE may be given");
+  if (!files.empty()) o.file = files.front();
+  args.finish();
+  return o;
+}
+
+void list_shortcuts() {
+  for (const sk::ui::Command& c : sk::ui::command_table())
+    for (const sk::ui::KeyChord& k : c.keys) std::printf("%s\t%s\n", sk::ui::keysym(k).c_str(), c.label);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  const std::vector<std::string> arguments(argv + (argc > 0 ? 1 : 0), argv + argc);
+  if (Args(arguments).help_requested()) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
   sk::gui::AppOptions options;
+  try {
+    options = parse(arguments);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "sculptkit: error: %s\n%s", e.what(), kUsage);
+    return 2;
+  }
+  if (options.list_shortcuts) {
+    list_shortcuts();
+    return 0;
+  }
   options.executable = argc > 0 ? argv[0] : "sculptkit";
-  if (!parse(argc, argv, options)) return 2;
   sk::set_blas_threads(1);  // see blas_info.h: live solves must not fight the UI for the cores
   try {
     sk::gui::App app(options);

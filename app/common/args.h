@@ -1,4 +1,4 @@
-// Minimal command-line parsing shared by the sculptkit-cli subcommands.
+// Minimal command-line parsing shared by both programs: the sculptkit-cli subcommands and the app.
 #pragma once
 #include <optional>
 #include <stdexcept>

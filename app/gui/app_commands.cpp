@@ -1,0 +1,50 @@
+// The actions, enabled states and toggles behind the command table (app/ui/commands.h).
+#include "app/gui/app.h"
+
+namespace sk::gui {
+
+void App::bind_commands() {
+  using C = ui::CommandId;
+  auto on = [this](C id, std::function<void()> run, std::function<bool()> enabled = {}) {
+    commands_.bind(id, {std::move(run), std::move(enabled), {}});
+  };
+  auto toggle = [this](C id, bool& flag) {
+    commands_.bind(id, {[&flag] { flag = !flag; }, {}, [&flag] { return flag; }});
+  };
+  const auto tool_running = [this] { return tool_.kind() != ui::ToolKind::none; };
+
+  on(C::open_file, [this] { request({ui::PendingAction::open_file, ""}); });
+  on(C::save, [this] { save(); });
+  on(C::export_gltf, [this] { files_.open(FilePurpose::save_as); });
+  on(C::transfer, [this] { transfer_.open(); });
+  on(C::quit, [this] { request({ui::PendingAction::quit, ""}); });
+
+  on(C::undo, [this] { undo(); }, [this] { return session_->history().can_undo(); });
+  on(C::redo, [this] { redo(); }, [this] { return session_->history().can_redo(); });
+  on(C::select_all, [this] { select_all(true); });
+  on(C::clear_selection, [this] { select_all(false); });
+  on(C::invert_selection, [this] { invert(); });
+  on(C::grow_selection, [this] { grow(true); });
+  on(C::shrink_selection, [this] { grow(false); });
+  on(C::select_connected, [this] { select_connected_under_cursor(); });
+
+  on(C::frame, [this] { frame_view(); });
+  on(C::view_front, [this] { camera_.set_preset(ui::ViewPreset::front); });
+  on(C::view_side, [this] { camera_.set_preset(ui::ViewPreset::right); });
+  on(C::view_top, [this] { camera_.set_preset(ui::ViewPreset::top); });
+  toggle(C::wireframe, draw_.wireframe);
+  toggle(C::flat_shading, draw_.flat_shading);
+  toggle(C::selection_overlay, draw_.show_selection);
+  toggle(C::heat_map, heat_map_);
+
+  on(C::bandage, [this] { start_tool(ui::ToolKind::bandage); });
+  on(C::relax, [this] { start_tool(ui::ToolKind::relax); });
+  on(C::apply_tool, [this] { apply_tool(); }, tool_running);
+  on(C::cancel_tool, [this] { cancel_tool(); }, tool_running);
+  toggle(C::live_mode, settings_.live);
+  toggle(C::symmetry, brush_.symmetry);
+  on(C::brush_smaller, [this] { brush_.smaller(); });
+  on(C::brush_larger, [this] { brush_.larger(); });
+}
+
+}  // namespace sk::gui
