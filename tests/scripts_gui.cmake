@@ -38,6 +38,12 @@ if(SK_BUILD_GUI)
                      ${CMAKE_CURRENT_BINARY_DIR}/gui_transfer_dialog)
     set_tests_properties(gui_transfer_dialog PROPERTIES LABELS gui TIMEOUT 300
                          RESOURCE_LOCK gui_window)
+    # Seeded random clicks, drags, keys and menu use; then a clean quit and an autosave that restores.
+    add_test(NAME gui_monkey
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/monkey.sh
+                     $<TARGET_FILE:sculptkit> $<TARGET_FILE:sculptkit-cli> ${CMAKE_CURRENT_BINARY_DIR}/gui_monkey)
+    set_tests_properties(gui_monkey PROPERTIES LABELS gui TIMEOUT 400
+                         RESOURCE_LOCK gui_window)
   else()
     message(STATUS "GUI tests disabled: need Xvfb, xdotool and ImageMagick")
   endif()
