@@ -180,7 +180,7 @@ wait_for_log "$WORK/log2.txt" "vertices" 60 || fail "app did not restart: $(cat 
 settle 2
 xdotool key Return
 wait_for_log "$WORK/log2.txt" "restored unsaved work" 60 || fail "restore not reported: $(cat "$WORK/log2.txt")"
-settle
+settle 2
 shot "$WORK/2_restored.png"
 export_to "$WORK/restored.glb" "$WORK/log2.txt" 2
 settle 1
