@@ -9,9 +9,9 @@
 # WORKDIR/actions.txt. MONKEY_ACTIONS (default 150) and MONKEY_SECONDS (default 40) bound the run.
 # Usage: monkey.sh SCULPTKIT SCULPTKIT_CLI WORKDIR
 source "$(dirname "$0")/lib.sh"
-APP=$1
-CLI=$2
-WORK=$3
+APP=$(readlink -f "$1")
+CLI=$(readlink -f "$2")
+WORK=$(readlink -f "$3")
 SEED=${MONKEY_SEED:-1}
 ACTIONS=${MONKEY_ACTIONS:-150}
 SECONDS_BOUND=${MONKEY_SECONDS:-40}
