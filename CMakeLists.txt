@@ -72,7 +72,7 @@ if(SK_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   file(GLOB SK_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
   add_executable(sculptkit-bench ${SK_BENCH_SOURCES})
-  target_link_libraries(sculptkit-bench PRIVATE sculptkit_core sk_baselines benchmark::benchmark)
+  target_link_libraries(sculptkit-bench PRIVATE sculptkit_ui sk_baselines benchmark::benchmark)
   target_compile_definitions(sculptkit-bench PRIVATE
     SK_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
 endif()

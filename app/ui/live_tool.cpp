@@ -1,5 +1,7 @@
 #include "app/ui/live_tool.h"
 
+#include <chrono>
+#include <cstdio>
 #include <mutex>
 
 namespace sk::ui {
@@ -13,14 +15,50 @@ const char* tool_name(ToolKind kind) {
   return "Select";
 }
 
-// Solvers are touched only by the worker thread (one job at a time), so they need no lock.
+std::string LiveStatus::text() const {
+  char line[160] = "";
+  if (kind == ToolKind::bandage)
+    std::snprintf(line, sizeof line, "Bandage: %.1f ms (%s, %d free of %d factored)", solve_ms,
+                  dirichlet_update_name(update), vertices, region_vertices);
+  else if (kind == ToolKind::relax)
+    std::snprintf(line, sizeof line, "Relax: %.1f ms (%d moving)", solve_ms, vertices);
+  std::string out = line;
+  if (precomputing) out += out.empty() ? "preparing solvers in the background" : ", preparing solvers";
+  return out;
+}
+
+// The solvers of one document. The precomputation thread fills them before the worker may touch
+// them (each job waits for `precomputed` first); after that only the worker, one job at a time.
 struct LiveTool::Solvers {
   TopologyPtr topology;
   Positions rest;
   std::unique_ptr<BandageSolver> bandage;
   std::unique_ptr<Relaxer> relaxer;
-  std::mutex note_mutex;
+  std::mutex note_mutex;  // note and status: written by the worker, read by poll()
   std::string note;
+  LiveStatus status;
+  std::atomic<bool> stop_precompute{false};
+  std::shared_future<void> precomputed;  // last member: waited for before the others go
+
+  ~Solvers() {
+    stop_precompute = true;
+    if (precomputed.valid()) precomputed.wait();
+  }
+  // Rest-only setup with the default options (a failure leaves the solver to the first request,
+  // which reports the error).
+  void precompute() {
+    try {
+      bandage = std::make_unique<BandageSolver>(topology, rest, BandageOptions{});
+    } catch (const std::exception&) {
+      bandage.reset();
+    }
+    if (stop_precompute) return;
+    try {
+      relaxer = std::make_unique<Relaxer>(topology, rest);
+    } catch (const std::exception&) {
+      relaxer.reset();
+    }
+  }
 };
 
 LiveTool::LiveTool() = default;
@@ -32,6 +70,46 @@ void LiveTool::set_document(TopologyPtr topology, const Positions& rest) {
   solvers_ = std::make_shared<Solvers>();
   solvers_->topology = std::move(topology);
   solvers_->rest = rest;
+  Solvers* raw = solvers_.get();  // the future is waited for in ~Solvers, so raw outlives the task
+  solvers_->precomputed = std::async(std::launch::async, [raw] { raw->precompute(); }).share();
+}
+
+Positions LiveTool::run_request(Solvers& s, ToolKind kind, const Positions& shape,
+                      const VertexWeights& selection, const ToolSettings& settings) {
+  s.precomputed.wait();
+  LiveStatus status;
+  status.kind = kind;
+  std::string note;
+  Positions out;
+  const auto start = std::chrono::steady_clock::now();
+  if (kind == ToolKind::bandage) {
+    // One Solvers per document (set_document), so only the options can differ: no per-dab
+    // comparison of the whole rest shape.
+    if (!s.bandage || !s.bandage->same_energy(settings.bandage))
+      s.bandage = std::make_unique<BandageSolver>(s.topology, s.rest, settings.bandage);
+    s.bandage->set_keep_volume(settings.bandage.keep_volume);
+    BandageStats stats;
+    out = s.bandage->solve(shape, selection, &stats);
+    note = stats.message.empty() ? std::string(dirichlet_update_name(stats.update)) + ", " +
+                                       std::to_string(stats.free_vertices) + " free"
+                                 : stats.message;
+    status.update = stats.update;
+    status.vertices = stats.free_vertices;
+    status.region_vertices = stats.region_vertices;
+    status.factor_ms = stats.factor_ms;
+  } else {
+    if (!s.relaxer) s.relaxer = std::make_unique<Relaxer>(s.topology, s.rest);
+    RelaxStats stats;
+    out = s.relaxer->relax(shape, selection, settings.relax, &stats);
+    note = std::to_string(stats.moving_vertices) + " moving";
+    status.vertices = stats.moving_vertices;
+  }
+  status.solve_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  std::lock_guard lock(s.note_mutex);
+  s.note = note;
+  s.status = status;
+  return out;
 }
 
 void LiveTool::request(ToolKind kind, const Positions& shape, const VertexWeights& selection,
@@ -40,30 +118,7 @@ void LiveTool::request(ToolKind kind, const Positions& shape, const VertexWeight
   kind_ = kind;
   auto solvers = solvers_;
   worker_.submit([solvers, kind, shape, selection, settings](const std::atomic<bool>&) {
-    Solvers& s = *solvers;
-    std::string note;
-    Positions out;
-    if (kind == ToolKind::bandage) {
-      // One Solvers per document (set_document), so only the options can differ: no per-dab
-      // comparison of the whole rest shape.
-      if (!s.bandage || !s.bandage->same_energy(settings.bandage))
-        s.bandage = std::make_unique<BandageSolver>(s.topology, s.rest, settings.bandage);
-      s.bandage->set_keep_volume(settings.bandage.keep_volume);
-      BandageStats stats;
-      out = s.bandage->solve(shape, selection, &stats);
-      note = stats.message.empty()
-                 ? std::string(dirichlet_update_name(stats.update)) + ", " +
-                       std::to_string(stats.free_vertices) + " free"
-                 : stats.message;
-    } else {
-      if (!s.relaxer) s.relaxer = std::make_unique<Relaxer>(s.topology, s.rest);
-      RelaxStats stats;
-      out = s.relaxer->relax(shape, selection, settings.relax, &stats);
-      note = std::to_string(stats.moving_vertices) + " moving";
-    }
-    std::lock_guard lock(s.note_mutex);
-    s.note = note;
-    return out;
+    return run_request(*solvers, kind, shape, selection, settings);
   });
 }
 
@@ -79,9 +134,26 @@ bool LiveTool::poll() {
   {
     std::lock_guard lock(solvers_->note_mutex);
     last_note_ = solvers_->note;
+    status_ = solvers_->status;
   }
+  status_.solve_ms = result->solve_ms;
   preview_ = std::move(result->positions);
   return true;
+}
+
+LiveStatus LiveTool::status() const {
+  LiveStatus s = status_;
+  s.precomputing = precomputing();
+  return s;
+}
+
+bool LiveTool::precomputing() const {
+  return solvers_ && solvers_->precomputed.valid() &&
+         solvers_->precomputed.wait_for(std::chrono::seconds(0)) != std::future_status::ready;
+}
+
+void LiveTool::wait_precomputed() const {
+  if (solvers_ && solvers_->precomputed.valid()) solvers_->precomputed.wait();
 }
 
 void LiveTool::cancel() {
@@ -89,6 +161,7 @@ void LiveTool::cancel() {
   preview_.reset();
   kind_ = ToolKind::none;
   last_error_.clear();
+  status_ = LiveStatus{};
 }
 
 void LiveTool::wait() { worker_.wait_idle(); }
