@@ -5,12 +5,13 @@
 // normals the renderer uploads with them.
 //
 // The recorded stroke: 40 dabs on the chin of jawOpen with the app's default brush (40 px radius,
-// spacing a quarter of it, smooth falloff, strength 0.6) in the app's framing of the face, a pass
-// left to right and one back a little higher, so the selection grows with every dab. The first dab
+// spacing a quarter of it, smooth falloff, strength 0.6) in the app's framing of the face: four
+// left-right passes of 10 dabs, each a little lower, so the selection grows with every dab. The first dab
 // is painted with no tool active; then the key is pressed (first_ms: request → preview and
 // normals) and the 39 remaining dabs run live, each waited for (p50_ms / p95_ms / max_ms).
 // solve_only / update / refactor count how Bandage's factor followed the dabs; load_ms is the
-// background setup at document load, waited for before the key press.
+// background setup at document load, waited for before the key press; cpu_p50_ms is the median
+// dab's process CPU time and refactor_p50_ms the median factorization time of refactoring dabs.
 //
 // Naive baseline in the same run: a fresh solve from scratch per dab (sk::bandage, or a new
 // Relaxer), plus the same normals, on an evenly spaced sample of the stroke's dabs (naive_first_ms
@@ -19,6 +20,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -38,6 +40,7 @@ using sk::ui::ToolKind;
 
 constexpr int kSizes[] = {26719, 106117, 422121};  // ICT face after 0, 1, 2 subdivisions
 constexpr int kDabs = 40;
+constexpr int kPassDabs = 10;  // dabs per left-right pass of the stroke
 constexpr double kBrushRadiusPx = 40;  // the app's defaults
 constexpr double kBrushStrength = 0.6;
 
@@ -72,6 +75,25 @@ sk::Document face_document(int vertices) {
   return doc;
 }
 
+// The skin vertex jawOpen moves most (on the largest part, so not a tooth or the tongue).
+int chin_vertex(const sk::Document& doc) {
+  const sk::Topology& t = *doc.topology;
+  std::vector<int> part_size(static_cast<size_t>(t.num_components()), 0);
+  for (int c : t.component()) ++part_size[static_cast<size_t>(c)];
+  const int skin = static_cast<int>(std::max_element(part_size.begin(), part_size.end()) -
+                                    part_size.begin());
+  int chin = -1;
+  double largest = -1;
+  for (int v = 0; v < t.num_vertices(); ++v) {
+    const double moved = (doc.sculpts[0].positions.row(v) - doc.rest.row(v)).norm();
+    if (t.component()[static_cast<size_t>(v)] == skin && moved > largest) {
+      largest = moved;
+      chin = v;
+    }
+  }
+  return chin;
+}
+
 // The app's framing (the rest bounding sphere, front view), the brush's screen-space radius and
 // spacing turned into world units at the hit, aimed at the vertex jawOpen moves most (the chin).
 std::vector<sk::BrushDab> chin_stroke(const sk::Document& doc) {
@@ -79,20 +101,22 @@ std::vector<sk::BrushDab> chin_stroke(const sk::Document& doc) {
   const Eigen::Vector3d lo = doc.rest.colwise().minCoeff(), hi = doc.rest.colwise().maxCoeff();
   sk::ui::OrbitCamera camera;
   camera.frame(0.5 * (lo + hi), std::max(0.5 * (hi - lo).norm(), 1e-3));
-  Eigen::Index chin = 0;
-  (shape - doc.rest).rowwise().norm().maxCoeff(&chin);
+  const int chin = chin_vertex(doc);
   const Eigen::Vector3d centre = camera.project(shape.row(chin).transpose());
   const sk::RayCaster picker(doc.topology, shape);
   const double spacing = std::max(2.0, 0.25 * kBrushRadiusPx);
   std::vector<sk::BrushDab> dabs;
   for (int i = 0; i < kDabs; ++i) {
-    const int half = kDabs / 2;
-    const double x = i < half ? centre.x() - spacing * (half - 1) / 2 + spacing * i
-                              : centre.x() + spacing * (half - 1) / 2 - spacing * (i - half);
-    const double y = centre.y() - (i < half ? 0.0 : 2.5 * spacing);
+    // Passes of kPassDabs dabs, alternating direction, each 2 spacings below the last.
+    const int pass = i / kPassDabs, along = i % kPassDabs;
+    const double offset = spacing * (along - 0.5 * (kPassDabs - 1));
+    const double x = centre.x() + (pass % 2 == 0 ? offset : -offset);
+    const double y = centre.y() + 0.25 * kBrushRadiusPx + 2 * spacing * pass;
     const sk::ui::Ray ray = camera.ray_through(x, y);
     const auto hit = picker.cast(ray.origin, ray.direction);
-    if (!hit) throw std::runtime_error("the recorded stroke left the face");
+    if (!hit)
+      throw std::runtime_error("dab " + std::to_string(i) + " of the recorded stroke (" +
+                               std::to_string(x) + ", " + std::to_string(y) + ") left the face");
     sk::BrushDab dab;
     dab.centre = hit->point;
     dab.radius = kBrushRadiusPx * camera.world_per_pixel(camera.project(hit->point).z());
@@ -119,9 +143,16 @@ void paint(sk::ui::DocumentSession& session, const Face& f, int k) {
                 f.dabs[static_cast<size_t>(k)]);
 }
 
+// Process CPU time (all threads): robust when other jobs share the cores.
+double cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
 struct StrokeTimes {
   double load_ms = 0, first_ms = 0;
-  std::vector<double> dab_ms;
+  std::vector<double> dab_ms, dab_cpu_ms, refactor_ms;
   int counts[4] = {0, 0, 0, 0};  // per sk::DirichletUpdate
   int last_vertices = 0;
 };
@@ -140,15 +171,21 @@ StrokeTimes live_stroke(const Face& f, ToolKind kind) {
   paint(session, f, 0);
   for (int k = 0; k < kDabs; ++k) {
     const auto start = Clock::now();
+    const double cpu_start = cpu_ms();
     if (k > 0) paint(session, f, k);
     tool.request(kind, session.active_positions(), session.selection(), settings);
     tool.wait();
     if (!tool.poll()) throw std::runtime_error("live solve failed: " + tool.last_error());
     benchmark::DoNotOptimize(sk::vertex_normals(*f.document.topology, *tool.preview()));
     const double ms = ms_since(start);
-    if (k == 0) t.first_ms = ms;
-    else t.dab_ms.push_back(ms);
     const sk::ui::LiveStatus status = tool.status();
+    if (k == 0) {
+      t.first_ms = ms;
+    } else {
+      t.dab_ms.push_back(ms);
+      t.dab_cpu_ms.push_back(cpu_ms() - cpu_start);
+      if (status.update == sk::DirichletUpdate::refactor) t.refactor_ms.push_back(status.factor_ms);
+    }
     ++t.counts[static_cast<int>(status.update)];
     t.last_vertices = status.vertices;
   }
@@ -197,10 +234,12 @@ void BM_Stroke(benchmark::State& state, ToolKind kind, int vertices) {
     state.counters["p50_ms"] = percentile(t.dab_ms, 0.5);
     state.counters["p95_ms"] = percentile(t.dab_ms, 0.95);
     state.counters["max_ms"] = *std::max_element(t.dab_ms.begin(), t.dab_ms.end());
+    state.counters["cpu_p50_ms"] = percentile(t.dab_cpu_ms, 0.5);
     if (kind == ToolKind::bandage) {
       state.counters["solve_only"] = t.counts[static_cast<int>(sk::DirichletUpdate::solve_only)];
       state.counters["update"] = t.counts[static_cast<int>(sk::DirichletUpdate::update)];
       state.counters["refactor"] = t.counts[static_cast<int>(sk::DirichletUpdate::refactor)];
+      if (!t.refactor_ms.empty()) state.counters["refactor_p50_ms"] = percentile(t.refactor_ms, 0.5);
     }
     state.counters["last_vertices"] = t.last_vertices;
     state.counters["naive_first_ms"] = naive.front();

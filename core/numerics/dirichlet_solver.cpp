@@ -23,6 +23,12 @@ constexpr size_t kMetisRegionSize = 3000;
 // vertices, sits near this count at every size.
 constexpr double kRowChangeBreakEven = 700;
 
+// A region grown for the brush gets this many times the rings one dab grew by, so a stroke
+// refactors about once per this many dabs, and no more rings than the cap (beyond it a change is
+// a jump to another place, not brush growth).
+constexpr int kDabsPerRegion = 3;
+constexpr int kMaxMarginRings = 12;
+
 bool change_too_large(int added, int removed) {
   return added + 1.5 * removed > kRowChangeBreakEven;
 }
@@ -45,6 +51,33 @@ DirichletSolver::DirichletSolver(Eigen::SparseMatrix<double> A, DirichletOptions
   A_.makeCompressed();
   local_.assign(static_cast<size_t>(A_.rows()), -1);
   options_.margin_rings = std::max(options_.margin_rings, 1);
+  margin_rings_ = options_.margin_rings;
+  ring_of_.assign(static_cast<size_t>(A_.rows()), -1);
+}
+
+// Rings of A's graph from the current free set out to the farthest vertex of `added` (none of
+// them free), or 0 when one lies beyond kMaxMarginRings rings.
+int DirichletSolver::rings_to(std::span<const int> added) {
+  std::vector<int> reached(free_.begin(), free_.end());
+  for (int v : reached) ring_of_[static_cast<size_t>(v)] = 0;
+  size_t found = 0, frontier_begin = 0;
+  int ring = 0;
+  while (found < added.size() && ring < kMaxMarginRings) {
+    ++ring;
+    const size_t frontier_end = reached.size();
+    for (size_t i = frontier_begin; i < frontier_end; ++i)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(A_, reached[i]); it; ++it)
+        if (ring_of_[static_cast<size_t>(it.row())] < 0) {
+          ring_of_[static_cast<size_t>(it.row())] = ring;
+          reached.push_back(static_cast<int>(it.row()));
+        }
+    frontier_begin = frontier_end;
+    found = static_cast<size_t>(std::count_if(added.begin(), added.end(), [&](int v) {
+      return ring_of_[static_cast<size_t>(v)] >= 0;
+    }));
+  }
+  for (int v : reached) ring_of_[static_cast<size_t>(v)] = -1;
+  return found == added.size() ? ring : 0;
 }
 
 // S = F plus margin_rings − 1 rings of A's graph (room to grow by row adds); the outermost ring
@@ -55,7 +88,7 @@ void DirichletSolver::grow_region(std::span<const int> free) {
   for (int v : region_) local_[static_cast<size_t>(v)] = -1;
   for (int v : grown) local_[static_cast<size_t>(v)] = 0;  // 0 = reached, until numbered below
   size_t frontier_begin = 0, outer_ring_begin = grown.size();
-  for (int ring = 0; ring < options_.margin_rings; ++ring) {
+  for (int ring = 0; ring < margin_rings_; ++ring) {
     const size_t frontier_end = grown.size();
     outer_ring_begin = frontier_end;
     for (size_t i = frontier_begin; i < frontier_end; ++i)
@@ -133,10 +166,14 @@ bool DirichletSolver::try_update(std::span<const int> free, int& added, int& rem
   removed = static_cast<int>(to_remove.size());
   if (change_too_large(added, removed) || 2 * static_cast<int>(free.size()) < free_at_refactor_)
     return false;
-  for (int v : to_add) {
-    const int l = local_[static_cast<size_t>(v)];
-    if (l < 0) return false;  // grew past the region
-  }
+  for (int v : to_add)
+    if (local_[static_cast<size_t>(v)] < 0) {
+      // Grew past the region: the next one gets room for a few dabs of this growth.
+      const int rings = rings_to(to_add);
+      if (rings > 0) margin_rings_ = std::min(std::max(margin_rings_, 1 + kDabsPerRegion * rings),
+                                              kMaxMarginRings);
+      return false;
+    }
   for (int v : to_remove) {
     const int l = local_[static_cast<size_t>(v)];
     local_free_[static_cast<size_t>(l)] = 0;

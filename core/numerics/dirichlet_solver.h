@@ -8,7 +8,9 @@
 //               modified in place, CHOLMOD rowdel per removed and rowadd per added vertex.
 // - refactor:   first solve, a jump, a large change or growth past the region: a new region
 //               S = F + (margin − 1) rings of A's graph is factored from scratch (the next
-//               ring only enters the right-hand side), ordered with AMD, or METIS for
+//               ring only enters the right-hand side; the margin grows to a few times what
+//               one brush dab grew past the region, so a stroke refactors only every few
+//               dabs), ordered with AMD, or METIS for
 //               regions ≥ 3k; supernodal with the system BLAS, then converted to simplicial
 //               LDLᵀ for later updates).
 // The factor is always of the embedding A_S(F): A_FF on F and the identity on S∖F, stored in
@@ -46,7 +48,7 @@ struct DirichletStats {
 struct DirichletOptions {
   // Rings of A's graph around F: the outermost carries the fixed values coupled to F through the
   // right-hand side; the inner ones are factored as identity rows, room to grow by row adds
-  // before a refactor is needed.
+  // before a refactor is needed. The initial margin: growth past the region widens it.
   int margin_rings = 2;
 };
 
@@ -72,6 +74,7 @@ class DirichletSolver {
   // Row updates for a change inside the region; false if the change must be refactored instead.
   bool try_update(std::span<const int> free, int& added, int& removed);
   void grow_region(std::span<const int> free);
+  int rings_to(std::span<const int> added);
   Eigen::SparseMatrix<double> embedded_region_matrix() const;
   void solve_region(const Positions& current, Positions& out);
   void back_substitute(const Eigen::MatrixXd& region_rhs, Positions& out);
@@ -87,6 +90,8 @@ class DirichletSolver {
   std::vector<int> coupling_;     // the ring around S: fixed, coupled through the RHS only
   std::vector<int> local_;        // global → index in region_, −1 outside
   std::vector<char> local_free_;  // per region vertex
+  int margin_rings_ = 2;          // current margin (options_.margin_rings, widened by growth)
+  std::vector<int> ring_of_;      // scratch of rings_to(): −1 everywhere between calls
 };
 
 }  // namespace sk
