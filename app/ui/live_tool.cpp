@@ -70,6 +70,7 @@ void LiveTool::set_document(TopologyPtr topology, const Positions& rest) {
   solvers_ = std::make_shared<Solvers>();
   solvers_->topology = std::move(topology);
   solvers_->rest = rest;
+  shape_.reset();
   Solvers* raw = solvers_.get();  // the future is waited for in ~Solvers, so raw outlives the task
   solvers_->precomputed = std::async(std::launch::async, [raw] { raw->precompute(); }).share();
 }
@@ -116,9 +117,12 @@ void LiveTool::request(ToolKind kind, const Positions& shape, const VertexWeight
                        const ToolSettings& settings) {
   if (!solvers_ || kind == ToolKind::none) return;
   kind_ = kind;
+  // While painting only the selection changes: the shape snapshot is shared, not copied per dab.
+  if (!shape_ || shape_->rows() != shape.rows() || *shape_ != shape)
+    shape_ = std::make_shared<const Positions>(shape);
   auto solvers = solvers_;
-  worker_.submit([solvers, kind, shape, selection, settings](const std::atomic<bool>&) {
-    return run_request(*solvers, kind, shape, selection, settings);
+  worker_.submit([solvers, kind, shape = shape_, selection, settings](const std::atomic<bool>&) {
+    return run_request(*solvers, kind, *shape, selection, settings);
   });
 }
 

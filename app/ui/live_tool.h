@@ -76,6 +76,7 @@ class LiveTool {
   static Positions run_request(Solvers& s, ToolKind kind, const Positions& shape,
                                const VertexWeights& selection, const ToolSettings& settings);
   std::shared_ptr<Solvers> solvers_;
+  std::shared_ptr<const Positions> shape_;  // the last requested shape (shared by its jobs)
   LiveWorker worker_;
   ToolKind kind_ = ToolKind::none;
   std::optional<Positions> preview_;

@@ -18,12 +18,18 @@
 // Why: a dab changes a few dozen rows, and a row update costs a small fraction of a factorization
 // up to a break-even change size (measured by the Bandage benchmarks, figures in the README).
 //
+// Background refactor (options.background_refactor): after a call that changed F, a fresh region
+// around it is factored on a helper thread while row updates serve the next dabs; the call that
+// outgrows the current region adopts it (waiting for it if needed) and row-updates it to its F.
+//
 // Threading contract: a DirichletSolver is self-contained and NOT thread-safe. Use one per
 // document on one thread at a time (it may be moved between threads between calls). solve() is
 // synchronous; callers wanting "newest request wins" run it on a worker thread and simply pass the
 // newest free set: skipping intermediate sets is always valid (the difference is just larger).
 #pragma once
 #include <Eigen/SparseCore>
+#include <future>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -41,8 +47,9 @@ struct DirichletStats {
   int added = 0, removed = 0;  // rows modified in place (update) or the change size (refactor)
   int region_vertices = 0;     // |S|, the size of the factored system
   long factor_entries = 0;
-  double factor_ms = 0;  // refactorization or row modifications
+  double factor_ms = 0;  // refactorization or row modifications (and any wait for the background)
   double solve_ms = 0;   // right-hand side + back-substitution
+  bool adopted = false;  // the factor came from the background refactor (then updated by rows)
 };
 
 struct DirichletOptions {
@@ -50,6 +57,10 @@ struct DirichletOptions {
   // right-hand side; the inner ones are factored as identity rows, room to grow by row adds
   // before a refactor is needed. The initial margin: growth past the region widens it.
   int margin_rings = 2;
+  // After a call that changed F, factor a fresh region around it on a background thread while
+  // row updates serve the next calls; a call that outgrows the current region takes (or waits
+  // for) that factor instead of refactoring from scratch.
+  bool background_refactor = true;
 };
 
 class DirichletSolver {
@@ -57,6 +68,9 @@ class DirichletSolver {
   // Inputs: A symmetric n×n (full storage) that is positive definite on every principal
   // submatrix A_FF the caller will ask for.
   explicit DirichletSolver(Eigen::SparseMatrix<double> A, DirichletOptions options = {});
+  ~DirichletSolver();  // waits for a background refactor still running
+  DirichletSolver(DirichletSolver&&) noexcept;
+  DirichletSolver& operator=(DirichletSolver&&) noexcept;
 
   // Inputs: free (sorted, unique, non-empty, < n), current (n×3, fixed rows read from here).
   // Output: rows F of `out` (n×3) are set to the minimiser; no other row is touched.
@@ -69,29 +83,27 @@ class DirichletSolver {
   // successful solve(); costs what a solve-only call costs.
   void solve_free_rhs(const Positions& rhs, Positions& out);
 
+  // One factored region S ⊇ F with its factor; defined in the .cpp.
+  struct Region;
+
  private:
   void refactor(std::span<const int> free);
   // Row updates for a change inside the region; false if the change must be refactored instead.
   bool try_update(std::span<const int> free, int& added, int& removed);
-  void grow_region(std::span<const int> free);
   int rings_to(std::span<const int> added);
-  Eigen::SparseMatrix<double> embedded_region_matrix() const;
+  // Swaps in the background region when it is done, or (wait) once it finishes; false if none.
+  bool adopt_background(bool wait);
+  void start_background();
   void solve_region(const Positions& current, Positions& out);
   void back_substitute(const Eigen::MatrixXd& region_rhs, Positions& out);
 
-  Eigen::SparseMatrix<double> A_;
+  std::shared_ptr<const Eigen::SparseMatrix<double>> A_;  // shared with the background task
   DirichletOptions options_;
-  SparseCholesky cholesky_;
-  bool cholesky_metis_ = false;  // ordering cholesky_ was built with
-  bool have_factor_ = false;
-  std::vector<int> free_;         // current F (global, sorted)
-  int free_at_refactor_ = 0;      // |F| when the region was built
-  std::vector<int> region_;       // S, the factored rows (global, sorted)
-  std::vector<int> coupling_;     // the ring around S: fixed, coupled through the RHS only
-  std::vector<int> local_;        // global → index in region_, −1 outside
-  std::vector<char> local_free_;  // per region vertex
-  int margin_rings_ = 2;          // current margin (options_.margin_rings, widened by growth)
-  std::vector<int> ring_of_;      // scratch of rings_to(): −1 everywhere between calls
+  std::unique_ptr<Region> region_;  // the factor solves use
+  std::unique_ptr<Region> spare_;   // recycled for the next background refactor
+  std::future<std::unique_ptr<Region>> next_;  // background refactor in flight, if valid
+  int margin_rings_ = 2;      // current margin (options_.margin_rings, widened by growth)
+  std::vector<int> ring_of_;  // scratch of rings_to(): −1 everywhere between calls
 };
 
 }  // namespace sk

@@ -1,11 +1,14 @@
-// DirichletSolver's cache state machine (none → refactor → solve-only / update / refactor) on the
-// bi-Laplacian LᵀL of a grid graph: every transition is reached on purpose, and every path gives
-// the answer of an independent fresh solve (Eigen SimplicialLDLT of A_FF) to 1e-9 relative.
+// DirichletSolver's cache state machine (none → refactor → solve-only / update / refactor, and
+// adopting a region factored in the background) on the bi-Laplacian LᵀL of a grid graph: every
+// transition is reached on purpose, and every path gives the answer of an independent fresh solve
+// (Eigen SimplicialLDLT of A_FF) to 1e-9 relative. The transition tests run without the background
+// refactor, whose timing would make the path taken depend on the machine.
 #include <gtest/gtest.h>
 
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -16,6 +19,8 @@ namespace {
 using sk::DirichletStats;
 using sk::DirichletUpdate;
 using sk::Positions;
+
+const sk::DirichletOptions kForeground{2, false};
 
 // Grid of side×side vertices, 5-point graph Laplacian L; A = LᵀL (PD on every A_FF, F ≠ all).
 struct Grid {
@@ -112,7 +117,7 @@ std::vector<int> set_union(const std::vector<int>& a, const std::vector<int>& b)
 
 TEST(DirichletSolver, FirstSolveRefactorsThenSameSetIsSolveOnly) {
   Grid g(30);
-  sk::DirichletSolver solver(g.A);
+  sk::DirichletSolver solver(g.A, kForeground);
   const std::vector<int> free = g.disk(15, 15, 6);
   DirichletStats s = solve_and_check(g, solver, free);
   EXPECT_EQ(s.update, DirichletUpdate::refactor);
@@ -128,7 +133,7 @@ TEST(DirichletSolver, FirstSolveRefactorsThenSameSetIsSolveOnly) {
 
 TEST(DirichletSolver, GrowthInsideTheRegionIsARowUpdate) {
   Grid g(30);
-  sk::DirichletSolver solver(g.A);
+  sk::DirichletSolver solver(g.A, kForeground);
   const std::vector<int> free = g.disk(15, 15, 6);
   solve_and_check(g, solver, free);
   // One grid ring more: inside the factored margin (A couples 2 grid rings).
@@ -141,7 +146,7 @@ TEST(DirichletSolver, GrowthInsideTheRegionIsARowUpdate) {
 
 TEST(DirichletSolver, ShrinkingIsARowUpdateAndRegrowingToo) {
   Grid g(30);
-  sk::DirichletSolver solver(g.A);
+  sk::DirichletSolver solver(g.A, kForeground);
   const std::vector<int> free = g.disk(15, 15, 7);
   solve_and_check(g, solver, free);
   const std::vector<int> shrunk = g.disk(15, 15, 6);
@@ -161,7 +166,7 @@ TEST(DirichletSolver, ShrinkingIsARowUpdateAndRegrowingToo) {
 
 TEST(DirichletSolver, GrowthPastTheRegionRefactors) {
   Grid g(40);
-  sk::DirichletSolver solver(g.A);
+  sk::DirichletSolver solver(g.A, kForeground);
   const std::vector<int> free = g.disk(10, 10, 5);
   solve_and_check(g, solver, free);
   // A second disk far away: its vertices are outside the factored region.
@@ -174,7 +179,7 @@ TEST(DirichletSolver, GrowthPastTheRegionRefactors) {
 
 TEST(DirichletSolver, LargeChangesAndCollapsesRefactor) {
   Grid g(60);
-  sk::DirichletSolver solver(g.A);
+  sk::DirichletSolver solver(g.A, kForeground);
   solve_and_check(g, solver, g.disk(30, 30, 10));
   // Many more rows than the break-even of row updates, even though all lie near the region.
   DirichletStats s = solve_and_check(g, solver, g.disk(30, 30, 22));
@@ -188,7 +193,7 @@ TEST(DirichletSolver, LargeChangesAndCollapsesRefactor) {
 // transitions give the same answers there.
 TEST(DirichletSolver, LargeRegionsKeepEveryPathExact) {
   Grid g(80);
-  sk::DirichletSolver solver(g.A);
+  sk::DirichletSolver solver(g.A, kForeground);
   EXPECT_EQ(solve_and_check(g, solver, g.disk(40, 40, 33)).update, DirichletUpdate::refactor);
   EXPECT_EQ(solve_and_check(g, solver, g.disk(40, 40, 34)).update, DirichletUpdate::update);
   EXPECT_EQ(solve_and_check(g, solver, g.disk(40, 40, 34)).update, DirichletUpdate::solve_only);
@@ -197,7 +202,7 @@ TEST(DirichletSolver, LargeRegionsKeepEveryPathExact) {
 
 TEST(DirichletSolver, SolveFreeRhsInvertsTheFreeBlock) {
   Grid g(30);
-  sk::DirichletSolver solver(g.A);
+  sk::DirichletSolver solver(g.A, kForeground);
   const std::vector<int> free = g.disk(12, 14, 6);
   Positions out = g.current;
   solver.solve(free, g.current, out);
@@ -223,7 +228,7 @@ TEST(DirichletSolver, SolveFreeRhsInvertsTheFreeBlock) {
 
 TEST(DirichletSolver, RejectsBadCallsWithoutChangingState) {
   Grid g(10);
-  sk::DirichletSolver solver(g.A);
+  sk::DirichletSolver solver(g.A, kForeground);
   Positions out = g.current;
   Positions rhs = Positions::Zero(g.current.rows(), 3);
   EXPECT_THROW(solver.solve_free_rhs(rhs, out), std::logic_error);
@@ -234,6 +239,38 @@ TEST(DirichletSolver, RejectsBadCallsWithoutChangingState) {
   EXPECT_THROW(sk::DirichletSolver(Eigen::SparseMatrix<double>(3, 4)), std::invalid_argument);
   // Still usable: the first real solve is a refactor with the right answer.
   EXPECT_EQ(solve_and_check(g, solver, free).update, DirichletUpdate::refactor);
+}
+
+// A growing stroke with the background refactor on: a call that outgrows the region takes the
+// factor prepared meanwhile (waiting for it if needed) instead of refactoring, with exact answers.
+TEST(DirichletSolver, BackgroundRegionIsAdoptedWhenTheStrokeOutgrowsTheRegion) {
+  Grid g(70);
+  sk::DirichletSolver solver(g.A);
+  int adopted = 0, refactors = 0;
+  for (int k = 0; k < 12; ++k) {
+    // A disk sliding right and growing: each call adds a crescent of a few cells.
+    const DirichletStats s = solve_and_check(g, solver, g.disk(35, 20 + 1.5 * k, 6 + 0.5 * k));
+    adopted += s.adopted;
+    refactors += s.update == DirichletUpdate::refactor;
+    if (s.adopted) {
+      EXPECT_EQ(s.update, DirichletUpdate::update);
+    }
+  }
+  EXPECT_GT(adopted, 0);
+  EXPECT_EQ(refactors, 1);  // only the first call: every later region came from the background
+}
+
+// A solver destroyed (or moved from) while its background refactor runs waits for it safely.
+TEST(DirichletSolver, MovingAndDestroyingDuringABackgroundRefactorIsSafe) {
+  Grid g(40);
+  auto solver = std::make_unique<sk::DirichletSolver>(g.A);
+  Positions out = g.current;
+  solver->solve(g.disk(20, 20, 5), g.current, out);
+  solver->solve(g.disk(20, 20, 6), g.current, out);  // an update: starts the background refactor
+  sk::DirichletSolver moved = std::move(*solver);
+  solver.reset();
+  EXPECT_EQ(solve_and_check(g, moved, g.disk(20, 21, 7)).free_vertices,
+            static_cast<int>(g.disk(20, 21, 7).size()));
 }
 
 }  // namespace
