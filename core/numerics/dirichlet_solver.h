@@ -18,7 +18,7 @@
 // Why: a dab changes a few dozen rows, and a row update costs a small fraction of a factorization
 // up to a break-even change size (measured by the Bandage benchmarks, figures in the README).
 //
-// Background refactor (options.background_refactor): after a call that changed F, a fresh region
+// Background refactor (options.background_refactor, off by default): after a call that changed F, a fresh region
 // around it is factored on a helper thread while row updates serve the next dabs; the call that
 // outgrows the current region adopts it (waiting for it if needed) and row-updates it to its F.
 //
@@ -59,8 +59,11 @@ struct DirichletOptions {
   int margin_rings = 2;
   // After a call that changed F, factor a fresh region around it on a background thread while
   // row updates serve the next calls; a call that outgrows the current region takes (or waits
-  // for) that factor instead of refactoring from scratch.
-  bool background_refactor = true;
+  // for) that factor instead of refactoring from scratch. Off by default: a brush dab measured in
+  // 3D also reaches vertices many graph rings away (across a lip, onto another part), outside any
+  // region grown in A's graph, so on a real stroke the prepared region is rarely the one needed
+  // and its factorization only takes CPU from the dabs (Live/BandageStroke).
+  bool background_refactor = false;
 };
 
 class DirichletSolver {

@@ -2,7 +2,7 @@
 // adopting a region factored in the background) on the bi-Laplacian LᵀL of a grid graph: every
 // transition is reached on purpose, and every path gives the answer of an independent fresh solve
 // (Eigen SimplicialLDLT of A_FF) to 1e-9 relative. The transition tests run without the background
-// refactor, whose timing would make the path taken depend on the machine.
+// refactor (the default), whose timing would make the path taken depend on the machine.
 #include <gtest/gtest.h>
 
 #include <Eigen/SparseCholesky>
@@ -21,6 +21,7 @@ using sk::DirichletUpdate;
 using sk::Positions;
 
 const sk::DirichletOptions kForeground{2, false};
+const sk::DirichletOptions kBackground{2, true};
 
 // Grid of side×side vertices, 5-point graph Laplacian L; A = LᵀL (PD on every A_FF, F ≠ all).
 struct Grid {
@@ -245,7 +246,7 @@ TEST(DirichletSolver, RejectsBadCallsWithoutChangingState) {
 // factor prepared meanwhile (waiting for it if needed) instead of refactoring, with exact answers.
 TEST(DirichletSolver, BackgroundRegionIsAdoptedWhenTheStrokeOutgrowsTheRegion) {
   Grid g(70);
-  sk::DirichletSolver solver(g.A);
+  sk::DirichletSolver solver(g.A, kBackground);
   int adopted = 0, refactors = 0;
   for (int k = 0; k < 12; ++k) {
     // A disk sliding right and growing: each call adds a crescent of a few cells.
@@ -263,7 +264,7 @@ TEST(DirichletSolver, BackgroundRegionIsAdoptedWhenTheStrokeOutgrowsTheRegion) {
 // A solver destroyed (or moved from) while its background refactor runs waits for it safely.
 TEST(DirichletSolver, MovingAndDestroyingDuringABackgroundRefactorIsSafe) {
   Grid g(40);
-  auto solver = std::make_unique<sk::DirichletSolver>(g.A);
+  auto solver = std::make_unique<sk::DirichletSolver>(g.A, kBackground);
   Positions out = g.current;
   solver->solve(g.disk(20, 20, 5), g.current, out);
   solver->solve(g.disk(20, 20, 6), g.current, out);  // an update: starts the background refactor
