@@ -97,4 +97,62 @@ TEST(UiLiveTool, SolverErrorIsReportedNotThrown) {
   EXPECT_FALSE(tool.preview().has_value());
 }
 
+// The status bar line: what the last dab cost and how the factor followed it.
+TEST(UiLiveTool, StatusReportsWhatEachBandageDabCost) {
+  Fixture f;
+  sk::ui::LiveTool tool;
+  tool.set_document(f.sphere.topology, f.sphere.positions);
+  const int selected = static_cast<int>((f.selection.array() > 0).count());
+  solve(tool, sk::ui::ToolKind::bandage, f);
+  sk::ui::LiveStatus status = tool.status();
+  EXPECT_EQ(status.kind, sk::ui::ToolKind::bandage);
+  EXPECT_EQ(status.update, sk::DirichletUpdate::refactor);
+  EXPECT_EQ(status.vertices, selected);
+  EXPECT_GT(status.region_vertices, status.vertices);  // the factored margin around the free set
+  EXPECT_GT(status.solve_ms, 0);
+  EXPECT_LE(status.factor_ms, status.solve_ms);
+  EXPECT_FALSE(status.precomputing);
+  EXPECT_NE(status.text().find("refactor"), std::string::npos) << status.text();
+  solve(tool, sk::ui::ToolKind::bandage, f);  // same selection and shape: back-substitution only
+  status = tool.status();
+  EXPECT_EQ(status.update, sk::DirichletUpdate::solve_only);
+  EXPECT_NE(status.text().find("solve-only"), std::string::npos) << status.text();
+  tool.cancel();
+  EXPECT_EQ(tool.status().kind, sk::ui::ToolKind::none);
+  EXPECT_EQ(tool.status().text(), "");
+}
+
+TEST(UiLiveTool, StatusReportsRelaxMovingVertices) {
+  Fixture f;
+  sk::ui::LiveTool tool;
+  tool.set_document(f.sphere.topology, f.sphere.positions);
+  solve(tool, sk::ui::ToolKind::relax, f);
+  const sk::ui::LiveStatus status = tool.status();
+  EXPECT_EQ(status.kind, sk::ui::ToolKind::relax);
+  EXPECT_EQ(status.update, sk::DirichletUpdate::none);
+  // The selected cap minus its border ring (pinned by default).
+  const int selected = static_cast<int>((f.selection.array() > 0).count());
+  EXPECT_GT(status.vertices, 0);
+  EXPECT_LT(status.vertices, selected);
+  EXPECT_NE(status.text().find("moving"), std::string::npos) << status.text();
+}
+
+// The rest-only setup runs in the background from set_document(); a request made at once waits
+// for it on the worker, and the answer is the one a tool given time to precompute gives.
+TEST(UiLiveTool, RequestsRightAfterLoadingMatchRequestsAfterPrecomputation) {
+  Fixture f;
+  sk::ui::LiveTool eager, patient;
+  eager.set_document(f.sphere.topology, f.sphere.positions);
+  const sk::Positions right_away = solve(eager, sk::ui::ToolKind::bandage, f);
+  patient.set_document(f.sphere.topology, f.sphere.positions);
+  patient.wait_precomputed();
+  EXPECT_FALSE(patient.precomputing());
+  EXPECT_EQ(patient.status().text(), "");
+  EXPECT_EQ(solve(patient, sk::ui::ToolKind::bandage, f), right_away);
+  // A new document while the old one's setup may still run: the old one is dropped safely.
+  patient.set_document(f.sphere.topology, f.sphere.positions);
+  patient.set_document(f.sphere.topology, f.sphere.positions);
+  EXPECT_EQ(solve(patient, sk::ui::ToolKind::relax, f).rows(), f.dented.rows());
+}
+
 }  // namespace
