@@ -37,7 +37,8 @@ struct LiveStatus {
   double solve_ms = 0;     // worker wall time of the last result (the dab's cost)
   double factor_ms = 0;    // Bandage: of which the factor change (refactor or row updates)
   bool precomputing = false;  // rest-only solver setup of the document still running
-  // One line, e.g. "Bandage: 9.4 ms (update, 3836 free of 4410)" or "preparing solvers…".
+  // One line, e.g. "Bandage: 9.4 ms (update, 3836 free of 4410 factored)", with ", preparing
+  // solvers" appended (or alone: "preparing solvers in the background") while precomputing.
   std::string text() const;
 };
 
