@@ -199,8 +199,8 @@ double App::now_s() const {
 }
 
 bool App::working() const {
-  return tool_.busy() || request_pending_latency_ || transfer_.running() || painting_ || navigating_ ||
-         !options_.screenshot.empty();
+  return tool_.busy() || tool_.precomputing() || request_pending_latency_ || transfer_.running() ||
+         painting_ || navigating_ || !options_.screenshot.empty();
 }
 
 int App::run() {
