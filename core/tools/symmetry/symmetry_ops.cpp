@@ -1,0 +1,178 @@
+#include "core/tools/symmetry/symmetry_ops.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "core/base/error.h"
+
+namespace sk {
+namespace {
+
+// Right-handed frame (t, n×t, n) of v from its normal and the tangent part of the edge to r; false
+// when either is degenerate.
+bool vertex_frame(const Positions& x, const Positions& normals, int v, int r, Eigen::Matrix3d& frame) {
+  const Eigen::Vector3d n = normals.row(v).transpose();
+  const Eigen::Vector3d edge = (x.row(r) - x.row(v)).transpose();
+  const Eigen::Vector3d t = edge - n.dot(edge) * n;
+  if (n.squaredNorm() < 0.5 || !(t.norm() > 1e-12 * edge.norm())) return false;
+  frame.col(0) = t.normalized();
+  frame.col(2) = n;
+  frame.col(1) = n.cross(frame.col(0));
+  return true;
+}
+
+// The displacement map from v to its partner v': F(v', partner(r)) · diag(1, −1, 1) · F(v, r)ᵀ,
+// which is the plane's reflection when the rest is symmetric; the reflection itself where a frame
+// is degenerate.
+Eigen::Matrix3d mirror_transform(const Topology& t, const Positions& x, const Positions& normals,
+                                 const std::vector<int>& partner, const SymmetryPlane& plane, int v) {
+  const auto ring = t.ring(v);
+  Eigen::Matrix3d f, fp;
+  if (ring.empty() || !vertex_frame(x, normals, v, ring[0], f) ||
+      !vertex_frame(x, normals, partner[v], partner[ring[0]], fp))
+    return plane.reflection();
+  return fp * Eigen::Vector3d(1, -1, 1).asDiagonal() * f.transpose();
+}
+
+double smoothstep(double s) {
+  const double u = std::clamp(s, 0.0, 1.0);
+  return u * u * (3 - 2 * u);
+}
+
+// What combine_sculpts makes of one coordinate given by two sculpts a then b.
+double combined(double rest, double a, double b) {
+  if (a == rest) return b;
+  if (b == rest) return a;
+  return a + (b - rest);
+}
+
+// The right half's coordinate that combines with `left` to exactly `whole`, searched among the
+// doubles next to the rounded estimate; NaN when none does.
+double exact_complement(double rest, double whole, double left) {
+  const double estimate = rest + (whole - left);
+  double up = estimate, down = estimate;
+  for (int step = 0; step < 8; ++step) {
+    if (combined(rest, left, up) == whole) return up;
+    if (combined(rest, left, down) == whole) return down;
+    up = std::nextafter(up, INFINITY);
+    down = std::nextafter(down, -INFINITY);
+  }
+  return NAN;
+}
+
+}  // namespace
+
+MirrorSide parse_mirror_side(const std::string& text, const std::string& where) {
+  if (text == "+") return MirrorSide::positive;
+  if (text == "-") return MirrorSide::negative;
+  throw Error(where, "side '" + text + "' is not + or -");
+}
+
+SymmetryOps::SymmetryOps(const Topology& topology, const Positions& rest, const SymmetryMap& map,
+                         const SymmetryPlane& plane, const std::string& where)
+    : rest_(rest), partner_(map.vertex_partner) {
+  require_complete(map, where);
+  const int n = topology.num_vertices();
+  const Positions normals = vertex_normals(topology, rest);
+  signed_distance_.resize(n);
+  transforms_.resize(n);
+  for (int v = 0; v < n; ++v) {
+    signed_distance_[v] = plane.signed_distance(rest.row(v).transpose());
+    const int vp = partner_[v];
+    if (vp < v) continue;  // each pair once, from its lower vertex
+    transforms_[v] = mirror_transform(topology, rest, normals, partner_, plane, v);
+    transforms_[vp] = transforms_[v].transpose();
+  }
+}
+
+Positions SymmetryOps::flip(const Positions& sculpt) const {
+  Positions out(rest_.rows(), 3);
+  for (int v = 0; v < rest_.rows(); ++v) {
+    const int vp = partner_[v];
+    out.row(vp) = rest_.row(vp) + (transforms_[v] * (sculpt.row(v) - rest_.row(v)).transpose()).transpose();
+  }
+  return out;
+}
+
+Positions SymmetryOps::mirror(const Positions& sculpt, MirrorSide keep) const {
+  Positions out = sculpt;
+  const double sign = keep == MirrorSide::positive ? 1 : -1;
+  for (int v = 0; v < rest_.rows(); ++v) {
+    const int vp = partner_[v];
+    const Eigen::Vector3d d = (sculpt.row(v) - rest_.row(v)).transpose();
+    if (vp == v) {
+      out.row(v) = rest_.row(v) + (0.5 * (d + transforms_[v] * d)).transpose();
+    } else if (sign * signed_distance_[v] > sign * signed_distance_[vp] ||
+               (signed_distance_[v] == signed_distance_[vp] && v < vp)) {
+      out.row(vp) = rest_.row(vp) + (transforms_[v] * d).transpose();
+    }
+  }
+  return out;
+}
+
+double SymmetryOps::left_weight(int v, double width) const {
+  const double s = signed_distance_[v];
+  if (width <= 0) return s > 0 ? 1.0 : s < 0 ? 0.0 : 0.5;
+  return smoothstep(s / width + 0.5);
+}
+
+SplitSculpt SymmetryOps::split(const Positions& sculpt, double width) const {
+  SplitSculpt halves{rest_, rest_, 0};
+  for (int v = 0; v < rest_.rows(); ++v) {
+    const double w = left_weight(v, width);
+    for (int c = 0; c < 3; ++c) {
+      const double rest = rest_(v, c), whole = sculpt(v, c);
+      double& left = halves.left(v, c);
+      double& right = halves.right(v, c);
+      if (whole == rest) continue;
+      left = w == 1 ? whole : rest + w * (whole - rest);
+      right = exact_complement(rest, whole, left);
+      if (std::isnan(right)) {
+        ++halves.num_unshared;
+        left = w >= 0.5 ? whole : rest;
+        right = w >= 0.5 ? rest : whole;
+      }
+    }
+  }
+  return halves;
+}
+
+Positions combine_sculpts(const Positions& rest, const std::vector<const Positions*>& sculpts) {
+  Positions out = rest;
+  for (int v = 0; v < rest.rows(); ++v)
+    for (int c = 0; c < 3; ++c) {
+      double& acc = out(v, c);
+      for (const Positions* s : sculpts) acc = combined(rest(v, c), acc, (*s)(v, c));
+    }
+  return out;
+}
+
+std::string flipped_sculpt_name(const std::string& name) {
+  static const std::array<std::array<const char*, 2>, 2> suffixes{{{"_L", "_R"}, {".L", ".R"}}};
+  for (const auto& pair : suffixes)
+    for (int side = 0; side < 2; ++side) {
+      const std::string from = pair[side];
+      if (name.size() > from.size() && name.ends_with(from))
+        return name.substr(0, name.size() - from.size()) + pair[1 - side];
+    }
+  static const std::array<std::array<const char*, 2>, 2> words{{{"Left", "Right"}, {"left", "right"}}};
+  std::string out;
+  bool swapped = false;
+  for (size_t i = 0; i < name.size();) {
+    bool matched = false;
+    for (const auto& pair : words)
+      for (int side = 0; side < 2 && !matched; ++side)
+        if (name.compare(i, std::strlen(pair[side]), pair[side]) == 0) {
+          out += pair[1 - side];
+          i += std::strlen(pair[side]);
+          matched = swapped = true;
+        }
+    if (!matched) out += name[i++];
+  }
+  return swapped ? out : "";
+}
+
+std::array<std::string, 2> split_sculpt_names(const std::string& name) { return {name + "_L", name + "_R"}; }
+
+}  // namespace sk

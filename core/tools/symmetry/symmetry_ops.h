@@ -1,0 +1,72 @@
+// Sculpt-level symmetry operations on a complete symmetry map: flip (make the other side's
+// version), mirror (copy one side onto the other), split into _L/_R with a smooth falloff, and
+// combine (sum of sculpts).
+//
+// Displacements are carried across through each vertex's local frame rather than world space:
+// the frame of v is (t, n×t, n) with n the rest vertex normal and t the rest edge to v's first ring
+// neighbour r projected on the tangent plane; the frame of the partner v' is built the same way
+// on the edge to r's partner. On a mirror-symmetric rest this is exactly the world reflection;
+// on an asymmetric rest it keeps the sculpt's shape relative to the surface.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/tools/symmetry/symmetry_map.h"
+
+namespace sk {
+
+enum class MirrorSide { positive, negative };
+// "+" or "-"; throws sk::Error(where, …) otherwise.
+MirrorSide parse_mirror_side(const std::string& text, const std::string& where);
+
+struct SplitSculpt {
+  Positions left;   // the positive side (character's left): rest past the band on the other side
+  Positions right;  // the negative side
+  // Coordinates that could not be shared bit-exactly and went whole to their heavier side.
+  int num_unshared = 0;
+};
+
+class SymmetryOps {
+ public:
+  // Precompute. Inputs: topology and rest (n×3) of the character, its map (must be complete),
+  // the plane. Throws sk::Error(where, …) with the matched fraction when the map is incomplete.
+  SymmetryOps(const Topology& topology, const Positions& rest, const SymmetryMap& map,
+              const SymmetryPlane& plane, const std::string& where);
+
+  // Inputs: a full-position sculpt (n×3). Outputs: a new full-position sculpt (n×3).
+  // The other side's version: vertex v's displacement lands on its partner.
+  Positions flip(const Positions& sculpt) const;
+  // Symmetric: the kept side unchanged, its displacements copied onto the other side, seam
+  // vertices get the symmetric half of their displacement.
+  Positions mirror(const Positions& sculpt, MirrorSide keep) const;
+  // Left and right halves: weight w(s) = smoothstep(s / width + ½) of the rest's signed distance s
+  // to the plane (a hard cut at width 0). combine_sculpts(rest, {left, right}) gives `sculpt` back
+  // bit for bit; each half is exactly the rest past the band |s| > width/2 on the other side.
+  SplitSculpt split(const Positions& sculpt, double width) const;
+
+  // Weight of the left half at vertex v for a band of this width.
+  double left_weight(int v, double width) const;
+  // Maps a displacement at v to the displacement at partner(v) (orthogonal, determinant −1).
+  const Eigen::Matrix3d& transform(int v) const { return transforms_[v]; }
+  int partner(int v) const { return partner_[v]; }
+
+ private:
+  Positions rest_;
+  std::vector<int> partner_;
+  std::vector<double> signed_distance_;
+  std::vector<Eigen::Matrix3d> transforms_;
+};
+
+// Sum of sculpts: rest plus every sculpt's displacement. Per coordinate, sculpts that leave it at
+// rest add nothing and the first one that moves it is taken as it is, so that a coordinate moved by
+// one sculpt only is reproduced exactly. Inputs: rest (n×3), sculpts (each n×3, in order).
+Positions combine_sculpts(const Positions& rest, const std::vector<const Positions*>& sculpts);
+
+// The name of the other side's version: swaps _L/_R and .L/.R suffixes, or Left/Right and
+// left/right anywhere; "" when the name follows none of these.
+std::string flipped_sculpt_name(const std::string& name);
+// name_L and name_R.
+std::array<std::string, 2> split_sculpt_names(const std::string& name);
+
+}  // namespace sk
