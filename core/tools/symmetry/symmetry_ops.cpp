@@ -35,6 +35,26 @@ Eigen::Matrix3d mirror_transform(const Topology& t, const Positions& x, const Po
   return fp * Eigen::Vector3d(1, -1, 1).asDiagonal() * f.transpose();
 }
 
+// Frames are taken on a smoothed copy of the rest so that noise in the rest (a scan) does not turn
+// them; uniform Laplacian smoothing commutes with the mirror map, so a symmetric rest stays
+// symmetric.
+constexpr int kFrameSmoothingSweeps = 10;
+
+Positions smoothed(const Topology& t, const Positions& x) {
+  Positions current = x, next = x;
+  for (int sweep = 0; sweep < kFrameSmoothingSweeps; ++sweep) {
+    for (int v = 0; v < t.num_vertices(); ++v) {
+      const auto ring = t.ring(v);
+      if (ring.empty()) continue;
+      Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
+      for (int u : ring) mean += current.row(u);
+      next.row(v) = 0.5 * (current.row(v) + mean / static_cast<double>(ring.size()));
+    }
+    std::swap(current, next);
+  }
+  return current;
+}
+
 double smoothstep(double s) {
   const double u = std::clamp(s, 0.0, 1.0);
   return u * u * (3 - 2 * u);
@@ -48,7 +68,9 @@ double combined(double rest, double a, double b) {
 }
 
 // The right half's coordinate that combines with `left` to exactly `whole`, searched among the
-// doubles next to the rounded estimate; NaN when none does.
+// doubles next to the rounded estimate; NaN when none does. None can when the halves lie on a
+// coarser grid of doubles than `whole` (the coordinate moves towards zero from a larger rest) or
+// on one whose rounding tie goes the wrong way (rest and halves in different binades).
 double exact_complement(double rest, double whole, double left) {
   const double estimate = rest + (whole - left);
   double up = estimate, down = estimate;
@@ -74,14 +96,15 @@ SymmetryOps::SymmetryOps(const Topology& topology, const Positions& rest, const 
     : rest_(rest), partner_(map.vertex_partner) {
   require_complete(map, where);
   const int n = topology.num_vertices();
-  const Positions normals = vertex_normals(topology, rest);
+  const Positions frame_shape = smoothed(topology, rest);
+  const Positions normals = vertex_normals(topology, frame_shape);
   signed_distance_.resize(n);
   transforms_.resize(n);
   for (int v = 0; v < n; ++v) {
     signed_distance_[v] = plane.signed_distance(rest.row(v).transpose());
     const int vp = partner_[v];
     if (vp < v) continue;  // each pair once, from its lower vertex
-    transforms_[v] = mirror_transform(topology, rest, normals, partner_, plane, v);
+    transforms_[v] = mirror_transform(topology, frame_shape, normals, partner_, plane, v);
     transforms_[vp] = transforms_[v].transpose();
   }
 }
@@ -129,9 +152,8 @@ SplitSculpt SymmetryOps::split(const Positions& sculpt, double width) const {
       left = w == 1 ? whole : rest + w * (whole - rest);
       right = exact_complement(rest, whole, left);
       if (std::isnan(right)) {
-        ++halves.num_unshared;
-        left = w >= 0.5 ? whole : rest;
-        right = w >= 0.5 ? rest : whole;
+        ++halves.num_inexact;
+        right = rest + (whole - left);
       }
     }
   }

@@ -3,10 +3,11 @@
 // combine (sum of sculpts).
 //
 // Displacements are carried across through each vertex's local frame rather than world space:
-// the frame of v is (t, n×t, n) with n the rest vertex normal and t the rest edge to v's first ring
-// neighbour r projected on the tangent plane; the frame of the partner v' is built the same way
-// on the edge to r's partner. On a mirror-symmetric rest this is exactly the world reflection;
-// on an asymmetric rest it keeps the sculpt's shape relative to the surface.
+// the frame of v is (t, n×t, n) with n the vertex normal and t the edge to v's first ring
+// neighbour r projected on the tangent plane, both on a lightly smoothed copy of the rest; the
+// frame of the partner v' is built the same way on the edge to r's partner. On a mirror-symmetric
+// rest this is the world reflection; on an asymmetric rest it keeps the sculpt's shape relative to
+// the surface.
 #pragma once
 #include <array>
 #include <string>
@@ -23,8 +24,9 @@ MirrorSide parse_mirror_side(const std::string& text, const std::string& where);
 struct SplitSculpt {
   Positions left;   // the positive side (character's left): rest past the band on the other side
   Positions right;  // the negative side
-  // Coordinates that could not be shared bit-exactly and went whole to their heavier side.
-  int num_unshared = 0;
+  // Coordinates no two doubles can share exactly (rest, halves and sculpt in different binades);
+  // they keep their smooth shares and combine to within an ulp of the sculpt.
+  int num_inexact = 0;
 };
 
 class SymmetryOps {
@@ -42,7 +44,8 @@ class SymmetryOps {
   Positions mirror(const Positions& sculpt, MirrorSide keep) const;
   // Left and right halves: weight w(s) = smoothstep(s / width + ½) of the rest's signed distance s
   // to the plane (a hard cut at width 0). combine_sculpts(rest, {left, right}) gives `sculpt` back
-  // bit for bit; each half is exactly the rest past the band |s| > width/2 on the other side.
+  // bit for bit except on the num_inexact coordinates; each half is exactly the rest past the band
+  // |s| > width/2 on the other side.
   SplitSculpt split(const Positions& sculpt, double width) const;
 
   // Weight of the left half at vertex v for a band of this width.
