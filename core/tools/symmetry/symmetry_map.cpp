@@ -217,6 +217,20 @@ void seed_from_seam_edge(const Topology& t, std::vector<int>& partner, const std
   grower.grow();
 }
 
+// Whether most of the pairs of a growth lie on opposite sides of the plane. A map that pairs
+// vertices on the same side is a symmetry of the mesh about some other plane (an arm along the
+// plane's normal is symmetric about its own axis), not the one asked for.
+bool crosses_the_plane(const std::vector<int>& vertices, const std::vector<int>& partner,
+                       const Positions& x, const SymmetryPlane& plane) {
+  int pairs = 0, crossing = 0;
+  for (int v : vertices) {
+    if (partner[v] == v) continue;
+    ++pairs;
+    crossing += plane.signed_distance(point(x, v)) * plane.signed_distance(point(x, partner[v])) < 0;
+  }
+  return 2 * crossing >= pairs;
+}
+
 // The vertices of each connected part, and each part's face count.
 struct Parts {
   std::vector<std::vector<int>> vertices;
@@ -281,7 +295,7 @@ void grow_from_positional_seeds(const Topology& t, const Positions& x, const Sym
         grower.grow();
         const Trial trial{grower.conflicts(), mean_reflection_residual(grower.assigned(), partner, x, plane),
                           v, vp, j};
-        if (!best || std::tie(trial.conflicts, trial.residual) < std::tie(best->conflicts, best->residual))
+        if (crosses_the_plane(grower.assigned(), partner, x, plane) && (!best || std::tie(trial.conflicts, trial.residual) < std::tie(best->conflicts, best->residual)))
           best = trial;
         grower.rollback();
       }

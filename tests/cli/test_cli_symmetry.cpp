@@ -1,0 +1,180 @@
+// End-to-end tests of `sculptkit-cli symmetry`: map, flip, mirror, split and combine on the ICT face
+// through its OBJ files and through a glTF document, and one-line errors that write nothing.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/io/io.h"
+#include "core/tools/symmetry/symmetry_ops.h"
+#include "tests/support/test_support.h"
+#include "tests/tools/symmetry/symmetry_test_data.h"
+
+namespace sk {
+namespace {
+
+using test::quoted;
+
+std::string neutral() { return quoted(test::ict_file("generic_neutral_mesh")); }
+std::string ict(const std::string& stem) { return quoted(test::ict_file(stem)); }
+
+double relative_rms(const Positions& got, const Positions& want, const Positions& rest) {
+  return test::rms_distance(got, want) / test::rms_distance(want, rest);
+}
+
+// The ICT face as a glTF document holding the left-side sculpts only.
+std::string write_left_sculpts_glb(const std::string& dir) {
+  const std::string path = dir + "/face.glb";
+  save_document(test::ict_document({"mouthSmile_L", "eyeBlink_L"}), path);
+  return path;
+}
+
+TEST(CliSymmetry, MapPrintsWhatTheCoreFinds) {
+  const Document doc = test::ict_document({});
+  for (const char* by : {"topology", "position"}) {
+    SymmetryMapOptions options;
+    options.match = parse_symmetry_match(by, "--by");
+    const SymmetryMap map = compute_symmetry_map(*doc.topology, doc.rest, options);
+    const auto r = test::run_cli("symmetry map --mesh " + neutral() + " --by " + by);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    char expected[128];
+    std::snprintf(expected, sizeof expected, "matched %.2f%% of the vertices by %s (%d of %d), %d on the seam, %d unmatched",
+                  100 * map.matched_fraction(), by, map.num_vertices() - map.num_unmatched,
+                  map.num_vertices(), map.num_seam, map.num_unmatched);
+    EXPECT_NE(r.out.find(expected), std::string::npos) << r.out;
+  }
+}
+
+TEST(CliSymmetry, ObjFlipMatchesTheArtistsOtherSide) {
+  const std::string dir = test::make_temp_dir("cli-symmetry-obj-flip");
+  const std::string out = dir + "/flipped.obj";
+  const auto r = test::run_cli("symmetry flip --mesh " + neutral() + " --sculpt " + ict("eyeBlink_L") +
+                               " -o " + quoted(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Document doc = test::ict_document({"eyeBlink_L", "eyeBlink_R"});
+  const Positions flipped = load_document(out).rest;
+  EXPECT_LT(relative_rms(flipped, doc.sculpts[1].positions, doc.rest), 0.05);
+  const SymmetryOps ops(*doc.topology, doc.rest, compute_symmetry_map(*doc.topology, doc.rest, {}), {}, "ict");
+  EXPECT_TRUE((flipped.array() == ops.flip(doc.sculpts[0].positions).array()).all());
+}
+
+TEST(CliSymmetry, GltfFlipAddsTheOtherSideAndMirrorReplacesInPlace) {
+  const std::string dir = test::make_temp_dir("cli-symmetry-gltf");
+  const std::string in = write_left_sculpts_glb(dir), flipped = dir + "/flipped.glb", mirrored = dir + "/mirrored.glb";
+  auto r = test::run_cli("symmetry flip --mesh " + quoted(in) + " --sculpt mouthSmile_L -o " + quoted(flipped));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("added sculpt 'mouthSmile_R'"), std::string::npos) << r.out;
+  const Document out = load_document(flipped);
+  const Document artist = test::ict_document({"mouthSmile_R"});
+  ASSERT_GE(out.find_sculpt("mouthSmile_R"), 0);
+  EXPECT_LT(relative_rms(out.sculpts[out.find_sculpt("mouthSmile_R")].positions, artist.sculpts[0].positions,
+                         artist.rest), 0.05);
+  r = test::run_cli("symmetry mirror --mesh " + quoted(flipped) + " --sculpt mouthSmile_R --keep - -o " +
+                    quoted(mirrored));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Document m = load_document(mirrored);
+  ASSERT_EQ(m.sculpts.size(), out.sculpts.size());
+  const Positions& symmetric = m.sculpts[m.find_sculpt("mouthSmile_R")].positions;
+  const SymmetryOps ops(*m.topology, m.rest, compute_symmetry_map(*m.topology, m.rest, {}), {}, "m");
+  // The result is symmetric: its flip is itself (to the glTF's float precision).
+  EXPECT_LT(test::max_distance(ops.flip(symmetric), symmetric), 1e-5);
+  EXPECT_GT(test::rms_distance(symmetric, m.rest), 1.3 * test::rms_distance(artist.sculpts[0].positions, artist.rest));
+}
+
+TEST(CliSymmetry, ObjSplitThenCombineGivesTheSculptBack) {
+  const std::string dir = test::make_temp_dir("cli-symmetry-split");
+  auto r = test::run_cli("symmetry split --mesh " + neutral() + " --sculpt " + ict("mouthSmile_L") +
+                         " --width 2 -o " + quoted(dir + "/smile.obj"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(test::folder_listing(dir), (std::set<std::string>{"smile_L.obj", "smile_R.obj"}));
+  const Document doc = test::ict_document({"mouthSmile_L"});
+  const SymmetryOps ops(*doc.topology, doc.rest, compute_symmetry_map(*doc.topology, doc.rest, {}), {}, "ict");
+  const SplitSculpt halves = ops.split(doc.sculpts[0].positions, 2);
+  EXPECT_TRUE((load_document(dir + "/smile_L.obj").rest.array() == halves.left.array()).all());
+  EXPECT_TRUE((load_document(dir + "/smile_R.obj").rest.array() == halves.right.array()).all());
+  r = test::run_cli("symmetry combine --mesh " + neutral() + " --sculpt " + quoted(dir + "/smile_L.obj") +
+                    " --sculpt " + quoted(dir + "/smile_R.obj") + " -o " + quoted(dir + "/smile.obj"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Positions combined = load_document(dir + "/smile.obj").rest;
+  EXPECT_EQ(((combined.array() != doc.sculpts[0].positions.array()).count()), halves.num_inexact);
+  EXPECT_LT(test::max_distance(combined, doc.sculpts[0].positions), 1e-14);
+}
+
+TEST(CliSymmetry, GltfSplitAddsBothHalves) {
+  const std::string dir = test::make_temp_dir("cli-symmetry-gltf-split");
+  const std::string in = write_left_sculpts_glb(dir), out = dir + "/split.glb";
+  const auto r = test::run_cli("symmetry split --mesh " + quoted(in) + " --sculpt eyeBlink_L -o " + quoted(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Document doc = load_document(out);
+  ASSERT_GE(doc.find_sculpt("eyeBlink_L_L"), 0);
+  const Positions& left = doc.sculpts[doc.find_sculpt("eyeBlink_L_L")].positions;
+  const Positions& right = doc.sculpts[doc.find_sculpt("eyeBlink_L_R")].positions;
+  const Positions& whole = doc.sculpts[doc.find_sculpt("eyeBlink_L")].positions;
+  // The left eye's blink lies on the + side: the right half is nearly empty.
+  EXPECT_LT(test::rms_distance(right, doc.rest), 0.01 * test::rms_distance(whole, doc.rest));
+  EXPECT_LT(test::max_distance(combine_sculpts(doc.rest, {&left, &right}), whole), 1e-5);
+}
+
+// The ICT face and its smile with a patch of quads on the left cheek split into triangles, as
+// lopsided.obj and lopsided_smile.obj.
+std::string write_asymmetric_topology(const std::string& dir) {
+  Document doc = test::ict_document({"mouthSmile_L"});
+  std::vector<std::vector<int>> faces;
+  for (int f = 0; f < doc.topology->num_faces(); ++f) {
+    const auto v = doc.topology->face(f);
+    if (v.size() == 4 && doc.rest(v[0], 0) > 3 && doc.rest(v[0], 0) < 6 && std::abs(doc.rest(v[0], 1) + 1) < 3) {
+      faces.push_back({v[0], v[1], v[2]});
+      faces.push_back({v[0], v[2], v[3]});
+    } else {
+      faces.emplace_back(v.begin(), v.end());
+    }
+  }
+  Document plain;
+  plain.topology = std::make_shared<Topology>(doc.num_vertices(), faces);
+  plain.rest = doc.rest;
+  const std::string path = dir + "/lopsided.obj";
+  save_document(plain, path);
+  plain.rest = doc.sculpts[0].positions;
+  save_document(plain, dir + "/lopsided_smile.obj");
+  return path;
+}
+
+TEST(CliSymmetry, NonSymmetricMeshIsOneLineAndWritesNothing) {
+  const std::string dir = test::make_temp_dir("cli-symmetry-bad");
+  const std::string mesh = write_asymmetric_topology(dir);
+  const std::string out = dir + "/out.obj";
+  for (const char* action : {"flip", "mirror", "split"}) {
+    const auto r = test::run_cli(std::string("symmetry ") + action + " --mesh " + quoted(mesh) + " --sculpt " +
+                                 quoted(dir + "/lopsided_smile.obj") + " -o " + quoted(out));
+    EXPECT_EQ(r.exit_code, 1) << action;
+    EXPECT_EQ(test::count_lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(mesh + ": is not mirror-symmetric by topology: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("% of the vertices matched"), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(test::folder_listing(dir), (std::set<std::string>{"lopsided.obj", "lopsided_smile.obj"}));
+  const auto map = test::run_cli("symmetry map --mesh " + quoted(mesh));
+  EXPECT_EQ(map.exit_code, 0);
+  EXPECT_NE(map.out.find("unmatched vertices:"), std::string::npos) << map.out;
+}
+
+TEST(CliSymmetry, BadUsageAndMissingSculpts) {
+  const std::string dir = test::make_temp_dir("cli-symmetry-usage");
+  const std::string in = write_left_sculpts_glb(dir), out = dir + "/out.glb";
+  auto r = test::run_cli("symmetry spin --mesh " + quoted(in));
+  EXPECT_EQ(r.exit_code, 2);
+  r = test::run_cli("symmetry flip --mesh " + quoted(in) + " --sculpt mouthSmile_L --width 2 -o " + quoted(out));
+  EXPECT_EQ(r.exit_code, 2);
+  r = test::run_cli("symmetry map --mesh " + quoted(in) + " --plane 0,0,0,1");
+  EXPECT_EQ(r.exit_code, 2);
+  r = test::run_cli("symmetry flip --mesh " + quoted(in) + " --sculpt noSuchShape_L -o " + quoted(out));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "sculptkit-cli: error: " + in + ": has no sculpt named 'noSuchShape_L'\n");
+  r = test::run_cli("symmetry mirror --mesh " + quoted(in) + " --sculpt mouthSmile_L --keep left -o " + quoted(out));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(test::count_lines(r.err), 1) << r.err;
+  r = test::run_cli("symmetry mirror --mesh " + quoted(in) + " --sculpt mouthSmile_L -o " + quoted(in));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(test::folder_listing(dir), (std::set<std::string>{"face.glb"}));
+}
+
+}  // namespace
+}  // namespace sk
