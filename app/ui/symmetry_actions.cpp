@@ -1,0 +1,91 @@
+#include "app/ui/symmetry_actions.h"
+
+#include <cstdio>
+
+#include "core/base/error.h"
+
+namespace sk::ui {
+namespace {
+
+bool valid_sculpt(const DocumentSession& session, int index) {
+  return index >= 0 && index < static_cast<int>(session.document().sculpts.size());
+}
+
+}  // namespace
+
+const SymmetryOps* SymmetryActions::ops(const DocumentSession& session, std::string& error) {
+  const Document& doc = session.document();
+  const SymmetryMap& map = cache_.get(doc.topology, doc.rest, options_);
+  if (!ops_ || ops_computation_ != cache_.num_computations()) {
+    ops_.reset();
+    try {
+      ops_.emplace(*doc.topology, doc.rest, map, options_.plane, doc.path.empty() ? "mesh" : doc.path);
+    } catch (const Error& e) {
+      error = e.what();
+      return nullptr;
+    }
+    ops_computation_ = cache_.num_computations();
+  }
+  return &*ops_;
+}
+
+std::string SymmetryActions::map_summary(const DocumentSession& session) {
+  const Document& doc = session.document();
+  const SymmetryMap& map = cache_.get(doc.topology, doc.rest, options_);
+  char line[160];
+  std::snprintf(line, sizeof line, "%.2f%% matched by %s, %d on the seam, %d unmatched",
+                100 * map.matched_fraction(), symmetry_match_name(map.match), map.num_seam,
+                map.num_unmatched);
+  return line;
+}
+
+std::string SymmetryActions::flip(DocumentSession& session, int index) {
+  if (!valid_sculpt(session, index)) return "no sculpt is active";
+  std::string error;
+  const SymmetryOps* o = ops(session, error);
+  if (!o) return error;
+  const Sculpt& sculpt = session.document().sculpts[index];
+  Positions flipped = o->flip(sculpt.positions);
+  const std::string swapped = flipped_sculpt_name(sculpt.name);
+  const std::string label = "Flip " + sculpt.name;
+  const int existing = swapped.empty() ? -1 : session.document().find_sculpt(swapped);
+  if (existing >= 0) return session.set_sculpt_positions(existing, flipped, label);
+  return session.add_sculpt({swapped.empty() ? sculpt.name + "_flipped" : swapped, std::move(flipped)}, label);
+}
+
+std::string SymmetryActions::mirror(DocumentSession& session, int index, MirrorSide keep) {
+  if (!valid_sculpt(session, index)) return "no sculpt is active";
+  std::string error;
+  const SymmetryOps* o = ops(session, error);
+  if (!o) return error;
+  const Sculpt& sculpt = session.document().sculpts[index];
+  return session.set_sculpt_positions(index, o->mirror(sculpt.positions, keep), "Mirror " + sculpt.name);
+}
+
+std::string SymmetryActions::split(DocumentSession& session, int index, double width) {
+  if (!valid_sculpt(session, index)) return "no sculpt is active";
+  if (!(width >= 0)) return "the falloff width must not be negative";
+  std::string error;
+  const SymmetryOps* o = ops(session, error);
+  if (!o) return error;
+  const Sculpt& sculpt = session.document().sculpts[index];
+  SplitSculpt halves = o->split(sculpt.positions, width);
+  const auto names = split_sculpt_names(sculpt.name);
+  std::vector<Sculpt> added;
+  added.push_back({names[0], std::move(halves.left)});
+  added.push_back({names[1], std::move(halves.right)});
+  return session.add_sculpts(std::move(added), "Split " + sculpt.name);
+}
+
+std::string SymmetryActions::combine(DocumentSession& session, const std::vector<int>& indices,
+                                     const std::string& name) {
+  if (indices.empty()) return "no sculpts to combine";
+  std::vector<const Positions*> parts;
+  for (int i : indices) {
+    if (!valid_sculpt(session, i)) return "no sculpt " + std::to_string(i);
+    parts.push_back(&session.document().sculpts[i].positions);
+  }
+  return session.add_sculpt({name, combine_sculpts(session.document().rest, parts)}, "Combine into " + name);
+}
+
+}  // namespace sk::ui
