@@ -1,6 +1,8 @@
 // sculptkit-cli symmetry: the mirror map of a character and the sculpt operations of
 // core/tools/symmetry (flip, mirror, split into _L/_R, combine).
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "app/cli/commands.h"

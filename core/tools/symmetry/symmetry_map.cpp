@@ -6,6 +6,7 @@
 #include <deque>
 #include <numeric>
 #include <sstream>
+#include <tuple>
 
 #include "core/base/enum_names.h"
 #include "core/base/error.h"
@@ -59,7 +60,7 @@ class NearestVertexGrid {
   std::array<int, 3> cell_coords(const Eigen::Vector3d& p) const {
     std::array<int, 3> c;
     for (int a = 0; a < 3; ++a)
-      c[a] = std::clamp(static_cast<int>(std::floor((p[a] - lo_[a]) / cell_)), 0, dims_[a] - 1);
+      c[a] = static_cast<int>(std::clamp(std::floor((p[a] - lo_[a]) / cell_), 0.0, dims_[a] - 1.0));
     return c;
   }
   int cell_index(const std::array<int, 3>& c) const { return (c[2] * dims_[1] + c[1]) * dims_[0] + c[0]; }
