@@ -338,8 +338,9 @@ void drop_inconsistent_pairs(const Topology& t, std::vector<int>& partner) {
 }
 
 std::vector<int> positional_partners(const Positions& x, const SymmetryPlane& plane, double tolerance) {
-  const NearestVertexGrid grid(x);
   const int n = static_cast<int>(x.rows());
+  if (n == 0) return {};
+  const NearestVertexGrid grid(x);
   std::vector<int> nearest(n, -1), partner(n, -1);
   for (int v = 0; v < n; ++v) {
     const auto [vp, d] = grid.nearest(plane.reflect(point(x, v)));
