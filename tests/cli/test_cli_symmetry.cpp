@@ -151,6 +151,11 @@ TEST(CliSymmetry, NonSymmetricMeshIsOneLineAndWritesNothing) {
     EXPECT_NE(r.err.find("% of the vertices matched"), std::string::npos) << r.err;
   }
   EXPECT_EQ(test::folder_listing(dir), (std::set<std::string>{"lopsided.obj", "lopsided_smile.obj"}));
+  // The sample arm lies along x: it has symmetries, but none about x = 0.
+  const auto arm = test::run_cli("symmetry flip --mesh " + quoted(test::source_dir() + "/assets/sample_arm.glb") +
+                                 " --sculpt elbow_bend_90 --as flipped -o " + quoted(dir + "/arm.glb"));
+  EXPECT_EQ(arm.exit_code, 1);
+  EXPECT_NE(arm.err.find("sample_arm.glb: is not mirror-symmetric by topology: "), std::string::npos) << arm.err;
   const auto map = test::run_cli("symmetry map --mesh " + quoted(mesh));
   EXPECT_EQ(map.exit_code, 0);
   EXPECT_NE(map.out.find("unmatched vertices:"), std::string::npos) << map.out;

@@ -232,18 +232,23 @@ bool crosses_the_plane(const std::vector<int>& vertices, const std::vector<int>&
   return 2 * crossing >= pairs;
 }
 
-// The vertices of each connected part, and each part's face count.
+// The vertices of each connected part, its face count and its centroid.
 struct Parts {
   std::vector<std::vector<int>> vertices;
   std::vector<int> num_faces;
+  std::vector<Eigen::Vector3d> centroid;
 };
 
-Parts connected_parts(const Topology& t) {
-  Parts parts;
-  parts.vertices.resize(t.num_components());
-  parts.num_faces.assign(t.num_components(), 0);
-  for (int v = 0; v < t.num_vertices(); ++v) parts.vertices[t.component()[v]].push_back(v);
+Parts connected_parts(const Topology& t, const Positions& x) {
+  const int num_parts = t.num_components();
+  Parts parts{std::vector<std::vector<int>>(num_parts), std::vector<int>(num_parts, 0),
+              std::vector<Eigen::Vector3d>(num_parts, Eigen::Vector3d::Zero())};
+  for (int v = 0; v < t.num_vertices(); ++v) {
+    parts.vertices[t.component()[v]].push_back(v);
+    parts.centroid[t.component()[v]] += point(x, v);
+  }
   for (int f = 0; f < t.num_faces(); ++f) ++parts.num_faces[t.component()[t.face(f)[0]]];
+  for (int p = 0; p < num_parts; ++p) parts.centroid[p] /= static_cast<double>(parts.vertices[p].size());
   return parts;
 }
 
@@ -261,52 +266,91 @@ int nearest_compatible(const Topology& t, const Positions& x, const std::vector<
   return best;
 }
 
-// Seeds tried per candidate part pair: a few vertices of the part, each paired with the nearest
-// ring-compatible vertex to its mirror image in the candidate partner part.
+// Candidate partner parts per part: the unmapped parts of the same vertex and face counts whose
+// centroids lie nearest to the mirror image of its centroid (bounds the work on meshes made of
+// many identical pieces, such as hair cards).
+constexpr size_t kCandidateParts = 8;
+// Seeds tried per candidate part: a few vertices spread over the part, each paired with the
+// nearest ring-compatible vertex to its mirror image in the candidate part.
 constexpr int kSeedsPerPart = 4;
 
-// Maps every part not yet mapped onto itself or onto another part of the same size. Each
-// candidate pairing is grown from a few seeds and the growth with the fewest conflicts, then the
-// smallest mirror residual, is kept: this picks the right one among the several ring-consistent
-// maps that sphere-like parts (eyeballs) and identical parts (eyelash strips) admit.
-void grow_from_positional_seeds(const Topology& t, const Positions& x, const SymmetryPlane& plane,
-                                std::vector<int>& partner) {
-  const Parts parts = connected_parts(t);
-  const auto unmapped = [&](int part) {
-    return std::all_of(parts.vertices[part].begin(), parts.vertices[part].end(),
-                       [&](int v) { return partner[v] == -1; });
-  };
-  RingGrower grower(t, partner);
-  for (int p = 0; p < t.num_components(); ++p) {
-    if (!unmapped(p)) continue;
-    const std::vector<int>& vertices = parts.vertices[p];
-    struct Trial { int conflicts; double residual; int v, vp, j; };
-    std::optional<Trial> best;
-    for (int q = 0; q < t.num_components(); ++q) {
-      if (parts.vertices[q].size() != vertices.size() || parts.num_faces[q] != parts.num_faces[p] ||
-          !unmapped(q))
-        continue;
-      const int step = std::max<int>(1, static_cast<int>(vertices.size()) / kSeedsPerPart);
-      for (size_t s = 0; s < vertices.size(); s += step) {
-        const int v = vertices[s];
-        const int vp = nearest_compatible(t, x, parts.vertices[q], v, plane.reflect(point(x, v)));
-        const int j = vp < 0 ? -1 : best_ring_alignment(t, x, plane, v, vp);
-        if (j < 0) continue;
-        grower.seed(v, vp, 0, j);
-        grower.grow();
-        const Trial trial{grower.conflicts(), mean_reflection_residual(grower.assigned(), partner, x, plane),
-                          v, vp, j};
-        if (crosses_the_plane(grower.assigned(), partner, x, plane) && (!best || std::tie(trial.conflicts, trial.residual) < std::tie(best->conflicts, best->residual)))
-          best = trial;
-        grower.rollback();
-      }
+struct Trial {
+  int conflicts;
+  double residual;
+  int v, vp, j;  // the seed: v ↔ vp with ring(v)[0] ↔ ring(vp)[j]
+};
+
+class PartMatcher {
+ public:
+  PartMatcher(const Topology& t, const Positions& x, const SymmetryPlane& plane, std::vector<int>& partner)
+      : t_(t), x_(x), plane_(plane), partner_(partner), parts_(connected_parts(t, x)), grower_(t, partner) {}
+
+  // Maps every part not yet mapped onto itself or onto another part. The growth with the fewest
+  // conflicts, then the smallest mirror residual, is kept: this picks the right one among the
+  // ring-consistent maps that sphere-like parts (eyeballs) and identical parts (eyelash strips)
+  // admit. Growths whose pairs do not cross the plane are symmetries about another plane.
+  void run() {
+    for (int p = 0; p < t_.num_components(); ++p) {
+      if (!unmapped(p)) continue;
+      std::optional<Trial> best;
+      for (int q : candidate_parts(p))
+        for (const Trial& trial : trials(p, q))
+          if (!best || std::tie(trial.conflicts, trial.residual) < std::tie(best->conflicts, best->residual))
+            best = trial;
+      if (!best) continue;
+      grower_.seed(best->v, best->vp, 0, best->j);
+      grower_.grow();
+      grower_.commit();
     }
-    if (!best) continue;
-    grower.seed(best->v, best->vp, 0, best->j);
-    grower.grow();
-    grower.commit();
   }
-}
+
+ private:
+  bool unmapped(int part) const {
+    const auto& vertices = parts_.vertices[part];
+    return std::all_of(vertices.begin(), vertices.end(), [&](int v) { return partner_[v] == -1; });
+  }
+
+  std::vector<int> candidate_parts(int p) const {
+    std::vector<std::pair<double, int>> by_distance;
+    const Eigen::Vector3d image = plane_.reflect(parts_.centroid[p]);
+    for (int q = 0; q < t_.num_components(); ++q)
+      if (parts_.vertices[q].size() == parts_.vertices[p].size() &&
+          parts_.num_faces[q] == parts_.num_faces[p] && unmapped(q))
+        by_distance.push_back({(parts_.centroid[q] - image).squaredNorm(), q});
+    std::sort(by_distance.begin(), by_distance.end());
+    std::vector<int> candidates;
+    for (size_t i = 0; i < by_distance.size() && i < kCandidateParts; ++i)
+      candidates.push_back(by_distance[i].second);
+    return candidates;
+  }
+
+  // Growths of part p onto part q from a few seeds, each undone after it is scored.
+  std::vector<Trial> trials(int p, int q) {
+    std::vector<Trial> out;
+    const std::vector<int>& vertices = parts_.vertices[p];
+    const size_t step = std::max<size_t>(1, vertices.size() / kSeedsPerPart);
+    for (size_t s = 0; s < vertices.size(); s += step) {
+      const int v = vertices[s];
+      const int vp = nearest_compatible(t_, x_, parts_.vertices[q], v, plane_.reflect(point(x_, v)));
+      const int j = vp < 0 ? -1 : best_ring_alignment(t_, x_, plane_, v, vp);
+      if (j < 0) continue;
+      grower_.seed(v, vp, 0, j);
+      grower_.grow();
+      if (crosses_the_plane(grower_.assigned(), partner_, x_, plane_))
+        out.push_back({grower_.conflicts(), mean_reflection_residual(grower_.assigned(), partner_, x_, plane_),
+                       v, vp, j});
+      grower_.rollback();
+    }
+    return out;
+  }
+
+  const Topology& t_;
+  const Positions& x_;
+  const SymmetryPlane& plane_;
+  std::vector<int>& partner_;
+  const Parts parts_;
+  RingGrower grower_;
+};
 
 // Drops the pairs whose rings do not map onto each other (conflicting evidence during growth).
 void drop_inconsistent_pairs(const Topology& t, std::vector<int>& partner) {
@@ -416,7 +460,7 @@ SymmetryMap compute_symmetry_map(const Topology& topology, const Positions& rest
   } else {
     map.vertex_partner.assign(n, -1);
     if (options.seam_edge) seed_from_seam_edge(topology, map.vertex_partner, *options.seam_edge);
-    grow_from_positional_seeds(topology, rest, options.plane, map.vertex_partner);
+    PartMatcher(topology, rest, options.plane, map.vertex_partner).run();
     drop_inconsistent_pairs(topology, map.vertex_partner);
   }
   for (int v = 0; v < n; ++v) {

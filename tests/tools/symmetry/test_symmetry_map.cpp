@@ -130,6 +130,21 @@ TEST(SymmetryMap, SeparatePartsWithNgonsAndATurnedMirror) {
   for (int f = 0; f < num_faces / 2; ++f) EXPECT_EQ(map.face_partner[f], f + num_faces / 2);
 }
 
+// The face turned a quarter about z is symmetric about y = 0: the map follows the plane asked for,
+// and about x = 0 it finds no mirror (the face's other symmetries do not cross that plane).
+TEST(SymmetryMap, FollowsThePlaneAskedFor) {
+  const Document doc = test::ict_document({});
+  const SymmetryMap reference = compute_symmetry_map(*doc.topology, doc.rest, {});
+  const Eigen::Matrix3d quarter = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Positions turned = doc.rest * quarter.transpose();
+  SymmetryMapOptions about_y;
+  about_y.plane = parse_symmetry_plane("y", "--plane");
+  EXPECT_EQ(compute_symmetry_map(*doc.topology, turned, about_y).vertex_partner, reference.vertex_partner);
+  const SymmetryMap about_x = compute_symmetry_map(*doc.topology, turned, {});
+  std::printf("turned face about x: %.2f%% matched\n", 100 * about_x.matched_fraction());
+  EXPECT_LT(about_x.matched_fraction(), 0.5);
+}
+
 TEST(SymmetryMap, SeamEdgeSeedGivesTheSameMap) {
   const Document doc = test::ict_document({});
   const Positions rest = test::asymmetric_ict_rest(doc.rest, 0.05);
