@@ -105,7 +105,7 @@ SymmetryOps::SymmetryOps(const Topology& topology, const Positions& rest, const 
     const int vp = partner_[v];
     if (vp < v) continue;  // each pair once, from its lower vertex
     transforms_[v] = mirror_transform(topology, frame_shape, normals, partner_, plane, v);
-    transforms_[vp] = transforms_[v].transpose();
+    if (vp != v) transforms_[vp] = transforms_[v].transpose();  // a seam vertex's is symmetric
   }
 }
 
