@@ -51,6 +51,10 @@ file(GLOB SK_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/cli/*.cpp)
 add_executable(sculptkit-cli ${SK_CLI_SOURCES})
 target_link_libraries(sculptkit-cli PRIVATE sculptkit_core)
 
+# ---- Python module `sculptkit` and the Blender add-on (need pybind11) ----
+add_subdirectory(app/python)
+add_subdirectory(app/blender)
+
 if(SK_BUILD_GUI)
   file(GLOB SK_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/render/*.cpp)
   add_library(sculptkit_render STATIC ${SK_RENDER_SOURCES})

@@ -16,6 +16,8 @@ packages=(
   # GUI tests, Blender round trips, malformed-file corpus
   ccache
   xvfb xauth xdotool x11-utils imagemagick blender python3-numpy assimp-testmodels
+  # Python module (for the system python3, the one Blender embeds) and its tests
+  pybind11-dev python3-dev python3-pytest
 )
 
 if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi

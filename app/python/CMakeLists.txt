@@ -1,0 +1,46 @@
+# The Python module `sculptkit` (pybind11) for the system Python, the one Debian's Blender 3.4
+# embeds, so one build serves scripts and the Blender add-on. Output: build/python/sculptkit*.so
+# beside its type stub sculptkit.pyi. Installed (component "python") into
+# <prefix>/lib/python3.X/dist-packages, which Debian's python3 searches for prefix /usr/local.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  # Not the first python3 on PATH (often a pyenv one): Blender embeds the system interpreter.
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python the sculptkit module is built for")
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python COMPONENTS Interpreter Development.Module QUIET)
+if(Python_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+# Off by default under sanitizers: an instrumented extension cannot load into python3.
+if(pybind11_FOUND AND NOT SK_SANITIZE)
+  set(SK_PYTHON_DEFAULT ON)
+else()
+  set(SK_PYTHON_DEFAULT OFF)
+endif()
+option(SK_BUILD_PYTHON "Build the Python module and the Blender add-on" ${SK_PYTHON_DEFAULT})
+if(NOT SK_BUILD_PYTHON)
+  return()
+endif()
+if(NOT pybind11_FOUND)
+  message(FATAL_ERROR "SK_BUILD_PYTHON needs pybind11 (Debian: pybind11-dev python3-dev)")
+endif()
+
+# The module is a shared object, so the static core it links must be position independent.
+set_property(TARGET sculptkit_core PROPERTY POSITION_INDEPENDENT_CODE ON)
+
+set(SK_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "Where the sculptkit module is built")
+file(GLOB SK_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+pybind11_add_module(sculptkit_python ${SK_PYTHON_SOURCES})
+set_target_properties(sculptkit_python PROPERTIES
+  OUTPUT_NAME sculptkit
+  LIBRARY_OUTPUT_DIRECTORY ${SK_PYTHON_DIR})
+target_link_libraries(sculptkit_python PRIVATE sculptkit_core)
+add_custom_command(TARGET sculptkit_python POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/sculptkit.pyi
+          ${SK_PYTHON_DIR}/sculptkit.pyi)
+
+set(SK_PYTHON_INSTALL_DIR
+    lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages
+    CACHE STRING "Install folder of the sculptkit module, relative to the prefix")
+install(TARGETS sculptkit_python LIBRARY DESTINATION ${SK_PYTHON_INSTALL_DIR} COMPONENT python)
+install(FILES sculptkit.pyi DESTINATION ${SK_PYTHON_INSTALL_DIR} COMPONENT python)

@@ -1,0 +1,121 @@
+// sculptkit.Bandage: Bandage (§3 of "Sculpt Processing for Character Rigging") with its solver
+// kept between calls, so a repeated or slightly changed selection reuses the cached factor the
+// way the app's live tool does (core/tools/bandage).
+#include <algorithm>
+#include <mutex>
+
+#include "app/python/arrays.h"
+#include "app/python/bindings.h"
+#include "core/base/error.h"
+#include "core/tools/bandage/bandage.h"
+
+namespace sk::python {
+
+namespace {
+
+struct BandageHandle {
+  TopologyPtr topology;
+  std::unique_ptr<BandageSolver> solver;
+  std::mutex mutex;  // BandageSolver is not thread-safe: one solve at a time per object
+  BandageStats last;
+};
+
+std::unique_ptr<BandageHandle> make_bandage(const TopologyHandle& topology, const py::handle& rest,
+                                            int power, const std::string& laplacian, bool keep_volume) {
+  BandageOptions options;
+  options.power = power;
+  options.laplacian = parse_laplacian_kind(laplacian, "laplacian");
+  options.keep_volume = keep_volume;
+  auto handle = std::make_unique<BandageHandle>();
+  handle->topology = topology.topology;
+  const Positions rest_positions = to_positions(rest, topology.num_vertices(), "rest");
+  py::gil_scoped_release unlocked;
+  handle->solver = std::make_unique<BandageSolver>(topology.topology, rest_positions, options);
+  return handle;
+}
+
+py::array_t<double> solve(BandageHandle& self, const py::handle& shape, const py::handle& weights) {
+  const Eigen::Index rows = self.topology->num_vertices();
+  const Positions current = to_positions(shape, rows, "shape");
+  const VertexWeights selection = to_weights(weights, rows, "weights");
+  Positions out;
+  {
+    py::gil_scoped_release unlocked;
+    std::lock_guard lock(self.mutex);
+    BandageStats stats;
+    out = self.solver->solve(current, selection, &stats);
+    self.last = stats;
+  }
+  return to_numpy(std::move(out));
+}
+
+// "solve_only" for DirichletUpdate::solve_only: a Python identifier.
+std::string update_name(DirichletUpdate update) {
+  std::string name = dirichlet_update_name(update);
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name;
+}
+
+BandageStats last_stats(BandageHandle& self) {
+  py::gil_scoped_release unlocked;
+  std::lock_guard lock(self.mutex);
+  return self.last;
+}
+
+}  // namespace
+
+void bind_bandage(py::module_& m) {
+  py::class_<BandageStats>(m, "BandageStats", "What one Bandage.solve() did and cost.")
+      .def_property_readonly("update", [](const BandageStats& s) { return update_name(s.update); },
+                             "'none' (nothing solved), 'solve_only' (same free set: back-substitution "
+                             "only), 'update' (rows added/removed in the cached factor) or 'refactor'.")
+      .def_readonly("free_vertices", &BandageStats::free_vertices)
+      .def_readonly("added", &BandageStats::added)
+      .def_readonly("removed", &BandageStats::removed)
+      .def_readonly("volume_change", &BandageStats::volume_change)
+      .def_readonly("volume_steps", &BandageStats::volume_steps)
+      .def_readonly("region_vertices", &BandageStats::region_vertices)
+      .def_readonly("factor_entries", &BandageStats::factor_entries)
+      .def_readonly("factor_ms", &BandageStats::factor_ms)
+      .def_readonly("solve_ms", &BandageStats::solve_ms)
+      .def_readonly("total_ms", &BandageStats::total_ms)
+      .def_readonly("message", &BandageStats::message)
+      .def("__repr__", [](const BandageStats& s) {
+        return "<sculptkit.BandageStats " + update_name(s.update) + ", " +
+               std::to_string(s.free_vertices) + " free>";
+      });
+
+  py::class_<BandageHandle>(m, "Bandage",
+                            "Bandage (Pixar, 'Sculpt Processing for Character Rigging', section 3): "
+                            "replaces a selected region by the surface minimising the Laplacian "
+                            "energy of the whole mesh, every unselected vertex fixed.\n\n"
+                            "Keep one object per character: it caches the factor of the last free "
+                            "set, so repeating or slightly changing the selection is cheap.")
+      .def(py::init(&make_bandage), py::arg("topology"), py::arg("rest"), py::arg("power") = 2,
+           py::arg("laplacian") = "polygon", py::arg("keep_volume") = false,
+           "Bandage(topology, rest, power=2, laplacian='polygon', keep_volume=False)\n\n"
+           "rest: float64 (n, 3), the geometry the Laplacian is built on.\n"
+           "power: 1 membrane, 2 thin plate, 3 minimal variation.\n"
+           "laplacian: 'polygon' (Bunge et al. 2020) or 'uniform'.\n"
+           "keep_volume: restore the rest volume of every closed part the fill touches.")
+      .def("solve", &solve, py::arg("shape"), py::arg("weights"),
+           "solve(shape, weights) -> float64 (n, 3)\n\n"
+           "shape: float64 (n, 3), the pose or sculpt to fix. weights: float64 (n,) in [0, 1], > 0 "
+           "= free; the fill is blended with the input by the weight, unselected rows are copied "
+           "bit for bit. Releases the GIL; last_stats describes the call.")
+      .def_property(
+          "keep_volume", [](const BandageHandle& b) { return b.solver->options().keep_volume; },
+          [](BandageHandle& b, bool on) {
+            py::gil_scoped_release unlocked;
+            std::lock_guard lock(b.mutex);
+            b.solver->set_keep_volume(on);
+          },
+          "Switchable without losing the factor.")
+      .def_property_readonly("power", [](const BandageHandle& b) { return b.solver->options().power; })
+      .def_property_readonly("laplacian", [](const BandageHandle& b) {
+        return std::string(laplacian_kind_name(b.solver->options().laplacian));
+      })
+      .def_property_readonly("last_stats", &last_stats, "BandageStats of the last solve().");
+}
+
+}  // namespace sk::python

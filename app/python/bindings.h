@@ -1,0 +1,26 @@
+// The Python-side objects of the sculptkit module and the functions that register them.
+#pragma once
+#include <pybind11/pybind11.h>
+
+#include "core/mesh/mesh.h"
+
+namespace sk::python {
+
+namespace py = pybind11;
+
+// sculptkit.Topology: shared, immutable connectivity (every shape of a character uses one).
+struct TopologyHandle {
+  TopologyPtr topology;
+  int num_vertices() const { return topology->num_vertices(); }
+};
+
+// Faces as a list of lists of vertex indices.
+py::list face_list(const Topology& topology);
+
+void bind_topology(py::module_& m);
+void bind_document(py::module_& m);
+void bind_transfer(py::module_& m);
+void bind_bandage(py::module_& m);
+void bind_relax(py::module_& m);
+
+}  // namespace sk::python
