@@ -2,7 +2,10 @@
 # with sculptkit-cli on the same inputs: install + enable from the zip, import the sample arm,
 # select the elbow by a vertex group, Bandage, Relax, Live (re-solves on a weight change, with the
 # cached factor), Transfer onto the sample target, a connectivity mismatch, and undo.
-# Keys are float32, so results are compared per coordinate to 1e-6 relative.
+# The CLI gets Blender's own mesh (its polygons, vertex order and key values, written as exact OBJ),
+# so both solve the same problem; keys are float32, so results are compared to 1e-6 relative.
+# Undo: operators run from a background script push no undo step of their own, so the test pushes
+# the steps the UI pushes around a REGISTER/UNDO operator and checks that undo restores the key.
 # Usage: blender -b --factory-startup --python blender_addon_check.py -- ZIP ASSETS CLI WORKDIR
 import os
 import subprocess
@@ -12,7 +15,6 @@ import numpy as np
 np.bool = bool  # Debian's numpy dropped np.bool, Blender 3.4's glTF add-on still uses it
 
 import bpy
-from mathutils import kdtree
 
 ZIP, ASSETS, CLI, WORK = sys.argv[sys.argv.index("--") + 1:]
 ARM = os.path.join(ASSETS, "sample_arm.glb")
@@ -32,59 +34,32 @@ def cli(*args):
         raise RuntimeError(done.stderr)
 
 
-def to_blender(p):
-    """glTF is +Y up, Blender +Z up: the importer maps (x, y, z) to (x, -z, y)."""
-    return np.stack([p[:, 0], -p[:, 2], p[:, 1]], axis=1)
-
-
-def vertex_map(obj, sk_rest):
-    """order[i] = sculptkit vertex of Blender vertex i (matched by rest position, bijective)."""
-    tree = kdtree.KDTree(len(sk_rest))
-    for j, p in enumerate(to_blender(sk_rest)):
-        tree.insert(p, j)
-    tree.balance()
-    rest = engine.rest_positions(obj.data)
-    order = np.array([tree.find(p)[1] for p in rest])
-    check(len(set(order)) == len(order) == len(sk_rest),
-          f"{obj.name}: Blender's {len(rest)} vertices map one to one onto sculptkit's {len(sk_rest)}")
-    check(np.abs(to_blender(sk_rest)[order] - rest).max() < 1e-5, f"{obj.name}: rest positions match")
-    return order
-
-
 def key_array(key):
     flat = np.empty(len(key.data) * 3, np.float32)
     key.data.foreach_get("co", flat)
     return flat.reshape(-1, 3).astype(np.float64)
 
 
-def close(blender, cli_shape, order, what):
-    expected = to_blender(cli_shape)[order]
+def close(blender, cli_output, what):
+    expected = sk.load(cli_output).rest
     error = np.abs(blender - expected) / np.maximum(1.0, np.abs(expected))
     check(error.max() <= 1e-6, f"{what} equals the CLI's (max relative error {error.max():.2e})")
 
 
-def to_sculptkit(shape, order):
-    """Blender positions back in sculptkit's vertex order and axes."""
-    out = np.empty_like(shape)
-    out[order] = np.stack([shape[:, 0], shape[:, 2], -shape[:, 1]], axis=1)
-    return out
-
-
-def shape_file(template, shape, order, path):
-    """An OBJ of Blender's shape in sculptkit's order (shortest round-trip decimals: exact), so the
-    CLI starts from exactly the values the add-on read."""
-    doc = sk.load(template)
-    doc.rest = to_sculptkit(shape, order)
-    doc.save(path)
+def shape_file(obj, positions, name):
+    """An OBJ of the object's polygons with these positions (shortest round-trip decimals, so
+    exact): the CLI starts from exactly the values the add-on read."""
+    path = os.path.join(WORK, name)
+    with open(path, "w") as f:
+        f.writelines(f"v {x!r} {y!r} {z!r}\n" for x, y, z in positions.tolist())
+        f.writelines("f " + " ".join(str(v + 1) for v in p.vertices) + "\n" for p in obj.data.polygons)
     return path
 
 
-def write_selection(path, weights_blender, order):
-    weights = np.zeros(len(order))
-    weights[order] = weights_blender
+def selection_file(weights, name):
+    path = os.path.join(WORK, name)
     with open(path, "w") as f:
-        for i in np.flatnonzero(weights):
-            f.write(f"{i} {weights[i]!r}\n")
+        f.writelines(f"{i} {weights[i]!r}\n" for i in np.flatnonzero(weights))
     return f"file:{path}"
 
 
@@ -123,10 +98,12 @@ check(os.path.dirname(sk.__file__) == os.path.dirname(engine.__file__),
       f"the module is the add-on's own copy ({sk.__file__})")
 check(hasattr(bpy.types, "VIEW3D_PT_sculptkit"), "the Sculpt Processing panel is registered")
 
-arm_doc = sk.load(ARM)
 arm = import_gltf(ARM)
 arm.name = "arm"
-order = vertex_map(arm, arm_doc.rest)
+check(len(arm.data.vertices) == sk.load(ARM).num_vertices,
+      f"Blender's import has sculptkit's {len(arm.data.vertices)} welded vertices")
+rest = key_array(arm.data.shape_keys.reference_key)
+rest_file = shape_file(arm, rest, "arm_rest.obj")
 settings = bpy.context.scene.sculptkit
 settings.selection = 'GROUP'
 settings.vertex_group = "elbow"
@@ -137,22 +114,36 @@ distance = np.linalg.norm(bent - np.array([30.0, 0.0, 0.0]), axis=1)
 set_group(arm, "elbow", np.clip(1 - distance / 9.0, 0, 1))
 weights = engine.group_weights(arm, "elbow")  # as Blender stores them (float32)
 check(np.count_nonzero(weights) > 100, f"the elbow group holds {np.count_nonzero(weights)} vertices")
-selection = write_selection(os.path.join(WORK, "elbow.txt"), weights, order)
+selection = selection_file(weights, "elbow.txt")
 activate(arm)
 set_active_key(arm, "elbow_bend_135")
-bpy.ops.ed.undo_push(message="before bandage")
+bpy.ops.ed.undo_push(message="before Bandage")
 check(bpy.ops.sculptkit.bandage() == {'FINISHED'}, "Bandage finished")
+bpy.ops.ed.undo_push(message="Bandage")
 bandaged = key_array(arm.data.shape_keys.key_blocks["elbow_bend_135"])
-cli("bandage", "--mesh", shape_file(ARM, bent, order, os.path.join(WORK, "bent.obj")), "--rest", ARM,
-    "--select", selection, "-o", os.path.join(WORK, "bandage.obj"))
-close(bandaged, sk.load(os.path.join(WORK, "bandage.obj")).rest, order, "Bandage")
+bent_file = shape_file(arm, bent, "bent.obj")
+cli("bandage", "--mesh", bent_file, "--rest", rest_file, "--select", selection,
+    "-o", os.path.join(WORK, "bandage.obj"))
+close(bandaged, os.path.join(WORK, "bandage.obj"), "Bandage")
 check(np.abs(bandaged - bent).max() > 0.1, "Bandage moved the elbow")
 
-# Undo restores the key (Blender's global undo works in background mode).
 bpy.ops.ed.undo()
-arm = bpy.data.objects["arm"]
-restored = key_array(arm.data.shape_keys.key_blocks["elbow_bend_135"])
-check(np.array_equal(restored, bent), "undo restores the bandaged key")
+arm = bpy.data.objects["arm"]  # undo reloads the data: fetch everything again
+settings = bpy.context.scene.sculptkit
+check(np.array_equal(key_array(arm.data.shape_keys.key_blocks["elbow_bend_135"]), bent),
+      "undo restores the bandaged key")
+
+# A failing solve (the selection covers the whole arm) reports and leaves the key bit for bit.
+set_group(arm, "everything", np.ones(len(arm.data.vertices)))
+settings.vertex_group = "everything"
+try:
+    bpy.ops.sculptkit.bandage()
+    check(False, "Bandage of the whole arm must fail")
+except RuntimeError as error:
+    check("selection" in str(error), f"failure reported: {str(error).strip()}")
+check(np.array_equal(key_array(arm.data.shape_keys.key_blocks["elbow_bend_135"]), bent),
+      "the failed Bandage left the key untouched")
+settings.vertex_group = "elbow"
 
 # Relax on elbow_bend_90, same group, explicit and implicit.
 settings.iterations = 10
@@ -163,18 +154,16 @@ for solver in ('EXPLICIT', 'IMPLICIT'):
     check(bpy.ops.sculptkit.relax() == {'FINISHED'}, f"Relax ({solver}) finished")
     relaxed = key_array(arm.data.shape_keys.key_blocks["elbow_bend_90"])
     out = os.path.join(WORK, f"relax_{solver}.obj")
-    # The CLI relaxes the shape Blender had before, exactly (an OBJ with shortest round-trip decimals).
-    mesh = shape_file(ARM, before, order, os.path.join(WORK, f"relax_in_{solver}.obj"))
-    cli("relax", "--rest", ARM, "--mesh", mesh, "--select", selection, "--iterations", 10,
-        "--solver", solver.lower(), "-o", out)
-    close(relaxed, sk.load(out).rest, order, f"Relax ({solver})")
+    cli("relax", "--rest", rest_file, "--mesh", shape_file(arm, before, f"relax_in_{solver}.obj"),
+        "--select", selection, "--iterations", 10, "--solver", solver.lower(), "-o", out)
+    close(relaxed, out, f"Relax ({solver})")
     check(np.abs(relaxed - before).max() > 1e-4, f"Relax ({solver}) moved the elbow")
 
 # Live: on, it solves once; a weight change (a brush stroke) re-solves with the cached factor.
 set_active_key(arm, "elbow_bend_135")
 settings.live_tool = 'BANDAGE'
 settings.live = True
-check(live.solves() == 1, "Live solved when switched on")
+check(live.solves() == 1, f"Live solved when switched on ({live.status()})")
 solver_before = engine.solvers_for(sk, arm).bandage
 painted = weights.copy()
 inside = np.flatnonzero(weights > 0.2)
@@ -187,11 +176,10 @@ check("solve_only" in live.status(), f"the re-solve reused the factor: {live.sta
 bpy.context.view_layer.update()
 check(live.solves() == 2, "no re-solve without a weight change")
 live_key = key_array(arm.data.shape_keys.key_blocks["elbow_bend_135"])
-painted_stored = engine.group_weights(arm, "elbow")
-cli("bandage", "--mesh", os.path.join(WORK, "bent.obj"), "--rest", ARM,
-    "--select", write_selection(os.path.join(WORK, "painted.txt"), painted_stored, order),
+cli("bandage", "--mesh", bent_file, "--rest", rest_file,
+    "--select", selection_file(engine.group_weights(arm, "elbow"), "painted.txt"),
     "-o", os.path.join(WORK, "live.obj"))
-close(live_key, sk.load(os.path.join(WORK, "live.obj")).rest, order, "Live Bandage")
+close(live_key, os.path.join(WORK, "live.obj"), "Live Bandage")
 settings.live = False
 set_group(arm, "elbow", weights)
 bpy.context.view_layer.update()
@@ -200,30 +188,24 @@ check(live.solves() == 0 and np.array_equal(
     "Live off: weight changes leave the key alone")
 
 # Transfer every arm key onto the sample target.
-target_doc = sk.load(TARGET)
 target = import_gltf(TARGET)
 target.name = "target"
-target_order = vertex_map(target, target_doc.rest)
 arm_keys = [k.name for k in arm.data.shape_keys.key_blocks][1:]
 shapes = {k: key_array(arm.data.shape_keys.key_blocks[k]) for k in arm_keys}
+target_rest = engine.rest_positions(target.data)
 activate(target, arm)
 check(bpy.ops.sculptkit.transfer() == {'FINISHED'}, "Transfer finished")
 got = [k.name for k in target.data.shape_keys.key_blocks]
 check(all(name in got for name in arm_keys), f"the target has the transferred keys {got}")
-# The CLI gets the arm's keys as Blender holds them now (the Bandage was undone, Relax applied).
 sculpt_args = []
 for name, shape in shapes.items():
-    sculpt_args += ["--sculpt", shape_file(ARM, shape, order, os.path.join(WORK, f"{name}.obj"))]
-target_rest = engine.rest_positions(target.data)
-cli("transfer", "--source-rest", shape_file(ARM, key_array(arm.data.shape_keys.reference_key), order,
-                                            os.path.join(WORK, "source_rest.obj")),
-    *sculpt_args, "--target-rest",
-    shape_file(TARGET, target_rest, target_order, os.path.join(WORK, "target_rest.obj")),
+    sculpt_args += ["--sculpt", shape_file(arm, shape, f"{name}.obj")]
+cli("transfer", "--source-rest", rest_file, *sculpt_args,
+    "--target-rest", shape_file(target, target_rest, "target_rest.obj"),
     "--out-dir", os.path.join(WORK, "transferred"))
 for name in arm_keys:
     close(key_array(target.data.shape_keys.key_blocks[name]),
-          sk.load(os.path.join(WORK, "transferred", f"{name}.obj")).rest, target_order,
-          f"Transfer of {name}")
+          os.path.join(WORK, "transferred", f"{name}.obj"), f"Transfer of {name}")
 
 # A connectivity mismatch is reported with the CLI's message and writes nothing.
 bpy.ops.mesh.primitive_cube_add()
