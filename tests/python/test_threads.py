@@ -2,7 +2,8 @@
 
 Proof without timing the machine's speed: a watcher thread records a timestamp in a tight Python
 loop while both solves run. Had a solve held the GIL, the watcher could not run during it, leaving
-a gap as long as that solve; with the GIL released its largest gap is scheduling noise. The
+a gap as long as that solve; with the GIL released its largest gap is a sleep plus scheduling
+noise. The
 windows of the two solves must also overlap for most of the shorter one.
 """
 import threading
@@ -14,10 +15,10 @@ import sculptkit
 
 
 def make_document(seed):
-    topology, rest = sculptkit.quad_sphere(70)
+    topology, rest = sculptkit.quad_sphere(40)
     rng = np.random.default_rng(seed)
     shape = rest + rng.normal(scale=0.01, size=rest.shape)
-    caps = [(rest[:, 2] > 0.1).astype(float), (rest[:, 0] > 0.1).astype(float)]
+    caps = [(rest[:, 2] > 0.5).astype(float), (rest[:, 0] > 0.5).astype(float)]
     return sculptkit.Bandage(topology, rest), shape, caps
 
 
@@ -43,6 +44,7 @@ def test_two_threads_solve_concurrently():
     samples = []
     while any(t.is_alive() for t in threads):
         samples.append(time.perf_counter())
+        time.sleep(0.001)  # leave the cores to the solvers
     for t in threads:
         t.join()
     assert all(len(w) == 2 for w in windows), "a solver thread failed"
@@ -53,13 +55,14 @@ def test_two_threads_solve_concurrently():
     inside = np.array([s for s in samples if both_start <= s <= both_end])
     edges = np.concatenate([[both_start], inside, [both_end]])
     largest_gap = np.diff(edges).max()
+    print(f"both solving for {both_end - both_start:.3f} s, largest watcher gap {largest_gap * 1e3:.1f} ms")
     assert largest_gap < 0.25 * (both_end - both_start), (largest_gap, both_end - both_start)
 
 
 def test_one_object_serialises_its_callers():
     """Two threads on one Bandage object take turns (its solver is not thread-safe)."""
     bandage, shape, caps = make_document(3)
-    expected = [sculptkit.Bandage(*sculptkit.quad_sphere(70)).solve(shape, w) for w in caps]
+    expected = [sculptkit.Bandage(*sculptkit.quad_sphere(40)).solve(shape, w) for w in caps]
     results = [None, None]
 
     def run(i):
