@@ -1,6 +1,6 @@
 # Blender (with a window, under Xvfb) takes a screenshot of the Sculpt Processing panel: the add-on
-# installed from the zip, the sample arm with its elbow group in weight paint mode, the sidebar on
-# the panel's tab, after a Bandage of elbow_bend_135.
+# installed from the zip, the sample arm with its elbow group in weight paint mode after a Bandage
+# of elbow_bend_135, the panel (its tab visible in the sidebar) opened as a popup.
 # Usage: xvfb-run -s "-screen 0 1600x1000x24" blender --factory-startup --python
 #        blender_panel_screenshot.py -- ZIP ARM.glb OUT.png
 import sys
@@ -22,6 +22,7 @@ def setup():
     arm = next(o for o in bpy.data.objects if o.type == 'MESH')
     bpy.context.view_layer.objects.active = arm
     arm.select_set(True)
+    arm.show_only_shape_key = True  # show the active key, not the mix
     keys = arm.data.shape_keys.key_blocks
     arm.active_shape_key_index = keys.find("elbow_bend_135")
     flat = np.empty(len(arm.data.vertices) * 3, np.float32)
@@ -45,13 +46,18 @@ def frame(arm):
     space.show_region_ui = True
     region = next(r for r in area.regions if r.type == 'WINDOW')
     with bpy.context.temp_override(window=window, area=area, region=region):
-        bpy.ops.object.mode_set(mode='WEIGHT_PAINT')
         bpy.ops.view3d.view_axis(type='FRONT')
         bpy.ops.view3d.view_selected()
-    for r in area.regions:
-        if r.type == 'UI':
-            r.active_panel_category = "Sculpt Processing"
+        bpy.ops.object.mode_set(mode='WEIGHT_PAINT')
     return window, area
+
+
+def open_panel(window, area):
+    """Blender 3.4 has no API to pick the sidebar's tab, and a background-less Xvfb session gets
+    no pointer events, so the panel is opened as Blender's own popup of the same panel class."""
+    region = next(r for r in area.regions if r.type == 'WINDOW')
+    with bpy.context.temp_override(window=window, area=area, region=region):
+        bpy.ops.wm.call_panel(name="VIEW3D_PT_sculptkit", keep_open=True)
 
 
 def shoot(window, area):
@@ -64,7 +70,9 @@ def shoot(window, area):
 def start():
     arm = setup()
     window, area = frame(arm)
-    bpy.app.timers.register(lambda: shoot(window, area), first_interval=2.0)
+    bpy.app.timers.register(lambda: open_panel(window, area), first_interval=1.0)
+    bpy.app.timers.register(lambda: shoot(window, area), first_interval=4.0)
 
 
+bpy.context.preferences.view.show_splash = False
 bpy.app.timers.register(start, first_interval=1.0)
