@@ -26,12 +26,17 @@ def cpu_model():
     return "unknown"
 
 
+def weights_of(free, n):
+    weights = np.zeros(n)
+    weights[free] = 1.0
+    return weights
+
+
 def timed_solves(bandage, shapes, free_sets, n):
     """Per call (Python wall ms, C++ total ms)."""
     wall, inner = [], []
     for shape, free in zip(shapes, free_sets):
-        weights = np.zeros(n)
-        weights[free] = 1.0
+        weights = weights_of(free, n)
         start = time.perf_counter()
         bandage.solve(shape, weights)
         wall.append(1e3 * (time.perf_counter() - start))
@@ -59,7 +64,7 @@ def main():
     bandage = sculptkit.Bandage(topology, rest)
     start = args.free - 64 * args.dabs // 2
     dabs = [np.sort(order[:start + 64 * i]) for i in range(args.dabs + 1)]
-    bandage.solve(shape, np.where(np.isin(np.arange(n), dabs[0]), 1.0, 0.0))  # first factor
+    bandage.solve(shape, weights_of(dabs[0], n))  # the first factor, not timed
     wall, inner = timed_solves(bandage, [shape] * args.dabs, dabs[1:], n)
     report(f"Bandage/Dab/{args.free} (+64 per dab)", wall, inner)
 

@@ -1,12 +1,10 @@
 """Transfer, Bandage and Relax through the module equal sculptkit-cli's results on the same inputs,
 and the Bandage object keeps its factor between calls."""
-import os
-
 import numpy as np
 import pytest
 
 import sculptkit
-from conftest import SAMPLE_ARM, SAMPLE_TARGET, run_cli, soft_sphere_weights, write_weights
+from conftest import SAMPLE_ARM, run_cli, soft_sphere_weights, write_weights
 
 ELBOW = (30.0, 0.0, 0.0)
 

@@ -9,6 +9,7 @@ import importlib
 import os
 import sys
 
+import bpy
 import numpy as np
 
 _module = None
@@ -26,7 +27,7 @@ def sculptkit(module_path=""):
     except ImportError:
         pass
     if module_path:
-        folder = os.path.abspath(bpy_path(module_path))
+        folder = os.path.abspath(bpy.path.abspath(module_path))
         if folder not in sys.path:
             sys.path.insert(0, folder)
     try:
@@ -35,11 +36,6 @@ def sculptkit(module_path=""):
         raise ImportError("sculptkit module not found beside the add-on, in the add-on preferences' "
                           f"module folder '{module_path}' or on sys.path ({error})") from error
     return _module
-
-
-def bpy_path(path):
-    import bpy
-    return bpy.path.abspath(path)
 
 
 def mesh_topology_arrays(mesh):

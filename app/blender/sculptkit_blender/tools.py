@@ -1,7 +1,5 @@
 """Bandage, Relax and Transfer on Blender objects: read the shapes, solve with sculptkit, and
 return the results; nothing is written here, so a failure leaves every key as it was."""
-import numpy as np
-
 from . import engine
 
 
@@ -76,7 +74,3 @@ def write_keys(target, shapes):
     for name, positions in shapes.items():
         key = blocks.get(name) or target.shape_key_add(name=name, from_mix=False)
         engine.set_key_positions(key, positions)
-
-
-def max_change(before, after):
-    return float(np.abs(after - before).max()) if len(before) else 0.0
