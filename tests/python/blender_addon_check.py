@@ -159,6 +159,25 @@ for solver in ('EXPLICIT', 'IMPLICIT'):
     close(relaxed, out, f"Relax ({solver})")
     check(np.abs(relaxed - before).max() > 1e-4, f"Relax ({solver}) moved the elbow")
 
+# Bandage in edit mode on the selected vertices (weight 1): the operator syncs the selection,
+# writes the key outside edit mode and returns to edit mode.
+settings.selection = 'SELECTED'
+set_active_key(arm, "elbow_bend_90_shoulder_45")
+posed = key_array(arm.data.shape_keys.key_blocks["elbow_bend_90_shoulder_45"])
+hard = (weights > 0).astype(np.float64)
+for elements in (arm.data.polygons, arm.data.edges):  # the import selects everything
+    elements.foreach_set("select", np.zeros(len(elements), bool))
+arm.data.vertices.foreach_set("select", hard.astype(bool))
+bpy.ops.object.mode_set(mode='EDIT')
+check(bpy.ops.sculptkit.bandage() == {'FINISHED'} and arm.mode == 'EDIT',
+      "Bandage on the edit-mode selection finished, still in edit mode")
+bpy.ops.object.mode_set(mode='OBJECT')
+cli("bandage", "--mesh", shape_file(arm, posed, "posed.obj"), "--rest", rest_file,
+    "--select", selection_file(hard, "selected.txt"), "-o", os.path.join(WORK, "selected.obj"))
+close(key_array(arm.data.shape_keys.key_blocks["elbow_bend_90_shoulder_45"]),
+      os.path.join(WORK, "selected.obj"), "Bandage of the selected vertices")
+settings.selection = 'GROUP'
+
 # Live: on, it solves once; a weight change (a brush stroke) re-solves with the cached factor.
 set_active_key(arm, "elbow_bend_135")
 settings.live_tool = 'BANDAGE'
