@@ -8,7 +8,9 @@ PYBIND11_MODULE(sculptkit, m) {
   m.doc() =
       "Sculpt processing for character rigging (Pixar's Sculpt Transfer, Bandage and Relax).\n\n"
       "Positions are float64 numpy arrays of shape (n, 3), weights float64 arrays of shape (n,).\n"
-      "Every failure raises sculptkit.Error with the one-line message of sculptkit-cli.\n"
+      "Bad input (files, array dtype/shape/values, indices, option names and ranges) raises\n"
+      "sculptkit.Error with the one-line message of sculptkit-cli; a keyword argument of the wrong\n"
+      "Python type (power='2') raises TypeError.\n"
       "Solves release the GIL, so threads working on different objects run in parallel.";
   pybind11::register_exception<sk::Error>(m, "Error");
   sk::python::bind_topology(m);

@@ -1,7 +1,7 @@
 """Type stub of the sculptkit module (app/python): Sculpt Transfer, Bandage and Relax for Python.
 
 Positions are float64 numpy arrays of shape (n, 3), weights float64 arrays of shape (n,).
-Every failure raises sculptkit.Error with the one-line message of sculptkit-cli.
+Bad input raises sculptkit.Error with the one-line message of sculptkit-cli.
 """
 from typing import Dict, List, Optional, Sequence, Tuple, Union, overload
 
