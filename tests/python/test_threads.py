@@ -15,20 +15,21 @@ import sculptkit
 
 
 def make_document(seed):
-    topology, rest = sculptkit.quad_sphere(40)
+    topology, rest = sculptkit.quad_sphere(50)
     rng = np.random.default_rng(seed)
     shape = rest + rng.normal(scale=0.01, size=rest.shape)
-    caps = [(rest[:, 2] > 0.5).astype(float), (rest[:, 0] > 0.5).astype(float)]
+    caps = [(rest[:, 2] > 0.4).astype(float), (rest[:, 0] > 0.4).astype(float)]
     return sculptkit.Bandage(topology, rest), shape, caps
 
 
-def solve_in_thread(document, barrier, window):
+def solve_in_thread(document, barrier, window, solve_seconds):
     bandage, shape, caps = document
     barrier.wait()
     start = time.perf_counter()
     for weights in caps + caps:  # alternating caps: every solve refactors
         bandage.solve(shape, weights)
         assert bandage.last_stats.update == "refactor"
+        solve_seconds.append(bandage.last_stats.total_ms / 1e3)
     window.extend([start, time.perf_counter()])
 
 
@@ -36,7 +37,8 @@ def test_two_threads_solve_concurrently():
     documents = [make_document(1), make_document(2)]
     barrier = threading.Barrier(3)
     windows = [[], []]
-    threads = [threading.Thread(target=solve_in_thread, args=(d, barrier, w))
+    solve_seconds = []
+    threads = [threading.Thread(target=solve_in_thread, args=(d, barrier, w, solve_seconds))
                for d, w in zip(documents, windows)]
     for t in threads:
         t.start()
@@ -55,14 +57,16 @@ def test_two_threads_solve_concurrently():
     inside = np.array([s for s in samples if both_start <= s <= both_end])
     edges = np.concatenate([[both_start], inside, [both_end]])
     largest_gap = np.diff(edges).max()
-    print(f"both solving for {both_end - both_start:.3f} s, largest watcher gap {largest_gap * 1e3:.1f} ms")
-    assert largest_gap < 0.25 * (both_end - both_start), (largest_gap, both_end - both_start)
+    median_solve = float(np.median(solve_seconds))
+    print(f"both solving for {both_end - both_start:.3f} s, median solve {median_solve * 1e3:.0f} ms, "
+          f"largest watcher gap {largest_gap * 1e3:.1f} ms")
+    assert largest_gap < 0.5 * median_solve, (largest_gap, median_solve)
 
 
 def test_one_object_serialises_its_callers():
     """Two threads on one Bandage object take turns (its solver is not thread-safe)."""
     bandage, shape, caps = make_document(3)
-    expected = [sculptkit.Bandage(*sculptkit.quad_sphere(40)).solve(shape, w) for w in caps]
+    expected = [sculptkit.Bandage(*sculptkit.quad_sphere(50)).solve(shape, w) for w in caps]
     results = [None, None]
 
     def run(i):
