@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/gui/file_popup.h"
+#include "app/gui/symmetry_panel.h"
 #include "app/gui/gl_mesh_view.h"
 #include "app/gui/transfer_window.h"
 #include "app/ui/autosave.h"
@@ -175,6 +176,7 @@ class App {
   ui::UnsavedPrompt unsaved_;
   bool prompt_popup_pending_ = false;
   FilePopup files_;
+  SymmetryPanel symmetry_;
   bool quit_ = false;
 
   // autosave / recovery

@@ -28,6 +28,7 @@ void App::set_document(Document doc, const std::string& note) {
   session_ = std::make_unique<ui::DocumentSession>(std::move(doc));
   picker_.reset();
   brush_.forget_mesh();
+  symmetry_.reset();
   view_->sync = {};
   ++preview_version_;
   camera_.set_preset(ui::ViewPreset::front);

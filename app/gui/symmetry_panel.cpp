@@ -1,0 +1,70 @@
+#include "app/gui/symmetry_panel.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+
+#include "core/tools/symmetry/symmetry_map.h"
+
+namespace sk::gui {
+namespace {
+
+constexpr const char* kPlanes[] = {"x", "y", "z"};
+constexpr const char* kMatches[] = {"topology", "position"};
+
+}  // namespace
+
+void SymmetryPanel::reset() {
+  actions_ = ui::SymmetryActions();
+  actions_.options().plane = parse_symmetry_plane(kPlanes[plane_], "plane");
+  split_width_ = 0;
+  summary_.clear();
+}
+
+double SymmetryPanel::default_split_width(const ui::DocumentSession& session) const {
+  const Positions& rest = session.document().rest;
+  if (rest.rows() == 0) return 1.0;
+  const Eigen::VectorXd across = rest * parse_symmetry_plane(kPlanes[plane_], "plane").normal;
+  return std::max((across.maxCoeff() - across.minCoeff()) / 10.0, 1e-6);
+}
+
+void SymmetryPanel::draw_options() {
+  if (ImGui::Combo("Plane", &plane_, kPlanes, 3)) {
+    actions_.options().plane = parse_symmetry_plane(kPlanes[plane_], "plane");
+    split_width_ = 0;
+    summary_.clear();
+  }
+  int match = actions_.options().match == SymmetryMatch::topology ? 0 : 1;
+  if (ImGui::Combo("Match by", &match, kMatches, 2)) {
+    actions_.options().match = match == 0 ? SymmetryMatch::topology : SymmetryMatch::position;
+    summary_.clear();
+  }
+}
+
+void SymmetryPanel::draw(ui::DocumentSession& session, const std::function<void()>& before_edit,
+                         const std::function<void(const std::string&)>& report) {
+  if (!ImGui::TreeNode("Symmetry")) return;
+  draw_options();
+  if (ImGui::Button("Check map")) summary_ = actions_.map_summary(session);
+  if (!summary_.empty()) ImGui::TextWrapped("%s", summary_.c_str());
+  const int active = session.active_sculpt();
+  auto run = [&](const std::function<std::string()>& action) {
+    before_edit();
+    if (const std::string message = action(); !message.empty()) report(message);
+  };
+  ImGui::BeginDisabled(active < 0);
+  if (ImGui::Button("Flip")) run([&] { return actions_.flip(session, active); });
+  ImGui::SameLine();
+  if (ImGui::Button("Mirror +")) run([&] { return actions_.mirror(session, active, MirrorSide::positive); });
+  ImGui::SameLine();
+  if (ImGui::Button("Mirror -")) run([&] { return actions_.mirror(session, active, MirrorSide::negative); });
+  if (split_width_ <= 0) split_width_ = static_cast<float>(default_split_width(session));
+  ImGui::SetNextItemWidth(90);
+  ImGui::DragFloat("##split_width", &split_width_, split_width_ * 0.01f, 1e-6f, 1e6f, "%.3g");
+  ImGui::SameLine();
+  if (ImGui::Button("Split into _L/_R")) run([&] { return actions_.split(session, active, split_width_); });
+  ImGui::EndDisabled();
+  ImGui::TreePop();
+}
+
+}  // namespace sk::gui
