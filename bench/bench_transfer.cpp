@@ -84,16 +84,16 @@ void BM_Factor(benchmark::State& state) {
   const Case& c = ict_case(static_cast<int>(state.range(0)));
   for (auto _ : state) {
     TransferTarget t = precompute_transfer_target(c.topology, c.target_rest);
-    benchmark::DoNotOptimize(t.factor.get());
+    benchmark::DoNotOptimize(t.num_components());
   }
   state.counters["vertices"] = c.topology->num_vertices();
 }
 
 // The shared system with one vertex per component pinned (what the factor holds).
 Eigen::SparseMatrix<double> pinned_full_matrix(const TransferTarget& t) {
-  std::vector<char> pinned(t.laplacian.rows(), 0);
-  for (int v : t.pinned_vertex) pinned[v] = 1;
-  Eigen::SparseMatrix<double> K = t.laplacian.selfadjointView<Eigen::Lower>();
+  std::vector<char> pinned(t.laplacian().rows(), 0);
+  for (int v : t.pinned_vertices()) pinned[v] = 1;
+  Eigen::SparseMatrix<double> K = t.laplacian().selfadjointView<Eigen::Lower>();
   for (int col = 0; col < K.outerSize(); ++col)
     for (Eigen::SparseMatrix<double>::InnerIterator it(K, col); it; ++it)
       if (pinned[it.row()] || pinned[col]) it.valueRef() = it.row() == col ? 1.0 : 0.0;
@@ -162,7 +162,7 @@ void BM_Sculpts100Naive(benchmark::State& state) {
           rhs.row(fv[k]) -= g.col(k).transpose();
         }
       }
-      for (int v : t.pinned_vertex) rhs.row(v).setZero();
+      for (int v : t.pinned_vertices()) rhs.row(v).setZero();
       Eigen::MatrixXd u(nv, 3);
       for (int col = 0; col < 3; ++col) u.col(col) = ldlt.solve(rhs.col(col));
       benchmark::DoNotOptimize(u.data());

@@ -107,7 +107,7 @@ void print_summary(const Document& target, const Timed& pre, const TransferResul
                    const TransferOptions& options, double solve_seconds) {
   std::printf("transferred %zu sculpts (%s) onto %s: %d vertices, %d faces, %d parts\n",
               result.sculpts.size(), transfer_method_name(options.method), target.path.c_str(),
-              target.num_vertices(), target.topology->num_faces(), pre.target.num_components);
+              target.num_vertices(), target.topology->num_faces(), pre.target.num_components());
   std::printf("degenerate faces: %d in the target (weight 0), %d in the source (neighbour transform)\n",
               result.degenerate_target_faces, result.degenerate_source_faces);
   std::printf("time: factor %.3f s, transfer %.3f s\n", pre.seconds, solve_seconds);

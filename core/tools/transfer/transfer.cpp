@@ -4,7 +4,6 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <numeric>
 #include <utility>
 
@@ -12,9 +11,39 @@
 #include "core/base/error.h"
 #include "core/numerics/parallel.h"
 #include "core/numerics/rotation.h"
+#include "core/numerics/sparse_cholesky.h"
 
 namespace sk {
+namespace detail {
+
+struct TransferTargetData {
+  TopologyPtr topology;
+  Positions rest;
+  std::vector<double> face_weight;  // 1, or 0 for a degenerate target face
+  int num_degenerate_faces = 0;
+  std::vector<int> component;  // per vertex, over the weighted face graph
+  int num_components = 0;
+  std::vector<int> pinned_vertex;  // per component: the vertex held at u = 0 in the solve
+  // Target rest edge vectors, 3 per corner slot (slot = face_start[f] + k is edge k of f).
+  Eigen::Matrix3Xd rest_edges;
+  Eigen::Matrix3Xd rest_normals;  // per face √area·n̂ (the augmentation column)
+  // Per vertex: the weighted edge slots it ends (+1) or starts (−1), as CSR.
+  std::vector<int> incidence_start;
+  std::vector<int> incidence_slot;
+  std::vector<signed char> incidence_sign;
+  Eigen::SparseMatrix<double> laplacian;  // K, lower triangle
+  SparseCholesky factor;                  // K with one row/column pinned per component
+};
+
+}  // namespace detail
+
+struct TransferTargetAccess {
+  static const detail::TransferTargetData& of(const TransferTarget& t) { return *t.data_; }
+};
+
 namespace {
+
+using TargetData = detail::TransferTargetData;
 
 // Face and vertex loops run in parallel from this many items per thread.
 constexpr int kMinItemsPerThread = 4096;
@@ -43,7 +72,7 @@ bool is_degenerate(const Eigen::Matrix3d& gram) {
   return !(lambda(2) > 0) || lambda(0) <= 1e-12 * lambda(2);
 }
 
-void label_components(TransferTarget& t) {
+void label_components(TargetData& t) {
   std::vector<char> weighted(t.face_weight.size());
   for (size_t f = 0; f < weighted.size(); ++f) weighted[f] = t.face_weight[f] != 0;
   t.num_components = connected_components(*t.topology, weighted, t.component);
@@ -52,7 +81,7 @@ void label_components(TransferTarget& t) {
     t.pinned_vertex[t.component[v]] = v;  // lowest index of the component
 }
 
-void build_incidence(TransferTarget& t) {
+void build_incidence(TargetData& t) {
   const Topology& topo = *t.topology;
   const auto& start = topo.face_start();
   std::vector<int> count(topo.num_vertices() + 1, 0);
@@ -80,7 +109,7 @@ void build_incidence(TransferTarget& t) {
 }
 
 // Lower triangle of K = Σ_f w_f D_fᵀ D_f, a weighted graph Laplacian over polygon edges.
-Eigen::SparseMatrix<double> assemble_laplacian(const TransferTarget& t) {
+Eigen::SparseMatrix<double> assemble_laplacian(const TargetData& t) {
   const Topology& topo = *t.topology;
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(topo.face_vertices().size() * 3 + topo.num_vertices());
@@ -116,17 +145,21 @@ Eigen::SparseMatrix<double> restrict_matrix(const Eigen::SparseMatrix<double>& K
   return sub;
 }
 
-// K with the pinned vertex of each component replaced by an identity row and column, which
-// removes the translation null space.
-Eigen::SparseMatrix<double> pin_components(const TransferTarget& t) {
+// K (lower triangle) with the rows and columns of the `held` vertices replaced by the identity.
+Eigen::SparseMatrix<double> identity_on(const Eigen::SparseMatrix<double>& K, const std::vector<char>& held) {
+  Eigen::SparseMatrix<double> A = K;
+  for (int col = 0; col < A.outerSize(); ++col)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A, col); it; ++it)
+      if (held[it.row()] || held[col]) it.valueRef() = it.row() == col ? 1.0 : 0.0;
+  A.prune(0.0);
+  return A;
+}
+
+// K with the pinned vertex of each component held, which removes the translation null space.
+Eigen::SparseMatrix<double> pin_components(const TargetData& t) {
   std::vector<char> pinned(t.laplacian.rows(), 0);
   for (int v : t.pinned_vertex) pinned[v] = 1;
-  Eigen::SparseMatrix<double> K = t.laplacian;
-  for (int col = 0; col < K.outerSize(); ++col)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(K, col); it; ++it)
-      if (pinned[it.row()] || pinned[col]) it.valueRef() = it.row() == col ? 1.0 : 0.0;
-  K.prune(0.0);
-  return K;
+  return identity_on(t.laplacian, pinned);
 }
 
 // Per-call data that depends on the source rest: per face, R_f and Q_f = P_f R_fᵀ with
@@ -141,7 +174,7 @@ struct SourceFrames {
   int num_degenerate = 0;
 };
 
-void fill_order(const Topology& topo, const TransferTarget& target, SourceFrames& s) {
+void fill_order(const Topology& topo, const TargetData& target, SourceFrames& s) {
   std::vector<char> known(topo.num_faces());
   std::vector<int> pending;
   for (int f = 0; f < topo.num_faces(); ++f) {
@@ -174,7 +207,7 @@ void fill_order(const Topology& topo, const TransferTarget& target, SourceFrames
   }
 }
 
-SourceFrames prepare_source(const TransferTarget& target, const Positions& source_rest,
+SourceFrames prepare_source(const TargetData& target, const Positions& source_rest,
                             TransferMethod method, int threads) {
   const Topology& topo = *target.topology;
   const auto& start = topo.face_start();
@@ -211,7 +244,7 @@ SourceFrames prepare_source(const TransferTarget& target, const Positions& sourc
 }
 
 // g_slot = w_f (F_f dX̄ − dX̄) for the edges of face f: its wanted change of each rest edge.
-void edge_changes(const TransferTarget& target, int f, const Eigen::Matrix3d& F, Eigen::Matrix3Xd& g) {
+void edge_changes(const TargetData& target, int f, const Eigen::Matrix3d& F, Eigen::Matrix3Xd& g) {
   const int first = target.topology->face_start()[f], n = target.topology->face_size(f);
   const Eigen::Matrix3d change = target.face_weight[f] * (F - Eigen::Matrix3d::Identity());
   g.middleCols(first, n).noalias() = change * target.rest_edges.middleCols(first, n);
@@ -219,7 +252,7 @@ void edge_changes(const TransferTarget& target, int f, const Eigen::Matrix3d& F,
 
 // F_f for every weighted face of one sculpt (identity where nothing can be inferred) and the
 // resulting edge changes g (3 per corner slot; zero for weight-0 faces).
-void face_transforms(const TransferTarget& target, const SourceFrames& s, const Positions& sculpt,
+void face_transforms(const TargetData& target, const SourceFrames& s, const Positions& sculpt,
                      int threads, std::vector<Eigen::Matrix3d>& F, Eigen::Matrix3Xd& g) {
   const Topology& topo = *target.topology;
   const auto& start = topo.face_start();
@@ -256,7 +289,7 @@ void face_transforms(const TransferTarget& target, const SourceFrames& s, const 
 
 // Right-hand side r of K u = Σ_f w_f D_fᵀ (F_f dX̄_f − dX̄_f)ᵀ (displacement form, so a sculpt
 // that moves nothing gives exactly zero) into columns [column, column + 3) of rhs.
-void assemble_rhs(const TransferTarget& target, const Eigen::Matrix3Xd& g, int threads,
+void assemble_rhs(const TargetData& target, const Eigen::Matrix3Xd& g, int threads,
                   Eigen::MatrixXd& rhs, int column) {
   const int nv = target.topology->num_vertices();
   parallel_for(nv, threads, kMinItemsPerThread, [&](int begin, int end) {
@@ -270,13 +303,13 @@ void assemble_rhs(const TransferTarget& target, const Eigen::Matrix3Xd& g, int t
 }
 
 // Solves the pinned K (one vertex per component held at u = 0) for every column of rhs.
-Eigen::MatrixXd solve_shared(const TransferTarget& target, Eigen::MatrixXd& rhs) {
+Eigen::MatrixXd solve_shared(const TargetData& target, Eigen::MatrixXd& rhs) {
   Eigen::MatrixXd pinned_rows(target.pinned_vertex.size(), rhs.cols());
   for (size_t i = 0; i < target.pinned_vertex.size(); ++i) {
     pinned_rows.row(i) = rhs.row(target.pinned_vertex[i]);
     rhs.row(target.pinned_vertex[i]).setZero();
   }
-  Eigen::MatrixXd u = target.factor->solve(rhs);
+  Eigen::MatrixXd u = target.factor.solve(rhs);
   for (size_t i = 0; i < target.pinned_vertex.size(); ++i)
     rhs.row(target.pinned_vertex[i]) = pinned_rows.row(i);
   return u;
@@ -287,7 +320,7 @@ struct ComponentLists {
   std::vector<int> start, vertices;
 };
 
-ComponentLists list_components(const TransferTarget& t) {
+ComponentLists list_components(const TargetData& t) {
   ComponentLists lists;
   lists.start.assign(t.num_components + 1, 0);
   for (int c : t.component) ++lists.start[c + 1];
@@ -300,7 +333,7 @@ ComponentLists list_components(const TransferTarget& t) {
 }
 
 // R_c: the rotation best mapping the source rest component onto the target rest component.
-std::vector<Eigen::Matrix3d> component_rotations(const TransferTarget& t, const ComponentLists& lists,
+std::vector<Eigen::Matrix3d> component_rotations(const TargetData& t, const ComponentLists& lists,
                                                  const Positions& source_rest, TransferMethod method) {
   std::vector<Eigen::Matrix3d> rotations(t.num_components, Eigen::Matrix3d::Identity());
   if (method != TransferMethod::pixar) return rotations;
@@ -327,26 +360,26 @@ enum class PartKind : char { untouched, anchored, free };
 
 // How one sculpt treats each component (see the rule in transfer.h).
 struct SculptPlan {
-  std::vector<PartKind> kind;  // per component
-  // Ascending, in anchored components: the moved vertices (held mode) or the static ones.
-  std::vector<int> subset;
+  std::vector<PartKind> kind;   // per component
+  std::vector<char> is_static;  // per vertex
+  std::vector<int> moved;       // held mode: the moved vertices of anchored parts, ascending
   bool hold_static = true;
   bool needs_shared_factor = false;
 };
 
-SculptPlan plan_sculpt(const TransferTarget& t, const ComponentLists& lists,
+SculptPlan plan_sculpt(const TargetData& t, const ComponentLists& lists,
                        const Positions& source_rest, const Positions& sculpt, double tolerance,
                        bool hold_static) {
   SculptPlan plan;
   plan.hold_static = hold_static;
   plan.kind.assign(t.num_components, PartKind::untouched);
-  std::vector<char> is_static(t.component.size());
+  plan.is_static.resize(t.component.size());
   for (int c = 0; c < t.num_components; ++c) {
     int num_static = 0;
     for (int i = lists.start[c]; i < lists.start[c + 1]; ++i) {
       const int v = lists.vertices[i];
-      is_static[v] = (sculpt.row(v) - source_rest.row(v)).norm() <= tolerance;
-      num_static += is_static[v];
+      plan.is_static[v] = (sculpt.row(v) - source_rest.row(v)).norm() <= tolerance;
+      num_static += plan.is_static[v];
     }
     const int size = lists.start[c + 1] - lists.start[c];
     plan.kind[c] = num_static == size ? PartKind::untouched
@@ -355,45 +388,70 @@ SculptPlan plan_sculpt(const TransferTarget& t, const ComponentLists& lists,
     plan.needs_shared_factor |= plan.kind[c] == PartKind::free ||
                                 (plan.kind[c] == PartKind::anchored && !hold_static);
   }
-  for (int v = 0; v < static_cast<int>(is_static.size()); ++v)
-    if (bool(is_static[v]) != hold_static && plan.kind[t.component[v]] == PartKind::anchored)
-      plan.subset.push_back(v);
+  if (hold_static)
+    for (int v = 0; v < static_cast<int>(plan.is_static.size()); ++v)
+      if (!plan.is_static[v] && plan.kind[t.component[v]] == PartKind::anchored) plan.moved.push_back(v);
   return plan;
 }
 
 // Solves K_MM u_M = r_M for the moved vertices M of anchored parts (static ones stay at u = 0),
-// with factorizations cached per distinct moved set.
+// factoring K_MM once per distinct moved set.
 class AnchoredSolver {
  public:
-  explicit AnchoredSolver(const TransferTarget& target) : target_(target) {}
+  explicit AnchoredSolver(const TargetData& target) : target_(target) {}
 
-  void solve(const std::vector<int>& moved, const Eigen::MatrixXd& rhs, int column, Eigen::MatrixXd& u) {
-    SparseCholesky& factor = factor_for(moved);
-    Eigen::MatrixXd b(moved.size(), 3);
-    for (size_t i = 0; i < moved.size(); ++i) b.row(i) = rhs.block<1, 3>(moved[i], column);
-    const Eigen::MatrixXd x = factor.solve(b);
-    for (size_t i = 0; i < moved.size(); ++i) u.block<1, 3>(moved[i], column) = x.row(i);
+  // Sculpts `columns` (3 right-hand-side columns each, all with moved set `moved`) of rhs,
+  // solved into the same columns of u (rows of `moved` only).
+  void solve(const std::vector<int>& moved, const Eigen::MatrixXd& rhs, std::span<const int> columns,
+             Eigen::MatrixXd& u) {
+    if (moved != factored_set_) refactor(moved);
+    const int count = static_cast<int>(columns.size());
+    const int m = static_cast<int>(moved.size());
+    Eigen::MatrixXd b(m, 3 * count);
+    for (int i = 0; i < count; ++i)
+      for (int k = 0; k < m; ++k) b.block<1, 3>(k, 3 * i) = rhs.block<1, 3>(moved[k], columns[i]);
+    const Eigen::MatrixXd x = factor_.solve(b);
+    for (int i = 0; i < count; ++i)
+      for (int k = 0; k < m; ++k) u.block<1, 3>(moved[k], columns[i]) = x.block<1, 3>(k, 3 * i);
   }
 
  private:
-  SparseCholesky& factor_for(const std::vector<int>& moved) {
-    auto it = cache_.find(moved);
-    if (it != cache_.end()) return *it->second;
-    if (cache_.size() >= 8) cache_.clear();  // bounds memory; sculpts rarely share moved sets
-    auto factor = std::make_unique<SparseCholesky>();
-    if (!factor->factor(restrict_matrix(target_.laplacian, moved)))
-      throw Error("transfer", "restricted system is not positive definite: " + factor->failure());
-    return *(cache_[moved] = std::move(factor));
+  void refactor(const std::vector<int>& moved) {
+    factored_set_.clear();
+    if (!factor_.factor(restrict_matrix(target_.laplacian, moved)))
+      throw Error("transfer", "restricted system is not positive definite: " + factor_.failure());
+    factored_set_ = moved;
   }
 
-  const TransferTarget& target_;
-  std::map<std::vector<int>, std::unique_ptr<SparseCholesky>> cache_;
+  const TargetData& target_;
+  SparseCholesky factor_;
+  std::vector<int> factored_set_;
 };
 
+// Held mode: solves the anchored parts of sculpts [0, plans.size()) of a block, one
+// factorization per distinct moved set (sculpts with equal sets share it and one solve).
+void solve_anchored(AnchoredSolver& solver, const std::vector<SculptPlan>& plans,
+                    const Eigen::MatrixXd& rhs, Eigen::MatrixXd& u) {
+  std::vector<int> order;
+  for (int j = 0; j < static_cast<int>(plans.size()); ++j)
+    if (!plans[j].moved.empty()) order.push_back(j);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return plans[a].moved < plans[b].moved; });
+  for (size_t first = 0; first < order.size();) {
+    size_t last = first + 1;
+    while (last < order.size() && plans[order[last]].moved == plans[order[first]].moved) ++last;
+    std::vector<int> columns;
+    for (size_t i = first; i < last; ++i) columns.push_back(3 * order[i]);
+    solver.solve(plans[order[first]].moved, rhs, columns, u);
+    first = last;
+  }
+}
+
 // Final positions from the solved displacements u: untouched parts keep the rest, anchored parts
-// take u as solved (0 on static vertices) or, without holding, are shifted so their static
-// vertices' mean displacement is zero; free parts get the translation rule; then the mask.
-Positions place_components(const TransferTarget& t, const ComponentLists& lists, const SculptPlan& plan,
+// take u as solved (static vertices exactly at the rest) or, without holding, are shifted so
+// their static vertices' mean displacement is zero; free parts get the translation rule; then
+// the mask.
+Positions place_components(const TargetData& t, const ComponentLists& lists, const SculptPlan& plan,
                            const std::vector<Eigen::Matrix3d>& rotations, const Positions& source_rest,
                            const Positions& sculpt, const Eigen::MatrixXd& u, int column,
                            const Eigen::VectorXd& mask) {
@@ -401,11 +459,12 @@ Positions place_components(const TransferTarget& t, const ComponentLists& lists,
   for (int c = 0; c < t.num_components; ++c) {
     if (plan.kind[c] == PartKind::untouched) continue;  // target rest, bit for bit
     const int begin = lists.start[c], end = lists.start[c + 1];
+    const bool held = plan.kind[c] == PartKind::anchored && plan.hold_static;
     Eigen::RowVector3d shift = Eigen::RowVector3d::Zero();
     if (plan.kind[c] == PartKind::anchored && !plan.hold_static) {
       int num_static = 0;
       for (int i = begin; i < end; ++i)
-        if (std::binary_search(plan.subset.begin(), plan.subset.end(), lists.vertices[i])) {
+        if (plan.is_static[lists.vertices[i]]) {
           shift -= u.block<1, 3>(lists.vertices[i], column);
           ++num_static;
         }
@@ -421,6 +480,7 @@ Positions place_components(const TransferTarget& t, const ComponentLists& lists,
     }
     for (int i = begin; i < end; ++i) {
       const int v = lists.vertices[i];
+      if (held && plan.is_static[v]) continue;  // exactly the target rest
       Eigen::RowVector3d displacement = u.block<1, 3>(v, column) + shift;
       if (mask.size() > 0) displacement *= mask[v];
       out.row(v) = t.rest.row(v) + displacement;
@@ -449,11 +509,23 @@ const char* transfer_method_name(TransferMethod method) {
   return enum_name<TransferMethod>(method, kTransferMethods);
 }
 
+TransferTarget::TransferTarget(std::unique_ptr<detail::TransferTargetData> data) : data_(std::move(data)) {}
+TransferTarget::TransferTarget(TransferTarget&&) noexcept = default;
+TransferTarget& TransferTarget::operator=(TransferTarget&&) noexcept = default;
+TransferTarget::~TransferTarget() = default;
+const TopologyPtr& TransferTarget::topology() const { return data_->topology; }
+const Positions& TransferTarget::rest() const { return data_->rest; }
+int TransferTarget::num_degenerate_faces() const { return data_->num_degenerate_faces; }
+int TransferTarget::num_components() const { return data_->num_components; }
+const Eigen::SparseMatrix<double>& TransferTarget::laplacian() const { return data_->laplacian; }
+std::span<const int> TransferTarget::pinned_vertices() const { return data_->pinned_vertex; }
+
 TransferTarget precompute_transfer_target(TopologyPtr topology, const Positions& target_rest,
                                           const std::string& target_name) {
   if (!topology) throw Error(target_name, "no connectivity");
   check_rows(target_rest, topology->num_vertices(), target_name, "target rest");
-  TransferTarget t;
+  auto data = std::make_unique<TargetData>();
+  TargetData& t = *data;
   t.topology = std::move(topology);
   t.rest = target_rest;
   const Topology& topo = *t.topology;
@@ -475,15 +547,15 @@ TransferTarget precompute_transfer_target(TopologyPtr topology, const Positions&
   label_components(t);
   build_incidence(t);
   t.laplacian = assemble_laplacian(t);
-  t.factor = std::make_unique<SparseCholesky>();
-  if (!t.factor->factor(pin_components(t)))
-    throw Error(target_name, "transfer matrix factorization failed: " + t.factor->failure());
-  return t;
+  if (!t.factor.factor(pin_components(t)))
+    throw Error(target_name, "transfer matrix factorization failed: " + t.factor.failure());
+  return TransferTarget(std::move(data));
 }
 
-TransferResult transfer_sculpts(const TransferTarget& target, const Positions& source_rest,
+TransferResult transfer_sculpts(const TransferTarget& precompute, const Positions& source_rest,
                                 std::span<const Positions* const> source_sculpts,
                                 const TransferOptions& options, const TransferProgress& progress) {
+  const TargetData& target = TransferTargetAccess::of(precompute);
   const int nv = target.topology->num_vertices();
   check_rows(source_rest, nv, "source", "source rest");
   for (size_t i = 0; i < source_sculpts.size(); ++i)
@@ -502,8 +574,10 @@ TransferResult transfer_sculpts(const TransferTarget& target, const Positions& s
   result.degenerate_source_faces = frames.num_degenerate;
   const int total = static_cast<int>(source_sculpts.size());
   const int block = std::max(1, options.sculpts_per_solve);
+  result.sculpts.reserve(total);
   std::vector<Eigen::Matrix3d> F;
   Eigen::Matrix3Xd g;
+  Eigen::MatrixXd rhs, u;
   int steps_done = 0;
   auto report = [&] {
     ++steps_done;
@@ -512,7 +586,7 @@ TransferResult transfer_sculpts(const TransferTarget& target, const Positions& s
   AnchoredSolver anchored(target);
   for (int first = 0; first < total; first += block) {
     const int count = std::min(block, total - first);
-    Eigen::MatrixXd rhs(nv, 3 * count);
+    rhs.resize(nv, 3 * count);
     std::vector<SculptPlan> plans;
     bool needs_shared_factor = false;
     for (int j = 0; j < count; ++j) {
@@ -524,17 +598,11 @@ TransferResult transfer_sculpts(const TransferTarget& target, const Positions& s
       assemble_rhs(target, g, threads, rhs, 3 * j);
       if (!report()) return result.cancelled = true, result;
     }
-    Eigen::MatrixXd u = needs_shared_factor ? solve_shared(target, rhs)
-                                            : Eigen::MatrixXd::Zero(nv, 3 * count);
+    if (needs_shared_factor) u = solve_shared(target, rhs);
+    else u.setZero(nv, 3 * count);
+    solve_anchored(anchored, plans, rhs, u);
     for (int j = 0; j < count; ++j) {
       const Positions& sculpt = *source_sculpts[first + j];
-      if (plans[j].hold_static && !plans[j].subset.empty()) {
-        anchored.solve(plans[j].subset, rhs, 3 * j, u);
-        for (int v = 0; v < nv; ++v)  // static vertices of anchored parts: exactly zero
-          if (plans[j].kind[target.component[v]] == PartKind::anchored &&
-              !std::binary_search(plans[j].subset.begin(), plans[j].subset.end(), v))
-            u.block<1, 3>(v, 3 * j).setZero();
-      }
       result.sculpts.push_back(place_components(target, lists, plans[j], rotations, source_rest,
                                                 sculpt, u, 3 * j, options.mask));
       if (!report() && first + j + 1 < total) return result.cancelled = true, result;

@@ -31,7 +31,6 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
-#include "core/numerics/sparse_cholesky.h"
 
 namespace sk {
 
@@ -62,25 +61,36 @@ struct TransferOptions {
 // the work done in [0, 1]. Return false to cancel; the solve stops at the next call.
 using TransferProgress = std::function<bool(double fraction)>;
 
-// Everything that depends only on the target: connectivity, rest, face weights and the factor.
-struct TransferTarget {
-  TopologyPtr topology;
-  Positions rest;
-  std::vector<double> face_weight;  // 1, or 0 for a degenerate target face
-  int num_degenerate_faces = 0;
-  // Connected components of the weighted face graph (what K's null space follows).
-  std::vector<int> component;  // per vertex
-  int num_components = 0;
-  std::vector<int> pinned_vertex;  // per component: the vertex held at u = 0 in the solve
-  // Target rest edge vectors, 3 per corner slot (slot = face_start[f] + k is edge k of f).
-  Eigen::Matrix3Xd rest_edges;
-  Eigen::Matrix3Xd rest_normals;  // per face √area·n̂ (the augmentation column)
-  // Per vertex: the weighted edge slots it ends (+1) or starts (−1), as CSR.
-  std::vector<int> incidence_start;
-  std::vector<int> incidence_slot;
-  std::vector<signed char> incidence_sign;
-  Eigen::SparseMatrix<double> laplacian;   // K, lower triangle
-  std::unique_ptr<SparseCholesky> factor;  // K with one row/column pinned per component
+namespace detail {
+struct TransferTargetData;  // the precompute's internals, in transfer.cpp
+}
+
+// Everything that depends only on the target: connectivity, rest, face weights, the connected
+// parts and the factored edge Laplacian K. Built by precompute_transfer_target(), read by
+// transfer_sculpts(); movable, not copyable.
+class TransferTarget {
+ public:
+  TransferTarget(TransferTarget&&) noexcept;
+  TransferTarget& operator=(TransferTarget&&) noexcept;
+  ~TransferTarget();
+
+  const TopologyPtr& topology() const;
+  const Positions& rest() const;  // #V × 3
+  // Target faces too degenerate to fit (weight 0 in K).
+  int num_degenerate_faces() const;
+  // Connected components of the weighted face graph (what K's translation null space follows).
+  int num_components() const;
+  // K = Σ_f w_f D_fᵀ D_f, lower triangle (#V × #V), and the vertex held at u = 0 in each
+  // component; the factor is K with those rows and columns replaced by the identity.
+  const Eigen::SparseMatrix<double>& laplacian() const;
+  std::span<const int> pinned_vertices() const;
+
+ private:
+  explicit TransferTarget(std::unique_ptr<detail::TransferTargetData> data);
+  std::unique_ptr<detail::TransferTargetData> data_;
+
+  friend TransferTarget precompute_transfer_target(TopologyPtr, const Positions&, const std::string&);
+  friend struct TransferTargetAccess;
 };
 
 // Inputs: target topology and rest positions (rows = topology vertices). Output: the factored

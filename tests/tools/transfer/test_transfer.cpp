@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/QR>
 #include <Eigen/SVD>
+#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -214,7 +215,7 @@ TEST(Transfer, TranslationRulePerComponent) {
   const Eigen::Matrix3d Q = rotation(90, {0, 1, 0});
   const Positions target_rest = transformed(rest, 1.5 * Q, {1, 2, 3});
   const TransferTarget target = precompute_transfer_target(topo, target_rest);
-  ASSERT_EQ(target.num_components, 3);
+  ASSERT_EQ(target.num_components(), 3);
   const double tol = 1e-9 * bounding_box_diagonal(target_rest);
   for (auto method : {TransferMethod::pixar, TransferMethod::sp04}) {
     TransferOptions options;
@@ -358,7 +359,7 @@ TEST(Transfer, DegenerateFacesAreCountedAndNeverNaN) {
   source_rest.row(f40[2]) = source_rest.row(f40[1]);
   source_rest.row(f40[3]) = source_rest.row(f40[0]);
   const TransferTarget target = precompute_transfer_target(p.source.topology, target_rest);
-  EXPECT_EQ(target.num_degenerate_faces, 1);
+  EXPECT_EQ(target.num_degenerate_faces(), 1);
   const Positions sculpt = twist(source_rest, 0.7);
   const Positions* sculpts[] = {&sculpt};
   const TransferResult result = transfer_sculpts(target, source_rest, sculpts);
@@ -582,6 +583,75 @@ TEST(TransferIct, ExpressionsOntoNewIdentityAlsoRotated) {
     EXPECT_GT(moved, 0.5 * source_moved) << name;
     EXPECT_LT(moved, 2.0 * source_moved) << name;
     EXPECT_EQ(static_drift, 0.0) << name;
+  }
+}
+
+// The default rule against an independent exact restricted solve: with d the shared-factor
+// result's displacement, K d = r off the pinned rows (K kills the per-part shift), and r sums to
+// zero over each part (r = Dᵀg), which gives the pinned rows. The held result must solve
+// K_MM u_M = r_M on the moved vertices M and be the target rest elsewhere.
+TEST(TransferIct, HeldVerticesMatchTheExactRestrictedSolve) {
+  const Ict& d = ict();
+  const Positions mix = d.neutral.rest + 0.7 * (d.expressions[0].rest - d.neutral.rest) +
+                        0.4 * (d.expressions[3].rest - d.neutral.rest);
+  const Positions half_jaw = d.neutral.rest + 0.5 * (d.expressions[0].rest - d.neutral.rest);
+  // Two sculpts share jawOpen's moved set, the mix has another: both paths of the grouping.
+  const Positions* sculpts[] = {&d.expressions[0].rest, &mix, &half_jaw};
+  const TransferTarget target = precompute_transfer_target(d.neutral.topology, d.identity);
+  TransferOptions shared;
+  shared.hold_static_vertices = false;
+  TransferOptions held;
+  held.sculpts_per_solve = 2;
+  const TransferResult a = transfer_sculpts(target, d.neutral.rest, sculpts, shared);
+  const TransferResult b = transfer_sculpts(target, d.neutral.rest, sculpts, held);
+  const Eigen::SparseMatrix<double> K = target.laplacian().selfadjointView<Eigen::Lower>();
+  const double tolerance = TransferOptions{}.static_tolerance * bounding_box_diagonal(d.neutral.rest);
+  const auto pinned = target.pinned_vertices();
+  const Topology& topo = *d.neutral.topology;
+  ASSERT_EQ(target.num_degenerate_faces(), 0);  // the weighted parts are the topology's
+  ASSERT_EQ(target.num_components(), topo.num_components());
+  for (size_t s = 0; s < std::size(sculpts); ++s) {
+    // M: the moved vertices of parts the sculpt moves only partly (wholly moved parts follow
+    // the translation rule instead).
+    std::vector<char> is_moved(K.rows());
+    std::vector<int> num_moved(topo.num_components(), 0), size(topo.num_components(), 0);
+    for (int v = 0; v < K.rows(); ++v) {
+      is_moved[v] = (sculpts[s]->row(v) - d.neutral.rest.row(v)).norm() > tolerance;
+      num_moved[topo.component()[v]] += is_moved[v];
+      ++size[topo.component()[v]];
+    }
+    std::vector<int> moved, index(K.rows(), -1);
+    for (int v = 0; v < K.rows(); ++v)
+      if (is_moved[v] && num_moved[topo.component()[v]] < size[topo.component()[v]]) {
+        index[v] = static_cast<int>(moved.size());
+        moved.push_back(v);
+      }
+    ASSERT_GT(moved.size(), 1000u);
+    Eigen::MatrixXd r = K * (a.sculpts[s] - d.identity);
+    for (int p : pinned) {
+      r.row(p).setZero();
+      for (int v = 0; v < K.rows(); ++v)
+        if (v != p && topo.component()[v] == topo.component()[p]) r.row(p) -= r.row(v);
+    }
+    std::vector<Eigen::Triplet<double>> entries;
+    for (int j : moved)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(K, j); it; ++it)
+        if (index[it.row()] >= 0) entries.emplace_back(index[it.row()], index[j], it.value());
+    Eigen::SparseMatrix<double> K_MM(static_cast<int>(moved.size()), static_cast<int>(moved.size()));
+    K_MM.setFromTriplets(entries.begin(), entries.end());
+    Eigen::MatrixXd r_M(moved.size(), 3);
+    for (size_t i = 0; i < moved.size(); ++i) r_M.row(i) = r.row(moved[i]);
+    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(K_MM);
+    ASSERT_EQ(ldlt.info(), Eigen::Success);
+    const Eigen::MatrixXd exact = ldlt.solve(r_M);
+    double error = 0;
+    for (size_t i = 0; i < moved.size(); ++i)
+      error = std::max(error, (b.sculpts[s].row(moved[i]) - d.identity.row(moved[i]) - exact.row(i)).norm());
+    EXPECT_LE(error, 1e-9 * exact.rowwise().norm().maxCoeff()) << "sculpt " << s;
+    for (int v = 0; v < K.rows(); ++v)
+      if (!is_moved[v]) {
+        ASSERT_EQ(b.sculpts[s].row(v), d.identity.row(v)) << "sculpt " << s << " vertex " << v;
+      }
   }
 }
 
