@@ -3,12 +3,16 @@
 
 #include <chrono>
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <set>
 
 #include "app/cli/commands.h"
+#include "core/base/atomic_file.h"
 #include "core/base/error.h"
+#include "core/geometry/shape_distance.h"
 #include "core/io/io.h"
 #include "core/mesh/selection.h"
 #include "app/cli/shape_output.h"
@@ -20,15 +24,26 @@ const char* const kTransferUsage =
     "usage:\n"
     "  sculptkit-cli transfer --source SRC.gltf --target TGT.gltf -o OUT.gltf\n"
     "                         [--method pixar|sp04] [--only NAME,NAME] [--mask SPEC] [--anchor-static]\n"
+    "  sculptkit-cli transfer --source SRC.gltf --target A.glb [--target B.glb ...] --out-dir DIR\n"
+    "                         [--report FILE.csv|FILE.json] [--skip-existing] [options as above]\n"
     "  sculptkit-cli transfer --source-rest SRC_REST.obj --sculpt POSE.obj [--sculpt POSE2.obj ...]\n"
-    "                         --target-rest TGT_REST.obj --out-dir DIR [--method pixar|sp04] [--mask SPEC]\n"
-    "                         [--anchor-static]\n"
+    "                         --target-rest TGT_REST.obj|FOLDER [--target-rest ...] --out-dir DIR\n"
+    "                         [--method pixar|sp04] [--mask SPEC] [--anchor-static]\n"
+    "                         [--report FILE.csv|FILE.json] [--skip-existing]\n"
     "\n"
     "Refits the source's sculpts onto the target (same connectivity, any shape and orientation).\n"
     "glTF route: the source's morph targets (or those named by --only) are transferred and written\n"
     "as the target's morph targets with the same names (replacing same-named ones) to OUT.\n"
     "OBJ route: each sculpt is written as DIR/<sculpt file name> in the target's vertex order,\n"
     "with the target's faces, UVs and groups.\n"
+    "\n"
+    "Batch: every target is factored once. glTF route: DIR/<target file name>. OBJ route with\n"
+    "several targets (or a FOLDER of .obj rests): DIR/<target name>/<sculpt file name>. A target\n"
+    "that fails (bad file, other connectivity) is reported and the others are still written; the\n"
+    "exit code is then 1.\n"
+    "  --report FILE    one row per (target, shape): max and RMS displacement from the target\n"
+    "                   rest, degenerate faces, held vertices, seconds; then a summary\n"
+    "  --skip-existing  leave targets whose outputs all exist untouched (resumes a batch)\n"
     "\n"
     "  --method pixar   rest-aligned transfer F = R F̄ Rᵀ (default)\n"
     "  --method sp04    Sumner–Popović 2004 (F = F̄, ignores the target's orientation)\n"
@@ -44,16 +59,10 @@ const char* const kTransferUsage =
 namespace {
 
 namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
 
-// One line on stderr, rewritten in place with \r, only when stderr is a terminal.
-TransferProgress progress_line(int num_sculpts) {
-  if (!::isatty(STDERR_FILENO)) return {};
-  return [num_sculpts](double fraction) {
-    std::fprintf(stderr, "\rtransfer: %3d%% of %d sculpts", int(100 * fraction + 0.5), num_sculpts);
-    if (fraction >= 1.0) std::fputc('\n', stderr);
-    std::fflush(stderr);
-    return true;
-  };
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
 bool has_gltf_extension(const std::string& path) {
@@ -63,27 +72,33 @@ bool has_gltf_extension(const std::string& path) {
 
 // Every option of both routes, read up front so the route can follow from what was given.
 struct TransferArgs {
-  std::optional<std::string> source, target, output, only;               // glTF route
-  std::optional<std::string> source_rest, target_rest, out_dir;          // OBJ route
-  std::vector<std::string> sculpts;
-  std::optional<std::string> mask;
+  std::optional<std::string> source, output, only;          // glTF route
+  std::vector<std::string> targets;
+  std::optional<std::string> source_rest, out_dir;          // OBJ route (and glTF batches)
+  std::vector<std::string> target_rests, sculpts;
+  std::optional<std::string> mask, report;
+  bool skip_existing = false;
   TransferOptions options;
 };
 
 TransferArgs read_args(Args& args) {
   TransferArgs a;
   a.source = args.value("--source");
-  a.target = args.value("--target");
+  a.targets = args.values("--target");
   a.output = args.value("-o");
   a.only = args.value("--only");
   a.source_rest = args.value("--source-rest");
-  a.target_rest = args.value("--target-rest");
+  a.target_rests = args.values("--target-rest");
   a.out_dir = args.value("--out-dir");
   a.sculpts = args.values("--sculpt");
   a.mask = args.value("--mask");
+  a.report = args.value("--report");
+  a.skip_existing = args.flag("--skip-existing");
   a.options.method = parse_transfer_method(args.value("--method").value_or("pixar"), "--method");
   a.options.hold_static_vertices = !args.flag("--anchor-static");
   args.finish();
+  if (a.report && lower_extension(*a.report) != ".csv" && lower_extension(*a.report) != ".json")
+    throw UsageError("--report must name a .csv or .json file");
   return a;
 }
 
@@ -92,58 +107,224 @@ std::string need(const std::optional<std::string>& value, const char* name) {
   return *value;
 }
 
-struct Timed {
-  TransferTarget target;
-  double seconds;
+// One target of a batch: its input and the files it writes.
+struct TargetJob {
+  std::string path;
+  std::vector<std::string> outputs;
 };
 
-Timed precompute(const Document& target) {
-  auto start = std::chrono::steady_clock::now();
-  TransferTarget t = precompute_transfer_target(target.topology, target.rest, target.path);
-  return {std::move(t), std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
-}
+// One report row: a transferred shape measured against its target's rest.
+struct ReportRow {
+  std::string target, shape;
+  double max = 0, rms = 0;
+  int degenerate_target_faces = 0, degenerate_source_faces = 0, held_vertices = 0;
+  double factor_seconds = 0, seconds = 0;  // the target's factorization; this shape's share
+};
 
-void print_summary(const Document& target, const Timed& pre, const TransferResult& result,
-                   const TransferOptions& options, double solve_seconds) {
+struct BatchRecord {
+  std::vector<ReportRow> rows;
+  int targets = 0, failed = 0, skipped = 0, shapes = 0;
+  double seconds = 0;
+};
+
+// Progress on stderr: on a terminal one line rewritten in place (shapes done, rate, time left);
+// otherwise one plain line per finished target. Single-target runs print only the terminal line.
+class BatchProgress {
+ public:
+  BatchProgress(int total_shapes, bool batch)
+      : total_(total_shapes), batch_(batch), terminal_(::isatty(STDERR_FILENO)) {}
+
+  TransferProgress for_target(int shapes) {
+    if (!terminal_) return {};
+    return [this, shapes](double fraction) {
+      const double done = done_ + fraction * shapes, elapsed = seconds_since(start_);
+      const double rate = elapsed > 0 ? done / elapsed : 0;
+      std::fprintf(stderr, "\rtransfer: %d/%d shapes, %.1f shapes/s, %.0f s left   ", int(done), total_,
+                   rate, rate > 0 ? (total_ - done) / rate : 0.0);
+      std::fflush(stderr);
+      return true;
+    };
+  }
+
+  void finished(const std::string& target, int shapes, const std::string& status) {
+    done_ += shapes;
+    if (terminal_) std::fputs("\r\033[K", stderr);
+    if (batch_) std::fprintf(stderr, "transfer: %s: %s\n", target.c_str(), status.c_str());
+    std::fflush(stderr);
+  }
+
+ private:
+  int total_, done_ = 0;
+  bool batch_, terminal_;
+  Clock::time_point start_ = Clock::now();
+};
+
+// Transfers onto one target document: factor, solve, report rows. `shape_names` follow `sculpts`.
+TransferResult transfer_onto(const Document& target, const Positions& source_rest,
+                             const std::vector<const Positions*>& sculpts,
+                             const std::vector<std::string>& shape_names, TransferOptions options,
+                             const std::optional<std::string>& mask, BatchProgress& progress,
+                             BatchRecord& record) {
+  if (mask) options.mask = parse_selection_spec(*mask, target.rest);
+  const auto start = Clock::now();
+  const TransferTarget pre = precompute_transfer_target(target.topology, target.rest, target.path);
+  const double factor_seconds = seconds_since(start);
+  const auto solve_start = Clock::now();
+  TransferResult result = transfer_sculpts(pre, source_rest, sculpts, options,
+                                           progress.for_target(static_cast<int>(sculpts.size())));
+  const double seconds = seconds_since(solve_start);
+  for (size_t i = 0; i < result.sculpts.size(); ++i) {
+    const ShapeDistance d = measure_shape_distance(result.sculpts[i], target.rest, ShapeAlignment::none);
+    int held = 0;
+    for (int v = 0; v < target.num_vertices(); ++v) held += result.sculpts[i].row(v) == target.rest.row(v);
+    record.rows.push_back({target.path, shape_names[i], d.max, d.rms, result.degenerate_target_faces,
+                           result.degenerate_source_faces, held, factor_seconds,
+                           seconds / double(result.sculpts.size())});
+  }
   std::printf("transferred %zu sculpts (%s) onto %s: %d vertices, %d faces, %d parts\n",
               result.sculpts.size(), transfer_method_name(options.method), target.path.c_str(),
-              target.num_vertices(), target.topology->num_faces(), pre.target.num_components());
+              target.num_vertices(), target.topology->num_faces(), pre.num_components());
   std::printf("degenerate faces: %d in the target (weight 0), %d in the source (neighbour transform)\n",
               result.degenerate_target_faces, result.degenerate_source_faces);
-  std::printf("time: factor %.3f s, transfer %.3f s\n", pre.seconds, solve_seconds);
+  std::printf("time: factor %.3f s, transfer %.3f s\n", factor_seconds, seconds);
+  return result;
 }
 
-TransferResult run_timed(const Timed& pre, const Positions& source_rest,
-                         const std::vector<const Positions*>& sculpts, const TransferOptions& options,
-                         double& seconds) {
-  auto start = std::chrono::steady_clock::now();
-  TransferResult result = transfer_sculpts(pre.target, source_rest, sculpts, options,
-                                           progress_line(static_cast<int>(sculpts.size())));
-  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return result;
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+std::string json_string(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\', out += c;
+    else if (static_cast<unsigned char>(c) < 0x20) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
+      out += escaped;
+    } else out += c;
+  }
+  return out + "\"";
+}
+
+std::string summary_line(const BatchRecord& r) {
+  char line[256];
+  std::snprintf(line, sizeof line, "%d targets (%d failed, %d skipped), %d shapes, %.3f s", r.targets,
+                r.failed, r.skipped, r.shapes, r.seconds);
+  return line;
+}
+
+void write_report(const std::string& path, const BatchRecord& r) {
+  write_file_atomic(path, [&](std::ostream& out) {
+    char number[512];
+    if (lower_extension(path) == ".csv") {
+      out << "target,shape,max_displacement,rms_displacement,degenerate_target_faces,"
+             "degenerate_source_faces,held_vertices,factor_seconds,seconds\n";
+      for (const ReportRow& row : r.rows) {
+        std::snprintf(number, sizeof number, "%.9g,%.9g,%d,%d,%d,%.6f,%.6f", row.max, row.rms,
+                      row.degenerate_target_faces, row.degenerate_source_faces, row.held_vertices,
+                      row.factor_seconds, row.seconds);
+        out << csv_field(row.target) << ',' << csv_field(row.shape) << ',' << number << '\n';
+      }
+      out << "# summary: " << summary_line(r) << '\n';
+      return;
+    }
+    out << "{\n  \"rows\": [";
+    for (size_t i = 0; i < r.rows.size(); ++i) {
+      const ReportRow& row = r.rows[i];
+      std::snprintf(number, sizeof number,
+                    "\"max_displacement\": %.9g, \"rms_displacement\": %.9g, \"degenerate_target_faces\": %d, "
+                    "\"degenerate_source_faces\": %d, \"held_vertices\": %d, \"factor_seconds\": %.6f, "
+                    "\"seconds\": %.6f}",
+                    row.max, row.rms, row.degenerate_target_faces, row.degenerate_source_faces,
+                    row.held_vertices, row.factor_seconds, row.seconds);
+      out << (i ? ",\n    " : "\n    ") << "{\"target\": " << json_string(row.target)
+          << ", \"shape\": " << json_string(row.shape) << ", " << number;
+    }
+    std::snprintf(number, sizeof number,
+                  "\"targets\": %d, \"failed\": %d, \"skipped\": %d, \"shapes\": %d, \"seconds\": %.3f",
+                  r.targets, r.failed, r.skipped, r.shapes, r.seconds);
+    out << "\n  ],\n  \"summary\": {" << number << "}\n}\n";
+  });
+}
+
+// Runs `transfer_one` for every job: a job whose outputs all exist is skipped with
+// --skip-existing; with several jobs a failing one is reported and the others still run. Prints
+// the summary, writes the report; exit code 1 if any target failed.
+int run_jobs(const std::vector<TargetJob>& jobs, const TransferArgs& a, int shapes_per_target,
+             const std::function<int(const TargetJob&, BatchProgress&, BatchRecord&)>& transfer_one) {
+  const auto start = Clock::now();
+  BatchRecord record;
+  record.targets = static_cast<int>(jobs.size());
+  BatchProgress progress(shapes_per_target * record.targets, jobs.size() > 1);
+  for (const TargetJob& job : jobs) {
+    const bool done = std::all_of(job.outputs.begin(), job.outputs.end(),
+                                  [](const std::string& p) { return fs::exists(p); });
+    if (a.skip_existing && done) {
+      ++record.skipped;
+      progress.finished(job.path, shapes_per_target, "skipped (outputs exist)");
+      continue;
+    }
+    if (jobs.size() == 1) {
+      record.shapes += transfer_one(job, progress, record);
+      progress.finished(job.path, shapes_per_target, "done");
+      continue;
+    }
+    try {
+      record.shapes += transfer_one(job, progress, record);
+      progress.finished(job.path, shapes_per_target, "done");
+    } catch (const Error& e) {
+      ++record.failed;
+      progress.finished(job.path, shapes_per_target, "failed");
+      std::fprintf(stderr, "sculptkit-cli: error: %s\n", e.what());
+    }
+  }
+  record.seconds = seconds_since(start);
+  if (jobs.size() > 1 || a.report) std::printf("summary: %s\n", summary_line(record).c_str());
+  if (a.report) write_report(*a.report, record);
+  if (record.failed == 0) return 0;
+  std::fprintf(stderr, "sculptkit-cli: error: %d of %d targets failed\n", record.failed, record.targets);
+  return 1;
+}
+
+// The output of every target, refusing duplicates and outputs that would overwrite an input.
+void check_outputs(const std::vector<TargetJob>& jobs, const std::vector<std::string>& inputs) {
+  std::set<std::string> seen;
+  for (const TargetJob& job : jobs)
+    for (const std::string& out : job.outputs) {
+      if (!seen.insert(fs::path(out).lexically_normal().string()).second)
+        throw Error(job.path, "another target writes the same output '" + out + "'");
+      refuse_to_overwrite(out, inputs);
+    }
 }
 
 int run_gltf_route(const TransferArgs& a) {
   const std::string source_path = need(a.source, "--source");
-  const std::string target_path = need(a.target, "--target");
-  const std::string output = need(a.output, "-o");
-  if (a.source_rest || a.target_rest || a.out_dir || !a.sculpts.empty())
-    throw UsageError("--source/--target/-o cannot be mixed with the OBJ route's options");
-  const auto& only = a.only;
-  const auto& mask = a.mask;
-  TransferOptions options = a.options;
-  if (!has_gltf_extension(output))
-    throw UsageError("-o must name a .gltf or .glb file (use the OBJ route with --out-dir for OBJ)");
-  refuse_to_overwrite(output, {source_path, target_path});
+  if (a.targets.empty()) throw UsageError("missing --target");
+  if (a.source_rest || !a.target_rests.empty() || !a.sculpts.empty())
+    throw UsageError("--source/--target cannot be mixed with the OBJ route's options");
+  if (a.output && (a.out_dir || a.targets.size() > 1))
+    throw UsageError("-o takes a single --target; use --out-dir for several");
+  std::vector<TargetJob> jobs;
+  if (a.output) {
+    if (!has_gltf_extension(*a.output))
+      throw UsageError("-o must name a .gltf or .glb file (use the OBJ route with --out-dir for OBJ)");
+    jobs.push_back({a.targets[0], {*a.output}});
+  } else {
+    const std::string out_dir = need(a.out_dir, "-o or --out-dir");
+    for (const auto& t : a.targets) jobs.push_back({t, {(fs::path(out_dir) / fs::path(t).filename()).string()}});
+  }
+  std::vector<std::string> inputs = a.targets;
+  inputs.push_back(source_path);
+  check_outputs(jobs, inputs);
 
   const Document source = load_document(source_path);
-  Document target = load_document(target_path);
-  check_same_connectivity(*source.topology, source_path, *target.topology, target_path);
-  if (mask) options.mask = parse_selection_spec(*mask, target.rest);
-
   std::vector<const Sculpt*> chosen;
-  if (only) {
-    for (const auto& name : split_list(*only)) {
+  if (a.only) {
+    for (const auto& name : split_list(*a.only)) {
       const int index = source.find_sculpt(name);
       if (index < 0) throw Error(source_path, "has no sculpt named '" + name + "'");
       chosen.push_back(&source.sculpts[index]);
@@ -152,64 +333,96 @@ int run_gltf_route(const TransferArgs& a) {
     for (const auto& s : source.sculpts) chosen.push_back(&s);
   }
   if (chosen.empty()) throw Error(source_path, "has no sculpts (morph targets) to transfer");
-
-  const Timed pre = precompute(target);
   std::vector<const Positions*> positions;
-  for (const Sculpt* s : chosen) positions.push_back(&s->positions);
-  double seconds = 0;
-  const TransferResult result = run_timed(pre, source.rest, positions, options, seconds);
-  for (size_t i = 0; i < chosen.size(); ++i) {
-    const int existing = target.find_sculpt(chosen[i]->name);
-    if (existing >= 0) target.sculpts[existing].positions = result.sculpts[i];
-    else target.sculpts.push_back({chosen[i]->name, result.sculpts[i]});
+  std::vector<std::string> names;
+  for (const Sculpt* s : chosen) positions.push_back(&s->positions), names.push_back(s->name);
+
+  return run_jobs(jobs, a, static_cast<int>(chosen.size()),
+                  [&](const TargetJob& job, BatchProgress& progress, BatchRecord& record) {
+    Document target = load_document(job.path);
+    check_same_connectivity(*source.topology, source_path, *target.topology, job.path);
+    const TransferResult result = transfer_onto(target, source.rest, positions, names, a.options,
+                                                a.mask, progress, record);
+    for (size_t i = 0; i < chosen.size(); ++i) {
+      const int existing = target.find_sculpt(chosen[i]->name);
+      if (existing >= 0) target.sculpts[existing].positions = result.sculpts[i];
+      else target.sculpts.push_back({chosen[i]->name, result.sculpts[i]});
+    }
+    const std::string& output = job.outputs[0];
+    if (!fs::path(output).parent_path().empty()) fs::create_directories(fs::path(output).parent_path());
+    save_document(target, output);
+    std::printf("wrote %s\n", output.c_str());
+    return static_cast<int>(result.sculpts.size());
+  });
+}
+
+// --target-rest values, each a file or a folder whose .obj files are taken in name order.
+std::vector<std::string> expand_target_rests(const std::vector<std::string>& values) {
+  std::vector<std::string> paths;
+  for (const auto& value : values) {
+    if (!fs::is_directory(value)) {
+      paths.push_back(value);
+      continue;
+    }
+    std::vector<std::string> found;
+    for (const auto& entry : fs::directory_iterator(value))
+      if (entry.is_regular_file() && lower_extension(entry.path().string()) == ".obj")
+        found.push_back(entry.path().string());
+    if (found.empty()) throw Error(value, "folder holds no .obj target rests");
+    std::sort(found.begin(), found.end());
+    paths.insert(paths.end(), found.begin(), found.end());
   }
-  save_document(target, output);
-  print_summary(target, pre, result, options, seconds);
-  std::printf("wrote %s\n", output.c_str());
-  return 0;
+  return paths;
 }
 
 int run_obj_route(const TransferArgs& a) {
   const std::string source_rest_path = need(a.source_rest, "--source-rest");
   const std::vector<std::string>& sculpt_paths = a.sculpts;
-  const std::string target_path = need(a.target_rest, "--target-rest");
+  if (a.target_rests.empty()) throw UsageError("missing --target-rest");
   const std::string out_dir = need(a.out_dir, "--out-dir");
-  if (a.target || a.output || a.only)
+  if (!a.targets.empty() || a.output || a.only)
     throw UsageError("--source-rest/--sculpt/--target-rest/--out-dir cannot be mixed with the glTF route's options");
-  const auto& mask = a.mask;
-  TransferOptions options = a.options;
   if (sculpt_paths.empty()) throw UsageError("give at least one --sculpt");
+  const std::vector<std::string> target_paths = expand_target_rests(a.target_rests);
 
+  std::vector<std::string> names;
+  std::set<std::string> unique_names;
+  for (const auto& path : sculpt_paths) {
+    names.push_back(fs::path(path).filename().string());
+    if (!unique_names.insert(names.back()).second)
+      throw Error(path, "another --sculpt has the same file name '" + names.back() + "'");
+  }
+  // One target: DIR/<sculpt>; several: DIR/<target name>/<sculpt>.
+  std::vector<TargetJob> jobs;
+  for (const auto& target : target_paths) {
+    const fs::path dir = target_paths.size() == 1 ? fs::path(out_dir) : fs::path(out_dir) / fs::path(target).stem();
+    TargetJob job{target, {}};
+    for (const auto& name : names) job.outputs.push_back((dir / name).string());
+    jobs.push_back(std::move(job));
+  }
   std::vector<std::string> inputs = sculpt_paths;
   inputs.push_back(source_rest_path);
-  inputs.push_back(target_path);
-  std::vector<std::string> outputs;
-  std::set<std::string> names;
-  for (const auto& path : sculpt_paths) {
-    const std::string name = fs::path(path).filename().string();
-    if (!names.insert(name).second)
-      throw Error(path, "another --sculpt has the same file name '" + name + "'");
-    outputs.push_back((fs::path(out_dir) / name).string());
-    refuse_to_overwrite(outputs.back(), inputs);
-  }
+  inputs.insert(inputs.end(), target_paths.begin(), target_paths.end());
+  check_outputs(jobs, inputs);
 
   const Document source = load_sculpt_set(source_rest_path, sculpt_paths);
-  const Document target = load_document(target_path);
-  check_same_connectivity(*source.topology, source_rest_path, *target.topology, target_path);
-  if (mask) options.mask = parse_selection_spec(*mask, target.rest);
-
-  const Timed pre = precompute(target);
   std::vector<const Positions*> positions;
   for (const auto& s : source.sculpts) positions.push_back(&s.positions);
-  double seconds = 0;
-  const TransferResult result = run_timed(pre, source.rest, positions, options, seconds);
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec) throw Error(out_dir, "cannot create the output folder: " + ec.message());
-  for (size_t i = 0; i < outputs.size(); ++i) write_obj_shape(target, result.sculpts[i], outputs[i]);
-  print_summary(target, pre, result, options, seconds);
-  std::printf("wrote %zu files to %s\n", outputs.size(), out_dir.c_str());
-  return 0;
+
+  return run_jobs(jobs, a, static_cast<int>(positions.size()),
+                  [&](const TargetJob& job, BatchProgress& progress, BatchRecord& record) {
+    const Document target = load_document(job.path);
+    check_same_connectivity(*source.topology, source_rest_path, *target.topology, job.path);
+    const TransferResult result = transfer_onto(target, source.rest, positions, names, a.options,
+                                                a.mask, progress, record);
+    const fs::path dir = fs::path(job.outputs[0]).parent_path();
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw Error(dir.string(), "cannot create the output folder: " + ec.message());
+    for (size_t i = 0; i < job.outputs.size(); ++i) write_obj_shape(target, result.sculpts[i], job.outputs[i]);
+    std::printf("wrote %zu files to %s\n", job.outputs.size(), dir.string().c_str());
+    return static_cast<int>(result.sculpts.size());
+  });
 }
 
 }  // namespace
