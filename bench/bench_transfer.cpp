@@ -9,15 +9,20 @@
 //   Transfer/Sculpts100Held/<n>   the default rule (static vertices held exactly: one local
 //                                 factorization per distinct moved set)
 //   Transfer/Sculpts100Naive/<n>  per-face dense fits + SimplicialLDLT, one column at a time
+//   Transfer/Library/<n>          a real shape library (the 11 ICT expressions + 89 mixes) onto
+//                                 the 4 ICT identities, factor included, as the CLI batch runs it
+// The Sculpts100 family reports peak_rss_mb, the process's peak resident memory so far.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
 #include <Eigen/QR>
 #include <Eigen/SVD>
 #include <Eigen/SparseCholesky>
+#include <fstream>
 #include <map>
 #include <random>
 #include <stdexcept>
+#include <sys/resource.h>
 
 #include "core/io/io.h"
 #include "tests/support/baselines/subdivide.h"
@@ -25,6 +30,23 @@
 
 namespace sk {
 namespace {
+
+// The CPU model (from /proc/cpuinfo) in the benchmark's context header.
+const bool kCpuModelInContext = [] {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  for (std::string line; std::getline(cpuinfo, line);)
+    if (line.rfind("model name", 0) == 0) {
+      benchmark::AddCustomContext("cpu_model", line.substr(line.find(':') + 2));
+      break;
+    }
+  return true;
+}();
+
+double peak_rss_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;  // Linux reports KiB
+}
 
 struct Case {
   TopologyPtr topology;
@@ -120,6 +142,7 @@ void run_sculpts(benchmark::State& state, bool hold) {
     benchmark::DoNotOptimize(r.sculpts.data());
   }
   state.counters["vertices"] = c.topology->num_vertices();
+  state.counters["peak_rss_mb"] = peak_rss_mb();
 }
 
 void BM_Sculpts100(benchmark::State& state) { run_sculpts(state, false); }
@@ -171,10 +194,56 @@ void BM_Sculpts100Naive(benchmark::State& state) {
   state.counters["vertices"] = nv;
 }
 
+// The library: the 11 expressions and 89 seeded mixes of 2–4 of them, as full positions.
+struct Library {
+  TopologyPtr topology;
+  Positions neutral;
+  std::vector<Positions> identities, shapes;
+  std::vector<const Positions*> pointers;
+};
+
+const Library& ict_library() {
+  static const Library library = [] {
+    const std::string dir = std::string(SK_SHARED_DATA_DIR) + "/ict-facekit/";
+    const Document neutral = load_document(dir + "generic_neutral_mesh.obj");
+    Library l{neutral.topology, neutral.rest, {}, {}, {}};
+    for (int i = 0; i < 4; ++i)
+      l.identities.push_back(load_document(dir + "identity00" + std::to_string(i) + ".obj").rest);
+    for (const char* name : {"jawOpen", "mouthSmile_L", "mouthSmile_R", "eyeBlink_L", "eyeBlink_R",
+                             "browInnerUp_L", "browDown_R", "cheekPuff_L", "mouthFunnel",
+                             "mouthPucker", "noseSneer_L"})
+      l.shapes.push_back(load_document(dir + name + ".obj").rest);
+    std::mt19937 rng(11);
+    std::uniform_int_distribution<int> pick(0, 10), terms(2, 4);
+    std::uniform_real_distribution<double> weight(0.2, 1.0);
+    for (int s = 0; s < 89; ++s) {
+      Positions mix = l.neutral;
+      for (int k = terms(rng); k > 0; --k) mix += weight(rng) * (l.shapes[pick(rng)] - l.neutral);
+      l.shapes.push_back(mix);
+    }
+    for (const auto& s : l.shapes) l.pointers.push_back(&s);
+    return l;
+  }();
+  return library;
+}
+
+void BM_Library(benchmark::State& state) {
+  const Library& l = ict_library();
+  for (auto _ : state)
+    for (const Positions& identity : l.identities) {
+      const TransferTarget t = precompute_transfer_target(l.topology, identity);
+      TransferResult r = transfer_sculpts(t, l.neutral, l.pointers);
+      benchmark::DoNotOptimize(r.sculpts.data());
+    }
+  state.counters["shapes"] = static_cast<double>(l.shapes.size() * l.identities.size());
+  state.counters["vertices"] = l.topology->num_vertices();
+}
+
 BENCHMARK(BM_Factor)->Name("Transfer/Factor")->Arg(kSizes[0])->Arg(kSizes[1])->Arg(kSizes[2])->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FactorNaive)->Name("Transfer/FactorNaive")->Arg(kSizes[0])->Arg(kSizes[1])->Arg(kSizes[2])->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Sculpts100)->Name("Transfer/Sculpts100")->Arg(kSizes[0])->Arg(kSizes[1])->Arg(kSizes[2])->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_Sculpts100Held)->Name("Transfer/Sculpts100Held")->Arg(kSizes[0])->Arg(kSizes[1])->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Library)->Name("Transfer/Library")->Arg(kSizes[0])->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_Sculpts100Naive)->Name("Transfer/Sculpts100Naive")->Arg(kSizes[0])->Arg(kSizes[1])->Arg(kSizes[2])->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
