@@ -301,6 +301,13 @@ void check_outputs(const std::vector<TargetJob>& jobs, const std::vector<std::st
     }
 }
 
+void create_folder_of(const std::string& file) {
+  const fs::path dir = fs::path(file).parent_path();
+  std::error_code ec;
+  if (!dir.empty()) fs::create_directories(dir, ec);
+  if (ec) throw Error(dir.string(), "cannot create the output folder: " + ec.message());
+}
+
 int run_gltf_route(const TransferArgs& a) {
   const std::string source_path = need(a.source, "--source");
   if (a.targets.empty()) throw UsageError("missing --target");
@@ -349,7 +356,7 @@ int run_gltf_route(const TransferArgs& a) {
       else target.sculpts.push_back({chosen[i]->name, result.sculpts[i]});
     }
     const std::string& output = job.outputs[0];
-    if (!fs::path(output).parent_path().empty()) fs::create_directories(fs::path(output).parent_path());
+    create_folder_of(output);
     save_document(target, output);
     std::printf("wrote %s\n", output.c_str());
     return static_cast<int>(result.sculpts.size());
@@ -360,14 +367,16 @@ int run_gltf_route(const TransferArgs& a) {
 std::vector<std::string> expand_target_rests(const std::vector<std::string>& values) {
   std::vector<std::string> paths;
   for (const auto& value : values) {
-    if (!fs::is_directory(value)) {
+    std::error_code ec;
+    if (!fs::is_directory(value, ec)) {
       paths.push_back(value);
       continue;
     }
     std::vector<std::string> found;
-    for (const auto& entry : fs::directory_iterator(value))
-      if (entry.is_regular_file() && lower_extension(entry.path().string()) == ".obj")
-        found.push_back(entry.path().string());
+    for (fs::directory_iterator it(value, ec), end; !ec && it != end; it.increment(ec))
+      if (it->is_regular_file() && lower_extension(it->path().string()) == ".obj")
+        found.push_back(it->path().string());
+    if (ec) throw Error(value, "cannot list the folder: " + ec.message());
     if (found.empty()) throw Error(value, "folder holds no .obj target rests");
     std::sort(found.begin(), found.end());
     paths.insert(paths.end(), found.begin(), found.end());
@@ -415,10 +424,8 @@ int run_obj_route(const TransferArgs& a) {
     check_same_connectivity(*source.topology, source_rest_path, *target.topology, job.path);
     const TransferResult result = transfer_onto(target, source.rest, positions, names, a.options,
                                                 a.mask, progress, record);
+    create_folder_of(job.outputs[0]);
     const fs::path dir = fs::path(job.outputs[0]).parent_path();
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) throw Error(dir.string(), "cannot create the output folder: " + ec.message());
     for (size_t i = 0; i < job.outputs.size(); ++i) write_obj_shape(target, result.sculpts[i], job.outputs[i]);
     std::printf("wrote %zu files to %s\n", job.outputs.size(), dir.string().c_str());
     return static_cast<int>(result.sculpts.size());
