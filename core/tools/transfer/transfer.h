@@ -16,7 +16,7 @@
 //   - every vertex static → the component is the target rest, bit for bit;
 //   - some static        → the static vertices are held exactly at the target rest (Dirichlet)
 //                          and the moved ones solved with K restricted to them (one extra
-//                          factorization per distinct moved set, typically small and local);
+//                          factorization per distinct moved set; sculpts sharing a set share it);
 //   - none static        → solved with the shared factor, then translated so the component's
 //                          mean displacement is R_c·mean(d_i), R_c the Kabsch rotation of the
 //                          source component onto the target's (identity for sp04): a rigidly
@@ -47,7 +47,7 @@ struct TransferOptions {
   // Optional per-target-vertex weights in [0, 1] (empty = 1 everywhere): output = rest +
   // mask · (transferred − rest).
   Eigen::VectorXd mask;
-  // true: static vertices of partly moved parts stay exactly at the target rest (one extra, local
+  // true: static vertices of partly moved parts stay exactly at the target rest (one extra
   // factorization per distinct moved set). false: every sculpt uses only the shared factor and
   // the static vertices just fix the part's translation (their mean displacement is zero); they
   // may then drift slightly (a few percent of the motion on a face's jawOpen).
