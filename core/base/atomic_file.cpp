@@ -1,11 +1,13 @@
 #include "core/base/atomic_file.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -40,6 +42,29 @@ void fsync_parent_folder(const std::filesystem::path& path) {
   }
 }
 
+// Temporary files are named ".<file>.sktmp-<pid>-<random>": a writer killed before its rename
+// (SIGKILL, power loss) leaves one behind, and the next write to the same file removes every one
+// whose process no longer runs.
+std::string temp_prefix(const std::string& file) { return "." + file + ".sktmp-"; }
+
+bool process_gone(const std::string& pid_text) {
+  char* end = nullptr;
+  const long pid = std::strtol(pid_text.c_str(), &end, 10);
+  if (end == pid_text.c_str() || *end != '-' || pid <= 0) return false;  // not ours: leave it
+  return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+}
+
+void remove_stale_temps(const std::string& folder, const std::string& file) {
+  namespace fs = std::filesystem;
+  const std::string prefix = temp_prefix(file);
+  std::error_code ec;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.compare(0, prefix.size(), prefix) == 0 && process_gone(name.substr(prefix.size())))
+      ::unlink(it->path().c_str());
+  }
+}
+
 }  // namespace
 
 void write_file_atomic(const std::string& path, const std::string& bytes) {
@@ -49,8 +74,11 @@ void write_file_atomic(const std::string& path, const std::string& bytes) {
   // (Built with snprintf: GCC 12 -O3 reports a false -Wrestrict on std::string concatenation.)
   const std::string folder = target.parent_path().empty() ? "." : target.parent_path().string();
   const std::string file = target.filename().string();
-  std::vector<char> name(folder.size() + file.size() + 16);
-  std::snprintf(name.data(), name.size(), "%s/.%s.tmpXXXXXX", folder.c_str(), file.c_str());
+  remove_stale_temps(folder, file);
+  const std::string prefix = temp_prefix(file);
+  std::vector<char> name(folder.size() + prefix.size() + 40);
+  std::snprintf(name.data(), name.size(), "%s/%s%ld-XXXXXX", folder.c_str(), prefix.c_str(),
+                static_cast<long>(::getpid()));
   int fd = ::mkstemp(name.data());
   if (fd < 0) throw Error(path, "cannot create a temporary file next to it: " + errno_text());
   const std::string temp(name.data());

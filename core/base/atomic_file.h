@@ -1,6 +1,7 @@
 // Crash-safe file output: data goes to a temporary file in the destination's folder, is fsynced,
 // then renamed over the destination, so the path always holds either the old complete file or the
-// new complete file — never a half-written one.
+// new complete file — never a half-written one. A writer killed before the rename leaves its
+// hidden temporary file (".<name>.sktmp-<pid>-…"); the next write to that path removes it.
 #pragma once
 #include <functional>
 #include <ostream>

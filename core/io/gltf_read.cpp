@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string_view>
@@ -13,6 +14,7 @@
 #include "core/base/error.h"
 #include "core/io/gltf/accessor.h"
 #include "core/io/gltf/quads.h"
+#include "core/io/gltf/scene.h"
 #include "core/io/gltf/weld.h"
 #include "core/io/io.h"
 
@@ -180,37 +182,6 @@ tinygltf::Model read_model(const std::string& path, std::vector<std::string>& wa
 }
 
 // ---- which meshes, which names ----
-
-std::vector<int> scene_meshes(const tinygltf::Model& model, const std::string& path) {
-  std::vector<int> meshes;
-  auto add_mesh = [&](int mesh) {
-    if (mesh < 0) return;
-    if (mesh >= static_cast<int>(model.meshes.size()))
-      throw Error(path, "a node refers to missing mesh " + std::to_string(mesh));
-    if (std::find(meshes.begin(), meshes.end(), mesh) == meshes.end()) meshes.push_back(mesh);
-  };
-  if (model.scenes.empty()) {
-    for (size_t m = 0; m < model.meshes.size(); ++m) add_mesh(static_cast<int>(m));
-    return meshes;
-  }
-  const int scene = model.defaultScene >= 0 ? model.defaultScene : 0;
-  if (scene >= static_cast<int>(model.scenes.size()))
-    throw Error(path, "default scene " + std::to_string(scene) + " does not exist");
-  std::vector<int> stack(model.scenes[scene].nodes.rbegin(), model.scenes[scene].nodes.rend());
-  std::vector<char> visited(model.nodes.size(), 0);
-  while (!stack.empty()) {
-    const int node = stack.back();
-    stack.pop_back();
-    if (node < 0 || node >= static_cast<int>(model.nodes.size()))
-      throw Error(path, "scene refers to missing node " + std::to_string(node));
-    if (visited[node]) throw Error(path, "node " + std::to_string(node) + " appears twice in the scene graph");
-    visited[node] = 1;
-    add_mesh(model.nodes[node].mesh);
-    const auto& children = model.nodes[node].children;
-    stack.insert(stack.end(), children.rbegin(), children.rend());
-  }
-  return meshes;
-}
 
 // Blender's order: extras.targetNames[i], else the first primitive's target POSITION accessor
 // name, else "target_<i>"; made unique within the mesh.
@@ -402,13 +373,78 @@ WeldMap weld_mesh(const MeshPrimitives& mesh, bool document_layout, int& file_ve
   return weld;
 }
 
-// Document under construction: meshes appended one after the other.
+// One mesh read once and welded in its own space; every instance of it copies this.
+struct LocalMesh {
+  MeshPrimitives read;
+  WeldMap weld;                            // over the primitives' vertices, concatenated
+  Positions rest;                          // per welded vertex, mesh space
+  std::vector<Positions> deltas;           // per target, per welded vertex, mesh space
+  std::vector<std::vector<int>> polygons;  // over welded vertices
+  std::vector<std::string> target_names;
+};
+
+struct ReadCounts {
+  int file_vertices = 0, undone_welds = 0, degenerate = 0, skipped_primitives = 0;
+};
+
+// Polygons of one primitive over welded vertices: triangles whose corners weld together dropped,
+// FB_ngon fans decoded or consecutive flat triangles paired into quads (in mesh space).
+void add_primitive_faces(LocalMesh& local, const ReadPrimitive& prim, const std::vector<int>& map,
+                         ReadCounts& counts) {
+  std::vector<Triangle> welded;
+  for (const Triangle& t : prim.triangles) {
+    const Triangle w{map[t[0]], map[t[1]], map[t[2]]};
+    if (w[0] == w[1] || w[1] == w[2] || w[0] == w[2]) {
+      ++counts.degenerate;
+      continue;
+    }
+    welded.push_back(w);
+  }
+  auto polygons = prim.ngon ? decode_ngon_fans(welded) : pair_consecutive_triangles(welded, local.rest);
+  local.polygons.insert(local.polygons.end(), std::make_move_iterator(polygons.begin()),
+                        std::make_move_iterator(polygons.end()));
+}
+
+LocalMesh read_local_mesh(const tinygltf::Model& model, int m, const std::string& path,
+                          std::vector<std::string>& warnings, ReadCounts& counts) {
+  LocalMesh local;
+  const tinygltf::Mesh& mesh = model.meshes[m];
+  local.read = read_mesh(model, m, path);
+  counts.skipped_primitives += local.read.skipped;
+  if (local.read.prims.empty()) return local;
+  local.target_names = target_names(model, mesh, local.read.target_count, warnings);
+  const bool document_layout = mesh.extras.IsObject() && mesh.extras.Has(kDocumentLayoutKey);
+  local.weld = weld_mesh(local.read, document_layout, counts.file_vertices, counts.undone_welds);
+  const int n = local.weld.num_welded;
+  local.rest = Positions::Zero(n, 3);
+  local.deltas.assign(local.read.target_count, Positions::Zero(n, 3));
+  size_t base = 0;
+  for (const ReadPrimitive& prim : local.read.prims) {
+    const auto& x = prim.layout.file_positions;
+    for (Eigen::Index i = 0; i < x.rows(); ++i) {
+      const int w = local.weld.welded[base + static_cast<size_t>(i)];
+      if (w < 0) continue;
+      local.rest.row(w) = x.row(i);
+      for (size_t t = 0; t < prim.deltas.size(); ++t) local.deltas[t].row(w) = prim.deltas[t].row(i);
+    }
+    base += static_cast<size_t>(x.rows());
+  }
+  base = 0;
+  for (const ReadPrimitive& prim : local.read.prims) {
+    const auto first = local.weld.welded.begin() + static_cast<std::ptrdiff_t>(base);
+    add_primitive_faces(local, prim, std::vector<int>(first, first + prim.layout.file_positions.rows()), counts);
+    base += static_cast<size_t>(prim.layout.file_positions.rows());
+  }
+  if (document_layout) undo_fan_rotations(mesh, local.polygons);
+  return local;
+}
+
+// Document under construction: mesh instances appended one after the other, in world space.
 struct Assembly {
   std::vector<double> rest;                        // xyz per document vertex
   std::vector<std::string> sculpt_names;           // document order
   std::vector<std::vector<double>> sculpt_deltas;  // per sculpt, xyz per document vertex
   std::vector<std::vector<int>> faces;
-  int degenerate = 0;
 
   // Document sculpt of each of the mesh's targets (same name → same sculpt across meshes).
   std::vector<int> sculpts_for(const std::vector<std::string>& names) {
@@ -425,59 +461,58 @@ struct Assembly {
     return index;
   }
 
-  void add_mesh(const tinygltf::Mesh& mesh, MeshPrimitives& read, const WeldMap& weld,
-                const std::vector<int>& sculpt_of_target, bool document_layout,
-                std::vector<GltfPrimitiveLayout>& layouts) {
-    const int offset = static_cast<int>(rest.size() / 3);
-    rest.resize(rest.size() + 3 * static_cast<size_t>(weld.num_welded));
+  // Positions by the world matrix, deltas by its linear part; a mirroring matrix (negative
+  // determinant) also reverses the faces, so they face outwards in world space as well.
+  GltfPart add_instance(const LocalMesh& local, const MeshInstance& instance, int part,
+                        std::vector<GltfPrimitiveLayout>& layouts) {
+    const std::vector<int> sculpt_of_target = sculpts_for(local.target_names);
+    GltfPart placed{instance.node, instance.mesh, instance.world, static_cast<int>(rest.size() / 3),
+                    static_cast<int>(local.rest.rows())};
+    const Eigen::Matrix3d linear = instance.world.topLeftCorner<3, 3>();
+    const Eigen::Vector3d shift = instance.world.topRightCorner<3, 1>();
+    rest.resize(rest.size() + 3 * static_cast<size_t>(placed.vertex_count));
     for (auto& d : sculpt_deltas) d.resize(rest.size(), 0.0);
+    for (int w = 0; w < placed.vertex_count; ++w) {
+      const size_t v = static_cast<size_t>(placed.first_vertex + w);
+      const Eigen::Vector3d x = linear * local.rest.row(w).transpose() + shift;
+      for (int c = 0; c < 3; ++c) rest[3 * v + c] = x[c];
+      for (size_t t = 0; t < local.deltas.size(); ++t) {
+        const Eigen::Vector3d d = linear * local.deltas[t].row(w).transpose();
+        for (int c = 0; c < 3; ++c) sculpt_deltas[sculpt_of_target[t]][3 * v + c] = d[c];
+      }
+    }
+    const bool mirrored = linear.determinant() < 0;
+    for (std::vector<int> polygon : local.polygons) {
+      for (int& v : polygon) v += placed.first_vertex;
+      if (mirrored) std::reverse(polygon.begin() + 1, polygon.end());
+      faces.push_back(std::move(polygon));
+    }
     size_t base = 0;
-    for (ReadPrimitive& prim : read.prims) {
-      const auto& x = prim.layout.file_positions;
-      prim.layout.to_document.assign(static_cast<size_t>(x.rows()), -1);
-      for (Eigen::Index i = 0; i < x.rows(); ++i) {
-        const int w = weld.welded[base + static_cast<size_t>(i)];
-        if (w < 0) continue;
-        const int v = offset + w;
-        prim.layout.to_document[i] = v;
-        for (int c = 0; c < 3; ++c) rest[3 * v + c] = x(i, c);
-        for (size_t t = 0; t < prim.deltas.size(); ++t)
-          for (int c = 0; c < 3; ++c) sculpt_deltas[sculpt_of_target[t]][3 * v + c] = prim.deltas[t](i, c);
+    for (const ReadPrimitive& prim : local.read.prims) {
+      GltfPrimitiveLayout layout = prim.layout;
+      layout.part = part;
+      layout.to_document.assign(static_cast<size_t>(layout.file_positions.rows()), -1);
+      for (size_t i = 0; i < layout.to_document.size(); ++i) {
+        const int w = local.weld.welded[base + i];
+        if (w >= 0) layout.to_document[i] = placed.first_vertex + w;
       }
-      base += static_cast<size_t>(x.rows());
-      add_faces(mesh, prim, document_layout);
-      layouts.push_back(std::move(prim.layout));
+      base += layout.to_document.size();
+      layouts.push_back(std::move(layout));
     }
-  }
-
-  void add_faces(const tinygltf::Mesh& mesh, const ReadPrimitive& prim, bool document_layout) {
-    std::vector<Triangle> welded;
-    const auto& map = prim.layout.to_document;
-    for (const Triangle& t : prim.triangles) {
-      const Triangle w{map[t[0]], map[t[1]], map[t[2]]};
-      if (w[0] == w[1] || w[1] == w[2] || w[0] == w[2]) {
-        ++degenerate;  // corners welded together
-        continue;
-      }
-      welded.push_back(w);
-    }
-    const Eigen::Map<const Positions> x(rest.data(), static_cast<Eigen::Index>(rest.size() / 3), 3);
-    auto polygons = prim.ngon ? decode_ngon_fans(welded) : pair_consecutive_triangles(welded, x);
-    if (document_layout) undo_fan_rotations(mesh, polygons);
-    faces.insert(faces.end(), std::make_move_iterator(polygons.begin()), std::make_move_iterator(polygons.end()));
+    return placed;
   }
 };
 
-std::vector<int> meshes_to_read(const tinygltf::Model& model, const std::string& path,
-                                std::vector<std::string>& warnings) {
-  std::vector<int> meshes = scene_meshes(model, path);
-  if (meshes.empty() && !model.meshes.empty()) {
+std::vector<MeshInstance> instances_to_read(const tinygltf::Model& model, const std::string& path,
+                                            std::vector<std::string>& warnings) {
+  std::vector<MeshInstance> instances = scene_instances(model, path);
+  if (instances.empty() && !model.meshes.empty()) {
     warnings.push_back("the scene shows no mesh; reading all " + std::to_string(model.meshes.size()) +
-                       " meshes of the file");
-    for (size_t m = 0; m < model.meshes.size(); ++m) meshes.push_back(static_cast<int>(m));
+                       " meshes of the file at the origin");
+    for (size_t m = 0; m < model.meshes.size(); ++m) instances.push_back({-1, static_cast<int>(m), Eigen::Matrix4d::Identity()});
   }
-  if (meshes.empty()) throw Error(path, "the file has no meshes");
-  return meshes;
+  if (instances.empty()) throw Error(path, "the file has no meshes");
+  return instances;
 }
 
 }  // namespace
@@ -490,30 +525,33 @@ Document read_gltf(const std::string& path) {
   source->folder = fs::absolute(path).parent_path().string();
   const tinygltf::Model& model = source->model;
   source->target_names.resize(model.meshes.size());
+  source->mesh_shapes.resize(model.meshes.size());
 
   Assembly assembly;
-  int skipped_primitives = 0, undone_welds = 0;
-  for (int m : meshes_to_read(model, path, doc.warnings)) {
-    const tinygltf::Mesh& mesh = model.meshes[m];
-    MeshPrimitives read = read_mesh(model, m, path);
-    skipped_primitives += read.skipped;
-    if (read.prims.empty()) continue;
-    source->target_names[m] = target_names(model, mesh, read.target_count, doc.warnings);
-    const bool document_layout = mesh.extras.IsObject() && mesh.extras.Has(kDocumentLayoutKey);
-    const WeldMap weld = weld_mesh(read, document_layout, source->file_vertex_count, undone_welds);
-    assembly.add_mesh(mesh, read, weld, assembly.sculpts_for(source->target_names[m]),
-                      document_layout, source->primitives);
+  ReadCounts counts;
+  std::map<int, LocalMesh> meshes;  // each mesh read once, whatever its instance count
+  for (const MeshInstance& instance : instances_to_read(model, path, doc.warnings)) {
+    auto it = meshes.find(instance.mesh);
+    if (it == meshes.end()) {
+      it = meshes.emplace(instance.mesh, read_local_mesh(model, instance.mesh, path, doc.warnings, counts)).first;
+      source->target_names[instance.mesh] = it->second.target_names;
+      source->mesh_shapes[instance.mesh] = {it->second.rest, it->second.deltas};
+    }
+    if (it->second.read.prims.empty()) continue;
+    source->parts.push_back(assembly.add_instance(it->second, instance,
+                                                  static_cast<int>(source->parts.size()), source->primitives));
   }
+  source->file_vertex_count = counts.file_vertices;
   if (assembly.faces.empty())
-    throw Error(path, skipped_primitives ? "the scene's meshes hold only point/line primitives; sculptkit needs triangles"
-                                         : "no triangle primitives in the scene's meshes");
-  if (skipped_primitives)
-    doc.warnings.push_back("skipped " + std::to_string(skipped_primitives) + " point/line primitive(s)");
-  if (undone_welds)
-    doc.warnings.push_back("kept " + std::to_string(undone_welds) +
+    throw Error(path, counts.skipped_primitives ? "the scene's meshes hold only point/line primitives; sculptkit needs triangles"
+                                                : "no triangle primitives in the scene's meshes");
+  if (counts.skipped_primitives)
+    doc.warnings.push_back("skipped " + std::to_string(counts.skipped_primitives) + " point/line primitive(s)");
+  if (counts.undone_welds)
+    doc.warnings.push_back("kept " + std::to_string(counts.undone_welds) +
                            " groups of coincident vertices apart: welding them would make the mesh non-manifold");
-  if (assembly.degenerate)
-    doc.warnings.push_back("skipped " + std::to_string(assembly.degenerate) +
+  if (counts.degenerate)
+    doc.warnings.push_back("skipped " + std::to_string(counts.degenerate) +
                            " triangle(s) whose corners weld together");
 
   const int n = static_cast<int>(assembly.rest.size() / 3);

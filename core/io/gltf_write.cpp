@@ -239,38 +239,231 @@ void add_zero_targets(BufferBuilder& builder, const tinygltf::Model& model, tiny
   for (const std::string& name : names) prim.targets.push_back({{"POSITION", builder.add_vec3(zeros, name, true)}});
 }
 
+// ---- from world space back to each mesh: one shape per mesh, whatever its instance count ----
+
+// A document rows block of one instance, in its mesh's space: points through the inverse world
+// matrix, vectors (deltas) through the inverse of its linear part.
+Positions points_to_mesh(const Positions& world_rows, const Eigen::Matrix4d& world) {
+  const Eigen::Matrix3d inverse = world.topLeftCorner<3, 3>().inverse();
+  return (world_rows.rowwise() - world.topRightCorner<3, 1>().transpose()) * inverse.transpose();
+}
+
+Positions vectors_to_mesh(const Positions& world_rows, const Eigen::Matrix4d& world) {
+  return world_rows * world.topLeftCorner<3, 3>().inverse().transpose();
+}
+
+// One shape of one mesh as it will be written, in mesh space, per welded vertex.
+struct MeshShape {
+  Positions values;
+  bool changed = false;  // differs from the file (else `values` are the file's own)
+  int part = -1;         // the instance it comes from
+};
+
+// The instances' candidates for one shape of a mesh: the file's values when no instance changed
+// them, else the changed instance's. Instances edited differently cannot both be written to the
+// one mesh they share: that is an error, never a silently dropped edit.
+MeshShape choose_instance_shape(const std::vector<Positions>& candidates, const std::vector<int>& parts,
+                                const Positions& original, const GltfSource& source, int mesh,
+                                const std::string& shape, const std::string& path) {
+  const double tolerance = 1e-7 * std::max(1.0, original.cwiseAbs().maxCoeff());
+  std::vector<size_t> changed;
+  for (size_t k = 0; k < candidates.size(); ++k)
+    if ((candidates[k] - original).cwiseAbs().maxCoeff() > tolerance) changed.push_back(k);
+  if (changed.empty()) return {original, false, parts[0]};
+  for (size_t k : changed)
+    if ((candidates[k] - candidates[changed[0]]).cwiseAbs().maxCoeff() > tolerance) {
+      auto node_name = [&](size_t i) {
+        const int node = source.parts[parts[i]].node;
+        const std::string& name = source.model.nodes[node].name;
+        return name.empty() ? "node " + std::to_string(node) : "'" + name + "'";
+      };
+      throw Error(path, "mesh '" + source.model.meshes[mesh].name + "' is shared by " + node_name(changed[0]) +
+                            " and " + node_name(k) + ", which were edited differently in '" + shape +
+                            "'; one mesh holds one shape: edit only one of its instances");
+    }
+  return {candidates[changed[0]], true, parts[changed[0]]};
+}
+
+// What one mesh gets written: its rest and, per document sculpt it carries, the delta.
+struct MeshWrite {
+  MeshShape rest;
+  std::vector<int> sculpts;        // document sculpt indices, document order
+  std::vector<MeshShape> deltas;   // parallel to `sculpts`
+};
+
+Positions part_rows(const Positions& x, const GltfPart& part) {
+  return x.middleRows(part.first_vertex, part.vertex_count);
+}
+
+MeshWrite mesh_write(const Document& doc, int mesh, const std::vector<int>& parts, const std::string& path) {
+  const GltfSource& source = *doc.gltf;
+  const GltfMeshShapes& original = source.mesh_shapes[mesh];
+  const std::vector<std::string>& had = source.target_names[mesh];
+  MeshWrite out;
+  std::vector<Positions> candidates;
+  for (int p : parts) candidates.push_back(points_to_mesh(part_rows(doc.rest, source.parts[p]), source.parts[p].world));
+  out.rest = choose_instance_shape(candidates, parts, original.rest, source, mesh, "basis", path);
+  for (size_t s = 0; s < doc.sculpts.size(); ++s) {
+    const auto it = std::find(had.begin(), had.end(), doc.sculpts[s].name);
+    const bool carried = it != had.end();
+    const Positions zero = Positions::Zero(original.rest.rows(), 3);
+    const Positions& before = carried ? original.deltas[it - had.begin()] : zero;
+    candidates.clear();
+    for (int p : parts) {
+      const GltfPart& part = source.parts[p];
+      candidates.push_back(vectors_to_mesh(part_rows(doc.sculpts[s].positions - doc.rest, part), part.world));
+    }
+    MeshShape delta = choose_instance_shape(candidates, parts, before, source, mesh, doc.sculpts[s].name, path);
+    if (!carried && !delta.changed) continue;  // a sculpt that leaves this mesh alone
+    out.sculpts.push_back(static_cast<int>(s));
+    out.deltas.push_back(std::move(delta));
+  }
+  return out;
+}
+
+// Rest + delta in float steps of the written rest: float rest + delta gives the float sculpt, and
+// a vertex the sculpt leaves alone gets an exact zero (sparse-friendly).
+Positions written_delta(const MeshShape& delta, const MeshShape& rest) {
+  if (!delta.changed && !rest.changed) return delta.values;
+  const Positions rest_f = rest.values.cast<float>().cast<double>();
+  return (rest.values + delta.values).cast<float>().cast<double>() - rest_f;
+}
+
+// NORMAL deltas of one mesh, from the document's world-space vertex normals taken to mesh space
+// (normals map by the transpose of the world matrix's linear part).
+struct WorldNormals {
+  Positions rest;
+  std::vector<Positions> sculpts;
+};
+
+WorldNormals world_normals(const Document& doc) {
+  WorldNormals normals;
+  normals.rest = vertex_normals(*doc.topology, doc.rest);
+  for (const Sculpt& s : doc.sculpts) normals.sculpts.push_back(vertex_normals(*doc.topology, s.positions));
+  return normals;
+}
+
+Positions normals_to_mesh(const Positions& world_rows, const Eigen::Matrix4d& world) {
+  Positions local = world_rows * world.topLeftCorner<3, 3>();
+  local.rowwise().normalize();
+  return local;
+}
+
+Positions normal_delta(const WorldNormals& normals, int sculpt, const GltfPart& part) {
+  return normals_to_mesh(part_rows(normals.sculpts[sculpt], part), part.world) -
+         normals_to_mesh(part_rows(normals.rest, part), part.world);
+}
+
+std::vector<float> as_floats(const Positions& x) {
+  std::vector<float> out(static_cast<size_t>(x.size()));
+  for (Eigen::Index i = 0; i < x.size(); ++i) out[static_cast<size_t>(i)] = static_cast<float>(x.data()[i]);
+  return out;
+}
+
+// Per welded vertex values of one instance, in a primitive's file layout.
+std::vector<float> welded_in_layout(const Positions& welded, const GltfPrimitiveLayout& layout,
+                                    int first_vertex, const Positions* fallback) {
+  std::vector<int> to_welded(layout.to_document);
+  for (int& v : to_welded)
+    if (v >= 0) v -= first_vertex;
+  return in_layout(welded, to_welded, fallback);
+}
+
+// Target weights by name: the kept targets keep their weight, new ones start at 0.
+std::vector<double> remapped_weights(const std::vector<double>& weights, const std::vector<std::string>& had,
+                                     const std::vector<std::string>& names) {
+  std::vector<double> out;
+  for (const std::string& name : names) {
+    const auto it = std::find(had.begin(), had.end(), name);
+    const size_t k = static_cast<size_t>(it - had.begin());
+    out.push_back(it != had.end() && weights.size() == had.size() ? weights[k] : 0.0);
+  }
+  return out;
+}
+
+void write_mesh(tinygltf::Model& model, BufferBuilder& builder, const Document& doc, int m,
+                const MeshWrite& write, const WorldNormals* normals, const SaveOptions& options) {
+  const GltfSource& source = *doc.gltf;
+  const GltfPart& rest_part = source.parts[write.rest.part];
+  std::vector<Positions> deltas;
+  for (const MeshShape& delta : write.deltas) deltas.push_back(written_delta(delta, write.rest));
+  std::vector<std::string> names;
+  for (int s : write.sculpts) names.push_back(doc.sculpts[s].name);
+  for (const GltfPrimitiveLayout& layout : source.primitives) {
+    if (layout.part != write.rest.part) continue;  // one instance's layout stands for all
+    tinygltf::Primitive& prim = model.meshes[m].primitives[layout.primitive];
+    prim.attributes["POSITION"] =
+        write.rest.changed
+            ? builder.add_vec3(welded_in_layout(write.rest.values, layout, rest_part.first_vertex, &layout.file_positions), "", false)
+            : builder.add_vec3(as_floats(layout.file_positions), "", false);
+    prim.targets.clear();
+    const bool with_normals = normals && prim.attributes.count("NORMAL");
+    for (size_t k = 0; k < write.sculpts.size(); ++k) {
+      std::map<std::string, int> target;
+      target["POSITION"] = builder.add_vec3(welded_in_layout(deltas[k], layout, rest_part.first_vertex, nullptr),
+                                            names[k], options.sparse);
+      if (with_normals) {
+        const GltfPart& from = source.parts[write.deltas[k].part];
+        target["NORMAL"] = builder.add_vec3(
+            welded_in_layout(normal_delta(*normals, write.sculpts[k], from), layout, rest_part.first_vertex, nullptr),
+            names[k] + "_normal", options.sparse);
+      }
+      prim.targets.push_back(std::move(target));
+    }
+  }
+  tinygltf::Mesh& mesh = model.meshes[m];
+  // glTF needs the same targets on every primitive of a mesh: the point and line primitives the
+  // document skipped get zero targets (sparse, one zero entry each).
+  for (auto& prim : mesh.primitives)
+    if (prim.targets.size() != names.size()) add_zero_targets(builder, model, prim, names);
+  const std::vector<std::string>& had = source.target_names[m];
+  mesh.weights = remapped_weights(mesh.weights, had, names);
+  for (auto& node : model.nodes)
+    if (node.mesh == m && !node.weights.empty()) node.weights = remapped_weights(node.weights, had, names);
+  tinygltf::Value::Object extras;
+  if (mesh.extras.IsObject()) extras = mesh.extras.Get<tinygltf::Value::Object>();
+  tinygltf::Value::Array listed(names.begin(), names.end());
+  extras["targetNames"] = tinygltf::Value(listed);
+  mesh.extras = tinygltf::Value(extras);
+  if (had != names) drop_weight_channels(model, m);
+}
+
+// Instances of each mesh, in part order.
+std::map<int, std::vector<int>> parts_by_mesh(const GltfSource& source) {
+  std::map<int, std::vector<int>> parts;
+  for (size_t p = 0; p < source.parts.size(); ++p) parts[source.parts[p].mesh].push_back(static_cast<int>(p));
+  return parts;
+}
+
+// A sculpt no mesh carries (created in sculptkit and still zero) would vanish from the file:
+// it goes on the first mesh of the scene, so its name survives.
+void keep_every_sculpt(const Document& doc, std::map<int, MeshWrite>& writes) {
+  if (writes.empty()) return;
+  MeshWrite& first = writes.at(doc.gltf->parts[0].mesh);
+  for (size_t s = 0; s < doc.sculpts.size(); ++s) {
+    bool carried = false;
+    for (const auto& [m, write] : writes)
+      carried = carried || std::count(write.sculpts.begin(), write.sculpts.end(), static_cast<int>(s));
+    if (carried) continue;
+    const auto at = std::lower_bound(first.sculpts.begin(), first.sculpts.end(), static_cast<int>(s));
+    const auto k = at - first.sculpts.begin();
+    first.deltas.insert(first.deltas.begin() + k, {Positions::Zero(first.rest.values.rows(), 3), false, first.rest.part});
+    first.sculpts.insert(at, static_cast<int>(s));
+  }
+}
+
 tinygltf::Model edited_scene(const Document& doc, const SaveOptions& options, const std::string& path) {
   const GltfSource& source = *doc.gltf;
+  std::map<int, MeshWrite> writes;
+  for (const auto& [m, parts] : parts_by_mesh(source)) writes.emplace(m, mesh_write(doc, m, parts, path));
+  keep_every_sculpt(doc, writes);
   tinygltf::Model model = source.model;
   for (auto& buffer : model.buffers) buffer.uri.clear();  // every buffer is embedded
   if (model.buffers.empty()) model.buffers.emplace_back();
   BufferBuilder builder(model, 0);
-  const ShapeDeltas deltas = shape_deltas(doc, options.normal_deltas);
-  std::vector<std::string> names;
-  for (const Sculpt& s : doc.sculpts) names.push_back(s.name);
-
-  std::set<int> meshes;
-  for (const GltfPrimitiveLayout& layout : source.primitives) {
-    tinygltf::Primitive& prim = model.meshes[layout.mesh].primitives[layout.primitive];
-    prim.attributes["POSITION"] = builder.add_vec3(
-        in_layout(doc.rest, layout.to_document, &layout.file_positions), "", false);
-    prim.targets = add_targets(builder, doc, deltas, layout.to_document, options.sparse,
-                               prim.attributes.count("NORMAL") > 0);
-    meshes.insert(layout.mesh);
-  }
-  for (int m : meshes) {
-    tinygltf::Mesh& mesh = model.meshes[m];
-    // glTF needs the same number of targets on every primitive of a mesh: the point and line
-    // primitives the document skipped get zero targets (sparse, one zero entry each).
-    for (auto& prim : mesh.primitives)
-      if (prim.targets.size() != doc.sculpts.size()) add_zero_targets(builder, model, prim, names);
-    mesh.weights.assign(doc.sculpts.size(), 0.0);
-    tinygltf::Value::Object extras;
-    if (mesh.extras.IsObject()) extras = mesh.extras.Get<tinygltf::Value::Object>();
-    extras["targetNames"] = names_value(doc);
-    mesh.extras = tinygltf::Value(extras);
-    if (source.target_names[m] != names) drop_weight_channels(model, m);
-  }
+  const WorldNormals normals = options.normal_deltas ? world_normals(doc) : WorldNormals{};
+  for (const auto& [m, write] : writes)
+    write_mesh(model, builder, doc, m, write, options.normal_deltas ? &normals : nullptr, options);
   for (auto& mesh : model.meshes)
     for (auto& prim : mesh.primitives)
       if (prim.mode < 0) prim.mode = TINYGLTF_MODE_TRIANGLES;

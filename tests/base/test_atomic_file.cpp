@@ -32,7 +32,7 @@ using test::folder_listing;
 int count_temp_files(const std::string& dir, const std::string& file) {
   int n = 0;
   for (const std::string& name : folder_listing(dir))
-    if (name.rfind("." + file + ".tmp", 0) == 0) ++n;
+    if (name.rfind("." + file + ".sktmp-", 0) == 0) ++n;
   return n;
 }
 
@@ -164,7 +164,8 @@ TEST(AtomicFile, DiskFullLeavesTheOldFile) {
 
 // SIGKILL at random moments of a loop of 2 MB atomic writes: every time, the path holds one
 // complete version, never older than the last one seen. Kills that land mid-write leave a hidden
-// temporary next to the file, which proves the interesting moments were hit.
+// temporary next to the file, which proves the interesting moments were hit; the next write
+// (the next child, and finally this process) removes it, so none is left to trip over.
 TEST(AtomicFile, SigkillDuringWritesNeverLeavesAPartialFile) {
   const std::string dir = test::make_temp_dir("atomic-sigkill");
   const std::string path = dir + "/large.bin";
@@ -180,7 +181,7 @@ TEST(AtomicFile, SigkillDuringWritesNeverLeavesAPartialFile) {
                             2000, 400000));
 
   std::mt19937 random(7);
-  int last_version = 1, version_changes = 0;
+  int last_version = 1, version_changes = 0, mid_write_kills = 0;
   const int kills = 40;
   for (int k = 0; k < kills; ++k) {
     const int first = last_version + 1;
@@ -197,9 +198,28 @@ TEST(AtomicFile, SigkillDuringWritesNeverLeavesAPartialFile) {
     ASSERT_GE(version, last_version) << "kill " << k << ": an older version came back";
     if (version != last_version) ++version_changes;
     last_version = version;
+    const int temps = count_temp_files(dir, "large.bin");
+    ASSERT_LE(temps, 1) << "kill " << k << ": an earlier killed write's temporary file is still there";
+    mid_write_kills += temps;
   }
   EXPECT_GT(version_changes, 0) << "no kill happened after a completed write";
-  EXPECT_GT(count_temp_files(dir, "large.bin"), 0) << "no kill happened in the middle of a write";
+  EXPECT_GT(mid_write_kills, 0) << "no kill happened in the middle of a write";
+  write_file_atomic(path, versioned_content(last_version + 1, size));
+  EXPECT_EQ(count_temp_files(dir, "large.bin"), 0);
+  EXPECT_EQ(complete_version(read_file_bytes(path)), last_version + 1);
+}
+
+// A temporary of a process that still runs is never touched (it may be about to rename), nor a
+// hidden file that only looks similar.
+TEST(AtomicFile, StaleTemporariesOfLiveWritersAndOtherFilesStay) {
+  const std::string dir = test::make_temp_dir("atomic-stale");
+  const std::string live = dir + "/.out.bin.sktmp-" + std::to_string(::getppid()) + "-abcdef";
+  const std::string other = dir + "/.out.bin.sktmp-notapid";
+  const std::string other_file = dir + "/.other.bin.sktmp-999999999-abcdef";
+  for (const std::string& p : {live, other, other_file}) std::ofstream(p) << "x";
+  write_file_atomic(dir + "/out.bin", std::string("new"));
+  for (const std::string& p : {live, other, other_file}) EXPECT_TRUE(fs::exists(p)) << p;
+  EXPECT_EQ(read_file_bytes(dir + "/out.bin"), "new");
 }
 
 // Runs sculptkit-cli with the arguments, killing it with SIGKILL after `delay` (or letting it

@@ -368,7 +368,7 @@ tinygltf::Model constructed_square() {
   model.meshes = {mesh};
   tinygltf::Node node;
   node.mesh = 0;
-  node.translation = {5, 0, 0};  // sculpts stay in mesh space
+  node.translation = {5, 0, 0};  // the document is in world space
   model.nodes = {node};
   tinygltf::Scene scene;
   scene.nodes = {0};
@@ -381,7 +381,7 @@ TEST(GltfRead, InterleavedSparseAndNodeTransform) {
   const std::string dir = test::make_temp_dir("gltf-constructed");
   Document doc = load_document(write_model(constructed_square(), dir + "/square.gltf"));
   ASSERT_EQ(doc.num_vertices(), 4);
-  EXPECT_EQ(doc.rest(2, 0), 1.0);
+  EXPECT_EQ(doc.rest(2, 0), 6.0);  // mesh x = 1 moved by the node's translation
   EXPECT_EQ(doc.rest(2, 1), 1.0);
   EXPECT_EQ(doc.topology->num_quads(), 1);
   ASSERT_EQ(doc.sculpts.size(), 1u);

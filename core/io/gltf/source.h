@@ -4,24 +4,42 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
 #include <tiny_gltf.h>
 
 #include "core/mesh/document.h"
 
 namespace sk {
 
-// One triangle primitive of the file and how its vertices map to document vertices.
+// One triangle primitive of one mesh instance and how its vertices map to document vertices.
 struct GltfPrimitiveLayout {
   int mesh = -1, primitive = -1;
+  int part = -1;                 // index into GltfSource::parts
   std::vector<int> to_document;  // per file vertex: document vertex, −1 if no triangle uses it
-  Positions file_positions;      // the file's POSITION values (kept for unused vertices)
+  Positions file_positions;      // the file's POSITION values (mesh space, kept for unused vertices)
+};
+
+// One mesh instance of the scene: a node showing a mesh, placed in the document (world space).
+struct GltfPart {
+  int node = -1;  // −1 when the file has no scene and the mesh is read at the origin
+  int mesh = -1;
+  Eigen::Matrix4d world = Eigen::Matrix4d::Identity();  // mesh space → document space
+  int first_vertex = 0, vertex_count = 0;               // its document vertices
+};
+
+// A mesh's welded shapes as read, in mesh space: what its instances are compared with on write.
+struct GltfMeshShapes {
+  Positions rest;
+  std::vector<Positions> deltas;  // per target, in the order of GltfSource::target_names
 };
 
 struct GltfSource {
   tinygltf::Model model;
   std::string folder;                        // input folder, for relative image URIs
-  std::vector<GltfPrimitiveLayout> primitives;
+  std::vector<GltfPrimitiveLayout> primitives;  // per part, per triangle primitive
+  std::vector<GltfPart> parts;                  // scene order (depth first)
   std::vector<std::vector<std::string>> target_names;  // per model mesh, as read
+  std::vector<GltfMeshShapes> mesh_shapes;             // per model mesh (empty if not read)
   int file_vertex_count = 0;  // vertices over all triangle primitives before welding
 };
 
