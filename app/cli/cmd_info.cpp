@@ -14,8 +14,10 @@ const char* const kInfoUsage =
     "usage: sculptkit-cli info FILE\n"
     "\n"
     "Prints the mesh of FILE (.obj, .gltf, .glb): vertices (welded and as stored in the file),\n"
-    "faces (quads / triangles / n-gons), connected components, boundary loops, every sculpt with\n"
-    "its largest vertex displacement, load warnings, and the BLAS library the solvers use.\n";
+    "faces (quads / triangles / n-gons), connected components, boundary loops, the world-space\n"
+    "bounding box, every sculpt with its largest vertex displacement, load warnings, and the BLAS\n"
+    "library the solvers use. For glTF also the scene's parts (node, mesh, vertices; a mesh\n"
+    "shown by several nodes is one part per node) and, per sculpt, the meshes that carry it.\n";
 
 namespace {
 
@@ -31,6 +33,31 @@ std::string number(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.6g", value);
   return buffer;
+}
+
+std::string triple(const Eigen::RowVector3d& v) {
+  std::ostringstream text;
+  text << '(' << number(v[0]) << ", " << number(v[1]) << ", " << number(v[2]) << ')';
+  return text.str();
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::ostringstream text;
+  for (size_t i = 0; i < names.size(); ++i) text << (i ? ", " : "") << names[i];
+  return names.empty() ? "(no mesh)" : text.str();
+}
+
+// Every node showing a mesh, in world space: a linked duplicate is one part per node.
+void print_parts(const Document& doc, std::ostream& out) {
+  const std::vector<GltfPartInfo> parts = gltf_parts(doc);
+  if (parts.empty()) return;
+  out << "parts:           " << parts.size() << '\n';
+  for (const GltfPartInfo& part : parts) {
+    const Positions x = doc.rest.middleRows(part.first_vertex, part.vertex_count);
+    out << "  " << part.node << "  mesh " << part.mesh << "  " << part.vertex_count << " vertices"
+        << (part.mirrored ? " (mirrored)" : "") << "  min " << triple(x.colwise().minCoeff())
+        << " max " << triple(x.colwise().maxCoeff()) << '\n';
+  }
 }
 
 }  // namespace
@@ -53,11 +80,16 @@ int run_info(Args& args) {
   out << "boundary loops:  " << t.num_boundary_loops() << '\n';
   if (!t.non_manifold_faces().empty())
     out << "non-manifold:    " << t.non_manifold_faces().size() << " faces\n";
-  out << "bounding box:    diagonal " << number(bounding_box_diagonal(doc.rest)) << '\n';
+  out << "bounding box:    diagonal " << number(bounding_box_diagonal(doc.rest)) << ", min "
+      << triple(doc.rest.colwise().minCoeff()) << ", max " << triple(doc.rest.colwise().maxCoeff()) << '\n';
+  print_parts(doc, out);
   out << "sculpts:         " << doc.sculpts.size() << '\n';
-  for (const Sculpt& sculpt : doc.sculpts) {
+  for (size_t s = 0; s < doc.sculpts.size(); ++s) {
+    const Sculpt& sculpt = doc.sculpts[s];
     const double max_move = (sculpt.positions - doc.rest).rowwise().norm().maxCoeff();
-    out << "  " << sculpt.name << "  max displacement " << number(max_move) << '\n';
+    out << "  " << sculpt.name << "  max displacement " << number(max_move);
+    if (doc.gltf) out << "  on: " << joined(gltf_meshes_with_sculpt(doc, static_cast<int>(s)));
+    out << '\n';
   }
   for (const std::string& warning : doc.warnings) out << "warning:         " << warning << '\n';
   out << "BLAS:            " << loaded_blas_description() << '\n';

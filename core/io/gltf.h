@@ -2,6 +2,7 @@
 // and a writer that keeps the input scene and its vertex layout.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "core/io/io.h"
 #include "core/mesh/document.h"
@@ -18,6 +19,20 @@ Document read_gltf(const std::string& path);
 // every primitive mode 4, the mesh extras.targetNames, accessor names and weights 0.
 std::string format_gltf(const Document& doc, bool binary, const SaveOptions& options,
                         const std::string& path);
+
+// One mesh instance of a glTF document: which node shows which mesh, and its document vertices.
+struct GltfPartInfo {
+  std::string node, mesh;  // names as in the file ("node N" / "mesh N" when unnamed)
+  int first_vertex = 0, vertex_count = 0;
+  bool mirrored = false;  // its world matrix has a negative determinant
+};
+
+// The document's parts in scene order (empty for a document not read from glTF).
+std::vector<GltfPartInfo> gltf_parts(const Document& doc);
+
+// Names of the meshes that carry sculpt `sculpt` of the document: those that had the target in
+// the file, and those on which the sculpt moves a vertex (the meshes a write gives the target).
+std::vector<std::string> gltf_meshes_with_sculpt(const Document& doc, int sculpt);
 
 // Vertices over all triangle primitives of the file before welding; 0 for a document not read
 // from glTF.

@@ -565,6 +565,55 @@ Document read_gltf(const std::string& path) {
   return doc;
 }
 
+namespace {
+
+std::string mesh_label(const tinygltf::Model& model, int mesh) {
+  const std::string& name = model.meshes[mesh].name;
+  return name.empty() ? "mesh " + std::to_string(mesh) : name;
+}
+
+}  // namespace
+
+std::vector<GltfPartInfo> gltf_parts(const Document& doc) {
+  std::vector<GltfPartInfo> parts;
+  if (!doc.gltf) return parts;
+  const tinygltf::Model& model = doc.gltf->model;
+  for (const GltfPart& part : doc.gltf->parts) {
+    GltfPartInfo info;
+    info.node = part.node < 0 ? "(no node)"
+                : model.nodes[part.node].name.empty() ? "node " + std::to_string(part.node)
+                                                      : model.nodes[part.node].name;
+    info.mesh = mesh_label(model, part.mesh);
+    info.first_vertex = part.first_vertex;
+    info.vertex_count = part.vertex_count;
+    info.mirrored = part.world.topLeftCorner<3, 3>().determinant() < 0;
+    parts.push_back(info);
+  }
+  return parts;
+}
+
+std::vector<std::string> gltf_meshes_with_sculpt(const Document& doc, int sculpt) {
+  std::vector<std::string> meshes;
+  if (!doc.gltf || sculpt < 0 || sculpt >= static_cast<int>(doc.sculpts.size())) return meshes;
+  const GltfSource& source = *doc.gltf;
+  const Sculpt& s = doc.sculpts[sculpt];
+  std::vector<int> listed;
+  for (const GltfPart& part : source.parts) {
+    if (std::count(listed.begin(), listed.end(), part.mesh)) continue;
+    const auto& had = source.target_names[part.mesh];
+    bool carries = std::count(had.begin(), had.end(), s.name) > 0;
+    for (const GltfPart& instance : source.parts)
+      carries = carries || (instance.mesh == part.mesh &&
+                            (s.positions.middleRows(instance.first_vertex, instance.vertex_count) -
+                             doc.rest.middleRows(instance.first_vertex, instance.vertex_count))
+                                    .cwiseAbs().maxCoeff() > 0);
+    if (!carries) continue;
+    listed.push_back(part.mesh);
+    meshes.push_back(mesh_label(source.model, part.mesh));
+  }
+  return meshes;
+}
+
 int gltf_file_vertex_count(const Document& doc) {
   return doc.gltf ? doc.gltf->file_vertex_count : 0;
 }

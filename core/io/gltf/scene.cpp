@@ -56,8 +56,8 @@ void check_invertible(const tinygltf::Model& model, int node, const Eigen::Matri
                       const std::string& path) {
   if (!finite(world)) throw Error(path, node_label(model, node) + " has a non-finite world matrix");
   const Eigen::Matrix3d linear = world.topLeftCorner<3, 3>();
-  const double scale = linear.cwiseAbs().maxCoeff();
-  if (!(std::abs(linear.determinant()) > 1e-12 * scale * scale * scale))
+  const double scale = linear.cwiseAbs().maxCoeff();  // determinant of the unit-sized matrix
+  if (!(scale > 0) || !(std::abs((linear / scale).determinant()) > 1e-12))
     throw Error(path, node_label(model, node) + " has a singular world matrix (a zero scale?)");
 }
 
