@@ -1,0 +1,262 @@
+// Writing a glTF scene back (core/io/gltf_write.cpp): world-space edits go back to each mesh's
+// own space (mirrored nodes included), the rest of the scene stays as it was, a target goes only
+// on the meshes that had it or that a sculpt moves, shared meshes take the edited instance, and
+// transfer on a scene equals transfer on the same characters flattened to one mesh.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/base/atomic_file.h"
+#include "core/base/error.h"
+#include "core/io/gltf.h"
+#include "core/io/gltf/source.h"
+#include "core/io/io.h"
+#include "tests/io/gltf/scene_fixture.h"
+#include "tests/support/test_support.h"
+
+namespace sk {
+namespace {
+
+namespace fs = std::filesystem;
+using test::SceneBuilder;
+
+double max_difference(const Positions& a, const Positions& b) { return (a - b).cwiseAbs().maxCoeff(); }
+
+GltfPartInfo part_named(const Document& doc, const std::string& node) {
+  for (const GltfPartInfo& part : gltf_parts(doc))
+    if (part.node == node) return part;
+  ADD_FAILURE() << "no part " << node;
+  return {};
+}
+
+// The part's rows of a document matrix (a view: writes go to `x`).
+auto part_rows(Positions& x, const GltfPartInfo& part) { return x.middleRows(part.first_vertex, part.vertex_count); }
+Positions part_rows(const Positions& x, const GltfPartInfo& part) {
+  return x.middleRows(part.first_vertex, part.vertex_count);
+}
+
+int mesh_index(const tinygltf::Model& model, const std::string& name) {
+  for (size_t m = 0; m < model.meshes.size(); ++m)
+    if (model.meshes[m].name == name) return static_cast<int>(m);
+  ADD_FAILURE() << "no mesh " << name;
+  return 0;
+}
+
+std::vector<std::string> target_names(const tinygltf::Mesh& mesh) {
+  std::vector<std::string> names;
+  if (!mesh.extras.Has("targetNames")) return names;
+  const auto& list = mesh.extras.Get("targetNames");
+  for (size_t i = 0; i < list.ArrayLen(); ++i) names.push_back(list.Get(static_cast<int>(i)).Get<std::string>());
+  return names;
+}
+
+struct Loaded {
+  std::string dir;
+  SceneBuilder scene;
+  Document doc;
+};
+
+Loaded load_character(const std::string& name) {
+  Loaded l{test::make_temp_dir(name), test::character_scene(), {}};
+  l.doc = load_document(l.scene.write(l.dir + "/character.gltf"));
+  return l;
+}
+
+TEST(GltfWriteScene, WorldSpaceEditsGoBackToMeshSpaceAndTheSceneStays) {
+  Loaded l = load_character("gltf-write-local");
+  Document& doc = l.doc;
+  const GltfPartInfo body = part_named(doc, "BodyNode");
+  // An edit in world space on the body (rotated, non-uniformly scaled) and on the mirrored eye.
+  const Eigen::RowVector3d push(0.01, -0.02, 0.03);
+  Positions& smile = doc.sculpts[0].positions;
+  smile.row(body.first_vertex + 2) += push;
+  const std::string out = l.dir + "/edited.glb";
+  save_document(doc, out);
+  const Document back = load_document(out);
+  ASSERT_EQ(back.num_vertices(), doc.num_vertices());
+  EXPECT_LT(max_difference(back.rest, doc.rest), 1e-6);
+  ASSERT_EQ(back.sculpts.size(), doc.sculpts.size());
+  for (size_t s = 0; s < doc.sculpts.size(); ++s)
+    EXPECT_LT(max_difference(back.sculpts[s].positions, doc.sculpts[s].positions), 1e-6) << doc.sculpts[s].name;
+  // In the file: the body's smile delta is the world push through the inverse of the body's
+  // linear part (scale (2, 1, 0.5), then 90° about z): world (a, b, c) → mesh (b/2, −a, 2c).
+  const tinygltf::Model& m = back.gltf->model;
+  const int body_mesh = mesh_index(m, "Body");
+  const Positions& local = back.gltf->mesh_shapes[body_mesh].deltas[0];
+  const Positions& before = doc.gltf->mesh_shapes[body_mesh].deltas[0];
+  const Positions change = local - before;
+  int changed_rows = 0;
+  for (int v = 0; v < change.rows(); ++v)
+    if (change.row(v).norm() > 1e-9) {
+      ++changed_rows;
+      EXPECT_LT((change.row(v) - Eigen::RowVector3d(push[1] / 2, -push[0], 2 * push[2])).norm(), 1e-6);
+    }
+  EXPECT_EQ(changed_rows, 1);
+  // Nodes, the untouched meshes' positions and the hat's (absent) targets are as in the input.
+  const tinygltf::Model& in = l.scene.model;
+  ASSERT_EQ(m.nodes.size(), in.nodes.size());
+  for (size_t n = 0; n < in.nodes.size(); ++n) {
+    EXPECT_EQ(m.nodes[n].translation, in.nodes[n].translation);
+    EXPECT_EQ(m.nodes[n].rotation, in.nodes[n].rotation);
+    EXPECT_EQ(m.nodes[n].scale, in.nodes[n].scale);
+    EXPECT_EQ(m.nodes[n].children, in.nodes[n].children);
+  }
+  for (const std::string name : {"Body", "Eye", "Hat"}) {
+    const int k = mesh_index(m, name);
+    EXPECT_TRUE(back.gltf->mesh_shapes[k].rest == doc.gltf->mesh_shapes[k].rest) << name;
+  }
+  EXPECT_TRUE(m.meshes[mesh_index(m, "Hat")].primitives[0].targets.empty());
+}
+
+TEST(GltfWriteScene, TargetsOnlyWhereTheyWereOrWhereTheSculptMoves) {
+  Loaded l = load_character("gltf-write-targets");
+  Document& doc = l.doc;
+  const GltfPartInfo hat = part_named(doc, "HatNode");
+  Positions lift = doc.rest;
+  lift.middleRows(hat.first_vertex, hat.vertex_count).col(2).array() += 0.5;
+  doc.sculpts.push_back({"hat_lift", lift});
+  doc.sculpts.push_back({"untouched", doc.rest});  // moves nothing: kept on the first mesh
+  EXPECT_EQ(gltf_meshes_with_sculpt(doc, 3), std::vector<std::string>{"Hat"});
+  const std::string out = l.dir + "/targets.gltf";
+  save_document(doc, out);
+  const Document back = load_document(out);
+  const tinygltf::Model& m = back.gltf->model;
+  const std::map<std::string, std::vector<std::string>> expected = {
+      {"Body", {"smile", "frown", "untouched"}}, {"Eye", {"blink"}}, {"Hat", {"hat_lift"}}};
+  for (const auto& [name, targets] : expected) {
+    SCOPED_TRACE(name);
+    const tinygltf::Mesh& mesh = m.meshes[mesh_index(m, name)];
+    EXPECT_EQ(target_names(mesh), targets);
+    EXPECT_EQ(mesh.weights.size(), targets.size());
+    for (const auto& prim : mesh.primitives) {
+      ASSERT_EQ(prim.targets.size(), targets.size());
+      for (size_t t = 0; t < targets.size(); ++t)
+        EXPECT_EQ(m.accessors[prim.targets[t].at("POSITION")].name, targets[t]);
+    }
+  }
+  ASSERT_EQ(back.sculpts.size(), 5u);
+  for (const Sculpt& s : doc.sculpts) {
+    const int k = back.find_sculpt(s.name);
+    ASSERT_GE(k, 0) << s.name;
+    EXPECT_LT(max_difference(back.sculpts[k].positions, s.positions), 1e-6) << s.name;
+  }
+}
+
+TEST(GltfWriteScene, KeptTargetsKeepTheirWeights) {
+  const std::string dir = test::make_temp_dir("gltf-write-weights");
+  SceneBuilder scene = test::character_scene();
+  scene.model.meshes[0].weights = {0.25, 0.75};
+  scene.model.nodes[0].weights = {0.5, 1.0};
+  Document doc = load_document(scene.write(dir + "/weights.gltf"));
+  doc.sculpts.erase(doc.sculpts.begin());  // smile goes
+  const GltfPartInfo body = part_named(doc, "BodyNode");
+  Positions grow = doc.rest;
+  part_rows(grow, body) *= 1.1;
+  doc.sculpts.push_back({"grow", grow});
+  save_document(doc, dir + "/out.glb");
+  const Document back = load_document(dir + "/out.glb");
+  const tinygltf::Model& m = back.gltf->model;
+  EXPECT_EQ(target_names(m.meshes[0]), (std::vector<std::string>{"frown", "grow"}));
+  EXPECT_EQ(gltf_meshes_with_sculpt(back, back.find_sculpt("grow")), std::vector<std::string>{"Body"});
+  EXPECT_EQ(m.meshes[0].weights, (std::vector<double>{0.75, 0.0}));
+  EXPECT_EQ(m.nodes[0].weights, (std::vector<double>{1.0, 0.0}));
+}
+
+// A mesh shown by two nodes holds one shape: the instance that was edited is written, and
+// reading back shows the edit on both; two different edits are refused, never half written.
+TEST(GltfWriteScene, SharedMeshTakesTheEditedInstanceAndRefusesTwoEdits) {
+  Loaded l = load_character("gltf-write-instances");
+  Document& doc = l.doc;
+  const GltfPartInfo left = part_named(doc, "EyeL"), right = part_named(doc, "EyeR");
+  ASSERT_TRUE(right.mirrored);
+  Positions& blink = doc.sculpts[2].positions;
+  const Positions left_before = part_rows(blink, left) - part_rows(doc.rest, left);
+  part_rows(blink, right).col(0).array() += 0.01;  // the mirrored eye, in world x
+  const std::string out = l.dir + "/one_eye.glb";
+  save_document(doc, out);
+  const Document back = load_document(out);
+  EXPECT_LT(max_difference(part_rows(back.sculpts[2].positions, right), part_rows(blink, right)), 1e-6);
+  // The left eye follows: its change is the same mesh-space change through its own transform.
+  const Positions left_after = part_rows(back.sculpts[2].positions, left) - part_rows(back.rest, left);
+  EXPECT_GT(max_difference(left_after, left_before), 1e-4);
+  const Positions right_change = part_rows(back.sculpts[2].positions, right) - part_rows(doc.sculpts[2].positions, right);
+  EXPECT_LT(right_change.cwiseAbs().maxCoeff(), 1e-6);
+
+  part_rows(blink, left).col(1).array() += 0.02;  // now both eyes, differently
+  const std::string refused = l.dir + "/two_eyes.glb";
+  try {
+    save_document(doc, refused);
+    ADD_FAILURE() << "two different instance edits were written";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where(), refused);
+    EXPECT_NE(e.problem().find("mesh 'Eye' is shared by"), std::string::npos) << e.problem();
+    EXPECT_NE(e.problem().find("blink"), std::string::npos) << e.problem();
+  }
+  EXPECT_FALSE(fs::exists(refused));
+}
+
+// ---- transfer on scenes == transfer on the same characters flattened to one mesh ----
+
+// The character without shared meshes (each eye its own mesh), with per-variant transforms:
+// the target turns the eyes and scales the body.
+SceneBuilder transfer_character(bool target) {
+  SceneBuilder b;
+  std::vector<Eigen::Vector3f> smile(8, Eigen::Vector3f::Zero()), blink(8, Eigen::Vector3f::Zero());
+  for (int i = 4; i < 8; ++i) smile[i] = Eigen::Vector3f(0.1f, 0.2f * float(i & 1), 0.05f);
+  blink[7] = Eigen::Vector3f(0, -0.25f, 0.1f);
+  const bool src = !target;
+  const int body = b.add_cube_mesh("Body", {0, 0, 0}, src ? std::vector<test::NamedDeltas>{{"smile", smile}} : std::vector<test::NamedDeltas>{});
+  const int eye_l = b.add_cube_mesh("EyeL", {-0.5f, -0.5f, -0.5f}, src ? std::vector<test::NamedDeltas>{{"blink", blink}} : std::vector<test::NamedDeltas>{});
+  const int eye_r = b.add_cube_mesh("EyeR", {-0.5f, -0.5f, -0.5f}, src ? std::vector<test::NamedDeltas>{{"blink", blink}} : std::vector<test::NamedDeltas>{});
+  const double s = std::sqrt(0.5);
+  const int n_body = b.add_node("Body", body, {1, 2, 3}, {0, 0, s, s}, target ? std::vector<double>{2.4, 1.3, 0.5} : std::vector<double>{2, 1, 0.5});
+  const int n_l = b.add_node("EyeL", eye_l, {0.25, 1.5, 0.5}, target ? std::vector<double>{0.3, 0.1, 0, 0.9486833} : std::vector<double>{s, 0, 0, s}, {0.2, 0.2, 0.2});
+  const int n_r = b.add_node("EyeR", eye_r, {0.75, 1.5, 0.5}, target ? std::vector<double>{0, 0.6, 0, 0.8} : std::vector<double>{}, {-0.2, 0.2, 0.2});
+  b.add_root(n_body);
+  b.add_child(n_body, n_l);
+  b.add_child(n_body, n_r);
+  return b;
+}
+
+// The document as a one-mesh file in world space (no scene kept).
+std::string flattened(const Document& doc, const std::string& path) {
+  Document flat;
+  flat.topology = doc.topology;
+  flat.rest = doc.rest;
+  flat.sculpts = doc.sculpts;
+  save_document(flat, path);
+  return path;
+}
+
+TEST(GltfWriteScene, TransferOnScenesEqualsTransferOnFlattenedCharacters) {
+  const std::string dir = test::make_temp_dir("gltf-write-transfer");
+  const std::string source = transfer_character(false).write(dir + "/source.gltf");
+  const std::string target = transfer_character(true).write(dir + "/target.gltf");
+  const std::string flat_source = flattened(load_document(source), dir + "/flat_source.glb");
+  const std::string flat_target = flattened(load_document(target), dir + "/flat_target.glb");
+  for (const auto& [src, tgt, out] : {std::tuple{source, target, dir + "/scene_out.glb"},
+                                      std::tuple{flat_source, flat_target, dir + "/flat_out.glb"}}) {
+    const test::CommandResult r = test::run_cli("transfer --source " + test::quoted(src) + " --target " +
+                                                test::quoted(tgt) + " -o " + test::quoted(out));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const Document scene = load_document(dir + "/scene_out.glb");
+  const Document flat = load_document(dir + "/flat_out.glb");
+  ASSERT_EQ(scene.num_vertices(), flat.num_vertices());
+  EXPECT_LT(max_difference(scene.rest, flat.rest), 1e-6);
+  ASSERT_EQ(scene.sculpts.size(), 2u);
+  ASSERT_EQ(flat.sculpts.size(), 2u);
+  double moved = 0;
+  for (size_t s = 0; s < 2; ++s) {
+    EXPECT_EQ(scene.sculpts[s].name, flat.sculpts[s].name);
+    EXPECT_LT(max_difference(scene.sculpts[s].positions, flat.sculpts[s].positions), 1e-5) << scene.sculpts[s].name;
+    moved = std::max(moved, max_difference(scene.sculpts[s].positions, scene.rest));
+  }
+  EXPECT_GT(moved, 0.05);
+  // Per-mesh targets on the target scene: smile on the body only, blink on the eyes only.
+  EXPECT_EQ(gltf_meshes_with_sculpt(scene, scene.find_sculpt("smile")), std::vector<std::string>{"Body"});
+  EXPECT_EQ(gltf_meshes_with_sculpt(scene, scene.find_sculpt("blink")), (std::vector<std::string>{"EyeL", "EyeR"}));
+}
+
+}  // namespace
+}  // namespace sk
