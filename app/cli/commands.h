@@ -24,6 +24,7 @@ int run_transfer(Args& args);
 int run_compare(Args& args);
 int run_bandage(Args& args);
 int run_relax(Args& args);
+int run_pack(Args& args);
 
 extern const char* const kInfoUsage;
 extern const char* const kMakeSampleUsage;
@@ -31,5 +32,6 @@ extern const char* const kTransferUsage;
 extern const char* const kCompareUsage;
 extern const char* const kBandageUsage;
 extern const char* const kRelaxUsage;
+extern const char* const kPackUsage;
 
 }  // namespace sk::cli

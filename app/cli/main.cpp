@@ -16,6 +16,7 @@ const Command kCommands[] = {
     {"compare", "RMS and max vertex distance between two shapes", kCompareUsage, run_compare},
     {"bandage", "replace a selected region by a smooth surface", kBandageUsage, run_bandage},
     {"relax", "rest-aware relaxation inside a selection", kRelaxUsage, run_relax},
+    {"pack", "rest OBJ + sculpt OBJs as one glTF with morph targets", kPackUsage, run_pack},
 };
 const int kNumCommands = sizeof(kCommands) / sizeof(kCommands[0]);
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "core/base/atomic_file.h"
 #include "core/base/error.h"
@@ -256,6 +257,42 @@ TEST(GltfWriteScene, TransferOnScenesEqualsTransferOnFlattenedCharacters) {
   // Per-mesh targets on the target scene: smile on the body only, blink on the eyes only.
   EXPECT_EQ(gltf_meshes_with_sculpt(scene, scene.find_sculpt("smile")), std::vector<std::string>{"Body"});
   EXPECT_EQ(gltf_meshes_with_sculpt(scene, scene.find_sculpt("blink")), (std::vector<std::string>{"EyeL", "EyeR"}));
+}
+
+// ---- pack: a rest OBJ and sculpt OBJs as one glTF ----
+
+TEST(GltfWritePack, SculptObjsBecomeNamedTargetsAndComeBackExactly) {
+  const std::string dir = test::make_temp_dir("gltf-pack");
+  const std::string ict = test::ict_dir();
+  const std::vector<std::string> names = {"jawOpen", "eyeBlink_L", "mouthSmile_R"};
+  std::string sculpt_args;
+  for (const std::string& name : names) sculpt_args += " --sculpt " + test::quoted(ict + "/" + name + ".obj");
+  const std::string rest = ict + "/generic_neutral_mesh.obj";
+  const std::string out = dir + "/packed.glb";
+  const test::CommandResult r =
+      test::run_cli("pack --rest " + test::quoted(rest) + sculpt_args + " -o " + test::quoted(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Document packed = load_document(out);
+  const Document rest_doc = load_document(rest);
+  EXPECT_TRUE(packed.topology->same_connectivity(*rest_doc.topology));
+  EXPECT_LT(max_difference(packed.rest, rest_doc.rest), 1e-5);  // float32 of ~30 cm coordinates
+  ASSERT_EQ(packed.sculpts.size(), names.size());
+  for (size_t s = 0; s < names.size(); ++s) {
+    EXPECT_EQ(packed.sculpts[s].name, names[s]);
+    // Written back as an OBJ in the rest's layout, each sculpt matches its input file.
+    const std::string back = dir + "/" + names[s] + ".obj";
+    write_obj_shape(rest_doc, packed.sculpts[s].positions, back);
+    EXPECT_LT(max_difference(load_document(back).rest, load_document(ict + "/" + names[s] + ".obj").rest), 1e-5);
+  }
+  // A sculpt of other connectivity is refused with one line naming it, nothing written.
+  const std::string grid = dir + "/grid.obj";
+  std::ofstream(grid) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  const test::CommandResult bad = test::run_cli("pack --rest " + test::quoted(rest) + " --sculpt " +
+                                                test::quoted(grid) + " -o " + test::quoted(dir + "/bad.glb"));
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_EQ(test::count_lines(bad.err), 1) << bad.err;
+  EXPECT_NE(bad.err.find(grid), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir + "/bad.glb"));
 }
 
 }  // namespace
