@@ -1,6 +1,7 @@
 # Blender round trips, label "blender": Blender 3.4 is the real glTF client.
 #  (a) Blender builds and exports a quad grid with shape keys; sculptkit must load it.
 #  (b) sculptkit writes morph targets; Blender imports them and checks names and positions.
+#  (c) a character scene: world space, instances, per-mesh keys (see below).
 # Three Blender-free steps and two Blender runs, ordered by fixtures.
 if(NOT SK_BLENDER)
   message(STATUS "blender not found: Blender round-trip tests are not registered")
@@ -45,3 +46,51 @@ add_test(NAME blender_b_import_check
 set_tests_properties(blender_b_import_check PROPERTIES
   FIXTURES_REQUIRED blender_written LABELS blender TIMEOUT 300
   FAIL_REGULAR_EXPRESSION "FAIL:|Traceback|Error:")
+
+# (c) A character scene (parenting, rotation, non-uniform scale, a linked duplicate mirrored by a
+# negative scale, UVs, materials, keys on some objects only) built and exported by Blender;
+# sculptkit's info, bandage, relax and transfer run on it through the CLI, and Blender checks
+# every output against its own export in world space (tests/blender/scene_check.py). The
+# selection sphere is the back of the body in glTF axes; Blender gets it in its own (x, −z, y).
+set(SK_SCENE ${SK_BLENDER_DIR}/scene.glb)
+set(SK_SCENE_TARGET ${SK_BLENDER_DIR}/scene_target.glb)
+set(SK_SCENE_SELECT sphere:-0.32,1.8,-0.554,0.6)
+set(SK_SCENE_SELECT_BLENDER -0.32 0.554 1.8 0.6)
+add_test(NAME blender_c_scene_export
+  COMMAND ${SK_BLENDER_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/blender/export_scene.py
+          -- ${SK_SCENE} ${SK_SCENE_TARGET})
+set_tests_properties(blender_c_scene_export PROPERTIES
+  FIXTURES_REQUIRED blender_dir FIXTURES_SETUP blender_scene LABELS blender TIMEOUT 300)
+
+add_test(NAME blender_c_scene_info
+  COMMAND $<TARGET_FILE:sculptkit-cli> info ${SK_SCENE})
+set_tests_properties(blender_c_scene_info PROPERTIES
+  FIXTURES_REQUIRED blender_scene LABELS blender
+  PASS_REGULAR_EXPRESSION "parts: +4\n  Body  mesh BodyMesh  114 vertices.*\n  EyeL  mesh EyeMesh  42 vertices .*\n  EyeR  mesh EyeMesh  42 vertices \\(mirrored\\).*\n  Hat  mesh HatMesh .*  Smile  max displacement [0-9.]+  on: BodyMesh\n  Puff  max displacement [0-9.]+  on: BodyMesh\n  Blink  max displacement [0-9.]+  on: EyeMesh\n")
+
+add_test(NAME blender_c_scene_bandage
+  COMMAND $<TARGET_FILE:sculptkit-cli> bandage --mesh ${SK_SCENE} -o ${SK_BLENDER_DIR}/scene_bandaged.glb
+          --select ${SK_SCENE_SELECT} --sculpt Smile)
+add_test(NAME blender_c_scene_relax
+  COMMAND $<TARGET_FILE:sculptkit-cli> relax --rest ${SK_SCENE} --mesh ${SK_SCENE}
+          -o ${SK_BLENDER_DIR}/scene_relaxed.glb --select ${SK_SCENE_SELECT} --sculpt Smile --free-border)
+# Transfer of the body's keys: the eyes' mesh is shared, and a transfer moves two instances
+# differently, which a write refuses (one mesh holds one shape).
+add_test(NAME blender_c_scene_transfer
+  COMMAND $<TARGET_FILE:sculptkit-cli> transfer --source ${SK_SCENE} --target ${SK_SCENE_TARGET}
+          -o ${SK_BLENDER_DIR}/scene_transferred.glb --only Smile,Puff)
+set_tests_properties(blender_c_scene_bandage blender_c_scene_relax blender_c_scene_transfer PROPERTIES
+  FIXTURES_REQUIRED blender_scene FIXTURES_SETUP blender_scene_edited LABELS blender)
+
+add_test(NAME blender_c_scene_check_bandage
+  COMMAND ${SK_BLENDER_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/blender/scene_check.py
+          -- ${SK_SCENE} ${SK_BLENDER_DIR}/scene_bandaged.glb edit Smile ${SK_SCENE_SELECT_BLENDER})
+add_test(NAME blender_c_scene_check_relax
+  COMMAND ${SK_BLENDER_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/blender/scene_check.py
+          -- ${SK_SCENE} ${SK_BLENDER_DIR}/scene_relaxed.glb edit Smile ${SK_SCENE_SELECT_BLENDER})
+add_test(NAME blender_c_scene_check_transfer
+  COMMAND ${SK_BLENDER_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/blender/scene_check.py
+          -- ${SK_SCENE_TARGET} ${SK_BLENDER_DIR}/scene_transferred.glb transfer Body=Smile,Puff)
+set_tests_properties(blender_c_scene_check_bandage blender_c_scene_check_relax blender_c_scene_check_transfer
+  PROPERTIES FIXTURES_REQUIRED blender_scene_edited LABELS blender TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "scene check passed" FAIL_REGULAR_EXPRESSION "FAIL:|Traceback")

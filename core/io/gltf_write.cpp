@@ -272,15 +272,15 @@ MeshShape choose_instance_shape(const std::vector<Positions>& candidates, const 
     if ((candidates[k] - original).cwiseAbs().maxCoeff() > tolerance) changed.push_back(k);
   if (changed.empty()) return {original, false, parts[0], {}};
   for (size_t k : changed)
-    if ((candidates[k] - candidates[changed[0]]).cwiseAbs().maxCoeff() > tolerance) {
+    if (const double gap = (candidates[k] - candidates[changed[0]]).cwiseAbs().maxCoeff(); gap > tolerance) {
       auto node_name = [&](size_t i) {
         const int node = source.parts[parts[i]].node;
         const std::string& name = source.model.nodes[node].name;
         return name.empty() ? "node " + std::to_string(node) : "'" + name + "'";
       };
       throw Error(path, "mesh '" + source.model.meshes[mesh].name + "' is shared by " + node_name(changed[0]) +
-                            " and " + node_name(k) + ", which were edited differently in '" + shape +
-                            "'; one mesh holds one shape: edit only one of its instances");
+                            " and " + node_name(k) + ", which were edited differently in '" + shape + "' (by up to " +
+                            std::to_string(gap) + " in mesh space); one mesh holds one shape: edit only one of its instances");
     }
   // Rows the edit left alone keep the file's values exactly.
   MeshShape shape_out{candidates[changed[0]], true, parts[changed[0]],
