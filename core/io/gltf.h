@@ -12,11 +12,14 @@ namespace sk {
 // Inputs: path of a .gltf or .glb file. Output: document (see load_document). Throws sk::Error.
 Document read_gltf(const std::string& path);
 
-// Inputs: document, binary (.glb) or text (.gltf, buffers embedded), options; `path` for
-// messages and relative image URIs. Output: the file's bytes. Documents read from glTF keep
-// their scene (materials, textures, skins, nodes, animations, extras) and vertex layout; others
+// Inputs: document (world space), binary (.glb) or text (.gltf, buffers embedded), options;
+// `path` for messages and relative image URIs. Output: the file's bytes. Documents read from glTF
+// keep their scene (materials, textures, skins, nodes, animations, extras) and vertex layout; the
+// edits go back to each mesh's space, a mesh carries the targets it had plus the sculpts that
+// move it, and a shared mesh takes the edited instance (two different edits: sk::Error). Others
 // become a one-mesh scene in FB_ngon_encoding fan order. Every POSITION accessor gets min/max,
-// every primitive mode 4, the mesh extras.targetNames, accessor names and weights 0.
+// every primitive mode 4, the mesh extras.targetNames and accessor names; kept targets keep their
+// weights, new ones get 0.
 std::string format_gltf(const Document& doc, bool binary, const SaveOptions& options,
                         const std::string& path);
 

@@ -501,6 +501,8 @@ std::string format_gltf(const Document& doc, bool binary, const SaveOptions& opt
     for (const auto& layout : doc.gltf->primitives)
       for (int v : layout.to_document)
         if (v >= doc.num_vertices()) return false;
+    for (const auto& part : doc.gltf->parts)
+      if (part.first_vertex + part.vertex_count > doc.num_vertices()) return false;
     return true;
   }();
   const tinygltf::Model model = keep_scene ? edited_scene(doc, options, path) : fresh_scene(doc, options);
