@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -255,9 +256,8 @@ Positions vectors_to_mesh(const Positions& world_rows, const Eigen::Matrix4d& wo
 // One shape of one mesh as it will be written, in mesh space, per welded vertex.
 struct MeshShape {
   Positions values;
-  bool changed = false;           // differs from the file (else `values` are the file's own)
-  int part = -1;                  // the instance it comes from
-  std::vector<char> row_changed;  // per vertex, when `changed`: rows that differ from the file
+  bool changed = false;  // differs from the file (else `values` are the file's own)
+  int part = -1;         // the instance it comes from
 };
 
 // The instances' candidates for one shape of a mesh: the file's values when no instance changed
@@ -266,11 +266,12 @@ struct MeshShape {
 MeshShape choose_instance_shape(const std::vector<Positions>& candidates, const std::vector<int>& parts,
                                 const Positions& original, const GltfSource& source, int mesh,
                                 const std::string& shape, const std::string& path) {
-  const double tolerance = 1e-7 * std::max(1.0, original.cwiseAbs().maxCoeff());
+  // Below the file's float32 resolution a change cannot be stored: it is no edit.
+  const double tolerance = 8 * std::numeric_limits<float>::epsilon() * std::max(1.0, original.cwiseAbs().maxCoeff());
   std::vector<size_t> changed;
   for (size_t k = 0; k < candidates.size(); ++k)
     if ((candidates[k] - original).cwiseAbs().maxCoeff() > tolerance) changed.push_back(k);
-  if (changed.empty()) return {original, false, parts[0], {}};
+  if (changed.empty()) return {original, false, parts[0]};
   for (size_t k : changed)
     if (const double gap = (candidates[k] - candidates[changed[0]]).cwiseAbs().maxCoeff(); gap > tolerance) {
       auto node_name = [&](size_t i) {
@@ -282,16 +283,7 @@ MeshShape choose_instance_shape(const std::vector<Positions>& candidates, const 
                             " and " + node_name(k) + ", which were edited differently in '" + shape + "' (by up to " +
                             std::to_string(gap) + " in mesh space); one mesh holds one shape: edit only one of its instances");
     }
-  // Rows the edit left alone keep the file's values exactly.
-  MeshShape shape_out{candidates[changed[0]], true, parts[changed[0]],
-                      std::vector<char>(static_cast<size_t>(original.rows()), 0)};
-  for (Eigen::Index v = 0; v < original.rows(); ++v) {
-    if ((shape_out.values.row(v) - original.row(v)).cwiseAbs().maxCoeff() > tolerance)
-      shape_out.row_changed[v] = 1;
-    else
-      shape_out.values.row(v) = original.row(v);
-  }
-  return shape_out;
+  return {candidates[changed[0]], true, parts[changed[0]]};
 }
 
 // What one mesh gets written: its rest and, per document sculpt it carries, the delta.
@@ -333,16 +325,9 @@ MeshWrite mesh_write(const Document& doc, int mesh, const std::vector<int>& part
 
 // Rest + delta in float steps of the written rest: float rest + delta gives the float sculpt, and
 // a vertex the sculpt leaves alone gets an exact zero (sparse-friendly).
-// Rows neither shape changed keep the file's delta exactly.
 Positions written_delta(const MeshShape& delta, const MeshShape& rest) {
-  Positions out = delta.values;
-  for (Eigen::Index v = 0; v < out.rows(); ++v) {
-    const bool moved = (delta.changed && delta.row_changed[v]) || (rest.changed && rest.row_changed[v]);
-    if (!moved) continue;
-    const Eigen::RowVector3d rest_f = rest.values.row(v).cast<float>().cast<double>();
-    out.row(v) = (rest.values.row(v) + delta.values.row(v)).cast<float>().cast<double>() - rest_f;
-  }
-  return out;
+  const Positions rest_f = rest.values.cast<float>().cast<double>();
+  return (rest.values + delta.values).cast<float>().cast<double>() - rest_f;
 }
 
 // NORMAL deltas of one mesh, from the document's world-space vertex normals taken to mesh space
@@ -463,7 +448,7 @@ void keep_every_sculpt(const Document& doc, std::map<int, MeshWrite>& writes) {
     if (carried) continue;
     const auto at = std::lower_bound(first.sculpts.begin(), first.sculpts.end(), static_cast<int>(s));
     const auto k = at - first.sculpts.begin();
-    first.deltas.insert(first.deltas.begin() + k, {Positions::Zero(first.rest.values.rows(), 3), false, first.rest.part, {}});
+    first.deltas.insert(first.deltas.begin() + k, {Positions::Zero(first.rest.values.rows(), 3), false, first.rest.part});
     first.sculpts.insert(at, static_cast<int>(s));
   }
 }

@@ -88,7 +88,7 @@ TEST(GltfWriteScene, WorldSpaceEditsGoBackToMeshSpaceAndTheSceneStays) {
   const Positions change = local - before;
   int changed_rows = 0;
   for (int v = 0; v < change.rows(); ++v)
-    if (change.row(v).norm() > 1e-9) {
+    if (change.row(v).norm() > 1e-6) {  // the others move by float32 rounding at most
       ++changed_rows;
       EXPECT_LT((change.row(v) - Eigen::RowVector3d(push[1] / 2, -push[0], 2 * push[2])).norm(), 1e-6);
     }
