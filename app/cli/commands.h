@@ -26,6 +26,7 @@ int run_compare(Args& args);
 int run_bandage(Args& args);
 int run_relax(Args& args);
 int run_symmetry(Args& args);
+int run_pack(Args& args);
 
 extern const char* const kInfoUsage;
 extern const char* const kMakeSampleUsage;
@@ -35,5 +36,6 @@ extern const char* const kCompareUsage;
 extern const char* const kBandageUsage;
 extern const char* const kRelaxUsage;
 extern const char* const kSymmetryUsage;
+extern const char* const kPackUsage;
 
 }  // namespace sk::cli

@@ -18,6 +18,7 @@ const Command kCommands[] = {
     {"bandage", "replace a selected region by a smooth surface", kBandageUsage, run_bandage},
     {"relax", "rest-aware relaxation inside a selection", kRelaxUsage, run_relax},
     {"symmetry", "mirror map, flip, mirror, split into _L/_R, combine", kSymmetryUsage, run_symmetry},
+    {"pack", "rest OBJ + sculpt OBJs as one glTF with morph targets", kPackUsage, run_pack},
 };
 const int kNumCommands = sizeof(kCommands) / sizeof(kCommands[0]);
 
