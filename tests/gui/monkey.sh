@@ -8,7 +8,8 @@
 # Replay: MONKEY_SEED=N (default 1) gives the same action sequence; the actions are listed in
 # WORKDIR/actions.txt. MONKEY_ACTIONS (default 150) and MONKEY_SECONDS (default 40) bound the run.
 # Usage: monkey.sh SCULPTKIT SCULPTKIT_CLI WORKDIR
-source "$(dirname "$0")/lib.sh"
+HERE=$(dirname "$(readlink -f "$0")")
+source "$HERE/lib.sh"
 APP=$(readlink -f "$1")
 CLI=$(readlink -f "$2")
 WORK=$(readlink -f "$3")
@@ -21,7 +22,7 @@ cd "$WORK"  # the file popup starts here: whatever the monkey saves stays inside
 # A sanitizer build reports to the log and exits non-zero at the first finding.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(dirname "$(readlink -f "$0")")/lsan_system_libs.supp}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$HERE/lsan_system_libs.supp}
 
 sanitizer_clean() {
   ! grep -Eq "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:|SUMMARY: UndefinedBehaviorSanitizer" "$1"
