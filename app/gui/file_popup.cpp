@@ -53,15 +53,16 @@ void FilePopup::draw_export_options() {
   ImGui::Checkbox("Sparse accessors", &export_options_.sparse);
   tooltip("Smaller files for local sculpts; some importers do not support sparse morph targets");
   ImGui::SameLine();
+  const bool was_glb = export_glb_;
   if (ImGui::RadioButton(".glb", export_glb_)) export_glb_ = true;
   ImGui::SameLine();
   if (ImGui::RadioButton(".gltf", !export_glb_)) export_glb_ = false;
-  // Keep the typed name's extension in step with the format choice.
+  // A format click renames the typed file to match; typing is never rewritten (the extension of
+  // the confirmed name decides the format).
   std::filesystem::path name(browser_.file_name);
-  const std::string ext = export_glb_ ? ".glb" : ".gltf";
-  if (!browser_.file_name.empty() && name.extension() != ext &&
+  if (export_glb_ != was_glb && !browser_.file_name.empty() &&
       (name.extension() == ".glb" || name.extension() == ".gltf" || name.extension().empty()))
-    browser_.file_name = name.replace_extension(ext).string();
+    browser_.file_name = name.replace_extension(export_glb_ ? ".glb" : ".gltf").string();
 }
 
 std::optional<FileChoice> FilePopup::draw(const std::string& document_path, const KeyTapped& tapped) {
