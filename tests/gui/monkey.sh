@@ -194,7 +194,10 @@ sanitizer_clean "$WORK/log2.txt" || fail "sanitizer report in the restored sessi
 "$CLI" info "$WORK/final.glb" >"$WORK/info_final.txt" 2>&1 || fail "info failed: $(cat "$WORK/info_final.txt")"
 "$CLI" info "$WORK/restored.glb" >"$WORK/info_restored.txt" 2>&1 || fail "info failed: $(cat "$WORK/info_restored.txt")"
 mapfile -t SCULPTS < <(sed -n 's/^  \([^ ]*\)  max displacement.*/\1/p' "$WORK/info_final.txt")
-diff <(grep "^  " "$WORK/info_final.txt") <(grep "^  " "$WORK/info_restored.txt") ||
+# The sculpt rows (name and max displacement); the part rows name the file's mesh, which a
+# restored document (no source scene) names anew.
+sculpt_rows() { grep "  max displacement " "$1" | sed 's/  on: .*//'; }
+diff <(sculpt_rows "$WORK/info_final.txt") <(sculpt_rows "$WORK/info_restored.txt") ||
   fail "restored sculpt list differs from the autosaved one"
 "$CLI" compare "$WORK/final.glb" "$WORK/restored.glb" >"$WORK/cmp_rest.txt" 2>&1 || fail "compare failed: $(cat "$WORK/cmp_rest.txt")"
 grep -q "^max: 0 " "$WORK/cmp_rest.txt" || fail "restored rest differs: $(cat "$WORK/cmp_rest.txt")"
