@@ -254,11 +254,12 @@ void App::draw_status_bar() {
   const Topology& t = *session_->document().topology;
   const int active = session_->active_sculpt();
   const std::string shape = active < 0 ? "rest" : session_->document().sculpts[active].name;
-  ImGui::Text("%d verts  %d faces (%d quads)  %zu sculpts%s | %s | %s%s | %s | frame %.1f ms | %s",
+  const std::string solve = tool_.status().text();
+  ImGui::Text("%d verts  %d faces (%d quads)  %zu sculpts%s | %s | %s%s | %s%sframe %.1f ms | %s",
               t.num_vertices(), t.num_faces(), num_quads_, session_->document().sculpts.size(),
               session_->modified() ? " *" : "", shape.c_str(), ui::tool_name(tool_.kind()),
-              brush_.symmetry ? " +X sym" : "", tool_.status().text().c_str(), frame_work_ms_,
-              status_.c_str());
+              brush_.symmetry ? " +X sym" : "", solve.c_str(), solve.empty() ? "" : " | ",
+              frame_work_ms_, status_.c_str());
   ImGui::End();
   ImGui::PopStyleVar();
 }
