@@ -162,8 +162,29 @@ settle 3
 cmp -s "$RECOVERY" "$WORK/monkey.skr" || fail "the autosave kept changing without input"
 shot "$WORK/1_after_monkey.png"
 
+# Export through the file popup, clearing its name field first with held keys (a chord pressed
+# and released between two frames of the idling app can be lost, and the typed path then lands
+# after the old name); a second attempt after closing the error is allowed and reported.
+export_final() {
+  local path=$1 log=$2 attempt
+  for attempt in 1 2; do
+    xdotool key ctrl+e
+    settle 2
+    # Held keys: the app idles between frames, and a press released before the next frame is lost.
+    xdotool keydown ctrl+a; settle 0.3; xdotool keyup ctrl+a
+    xdotool keydown BackSpace; settle 1.5; xdotool keyup BackSpace
+    xdotool type --delay 20 "$path"
+    xdotool key Return
+    wait_for_log "$log" "saved $path" 30 && return 0
+    echo "monkey: export attempt $attempt not reported: $(grep 'error' "$log" | tail -1)"
+    xdotool key Escape
+    settle 1
+  done
+  fail "export to $path not reported: $(tail -20 "$log")"
+}
+
 # --- the state the autosave holds, exported; then a clean quit ---
-export_to "$WORK/final.glb" "$WORK/log1.txt" 2
+export_final "$WORK/final.glb" "$WORK/log1.txt"
 settle 1
 xdotool key ctrl+q
 status=0
@@ -183,7 +204,7 @@ xdotool key Return
 wait_for_log "$WORK/log2.txt" "restored unsaved work" 60 || fail "restore not reported: $(cat "$WORK/log2.txt")"
 settle 2
 shot "$WORK/2_restored.png"
-export_to "$WORK/restored.glb" "$WORK/log2.txt" 2
+export_final "$WORK/restored.glb" "$WORK/log2.txt"
 settle 1
 xdotool key ctrl+q
 wait "$APP_PID" || fail "restored app exited with an error: $(tail -20 "$WORK/log2.txt")"
