@@ -13,10 +13,10 @@ double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-// Regions from this size on are ordered with METIS: its analysis costs several times AMD's (paid
-// only on refactors, which run off the UI thread), but the row adds of every dab get cheaper
-// (Bandage/Dab update_p50). Below it AMD is as good and its analysis is cheap.
-constexpr size_t kMetisRegionSize = 3000;
+// Free sets up to this size are factored simplicial (no BLAS); larger ones supernodal (BLAS-3),
+// then converted for row modifications. A supernodal factor pays a fixed cost per identity row,
+// which only a large free set repays.
+constexpr size_t kSimplicialFreeRows = 6000;
 
 // Row modifications beyond this many (a deletion costs 1.5 adds) are slower than refactoring: the
 // break-even of one change of many rows against a fresh refactor, measured from 5k to 100k free
@@ -55,14 +55,16 @@ struct DirichletSolver::Region {
   bool build(const Eigen::SparseMatrix<double>& A, std::span<const int> free, int margin_rings);
   void grow(const Eigen::SparseMatrix<double>& A, std::span<const int> free, int margin_rings);
   Eigen::SparseMatrix<double> embedded(const Eigen::SparseMatrix<double>& A) const;
+  std::vector<int> elimination_order(const Eigen::SparseMatrix<double>& E) const;
 
-  SparseCholesky cholesky{CholeskyOptions{true, true}};
-  bool metis = false;      // ordering `cholesky` was built with
+  SparseCholesky cholesky{CholeskyOptions{false, true}};
+  bool supernodal = false;  // kind `cholesky` was built for
   bool factored = false;
   std::string failure;
   std::vector<int> free;          // F the factor holds (global, sorted)
   int free_at_refactor = 0;       // |F| when S was built
   std::vector<int> rows;          // S, the factored rows (global, sorted)
+  std::vector<int> margin;        // S∖F at the refactor (global), nearest rings first
   std::vector<int> coupling;      // the ring around S: fixed, coupled through the RHS only
   std::vector<int> local;         // global → index in rows, −1 outside
   std::vector<char> local_free;   // per region vertex
@@ -88,6 +90,8 @@ void DirichletSolver::Region::grow(const Eigen::SparseMatrix<double>& A,
         }
     frontier_begin = frontier_end;
   }
+  margin.assign(grown.begin() + static_cast<long>(free_set.size()),
+                grown.begin() + static_cast<long>(outer_ring_begin));
   coupling.assign(grown.begin() + static_cast<long>(outer_ring_begin), grown.end());
   for (int v : coupling) local[static_cast<size_t>(v)] = -1;
   rows.assign(grown.begin(), grown.begin() + static_cast<long>(outer_ring_begin));
@@ -98,8 +102,8 @@ void DirichletSolver::Region::grow(const Eigen::SparseMatrix<double>& A,
   for (int v : free_set) local_free[static_cast<size_t>(local[static_cast<size_t>(v)])] = 1;
 }
 
-// A_S(F): A on free×free, identity on the fixed diagonal, explicit zeros elsewhere in the
-// pattern of A_SS so that later row adds stay inside the analysed pattern.
+// A_S(F): A on free×free and the identity on the fixed rows, lower triangle. Row adds grow the
+// factor's pattern as rows become free, so the fixed rows carry no pattern of their own.
 Eigen::SparseMatrix<double> DirichletSolver::Region::embedded(
     const Eigen::SparseMatrix<double>& A) const {
   const int m = static_cast<int>(rows.size());
@@ -108,14 +112,17 @@ Eigen::SparseMatrix<double> DirichletSolver::Region::embedded(
   std::vector<int> inner;
   std::vector<double> values;
   for (int j = 0; j < m; ++j) {
-    const bool free_j = local_free[static_cast<size_t>(j)] != 0;
-    // Lower triangle only (local numbering is monotone in the global one, so rows stay sorted).
-    for (Eigen::SparseMatrix<double>::InnerIterator it(A, rows[j]); it; ++it) {
-      const int l = local[static_cast<size_t>(it.row())];
-      if (l < j) continue;
-      const bool both_free = free_j && local_free[static_cast<size_t>(l)] != 0;
-      inner.push_back(l);
-      values.push_back(both_free ? it.value() : (l == j ? 1.0 : 0.0));
+    if (local_free[static_cast<size_t>(j)] == 0) {
+      inner.push_back(j);
+      values.push_back(1.0);
+    } else {
+      // Local numbering is monotone in the global one, so rows stay sorted.
+      for (Eigen::SparseMatrix<double>::InnerIterator it(A, rows[j]); it; ++it) {
+        const int l = local[static_cast<size_t>(it.row())];
+        if (l < j || local_free[static_cast<size_t>(l)] == 0) continue;
+        inner.push_back(l);
+        values.push_back(it.value());
+      }
     }
     outer[static_cast<size_t>(j) + 1] = static_cast<int>(inner.size());
   }
@@ -126,18 +133,43 @@ Eigen::SparseMatrix<double> DirichletSolver::Region::embedded(
   return E;
 }
 
+// The elimination order of S: F by AMD of A_FF, then the margin, nearest rings first. Rows the
+// brush frees later are eliminated after all of F, so adding them touches only the end of the
+// factor instead of updating the whole elimination tree above them.
+std::vector<int> DirichletSolver::Region::elimination_order(
+    const Eigen::SparseMatrix<double>& E) const {
+  std::vector<int> free_local;
+  for (int l = 0; l < static_cast<int>(rows.size()); ++l)
+    if (local_free[static_cast<size_t>(l)]) free_local.push_back(l);
+  std::vector<int> free_index(rows.size(), -1);
+  for (size_t f = 0; f < free_local.size(); ++f)
+    free_index[static_cast<size_t>(free_local[f])] = static_cast<int>(f);
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int l : free_local)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(E, l); it; ++it)
+      entries.emplace_back(free_index[static_cast<size_t>(it.row())],
+                           free_index[static_cast<size_t>(l)], it.value());
+  const auto f = static_cast<Eigen::Index>(free_local.size());
+  Eigen::SparseMatrix<double> A_FF(f, f);
+  A_FF.setFromTriplets(entries.begin(), entries.end());
+  std::vector<int> order;
+  order.reserve(rows.size());
+  for (int p : amd_order(A_FF)) order.push_back(free_local[static_cast<size_t>(p)]);
+  for (int v : margin) order.push_back(local[static_cast<size_t>(v)]);
+  return order;
+}
+
 bool DirichletSolver::Region::build(const Eigen::SparseMatrix<double>& A,
                                     std::span<const int> free_set, int margin_rings) {
   factored = false;
   grow(A, free_set, margin_rings);
-  // Large regions: nested dissection makes the many row updates that follow cheaper than the
-  // extra analysis costs (sparse_cholesky.h); small ones: AMD, whose analysis is ~10× faster.
-  const bool use_metis = rows.size() >= kMetisRegionSize;
-  if (use_metis != metis) {
-    cholesky = SparseCholesky(CholeskyOptions{true, !use_metis, use_metis});
-    metis = use_metis;
+  const bool use_supernodal = free_set.size() > kSimplicialFreeRows;
+  if (use_supernodal != supernodal) {
+    cholesky = SparseCholesky(CholeskyOptions{use_supernodal, true});
+    supernodal = use_supernodal;
   }
-  if (!cholesky.factor(embedded(A))) {
+  const Eigen::SparseMatrix<double> E = embedded(A);
+  if (!cholesky.factor(E, elimination_order(E))) {
     failure = "Bandage system of " + std::to_string(free_set.size()) +
               " free vertices: " + cholesky.failure();
     return false;

@@ -10,11 +10,13 @@
 //               S = F + (margin − 1) rings of A's graph is factored from scratch (the next
 //               ring only enters the right-hand side; the margin grows to a few times what
 //               one brush dab grew past the region, so a stroke refactors only every few
-//               dabs), ordered with AMD, or METIS for
-//               regions ≥ 3k; supernodal with the system BLAS, then converted to simplicial
-//               LDLᵀ for later updates).
-// The factor is always of the embedding A_S(F): A_FF on F and the identity on S∖F, stored in
-// the fixed sparsity pattern of A_SS so row modifications never need a new symbolic analysis.
+//               dabs).
+// The factor is always of the embedding A_S(F): A_FF on F and the identity on S∖F. Its
+// elimination order is F by AMD, then S∖F nearest rings first, and the identity rows carry no
+// pattern: a row add grows the factor's pattern (CHOLMOD updates it) and, coming after all of F
+// in the order, touches only the end of the factor. So a refactor costs about what factoring
+// A_FF alone costs: simplicial for small F; supernodal with the system BLAS for large F (where
+// each identity row adds a small fixed cost), then converted to simplicial LDLᵀ for row updates.
 // Why: a dab changes a few dozen rows, and a row update costs a small fraction of a factorization
 // up to a break-even change size (measured by the Bandage benchmarks, figures in the README).
 //

@@ -8,6 +8,36 @@
 #include <stdexcept>
 
 namespace sk {
+namespace {
+
+// A non-owning CHOLMOD view of the lower triangle of a compressed column-major matrix.
+cholmod_sparse view_lower(const Eigen::SparseMatrix<double>& A) {
+  cholmod_sparse s{};
+  s.nrow = static_cast<size_t>(A.rows());
+  s.ncol = static_cast<size_t>(A.cols());
+  s.nzmax = static_cast<size_t>(A.nonZeros());
+  s.p = const_cast<int*>(A.outerIndexPtr());
+  s.i = const_cast<int*>(A.innerIndexPtr());
+  s.nz = nullptr;
+  s.x = const_cast<double*>(A.valuePtr());
+  s.z = nullptr;
+  s.stype = -1;  // symmetric, lower triangle used
+  s.itype = CHOLMOD_INT;
+  s.xtype = CHOLMOD_REAL;
+  s.dtype = CHOLMOD_DOUBLE;
+  s.sorted = 1;
+  s.packed = 1;
+  return s;
+}
+
+Eigen::SparseMatrix<double> lower_triangle(const Eigen::SparseMatrix<double>& A) {
+  if (A.rows() != A.cols()) throw std::invalid_argument("SparseCholesky: matrix not square");
+  Eigen::SparseMatrix<double> lower = A.triangularView<Eigen::Lower>();
+  lower.makeCompressed();
+  return lower;
+}
+
+}  // namespace
 
 // The CHOLMOD state behind SparseCholesky.
 struct SparseCholesky::Impl {
@@ -16,11 +46,13 @@ struct SparseCholesky::Impl {
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
 
-  // A non-owning CHOLMOD view of the lower triangle of a compressed column-major matrix.
-  static cholmod_sparse view_lower(const Eigen::SparseMatrix<double>& lower);
   bool same_pattern(const Eigen::SparseMatrix<double>& lower) const;
   void remember_pattern(const Eigen::SparseMatrix<double>& lower);
   Eigen::MatrixXd solve_dense(const Eigen::MatrixXd& B);
+  // After an analysis: false (and `failure`) if it failed, else remembers its pattern.
+  bool analyzed(const Eigen::SparseMatrix<double>& lower, std::string& failure);
+  // Numeric factorization with the current analysis; false (and `failure`) on failure.
+  bool factor_numeric(cholmod_sparse& view, std::string& failure);
 
   // One solve's CHOLMOD state: its Common (CHOLMOD is thread-safe per Common) and the buffers
   // cholmod_solve2 reuses across calls.
@@ -98,24 +130,6 @@ bool SparseCholesky::Impl::SolveLane::solve(const cholmod_factor* L, const Eigen
                         &workspace_y, &workspace_e, &common) != 0;
 }
 
-cholmod_sparse SparseCholesky::Impl::view_lower(const Eigen::SparseMatrix<double>& A) {
-  cholmod_sparse s{};
-  s.nrow = static_cast<size_t>(A.rows());
-  s.ncol = static_cast<size_t>(A.cols());
-  s.nzmax = static_cast<size_t>(A.nonZeros());
-  s.p = const_cast<int*>(A.outerIndexPtr());
-  s.i = const_cast<int*>(A.innerIndexPtr());
-  s.nz = nullptr;
-  s.x = const_cast<double*>(A.valuePtr());
-  s.z = nullptr;
-  s.stype = -1;  // symmetric, lower triangle used
-  s.itype = CHOLMOD_INT;
-  s.xtype = CHOLMOD_REAL;
-  s.dtype = CHOLMOD_DOUBLE;
-  s.sorted = 1;
-  s.packed = 1;
-  return s;
-}
 
 bool SparseCholesky::Impl::same_pattern(const Eigen::SparseMatrix<double>& lower) const {
   const size_t cols = static_cast<size_t>(lower.cols()) + 1;
@@ -139,12 +153,25 @@ SparseCholesky::~SparseCholesky() = default;
 SparseCholesky::SparseCholesky(SparseCholesky&&) noexcept = default;
 SparseCholesky& SparseCholesky::operator=(SparseCholesky&&) noexcept = default;
 
+
+std::vector<int> amd_order(const Eigen::SparseMatrix<double>& A) {
+  const Eigen::SparseMatrix<double> lower = lower_triangle(A);
+  cholmod_sparse view = view_lower(lower);
+  cholmod_common c;
+  cholmod_start(&c);
+  c.print = 0;
+  c.error_handler = nullptr;
+  std::vector<int> order(static_cast<size_t>(A.rows()));
+  const bool ok = cholmod_amd(&view, nullptr, 0, order.data(), &c) != 0;
+  cholmod_finish(&c);
+  if (!ok) throw std::runtime_error("AMD ordering failed");
+  return order;
+}
+
 bool SparseCholesky::factor(const Eigen::SparseMatrix<double>& A_in) {
   failure_.clear();
-  if (A_in.rows() != A_in.cols()) throw std::invalid_argument("SparseCholesky: matrix not square");
-  Eigen::SparseMatrix<double> lower = A_in.triangularView<Eigen::Lower>();
-  lower.makeCompressed();
-  cholmod_sparse view = Impl::view_lower(lower);
+  const Eigen::SparseMatrix<double> lower = lower_triangle(A_in);
+  cholmod_sparse view = view_lower(lower);
   auto& c = impl_->common;
   impl_->factored = false;
   // A factor converted for row modifications is simplicial; a supernodal request re-analyzes.
@@ -154,24 +181,54 @@ bool SparseCholesky::factor(const Eigen::SparseMatrix<double>& A_in) {
     if (impl_->factor) cholmod_free_factor(&impl_->factor, &c);
     impl_->factor = cholmod_analyze(&view, &c);
     ++analyses_;
-    if (!impl_->factor) {
-      failure_ = "symbolic analysis failed (CHOLMOD status " + std::to_string(c.status) + ")";
-      impl_->analyzed_outer.clear();
-      return false;
-    }
-    impl_->remember_pattern(lower);
+    if (!impl_->analyzed(lower, failure_)) return false;
   }
-  cholmod_factorize(&view, impl_->factor, &c);
-  if (c.status == CHOLMOD_NOT_POSDEF || impl_->factor->minor < impl_->factor->n) {
-    failure_ = "matrix is not positive definite (pivot " + std::to_string(impl_->factor->minor) +
-               " of " + std::to_string(impl_->factor->n) + ")";
+  return impl_->factor_numeric(view, failure_);
+}
+
+bool SparseCholesky::factor(const Eigen::SparseMatrix<double>& A_in, std::span<const int> order) {
+  failure_.clear();
+  if (order.size() != static_cast<size_t>(A_in.rows()))
+    throw std::invalid_argument("SparseCholesky::factor: order size differs from the matrix");
+  const Eigen::SparseMatrix<double> lower = lower_triangle(A_in);
+  cholmod_sparse view = view_lower(lower);
+  auto& c = impl_->common;
+  impl_->factored = false;
+  if (impl_->factor) cholmod_free_factor(&impl_->factor, &c);
+  const int nmethods = c.nmethods, method0 = c.method[0].ordering;
+  c.nmethods = 1;
+  c.method[0].ordering = CHOLMOD_GIVEN;
+  impl_->factor = cholmod_analyze_p(&view, const_cast<int*>(order.data()), nullptr, 0, &c);
+  c.nmethods = nmethods;
+  c.method[0].ordering = method0;
+  ++analyses_;
+  if (!impl_->analyzed(lower, failure_)) return false;
+  return impl_->factor_numeric(view, failure_);
+}
+
+bool SparseCholesky::Impl::analyzed(const Eigen::SparseMatrix<double>& lower,
+                                    std::string& failure) {
+  if (!factor) {
+    failure = "symbolic analysis failed (CHOLMOD status " + std::to_string(common.status) + ")";
+    analyzed_outer.clear();
     return false;
   }
-  if (c.status < CHOLMOD_OK) {
-    failure_ = "numeric factorization failed (CHOLMOD status " + std::to_string(c.status) + ")";
+  remember_pattern(lower);
+  return true;
+}
+
+bool SparseCholesky::Impl::factor_numeric(cholmod_sparse& view, std::string& failure) {
+  cholmod_factorize(&view, factor, &common);
+  if (common.status == CHOLMOD_NOT_POSDEF || factor->minor < factor->n) {
+    failure = "matrix is not positive definite (pivot " + std::to_string(factor->minor) + " of " +
+              std::to_string(factor->n) + ")";
     return false;
   }
-  impl_->factored = true;
+  if (common.status < CHOLMOD_OK) {
+    failure = "numeric factorization failed (CHOLMOD status " + std::to_string(common.status) + ")";
+    return false;
+  }
+  factored = true;
   return true;
 }
 

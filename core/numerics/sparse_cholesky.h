@@ -31,6 +31,9 @@ struct CholeskyOptions {
   bool metis = false;
 };
 
+// AMD order of a symmetric matrix (lower triangle read): position → row.
+std::vector<int> amd_order(const Eigen::SparseMatrix<double>& A);
+
 class SparseCholesky {
  public:
   explicit SparseCholesky(CholeskyOptions options = {});
@@ -44,6 +47,9 @@ class SparseCholesky {
   // lower triangle's sparsity pattern is identical to the last analyzed one.
   // Returns false (and sets failure()) when A is not positive definite.
   bool factor(const Eigen::SparseMatrix<double>& A);
+  // Same with a given fill-reducing order (position → row, a permutation of A's rows), followed
+  // by CHOLMOD's postorder; always a fresh symbolic analysis.
+  bool factor(const Eigen::SparseMatrix<double>& A, std::span<const int> order);
 
   // Solve A X = B for all columns of B (one CHOLMOD call; for simplicial factors from 20k rows on,
   // two threads, each taking half of the columns). Requires a successful factor().
@@ -56,8 +62,9 @@ class SparseCholesky {
   // A with row and column k replaced by e_k. Requires make_modifiable(). False on CHOLMOD failure.
   bool delete_row(int k);
   // Row/column k, currently the identity, becomes column `values` (rows `rows`, original
-  // numbering, must include k and only rows that are not identity rows). The new row must lie in
-  // the pattern of the matrix given to factor(). False (factor unusable) if not positive definite.
+  // numbering, must include k and only rows that are not identity rows). Entries outside the
+  // factor's pattern are fine: CHOLMOD grows the pattern of L. False (factor unusable) if not
+  // positive definite.
   bool add_row(int k, std::span<const int> rows, std::span<const double> values);
 
   bool factored() const;

@@ -192,13 +192,19 @@ TEST(DirichletSolver, LargeChangesAndCollapsesRefactor) {
 
 // Regions of several thousand rows are ordered differently (nested dissection): the same
 // transitions give the same answers there.
+// Both factor kinds: a free set of about 3.4k rows is factored simplicial, one of 6.4k
+// supernodal and then converted; row adds past the factored pattern follow in both.
 TEST(DirichletSolver, LargeRegionsKeepEveryPathExact) {
-  Grid g(80);
-  sk::DirichletSolver solver(g.A, kForeground);
-  EXPECT_EQ(solve_and_check(g, solver, g.disk(40, 40, 33)).update, DirichletUpdate::refactor);
-  EXPECT_EQ(solve_and_check(g, solver, g.disk(40, 40, 34)).update, DirichletUpdate::update);
-  EXPECT_EQ(solve_and_check(g, solver, g.disk(40, 40, 34)).update, DirichletUpdate::solve_only);
-  EXPECT_EQ(solve_and_check(g, solver, g.disk(40, 41, 33)).update, DirichletUpdate::update);
+  for (const int radius : {33, 45}) {
+    Grid g(2 * radius + 10);
+    const int c = radius + 5;
+    sk::DirichletSolver solver(g.A, kForeground);
+    EXPECT_EQ(solve_and_check(g, solver, g.disk(c, c, radius)).update, DirichletUpdate::refactor);
+    EXPECT_EQ(solve_and_check(g, solver, g.disk(c, c, radius + 1)).update, DirichletUpdate::update);
+    EXPECT_EQ(solve_and_check(g, solver, g.disk(c, c, radius + 1)).update,
+              DirichletUpdate::solve_only);
+    EXPECT_EQ(solve_and_check(g, solver, g.disk(c, c + 1, radius)).update, DirichletUpdate::update);
+  }
 }
 
 TEST(DirichletSolver, SolveFreeRhsInvertsTheFreeBlock) {
