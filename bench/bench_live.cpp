@@ -2,7 +2,7 @@
 // subdivision, 422k after two), driving the app's headless layers the way the viewport does:
 // DocumentSession (the selection the brush paints) → LiveTool (one solver per document, its
 // rest-only setup started at document load) → LiveWorker → preview positions, plus the vertex
-// normals the renderer uploads with them.
+// normals the renderer uploads with them (a VertexNormalCache, as the renderer keeps them).
 //
 // The recorded stroke: 40 dabs on the chin of jawOpen with the app's default brush (40 px radius,
 // spacing a quarter of it, smooth falloff, strength 0.6) in the app's framing of the face: four
@@ -31,6 +31,7 @@
 #include "core/geometry/raycast.h"
 #include "core/io/io.h"
 #include "core/mesh/selection_ops.h"
+#include "core/mesh/vertex_normal_cache.h"
 #include "tests/support/baselines/subdivide.h"
 
 namespace {
@@ -167,6 +168,8 @@ StrokeTimes live_stroke(const Face& f, ToolKind kind) {
   tool.wait_precomputed();
   t.load_ms = ms_since(load);
   const sk::ui::ToolSettings settings;
+  sk::VertexNormalCache normals;  // as the renderer keeps them
+  normals.update(*f.document.topology, session.active_positions());
   session.begin_stroke();
   paint(session, f, 0);
   for (int k = 0; k < kDabs; ++k) {
@@ -176,7 +179,7 @@ StrokeTimes live_stroke(const Face& f, ToolKind kind) {
     tool.request(kind, session.active_positions(), session.selection(), settings);
     tool.wait();
     if (!tool.poll()) throw std::runtime_error("live solve failed: " + tool.last_error());
-    benchmark::DoNotOptimize(sk::vertex_normals(*f.document.topology, *tool.preview()));
+    benchmark::DoNotOptimize(normals.update(*f.document.topology, *tool.preview()));
     const double ms = ms_since(start);
     const sk::ui::LiveStatus status = tool.status();
     if (k == 0) {

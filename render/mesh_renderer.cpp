@@ -62,6 +62,7 @@ MeshRenderer::~MeshRenderer() {
 
 void MeshRenderer::set_mesh(const Topology& topology, const Positions& positions) {
   topology_raw_ = &topology;
+  normals_ = VertexNormalCache{};
   num_vertices_ = topology.num_vertices();
   // Fan triangulation for the surface only; the wireframe uses the polygon edges.
   std::vector<unsigned> triangles;
@@ -107,7 +108,7 @@ void MeshRenderer::update_positions(const Positions& positions) {
   if (!topology_raw_ || positions.rows() != num_vertices_) return;
   const Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor> p = positions.cast<float>();
   const Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor> n =
-      vertex_normals(*topology_raw_, positions).cast<float>();
+      normals_.update(*topology_raw_, positions).cast<float>();
   glBindBuffer(GL_ARRAY_BUFFER, position_vbo_);
   glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(p.size() * 4), p.data());
   glBindBuffer(GL_ARRAY_BUFFER, normal_vbo_);

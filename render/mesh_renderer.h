@@ -6,6 +6,7 @@
 #include <array>
 
 #include "core/mesh/mesh.h"
+#include "core/mesh/vertex_normal_cache.h"
 #include "render/shader_program.h"
 
 namespace sk::render {
@@ -55,6 +56,7 @@ class MeshRenderer {
   int num_vertices_ = 0;
   long triangle_indices_ = 0, edge_indices_ = 0;
   const Topology* topology_raw_ = nullptr;  // for normals
+  VertexNormalCache normals_;  // a preview moves a few vertices: only their normals are redone
 };
 
 // Reads the framebuffer region (x, y, w, h in pixels, origin bottom-left) and writes it as a PNG,
