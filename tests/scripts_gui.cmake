@@ -44,6 +44,15 @@ if(SK_BUILD_GUI)
                      $<TARGET_FILE:sculptkit> $<TARGET_FILE:sculptkit-cli> ${CMAKE_CURRENT_BINARY_DIR}/gui_monkey)
     set_tests_properties(gui_monkey PROPERTIES LABELS gui TIMEOUT 400
                          RESOURCE_LOCK gui_window)
+    # Bandage live on the ICT face at 106k vertices: first preview and dab times from the app's log.
+    add_executable(sk_subdivided_face ${CMAKE_CURRENT_SOURCE_DIR}/gui/subdivided_face.cpp)
+    target_link_libraries(sk_subdivided_face PRIVATE sculptkit_core sk_baselines)
+    add_test(NAME gui_live_106k
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/live_106k.sh
+                     $<TARGET_FILE:sculptkit> $<TARGET_FILE:sk_subdivided_face>
+                     ${CMAKE_SOURCE_DIR}/../shared/data/ict-facekit ${CMAKE_CURRENT_BINARY_DIR}/gui_live_106k)
+    set_tests_properties(gui_live_106k PROPERTIES LABELS gui TIMEOUT 300
+                         RESOURCE_LOCK gui_window)
   else()
     message(STATUS "GUI tests disabled: need Xvfb, xdotool and ImageMagick")
   endif()
