@@ -71,8 +71,7 @@ struct DirichletSolver::Region {
 };
 
 // S = F plus margin_rings − 1 rings of A's graph (room to grow by row adds); the outermost ring
-// only couples its fixed values into the right-hand side, so it is not factored: as identity rows
-// in A_SS's pattern it would cost fill, and make row adds next to it more expensive.
+// only couples its fixed values into the right-hand side, so it is not factored.
 void DirichletSolver::Region::grow(const Eigen::SparseMatrix<double>& A,
                                    std::span<const int> free_set, int margin_rings) {
   std::vector<int> grown(free_set.begin(), free_set.end());
