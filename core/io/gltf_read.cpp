@@ -30,10 +30,11 @@ struct FolderGuard {
   std::string refused;
 };
 
+// tinygltf hands the callbacks paths it has already joined to the glTF file's folder as given, so a
+// relative path is relative to the working directory, not to `folder`.
 bool inside(const fs::path& folder, const fs::path& path) {
   std::error_code ec;
-  const fs::path candidate = path.is_absolute() ? path : folder / path;
-  const fs::path resolved = fs::weakly_canonical(candidate, ec);
+  const fs::path resolved = fs::weakly_canonical(fs::absolute(path, ec), ec);
   if (ec) return false;
   auto f = folder.begin(), c = resolved.begin();
   for (; f != folder.end(); ++f, ++c)
@@ -50,8 +51,7 @@ bool guarded_exists(const std::string& path, void* user) {
     return false;
   }
   std::error_code ec;
-  const fs::path candidate = fs::path(path).is_absolute() ? fs::path(path) : guard->folder / path;
-  return fs::is_regular_file(candidate, ec);
+  return fs::is_regular_file(path, ec);
 }
 
 std::string unexpanded(const std::string& path, void*) { return path; }

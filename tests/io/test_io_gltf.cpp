@@ -541,6 +541,33 @@ TEST(GltfRead, RefusesBufferOutsideTheFolder) {
   }
 }
 
+// tinygltf joins an external buffer's uri to the folder of the path as given, so a relative path
+// with folders in it (a .gltf + .bin pair as Blender's "glTF Separate" writes it) must resolve
+// from the working directory, climbing out of it or not.
+TEST(GltfRead, RelativePathsWithFoldersFindTheirExternalBuffers) {
+  const std::string dir = test::make_temp_dir("gltf-relative");
+  fs::create_directories(dir + "/chars/hero");
+  fs::create_directories(dir + "/work/shot");
+  std::ofstream(dir + "/chars/hero/hero.bin", std::ios::binary) << std::string(92, '\0');
+  std::ofstream(dir + "/chars/hero/hero.gltf")
+      << R"({"asset":{"version":"2.0"},"buffers":[{"uri":"hero.bin","byteLength":92}]})";
+  const fs::path previous = fs::current_path();
+  for (const auto& [cwd, path] : {std::pair{dir, std::string("chars/hero/hero.gltf")},
+                                  std::pair{dir + "/work/shot", std::string("../../chars/hero/hero.gltf")}}) {
+    fs::current_path(cwd);
+    try {
+      load_document(path);
+      ADD_FAILURE() << "a glTF without meshes loaded";
+    } catch (const Error& e) {
+      // The buffer was found and read: what is left to refuse is the missing mesh.
+      EXPECT_EQ(e.problem().find("outside the file's folder"), std::string::npos) << e.what();
+      EXPECT_EQ(e.problem().find("not found"), std::string::npos) << e.what();
+      EXPECT_NE(e.problem().find("mesh"), std::string::npos) << e.what();
+    }
+  }
+  fs::current_path(previous);
+}
+
 TEST(GltfRead, MalformedAssimpFilesThrowNamingTheFile) {
   for (const std::string name :
        {"IndexOutOfRange/IndexOutOfRange.gltf", "IndexOutOfRange/AllIndicesOutOfRange.gltf",
