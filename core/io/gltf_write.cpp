@@ -104,20 +104,32 @@ std::vector<float> in_layout(const Positions& x, const std::vector<int>& to_docu
   return out;
 }
 
+// The delta a file stores for a displacement `delta` over `rest` (before the cast to float).
+// Over a float rest (a document read from glTF) it is the displacement itself, so a delta read
+// from a file, or a float share of one, is written back bit for bit. Over a double rest it is the
+// step between the float shapes the file stands for: float rest + delta gives the float sculpt,
+// and a vertex a sculpt leaves alone gets an exact zero (sparse-friendly) either way.
+double stored_delta(double rest, double delta) {
+  const double rest_f = static_cast<float>(rest);
+  if (rest_f == rest) return delta;
+  return static_cast<float>(rest + delta) - rest_f;
+}
+
+Positions stored_deltas(const Positions& rest, const Positions& delta) {
+  return rest.binaryExpr(delta, [](double r, double d) { return stored_delta(r, d); });
+}
+
 struct ShapeDeltas {
-  std::vector<Positions> position;  // per sculpt: sculpt − rest, in float steps of the rest
+  std::vector<Positions> position;  // per sculpt: stored_delta of sculpt − rest
   std::vector<Positions> normal;    // per sculpt, when normal deltas are asked for
   Positions rest_normals;           // when normal deltas are asked for
 };
 
 ShapeDeltas shape_deltas(const Document& doc, bool normals) {
   ShapeDeltas deltas;
-  // Deltas between the float shapes the file stands for: a vertex a sculpt leaves alone gets
-  // an exact zero (sparse-friendly), and float rest + delta reproduces the float sculpt.
-  const Positions rest_f = doc.rest.cast<float>().cast<double>();
   if (normals) deltas.rest_normals = vertex_normals(*doc.topology, doc.rest);
   for (const Sculpt& sculpt : doc.sculpts) {
-    deltas.position.push_back(sculpt.positions.cast<float>().cast<double>() - rest_f);
+    deltas.position.push_back(stored_deltas(doc.rest, sculpt.positions - doc.rest));
     if (normals)
       deltas.normal.push_back(vertex_normals(*doc.topology, sculpt.positions) - deltas.rest_normals);
   }
@@ -323,11 +335,8 @@ MeshWrite mesh_write(const Document& doc, int mesh, const std::vector<int>& part
   return out;
 }
 
-// Rest + delta in float steps of the written rest: float rest + delta gives the float sculpt, and
-// a vertex the sculpt leaves alone gets an exact zero (sparse-friendly).
 Positions written_delta(const MeshShape& delta, const MeshShape& rest) {
-  const Positions rest_f = rest.values.cast<float>().cast<double>();
-  return (rest.values + delta.values).cast<float>().cast<double>() - rest_f;
+  return stored_deltas(rest.values, delta.values);
 }
 
 // NORMAL deltas of one mesh, from the document's world-space vertex normals taken to mesh space

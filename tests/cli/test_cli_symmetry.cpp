@@ -99,19 +99,48 @@ TEST(CliSymmetry, ObjSplitThenCombineGivesTheSculptBack) {
   EXPECT_LT(test::max_distance(combined, doc.sculpts[0].positions), 1e-14);
 }
 
-TEST(CliSymmetry, GltfSplitAddsBothHalves) {
+// Through files: the glTF's float deltas split into float shares, written and read back, and
+// combined by a second run into a document whose sculpt is the original's bit for bit.
+TEST(CliSymmetry, GltfSplitThenCombineGivesTheSculptBackBitForBit) {
   const std::string dir = test::make_temp_dir("cli-symmetry-gltf-split");
-  const std::string in = write_left_sculpts_glb(dir), out = dir + "/split.glb";
-  const auto r = test::run_cli("symmetry split --mesh " + quoted(in) + " --sculpt eyeBlink_L -o " + quoted(out));
+  const std::string in = write_left_sculpts_glb(dir), out = dir + "/split.glb", back = dir + "/combined.glb";
+  auto r = test::run_cli("symmetry split --mesh " + quoted(in) + " --sculpt mouthSmile_L --width 2 -o " + quoted(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const Document doc = load_document(out);
-  ASSERT_GE(doc.find_sculpt("eyeBlink_L_L"), 0);
-  const Positions& left = doc.sculpts[doc.find_sculpt("eyeBlink_L_L")].positions;
-  const Positions& right = doc.sculpts[doc.find_sculpt("eyeBlink_L_R")].positions;
-  const Positions& whole = doc.sculpts[doc.find_sculpt("eyeBlink_L")].positions;
-  // The left eye's blink lies on the + side: the right half is nearly empty.
-  EXPECT_LT(test::rms_distance(right, doc.rest), 0.01 * test::rms_distance(whole, doc.rest));
-  EXPECT_LT(test::max_distance(combine_sculpts(doc.rest, {&left, &right}), whole), 1e-5);
+  EXPECT_EQ(r.out.find("within an ulp"), std::string::npos) << r.out;
+  const Document original = load_document(in), split = load_document(out);
+  ASSERT_GE(split.find_sculpt("mouthSmile_L_L"), 0);
+  const Positions& left = split.sculpts[split.find_sculpt("mouthSmile_L_L")].positions;
+  const Positions& right = split.sculpts[split.find_sculpt("mouthSmile_L_R")].positions;
+  const Positions& whole = original.sculpts[original.find_sculpt("mouthSmile_L")].positions;
+  EXPECT_TRUE((split.rest.array() == original.rest.array()).all());
+  // The halves as written are what the core makes of the document's sculpt.
+  const SymmetryOps ops(*original.topology, original.rest,
+                        compute_symmetry_map(*original.topology, original.rest, {}), {}, "face");
+  const SplitSculpt halves = ops.split(whole, 2);
+  EXPECT_EQ(halves.num_inexact, 0);
+  EXPECT_TRUE((left.array() == halves.left.array()).all());
+  EXPECT_TRUE((right.array() == halves.right.array()).all());
+  // Each half carries a real part of the smile, and nothing past the band on the other side.
+  EXPECT_GT(test::rms_distance(left, split.rest), 0.5 * test::rms_distance(whole, split.rest));
+  EXPECT_GT(test::rms_distance(right, split.rest), 0.05 * test::rms_distance(whole, split.rest));
+  for (int v = 0; v < split.rest.rows(); ++v) {
+    if (split.rest(v, 0) > 1) {
+      EXPECT_TRUE(right.row(v) == split.rest.row(v)) << v;
+    }
+    if (split.rest(v, 0) < -1) {
+      EXPECT_TRUE(left.row(v) == split.rest.row(v)) << v;
+    }
+  }
+  r = test::run_cli("symmetry combine --mesh " + quoted(out) + " --sculpt mouthSmile_L_L --sculpt mouthSmile_L_R --as smile -o " +
+                    quoted(back));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Document combined = load_document(back);
+  ASSERT_GE(combined.find_sculpt("smile"), 0);
+  const Positions& sum = combined.sculpts[combined.find_sculpt("smile")].positions;
+  EXPECT_EQ((sum.array() != whole.array()).count(), 0);
+  // The original sculpt, carried through two writes, is unchanged as well.
+  const Positions& whole_again = combined.sculpts[combined.find_sculpt("mouthSmile_L")].positions;
+  EXPECT_TRUE((whole_again.array() == whole.array()).all());
 }
 
 // The ICT face and its smile with a patch of quads on the left cheek split into triangles, as

@@ -67,6 +67,49 @@ double combined(double rest, double a, double b) {
   return a + (b - rest);
 }
 
+// Whether a + b is a double, i.e. rounds to itself (TwoSum's error term is zero).
+bool adds_exactly(double a, double b) {
+  const double sum = a + b, b_part = sum - a, a_part = sum - b_part;
+  return (a - a_part) + (b - b_part) == 0;
+}
+
+bool is_float(double x) { return static_cast<double>(static_cast<float>(x)) == x; }
+
+// Below this fraction of the rest, a float share may be too small to add to the rest exactly in
+// doubles; it is also far below the float resolution (2⁻²⁴) of the position a glTF file holds.
+constexpr double kNegligibleShare = 0x1p-27;
+
+// Halves (left, right) of one coordinate that combine to `whole` exactly by construction: the
+// displacement d = whole − rest (when exact) is shared by split_displacement, and each half is
+// rest + share. When both additions are exact, combined(rest, left, right) evaluates
+// left + (right − rest) = (rest + L) + R with right − rest = R exactly and the real sum
+// rest + L + R = whole a double, so it returns whole bit for bit.
+// On a float rest with a float displacement (a glTF document) the shares are taken in float, so
+// they are the float deltas the file stores (gltf_write stores a displacement over a float rest
+// as it is). Two floats add exactly in doubles unless one is below 2⁻²⁷ of the other; a share that
+// small is moved onto the other half. False when the halves cannot be held exactly: a double rest
+// with bits finer than the halves' grid (e.g. rest −2.12388, whole −1.97969, w = ½: every double
+// near the halves' −2.05 is a multiple of 2⁻⁵¹, whole is an odd multiple of 2⁻⁵², so no pair of
+// doubles near the smooth shares sums to it).
+bool exact_halves(double rest, double whole, double w, double& left, double& right) {
+  const double d = whole - rest;
+  if (!adds_exactly(whole, -rest)) return false;
+  std::array<double, 2> shares;
+  if (is_float(rest) && is_float(d)) {
+    const auto f = split_displacement<float>(static_cast<float>(d), static_cast<float>(w));
+    shares = {f[0], f[1]};
+    const double negligible = kNegligibleShare * std::abs(rest);
+    if (!adds_exactly(rest, shares[0]) && std::abs(shares[0]) < negligible) shares = {0.0, d};
+    if (!adds_exactly(rest, shares[1]) && std::abs(shares[1]) < negligible) shares = {d, 0.0};
+  } else {
+    shares = split_displacement<double>(d, w);
+  }
+  if (!adds_exactly(rest, shares[0]) || !adds_exactly(rest, shares[1])) return false;
+  left = rest + shares[0];
+  right = rest + shares[1];
+  return true;
+}
+
 // The right half's coordinate that combines with `left` to exactly `whole`, searched among the
 // doubles next to the rounded estimate; NaN when none does. None can when the halves lie on a
 // coarser grid of doubles than `whole` (the coordinate moves towards zero from a larger rest) or
@@ -148,7 +191,8 @@ SplitSculpt SymmetryOps::split(const Positions& sculpt, double width) const {
       const double rest = rest_(v, c), whole = sculpt(v, c);
       double& left = halves.left(v, c);
       double& right = halves.right(v, c);
-      if (whole == rest) continue;
+      if (whole == rest || exact_halves(rest, whole, w, left, right)) continue;
+      // A double rest whose bits the halves cannot carry: the nearest pair that combines exactly.
       left = w == 1 ? whole : rest + w * (whole - rest);
       right = exact_complement(rest, whole, left);
       if (std::isnan(right)) {

@@ -24,10 +24,30 @@ MirrorSide parse_mirror_side(const std::string& text, const std::string& where);
 struct SplitSculpt {
   Positions left;   // the positive side (character's left): rest past the band on the other side
   Positions right;  // the negative side
-  // Coordinates no two doubles can share exactly (rest, halves and sculpt in different binades);
-  // they keep their smooth shares and combine to within an ulp of the sculpt.
+  // Coordinates whose shares cannot both be held as rest + share in doubles (a rest with bits
+  // finer than the halves' resolution: double rests, e.g. from OBJ text); they keep their smooth
+  // shares and combine to within an ulp of the sculpt. Always 0 on a float rest (glTF).
   int num_inexact = 0;
 };
+
+// Shares (left, right) of a displacement d for a left weight w in [0, 1], in T arithmetic:
+// left + right == d exactly, both lie between 0 and d, left is w·d up to rounding, left is 0 at
+// w = 0 and d at w = 1.
+//
+// Proof. Rounding is monotone and d/2, d are representable (below the normal range, subtraction
+// is exact anyway). If w >= 1/2: L = fl(w·d) lies in [d/2, d], so d − L is exact by Sterbenz
+// (L <= d <= 2L) and R = fl(d − L) = d − L. Else P = fl(w·d) lies in [0, d/2], d − P in [d/2, d],
+// so R = fl(d − P) lies in [d/2, d] and L = fl(d − R) = d − R exactly, again by Sterbenz.
+// In both cases L + R = d as real numbers, so their sum rounds to d in T or any wider type.
+template <class T>
+std::array<T, 2> split_displacement(T d, T w) {
+  if (w >= T(0.5)) {
+    const T left = w * d;
+    return {left, d - left};
+  }
+  const T right = d - w * d;
+  return {d - right, right};
+}
 
 class SymmetryOps {
  public:
@@ -43,9 +63,11 @@ class SymmetryOps {
   // vertices get the symmetric half of their displacement.
   Positions mirror(const Positions& sculpt, MirrorSide keep) const;
   // Left and right halves: weight w(s) = smoothstep(s / width + ½) of the rest's signed distance s
-  // to the plane (a hard cut at width 0). combine_sculpts(rest, {left, right}) gives `sculpt` back
-  // bit for bit except on the num_inexact coordinates; each half is exactly the rest past the band
-  // |s| > width/2 on the other side.
+  // to the plane (a hard cut at width 0), each coordinate's displacement shared by
+  // split_displacement (in float where rest and displacement are floats, as read from glTF, so
+  // the shares are what a glTF file stores). combine_sculpts(rest, {left, right}) gives `sculpt`
+  // back bit for bit except on the num_inexact coordinates; each half is exactly the rest past
+  // the band |s| > width/2 on the other side.
   SplitSculpt split(const Positions& sculpt, double width) const;
 
   // Weight of the left half at vertex v for a band of this width.

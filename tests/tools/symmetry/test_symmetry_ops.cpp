@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <random>
+
 #include "core/base/error.h"
+#include "core/io/io.h"
 #include "core/tools/symmetry/symmetry_ops.h"
 #include "tests/tools/symmetry/symmetry_test_data.h"
 
@@ -63,21 +67,59 @@ TEST(SymmetryOps, FlipTwiceAndMirrorOfASymmetricSculptAreTheIdentity) {
   EXPECT_GT(rms_displacement(symmetric, rest), 1.3 * rms_displacement(smile, rest));
 }
 
-// Whether coordinate (v, c) of the halves carries the weighted shares of the displacement.
+// Whether coordinate (v, c) of the halves carries the weighted shares of the displacement (to
+// float rounding: shares of float displacements over a float rest are taken in float, and one
+// below 2⁻²⁷ of the rest may go to the other half).
 bool shared(const SplitSculpt& h, const Positions& rest, const Positions& whole, double w, int v, int c) {
   const double d = whole(v, c) - rest(v, c);
-  const double tolerance = 1e-12 * (1 + std::abs(d));
+  const double tolerance =
+      1e-12 + std::numeric_limits<float>::epsilon() * std::abs(d) + 0x1p-27 * std::abs(rest(v, c));
   return std::abs(h.left(v, c) - rest(v, c) - w * d) < tolerance &&
          std::abs(h.right(v, c) - rest(v, c) - (1 - w) * d) < tolerance;
 }
 
-TEST(SymmetryOps, SplitHalvesCombineBitForBit) {
-  const Ict ict;
-  const Positions& rest = ict.doc.rest;
-  const SymmetryOps ops(*ict.doc.topology, rest, compute_symmetry_map(*ict.doc.topology, rest, {}), {}, "ict");
-  const double width = 2.0;  // cm
+template <class T>
+void expect_exact_shares(std::mt19937& rng) {
+  std::uniform_real_distribution<T> mantissa(-1, 1), weight(0, 1);
+  std::uniform_int_distribution<int> exponent(-60, 20);
+  int checked = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const T d = std::ldexp(mantissa(rng), exponent(rng));
+    const T w = i % 7 == 0 ? T(i % 3) / 2 : weight(rng);  // 0, ½ and 1 among the random weights
+    const auto [left, right] = split_displacement(d, w);
+    ASSERT_EQ(left + right, d) << d << " " << w;
+    ASSERT_EQ(static_cast<double>(left) + static_cast<double>(right), static_cast<double>(d));
+    ASSERT_LE(std::abs(left), std::abs(d));
+    ASSERT_LE(std::abs(right), std::abs(d));
+    ASSERT_GE(left * d, 0);
+    ASSERT_GE(right * d, 0);
+    ASSERT_LE(std::abs(left - w * d), 2 * std::numeric_limits<T>::epsilon() * std::abs(d));
+    if (w == 0) {
+      ASSERT_EQ(left, 0);
+    }
+    if (w == 1) {
+      ASSERT_EQ(right, 0);
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 200000);
+}
+
+TEST(SymmetryOps, SplitDisplacementSharesAddUpExactly) {
+  std::mt19937 rng(11);
+  expect_exact_shares<float>(rng);
+  expect_exact_shares<double>(rng);
+}
+
+// Split then combine on the ICT face: over its float rest as a glTF document holds it, every
+// coordinate comes back bit for bit; over the OBJ's double rest, all but the coordinates no pair
+// of doubles can share (the halves on a coarser grid of doubles than the sculpt), which come back
+// within an ulp.
+void expect_split_combines(const Document& doc, double width, bool float_rest) {
+  const Positions& rest = doc.rest;
+  const SymmetryOps ops(*doc.topology, rest, compute_symmetry_map(*doc.topology, rest, {}), {}, "ict");
   for (const char* name : {"mouthSmile_L", "mouthSmile_R", "eyeBlink_L"}) {
-    const Positions& sculpt = ict.sculpt(name);
+    const Positions& sculpt = doc.sculpts[static_cast<size_t>(doc.find_sculpt(name))].positions;
     const SplitSculpt halves = ops.split(sculpt, width);
     const Positions combined = combine_sculpts(rest, {&halves.left, &halves.right});
     int moving = 0, inexact = 0;
@@ -92,20 +134,44 @@ TEST(SymmetryOps, SplitHalvesCombineBitForBit) {
         EXPECT_TRUE(halves.left.row(v) == rest.row(v)) << v;
       }
       for (int c = 0; c < 3; ++c) {
-        EXPECT_TRUE(shared(halves, rest, sculpt, w, v, c)) << name << " vertex " << v;
+        EXPECT_TRUE(shared(halves, rest, sculpt, w, v, c)) << name << " vertex " << v << " coordinate " << c;
         if (sculpt(v, c) == rest(v, c)) continue;
         ++moving;
         if (combined(v, c) == sculpt(v, c)) continue;
-        // No pair of doubles shares this one exactly: the sum is off by an ulp at most.
         ++inexact;
         const double larger = std::max(std::abs(rest(v, c)), std::abs(sculpt(v, c)));
         EXPECT_LE(std::abs(combined(v, c) - sculpt(v, c)), std::nextafter(larger, INFINITY) - larger);
       }
     }
-    std::printf("%s: %d of %d moving coordinates bit-exact\n", name, moving - inexact, moving);
+    std::printf("%s rest, %s: %d of %d moving coordinates bit-exact\n", float_rest ? "float" : "double", name,
+                moving - inexact, moving);
+    EXPECT_GT(moving, 20000);
     EXPECT_EQ(inexact, halves.num_inexact);
-    EXPECT_LT(inexact, 0.005 * moving);
+    EXPECT_LT(inexact, float_rest ? 1 : 0.005 * moving);
   }
+}
+
+TEST(SymmetryOps, SplitHalvesCombineBitForBit) {
+  const Ict ict;
+  const std::string path = test::make_temp_dir("symmetry-split-float") + "/face.glb";
+  save_document(ict.doc, path);
+  const Document from_gltf = load_document(path);
+  ASSERT_TRUE((from_gltf.rest.cast<float>().cast<double>().array() == from_gltf.rest.array()).all());
+  expect_split_combines(from_gltf, 2.0, true);
+  expect_split_combines(ict.doc, 2.0, false);
+}
+
+// Each half of a symmetric sculpt is the other half's flip.
+TEST(SymmetryOps, HalvesOfASymmetricSculptAreEachOthersFlip) {
+  const Ict ict;
+  const Positions& rest = ict.doc.rest;
+  const SymmetryOps ops(*ict.doc.topology, rest, compute_symmetry_map(*ict.doc.topology, rest, {}), {}, "ict");
+  const Positions symmetric = ops.mirror(ict.sculpt("mouthSmile_L"), MirrorSide::positive);
+  const SplitSculpt halves = ops.split(symmetric, 2.0);
+  const double scale = (symmetric - rest).cwiseAbs().maxCoeff();
+  EXPECT_LT(test::max_distance(ops.flip(halves.left), halves.right), 1e-6 * scale);
+  EXPECT_LT(test::max_distance(ops.flip(halves.right), halves.left), 1e-6 * scale);
+  EXPECT_GT(test::rms_distance(halves.left, rest), 0.4 * test::rms_distance(symmetric, rest));
 }
 
 // No step at the seam: across every edge that crosses the plane, the left half's displacement
