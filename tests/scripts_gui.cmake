@@ -44,6 +44,16 @@ if(SK_BUILD_GUI)
                      $<TARGET_FILE:sculptkit> $<TARGET_FILE:sculptkit-cli> ${CMAKE_CURRENT_BINARY_DIR}/gui_monkey)
     set_tests_properties(gui_monkey PROPERTIES LABELS gui TIMEOUT 400
                          RESOURCE_LOCK gui_window)
+    # Flip and split on the ICT face in the app give the CLI's sculpts bit for bit.
+    set(SK_ICT_DIR ${CMAKE_SOURCE_DIR}/../shared/data/ict-facekit)
+    if(EXISTS ${SK_ICT_DIR}/generic_neutral_mesh.obj)
+      add_test(NAME gui_symmetry_flip_split
+               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/symmetry_flip_split.sh
+                       $<TARGET_FILE:sculptkit> $<TARGET_FILE:sculptkit-cli> ${SK_ICT_DIR}
+                       ${CMAKE_CURRENT_BINARY_DIR}/gui_symmetry_flip_split)
+      set_tests_properties(gui_symmetry_flip_split PROPERTIES LABELS gui TIMEOUT 180
+                           RESOURCE_LOCK gui_window)
+    endif()
   else()
     message(STATUS "GUI tests disabled: need Xvfb, xdotool and ImageMagick")
   endif()

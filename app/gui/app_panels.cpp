@@ -229,7 +229,8 @@ void App::draw_sculpt_list() {
     session_->add_sculpt({session_->unique_name("sculpt"), doc.rest}, "New sculpt");
   }
   symmetry_.draw(*session_, [this] { cancel_tool(); },
-                 [this](const std::string& message) { show_error(message); });
+                 [this](const std::string& message) { show_error(message); },
+                 [this](const std::string& message) { status(message); });
   if (ImGui::BeginPopupModal("Rename sculpt", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     const bool enter = ImGui::InputText("Name", &rename_buffer, ImGuiInputTextFlags_EnterReturnsTrue) ||

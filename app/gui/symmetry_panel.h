@@ -15,9 +15,11 @@ class SymmetryPanel {
   // A new document: forget the map and the split width.
   void reset();
   // Call inside the Sculpts panel every frame. `before_edit` runs before a sculpt changes (the
-  // app cancels its live tool there); `report` receives a failed action's one-line message.
+  // app cancels its live tool there); `report` receives a failed action's one-line message and
+  // `done` a finished one's (which sculpts it wrote, and a split's exact width).
   void draw(ui::DocumentSession& session, const std::function<void()>& before_edit,
-            const std::function<void(const std::string&)>& report);
+            const std::function<void(const std::string&)>& report,
+            const std::function<void(const std::string&)>& done);
 
  private:
   void draw_options();

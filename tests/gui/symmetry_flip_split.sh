@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# Flip and split in the real window on the ICT face, against the CLI: open the face with its
+# mouthSmile_L, open the Symmetry section, split the smile into _L/_R, select the smile again and
+# flip it; the viewport shows the flipped smile (the mouth changed, the forehead did not). The
+# export holds the CLI's sculpt names, and its sculpts equal `symmetry split` (at the width the app
+# reports) and `symmetry flip` of the same input bit for bit. Widget positions are those of the
+# default 1280x800 layout with the three tool sections collapsed.
+# Usage: symmetry_flip_split.sh SCULPTKIT SCULPTKIT_CLI ICT_DIR WORKDIR
+source "$(dirname "$0")/lib.sh"
+APP=$1
+CLI=$2
+ICT=$3
+WORK=$4
+start_session "$WORK"
+
+# Press and release in separate frames, held long enough for a busy frame to see both.
+click_at() {
+  xdotool mousemove "$1" "$2"
+  sleep 0.2
+  xdotool mousedown 1
+  sleep 0.25
+  xdotool mouseup 1
+  sleep 0.3
+}
+
+# Ctrl+E, the name field cleared with held keys (ImGui 1.86 loses a chord pressed and released
+# between two frames), PATH typed, Enter; LOG must report the save.
+export_held() {
+  local path=$1 log=$2
+  xdotool key ctrl+e
+  settle 1.5
+  xdotool keydown ctrl+a; settle 0.3; xdotool keyup ctrl+a
+  xdotool keydown BackSpace; settle 1.5; xdotool keyup BackSpace
+  xdotool type --delay 20 "$path"
+  xdotool key Return
+  wait_for_log "$log" "saved $path" 60 || fail "export to $path not reported: $(tail -5 "$log")"
+}
+
+"$CLI" pack --rest "$ICT/generic_neutral_mesh.obj" --sculpt "$ICT/mouthSmile_L.obj" -o "$WORK/face.glb" \
+  >"$WORK/pack.txt" 2>&1 || fail "pack failed: $(cat "$WORK/pack.txt")"
+
+LOG="$WORK/log.txt"
+"$APP" --window 1280x800 "$WORK/face.glb" --sculpt mouthSmile_L >"$LOG" 2>&1 &
+APP_PID=$!
+wait_for_log "$LOG" "26719 vertices" 60 || fail "app did not open the face: $(cat "$LOG")"
+settle 1.5
+click_at 60 306                                  # collapse Relax,
+click_at 60 191                                  # Bandage
+click_at 60 36                                   # and Selection brush
+click_at 57 382                                  # open Symmetry
+settle 1
+shot "$WORK/0_smile_L.png"
+FLIP_BUTTON=30x16+32+462
+sd=$(region_stddev "$WORK/0_smile_L.png" "$FLIP_BUTTON")
+awk -v s="$sd" 'BEGIN { exit !(s > 0.05) }' || fail "the Symmetry section did not open (Flip button area stddev $sd)"
+
+click_at 186 494                                 # Split into _L/_R
+wait_for_log "$LOG" "split 'mouthSmile_L' into 'mouthSmile_L_L' and 'mouthSmile_L_R' with a [0-9.e+-]+ wide falloff" 60 ||
+  fail "split not reported: $(tail -5 "$LOG")"
+WIDTH=$(sed -n "s/.*split 'mouthSmile_L' into .* with a \([0-9.e+-]*\) wide falloff.*/\1/p" "$LOG" | head -1)
+click_at 57 173                                  # the sculpt list's mouthSmile_L row
+click_at 47 470                                  # Flip
+wait_for_log "$LOG" "flipped 'mouthSmile_L' into 'mouthSmile_R'" 60 || fail "flip not reported: $(tail -5 "$LOG")"
+settle 1
+shot "$WORK/1_flipped.png"
+MOUTH=200x90+690+360
+FOREHEAD=160x60+710+180
+mouth=$(region_changed_pixels "$WORK/0_smile_L.png" "$WORK/1_flipped.png" "$MOUTH")
+forehead=$(region_changed_pixels "$WORK/0_smile_L.png" "$WORK/1_flipped.png" "$FOREHEAD")
+echo "pixels changed by the flip: mouth $mouth, forehead $forehead"
+[ "$mouth" -gt 150 ] || fail "the flipped smile does not show ($mouth mouth pixels changed)"
+[ "$forehead" -lt 20 ] || fail "the flip changed the forehead on screen ($forehead pixels)"
+
+export_held "$WORK/app.glb" "$LOG"
+"$CLI" symmetry split --mesh "$WORK/face.glb" --sculpt mouthSmile_L --width "$WIDTH" -o "$WORK/cli_split.glb" \
+  >"$WORK/cli_split.txt" 2>&1 || fail "CLI split failed: $(cat "$WORK/cli_split.txt")"
+"$CLI" symmetry flip --mesh "$WORK/face.glb" --sculpt mouthSmile_L -o "$WORK/cli_flip.glb" \
+  >"$WORK/cli_flip.txt" 2>&1 || fail "CLI flip failed: $(cat "$WORK/cli_flip.txt")"
+
+sculpt_names() { "$CLI" info "$1" | sed -n 's/^  \([^ ]*\)  max displacement.*/\1/p' | sort; }
+diff <(sculpt_names "$WORK/app.glb") <( (sculpt_names "$WORK/cli_split.glb"; sculpt_names "$WORK/cli_flip.glb") | sort -u) ||
+  fail "the app's sculpt names differ from the CLI's"
+same_sculpt() {  # NAME CLI_FILE: the app's export and the CLI's output hold the same positions
+  "$CLI" compare "$WORK/app.glb" "$2" --sculpt "$1" >"$WORK/cmp_$1.txt" 2>&1 || fail "compare $1 failed: $(cat "$WORK/cmp_$1.txt")"
+  grep -q "^max: 0 " "$WORK/cmp_$1.txt" || fail "the app's $1 differs from the CLI's: $(cat "$WORK/cmp_$1.txt")"
+}
+same_sculpt mouthSmile_L_L "$WORK/cli_split.glb"
+same_sculpt mouthSmile_L_R "$WORK/cli_split.glb"
+same_sculpt mouthSmile_R "$WORK/cli_flip.glb"
+"$CLI" compare "$WORK/app.glb" "$WORK/face.glb" >"$WORK/cmp_rest.txt" 2>&1 || fail "compare rest failed"
+grep -q "^max: 0 " "$WORK/cmp_rest.txt" || fail "the app's rest differs from the input's: $(cat "$WORK/cmp_rest.txt")"
+echo "symmetry_flip_split: ok (split width $WIDTH)"
