@@ -171,13 +171,20 @@ TEST(CliSymmetry, NonSymmetricMeshIsOneLineAndWritesNothing) {
   const std::string dir = test::make_temp_dir("cli-symmetry-bad");
   const std::string mesh = write_asymmetric_topology(dir);
   const std::string out = dir + "/out.obj";
+  // The message states the core's matched fraction and count.
+  const Document lopsided = load_document(mesh);
+  const SymmetryMap core = compute_symmetry_map(*lopsided.topology, lopsided.rest, {});
+  ASSERT_FALSE(core.complete());
+  char fraction[96];
+  std::snprintf(fraction, sizeof fraction, "%.1f%% of the vertices matched (%d of %d)", 100 * core.matched_fraction(),
+                core.num_vertices() - core.num_unmatched, core.num_vertices());
   for (const char* action : {"flip", "mirror", "split"}) {
     const auto r = test::run_cli(std::string("symmetry ") + action + " --mesh " + quoted(mesh) + " --sculpt " +
                                  quoted(dir + "/lopsided_smile.obj") + " -o " + quoted(out));
     EXPECT_EQ(r.exit_code, 1) << action;
     EXPECT_EQ(test::count_lines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find(mesh + ": is not mirror-symmetric by topology: "), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("% of the vertices matched"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(fraction), std::string::npos) << r.err;
   }
   EXPECT_EQ(test::folder_listing(dir), (std::set<std::string>{"lopsided.obj", "lopsided_smile.obj"}));
   // The sample arm lies along x: it has symmetries, but none about x = 0.

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <array>
+#include <map>
 #include <set>
 
 #include "core/base/error.h"
@@ -52,8 +54,33 @@ TEST(SymmetryMap, PositionalOnIctNeutral) {
   std::printf("positional: %.2f%% matched, %d seam, %d unmatched\n", 100 * map.matched_fraction(),
               map.num_seam, map.num_unmatched);
   EXPECT_GT(map.matched_fraction(), 0.98);
-  EXPECT_LT(map.matched_fraction(), 1.0);  // the ICT neutral is not exactly symmetric
+  EXPECT_LT(map.matched_fraction(), 1.0);
   EXPECT_GT(map.num_seam, 50);
+  // Independently, by exact coordinates (x → −x is exact on the OBJ's decimals): how many vertices
+  // have their mirror image among the vertices, and which share their position with another vertex
+  // (the face is cut along the lips and eyelids). Position alone cannot tell such twins apart:
+  // nearly every vertex the map leaves unmatched is one of them or has one nearest its mirror
+  // image (found here by brute force); the few others have a nearer rival for their partner.
+  std::map<std::array<double, 3>, int> at;
+  auto key = [&](int v, double sign) { return std::array<double, 3>{sign * doc.rest(v, 0), doc.rest(v, 1), doc.rest(v, 2)}; };
+  for (int v = 0; v < doc.num_vertices(); ++v) ++at[key(v, 1)];
+  int exact_mirror = 0, twins = 0;
+  for (int v = 0; v < doc.num_vertices(); ++v) {
+    exact_mirror += at.count(key(v, -1)) > 0;
+    twins += at[key(v, 1)] > 1;
+  }
+  std::printf("exact mirror image: %.2f%% of the vertices; %d share their position with another\n",
+              100.0 * exact_mirror / doc.num_vertices(), twins);
+  EXPECT_GT(exact_mirror, 0.995 * doc.num_vertices());
+  int by_twins = 0;
+  for (int v : map.unmatched) {
+    const Eigen::RowVector3d image = options.plane.reflect(doc.rest.row(v).transpose()).transpose();
+    Eigen::Index nearest = 0;
+    (doc.rest.rowwise() - image).rowwise().squaredNorm().minCoeff(&nearest);
+    by_twins += at[key(v, 1)] > 1 || at[key(static_cast<int>(nearest), 1)] > 1;
+  }
+  std::printf("unmatched by position: %d, of which %d at twins\n", map.num_unmatched, by_twins);
+  EXPECT_GT(by_twins, 0.95 * map.num_unmatched);
   for (int v = 0; v < doc.num_vertices(); ++v) {
     const int p = map.vertex_partner[v];
     if (p < 0) continue;
