@@ -38,7 +38,8 @@ struct SplitSculpt {
 // is exact anyway). If w >= 1/2: L = fl(w·d) lies in [d/2, d], so d − L is exact by Sterbenz
 // (L <= d <= 2L) and R = fl(d − L) = d − L. Else P = fl(w·d) lies in [0, d/2], d − P in [d/2, d],
 // so R = fl(d − P) lies in [d/2, d] and L = fl(d − R) = d − R exactly, again by Sterbenz.
-// In both cases L + R = d as real numbers, so their sum rounds to d in T or any wider type.
+// In both cases L + R = d as real numbers, so their sum rounds to d in T or any wider type. (A
+// compiler fusing d − w·d into one rounding keeps R in [d/2, d]; L, used twice, is never fused.)
 template <class T>
 std::array<T, 2> split_displacement(T d, T w) {
   if (w >= T(0.5)) {
