@@ -165,14 +165,6 @@ std::array<std::string, 2> split_paths(const std::string& out) {
   return {stem + "_L.obj", stem + "_R.obj"};
 }
 
-// A combined sculpt's default name: the first sculpt's without its side, e.g. smile_L → smile.
-std::string combined_name(const std::string& first) {
-  const std::string stem = std::filesystem::path(first).stem().string();
-  for (const char* side : {"_L", "_R", ".L", ".R"})
-    if (stem.size() > 2 && stem.ends_with(side)) return stem.substr(0, stem.size() - 2);
-  return stem + "_combined";
-}
-
 std::string flip_name(const Request& r) {
   if (r.as) return *r.as;
   const std::string name = flipped_sculpt_name(r.sculpts[0]);
@@ -216,7 +208,10 @@ void run_split(const Request& r, Document& doc, const SymmetryOps& ops, const Sy
 void run_combine(const Request& r, Document& doc) {
   std::vector<const Positions*> parts;
   for (const auto& s : r.sculpts) parts.push_back(&sculpt_of(doc, s, r.mesh));
-  emit(r, doc, r.as.value_or(combined_name(r.sculpts[0])), combine_sculpts(doc.rest, parts));
+  // The default name: the first sculpt's (an OBJ shape's file stem) without its side, e.g.
+  // smile_L → smile.
+  const std::string first = is_obj(r.mesh) ? std::filesystem::path(r.sculpts[0]).stem().string() : r.sculpts[0];
+  emit(r, doc, r.as.value_or(combined_sculpt_name(first)), combine_sculpts(doc.rest, parts));
 }
 
 }  // namespace

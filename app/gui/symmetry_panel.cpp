@@ -92,6 +92,14 @@ void SymmetryPanel::draw(ui::DocumentSession& session, const std::function<void(
     std::snprintf(width, sizeof width, " with a %.17g wide falloff", static_cast<double>(split_width_));
     run([&] { return actions_.split(session, active, split_width_); }, "split", name, width);
   }
+  // Combine needs the active sculpt's other side (smile_L with smile_R) in the document.
+  const std::string other = flipped_sculpt_name(name);
+  const int other_index = other.empty() ? -1 : session.document().find_sculpt(other);
+  ImGui::BeginDisabled(other_index < 0);
+  if (ImGui::Button("Combine _L + _R"))
+    run([&] { return actions_.combine(session, {active, other_index}, combined_sculpt_name(name)); }, "combined",
+        combined_sculpt_name(name), " (with '" + other + "')");
+  ImGui::EndDisabled();
   ImGui::EndDisabled();
   ImGui::TreePop();
 }

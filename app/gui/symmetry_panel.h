@@ -1,6 +1,6 @@
 // The Symmetry section of the Sculpts panel: plane and matching mode, flip, mirror and split of the
-// active sculpt through ui::SymmetryActions (undoable session edits). It owns its state; the map
-// is computed once per document on first use.
+// active sculpt and combine of its _L/_R pair, through ui::SymmetryActions (undoable session
+// edits). It owns its state; the map is computed once per document on first use.
 #pragma once
 #include <functional>
 #include <string>

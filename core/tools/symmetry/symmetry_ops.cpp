@@ -241,4 +241,10 @@ std::string flipped_sculpt_name(const std::string& name) {
 
 std::array<std::string, 2> split_sculpt_names(const std::string& name) { return {name + "_L", name + "_R"}; }
 
+std::string combined_sculpt_name(const std::string& first) {
+  for (const char* side : {"_L", "_R", ".L", ".R"})
+    if (first.size() > 2 && first.ends_with(side)) return first.substr(0, first.size() - 2);
+  return first + "_combined";
+}
+
 }  // namespace sk

@@ -94,5 +94,8 @@ Positions combine_sculpts(const Positions& rest, const std::vector<const Positio
 std::string flipped_sculpt_name(const std::string& name);
 // name_L and name_R.
 std::array<std::string, 2> split_sculpt_names(const std::string& name);
+// The name of a combination that starts with `first`: first without its _L/_R or .L/.R suffix
+// (smile_L → smile), else first + "_combined".
+std::string combined_sculpt_name(const std::string& first);
 
 }  // namespace sk

@@ -275,6 +275,9 @@ TEST(SymmetryNames, SwapsTheSideConventions) {
   EXPECT_EQ(flipped_sculpt_name("_L"), "");
   EXPECT_EQ(split_sculpt_names("smile")[0], "smile_L");
   EXPECT_EQ(split_sculpt_names("smile")[1], "smile_R");
+  EXPECT_EQ(combined_sculpt_name("smile_L"), "smile");
+  EXPECT_EQ(combined_sculpt_name("brow.R"), "brow");
+  EXPECT_EQ(combined_sculpt_name("jawOpen"), "jawOpen_combined");
   EXPECT_EQ(parse_mirror_side("-", "--keep"), MirrorSide::negative);
   EXPECT_THROW(parse_mirror_side("left", "--keep"), Error);
 }
