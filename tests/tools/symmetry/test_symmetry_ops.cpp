@@ -169,8 +169,10 @@ TEST(SymmetryOps, HalvesOfASymmetricSculptAreEachOthersFlip) {
   const Positions symmetric = ops.mirror(ict.sculpt("mouthSmile_L"), MirrorSide::positive);
   const SplitSculpt halves = ops.split(symmetric, 2.0);
   const double scale = (symmetric - rest).cwiseAbs().maxCoeff();
-  EXPECT_LT(test::max_distance(ops.flip(halves.left), halves.right), 1e-6 * scale);
-  EXPECT_LT(test::max_distance(ops.flip(halves.right), halves.left), 1e-6 * scale);
+  std::printf("flip(L) vs R: %.3g of the largest displacement\n",
+              test::max_distance(ops.flip(halves.left), halves.right) / scale);
+  EXPECT_LT(test::max_distance(ops.flip(halves.left), halves.right), 1e-12 * scale);
+  EXPECT_LT(test::max_distance(ops.flip(halves.right), halves.left), 1e-12 * scale);
   EXPECT_GT(test::rms_distance(halves.left, rest), 0.4 * test::rms_distance(symmetric, rest));
 }
 
