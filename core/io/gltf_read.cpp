@@ -2,6 +2,7 @@
 #include "core/io/gltf/source.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -276,10 +277,26 @@ void undo_fan_rotations(const tinygltf::Mesh& mesh, std::vector<std::vector<int>
   }
 }
 
+// Our own writer lists, per written face, its document face when material groups reordered them.
+void restore_face_order(const tinygltf::Mesh& mesh, std::vector<std::vector<int>>& polygons) {
+  const tinygltf::Value& order = mesh.extras.Get(kFaceOrderKey);
+  if (!order.IsArray() || order.ArrayLen() != polygons.size()) return;
+  std::vector<std::vector<int>> placed(polygons.size());
+  for (size_t k = 0; k < polygons.size(); ++k) {
+    const tinygltf::Value& f = order.Get(static_cast<int>(k));
+    if (!f.IsInt() || f.Get<int>() < 0 || f.Get<int>() >= static_cast<int>(polygons.size()) ||
+        !placed[f.Get<int>()].empty())
+      return;
+    placed[f.Get<int>()] = polygons[k];
+  }
+  polygons = std::move(placed);
+}
+
 struct ReadPrimitive {
   GltfPrimitiveLayout layout;
   std::vector<Triangle> triangles;  // file vertex indices
   std::vector<Positions> deltas;    // per mesh target
+  std::vector<double> document_vertex;  // kDocumentVertexAttribute per file vertex, when present
   bool ngon = false;
 };
 
@@ -316,6 +333,10 @@ ReadPrimitive read_primitive(const tinygltf::Model& model, int m, int p, const s
       throw Error(path, what + "a morph target has " + std::to_string(read.deltas.back().rows()) +
                             " vertices, POSITION has " + std::to_string(count));
   }
+  if (auto id = prim.attributes.find(kDocumentVertexAttribute); id != prim.attributes.end()) {
+    AccessorValues values = read_accessor(model, id->second, path);
+    if (values.components == 1 && values.count == count) read.document_vertex = std::move(values.values);
+  }
   read.triangles = primitive_triangles(model, prim, static_cast<int>(count), path, what);
   read.ngon = uses_ngon_encoding(model, prim);
   return read;
@@ -340,11 +361,41 @@ MeshPrimitives read_mesh(const tinygltf::Model& model, int m, const std::string&
   return out;
 }
 
+bool has_document_vertices(const MeshPrimitives& mesh) {
+  return std::all_of(mesh.prims.begin(), mesh.prims.end(),
+                     [](const ReadPrimitive& p) { return !p.document_vertex.empty(); });
+}
+
+// Our own split layout welds back into the document's vertices in the document's order: the
+// welded vertices are renumbered by their kDocumentVertexAttribute when those number them 0…n−1.
+void number_by_document_vertex(WeldMap& weld, const MeshPrimitives& mesh) {
+  std::vector<int> id_of(static_cast<size_t>(weld.num_welded), -1);
+  size_t base = 0;
+  for (const ReadPrimitive& read : mesh.prims) {
+    for (size_t i = 0; i < read.document_vertex.size(); ++i)
+      if (const int w = weld.welded[base + i]; w >= 0) {
+        const double id = read.document_vertex[i];
+        if (id < 0 || id >= weld.num_welded || id != std::floor(id)) return;
+        id_of[w] = static_cast<int>(id);
+      }
+    base += read.document_vertex.size();
+  }
+  std::vector<char> taken(id_of.size(), 0);
+  for (int id : id_of) {
+    if (id < 0 || taken[id]) return;
+    taken[id] = 1;
+  }
+  for (int& w : weld.welded)
+    if (w >= 0) w = id_of[w];
+}
+
 // Welds a mesh's vertices on position + every target delta, except where that would make the
 // mesh non-manifold (coincident vertices of separate parts). A mesh marked as being in document
-// layout (our own fresh scenes) keeps every vertex, used or not, and welds none.
+// layout (our own fresh scenes) keeps every vertex, used or not, and welds only the copies its
+// kDocumentVertexAttribute names as one document vertex (UV seams, hard normals).
 WeldMap weld_mesh(const MeshPrimitives& mesh, bool document_layout, int& file_vertex_count,
                   int& undone_welds) {
+  const bool by_document_vertex = document_layout && has_document_vertices(mesh);
   const int key_size = 3 * static_cast<int>(1 + mesh.target_count) + (document_layout ? 1 : 0);
   std::vector<double> keys;
   std::vector<char> use;
@@ -357,12 +408,18 @@ WeldMap weld_mesh(const MeshPrimitives& mesh, bool document_layout, int& file_ve
       for (int c = 0; c < 3; ++c) keys.push_back(x(i, c));
       for (const Positions& d : read.deltas)
         for (int c = 0; c < 3; ++c) keys.push_back(d(i, c));
-      if (document_layout) keys.push_back(static_cast<double>(use.size() + static_cast<size_t>(i)));
+      if (document_layout)
+        keys.push_back(by_document_vertex ? read.document_vertex[static_cast<size_t>(i)]
+                                          : static_cast<double>(use.size() + static_cast<size_t>(i)));
     }
     use.insert(use.end(), used.begin(), used.end());
     file_vertex_count += static_cast<int>(std::count(used.begin(), used.end(), 1));
   }
   WeldMap weld = weld_equal_keys(keys, key_size, use);
+  if (by_document_vertex) {
+    number_by_document_vertex(weld, mesh);
+    return weld;
+  }
   std::vector<Triangle> triangles;  // over the concatenated input vertices
   int base = 0;
   for (const ReadPrimitive& read : mesh.prims) {
@@ -435,7 +492,10 @@ LocalMesh read_local_mesh(const tinygltf::Model& model, int m, const std::string
     add_primitive_faces(local, prim, std::vector<int>(first, first + prim.layout.file_positions.rows()), counts);
     base += static_cast<size_t>(prim.layout.file_positions.rows());
   }
-  if (document_layout) undo_fan_rotations(mesh, local.polygons);
+  if (document_layout) {
+    undo_fan_rotations(mesh, local.polygons);
+    restore_face_order(mesh, local.polygons);
+  }
   return local;
 }
 

@@ -2,8 +2,10 @@
 #include "core/io/gltf/source.h"
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -11,6 +13,7 @@
 #include "core/io/gltf/accessor.h"
 #include "core/io/gltf/compact.h"
 #include "core/io/gltf/quads.h"
+#include "core/io/obj.h"
 #include "core/io/gltf.h"
 
 namespace sk {
@@ -72,6 +75,18 @@ class BufferBuilder {
     } else {
       accessor.bufferView = add_view(xyz.data(), xyz.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER);
     }
+    model_.accessors.push_back(accessor);
+    return static_cast<int>(model_.accessors.size()) - 1;
+  }
+
+  // Float attribute of `components` per vertex (SCALAR or VEC2), no min/max.
+  int add_floats(const std::vector<float>& values, int components, const std::string& name) {
+    tinygltf::Accessor accessor;
+    accessor.name = name;
+    accessor.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    accessor.type = components == 1 ? TINYGLTF_TYPE_SCALAR : TINYGLTF_TYPE_VEC2;
+    accessor.count = values.size() / static_cast<size_t>(components);
+    accessor.bufferView = add_view(values.data(), values.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER);
     model_.accessors.push_back(accessor);
     return static_cast<int>(model_.accessors.size()) - 1;
   }
@@ -148,11 +163,170 @@ std::vector<std::map<std::string, int>> add_targets(BufferBuilder& builder, cons
   return targets;
 }
 
-tinygltf::Model fresh_scene(const Document& doc, const SaveOptions& options) {
+tinygltf::Model empty_model() {
   tinygltf::Model model;
   model.asset.version = "2.0";
   model.asset.generator = "sculptkit";
   model.buffers.emplace_back();
+  model.extensionsUsed.push_back("FB_ngon_encoding");
+  return model;
+}
+
+tinygltf::Value int_list(const std::vector<int>& values) {
+  tinygltf::Value::Array list;
+  for (int v : values) list.emplace_back(v);
+  return tinygltf::Value(list);
+}
+
+// The one mesh of a fresh scene, its node and the scene.
+void add_document_mesh(tinygltf::Model& model, const Document& doc, std::vector<tinygltf::Primitive> primitives,
+                       tinygltf::Value::Object extras) {
+  tinygltf::Mesh mesh;
+  const std::string stem = doc.path.empty() ? "sculptkit" : fs::path(doc.path).stem().string();
+  mesh.name = stem;
+  mesh.primitives = std::move(primitives);
+  mesh.weights.assign(doc.sculpts.size(), 0.0);
+  extras["targetNames"] = names_value(doc);
+  extras[kDocumentLayoutKey] = tinygltf::Value(true);
+  mesh.extras = tinygltf::Value(extras);
+  model.meshes.push_back(mesh);
+  tinygltf::Node node;
+  node.name = stem;
+  node.mesh = 0;
+  model.nodes.push_back(node);
+  tinygltf::Scene scene;
+  scene.nodes.push_back(0);
+  model.scenes.push_back(scene);
+  model.defaultScene = 0;
+}
+
+// ---- a document read from OBJ: its UVs, normals and material groups kept ----
+
+bool has_obj_side_data(const Document& doc) {
+  if (!doc.obj) return false;
+  const ObjSource& obj = *doc.obj;
+  const bool same_faces = obj.face_material.size() == static_cast<size_t>(doc.topology->num_faces()) &&
+                          obj.corner_texcoord.size() == doc.topology->face_vertices().size() &&
+                          obj.corner_normal.size() == obj.corner_texcoord.size();
+  return same_faces && (!obj.texcoords.empty() || !obj.normals.empty() || !obj.materials.empty());
+}
+
+// One glTF primitive per `usemtl` group; its vertices are the distinct (vertex, vt, vn) corners
+// of its faces, so a vertex on a UV seam or a hard normal has one copy per side.
+struct ObjPrimitive {
+  int material = -1;            // index into ObjSource::materials
+  std::vector<int> faces;       // document faces, document order
+  std::vector<int> to_document;  // per glTF vertex
+  std::vector<int> texcoord, normal;  // per glTF vertex: OBJ index, −1 when none
+  std::vector<uint32_t> indices;
+
+  int vertex(int v, int t, int n, std::map<std::array<int, 3>, int>& index) {
+    auto [it, added] = index.try_emplace({v, t, n}, static_cast<int>(to_document.size()));
+    if (added) {
+      to_document.push_back(v);
+      texcoord.push_back(t);
+      normal.push_back(n);
+    }
+    return it->second;
+  }
+};
+
+struct ObjLayout {
+  std::vector<ObjPrimitive> primitives;
+  std::vector<int> rotated;     // written face positions whose fan starts at the second vertex
+  std::vector<int> face_order;  // per written face: its document face
+};
+
+ObjLayout obj_layout(const Document& doc) {
+  const ObjSource& obj = *doc.obj;
+  const Topology& topology = *doc.topology;
+  ObjLayout layout;
+  std::map<int, size_t> primitive_of_material;
+  for (int f = 0; f < topology.num_faces(); ++f) {
+    auto [it, added] = primitive_of_material.try_emplace(obj.face_material[f], layout.primitives.size());
+    if (added) layout.primitives.push_back({obj.face_material[f], {}, {}, {}, {}, {}});
+    layout.primitives[it->second].faces.push_back(f);
+  }
+  std::vector<char> used(static_cast<size_t>(doc.num_vertices()), 0);
+  for (ObjPrimitive& prim : layout.primitives) {
+    std::map<std::array<int, 3>, int> index;
+    std::vector<int> rotated;
+    for (const Triangle& t : encode_ngon_fan_corners(topology, prim.faces, &rotated))
+      for (int c : t) {
+        const int v = topology.face_vertices()[c];
+        used[v] = 1;
+        prim.indices.push_back(static_cast<uint32_t>(prim.vertex(v, obj.corner_texcoord[c], obj.corner_normal[c], index)));
+      }
+    for (int k : rotated) layout.rotated.push_back(static_cast<int>(layout.face_order.size()) + k);
+    layout.face_order.insert(layout.face_order.end(), prim.faces.begin(), prim.faces.end());
+  }
+  std::map<std::array<int, 3>, int> isolated;  // vertices no face uses stay in the document
+  for (int v = 0; v < doc.num_vertices(); ++v)
+    if (!used[v]) layout.primitives[0].vertex(v, -1, -1, isolated);
+  return layout;
+}
+
+// NORMAL per glTF vertex: the OBJ's `vn` where the corner has one, else the document's vertex
+// normal (+z for a vertex no face uses). TEXCOORD_0 from `vt`, v flipped (glTF's origin is the top left).
+std::vector<float> obj_normals(const ObjSource& obj, const ObjPrimitive& prim, const Positions& vertex_normal) {
+  std::vector<float> out;
+  for (size_t i = 0; i < prim.to_document.size(); ++i) {
+    Eigen::Vector3d n = vertex_normal.row(prim.to_document[i]).transpose();
+    if (const int k = prim.normal[i]; k >= 0) n = Eigen::Vector3d(obj.normals[3 * k], obj.normals[3 * k + 1], obj.normals[3 * k + 2]);
+    n = n.norm() > 0 ? n.normalized() : Eigen::Vector3d::UnitZ();  // glTF needs unit normals
+    for (int c = 0; c < 3; ++c) out.push_back(static_cast<float>(n[c]));
+  }
+  return out;
+}
+
+std::vector<float> obj_texcoords(const ObjSource& obj, const ObjPrimitive& prim) {
+  std::vector<float> out;
+  for (int k : prim.texcoord) {
+    out.push_back(k >= 0 ? static_cast<float>(obj.texcoords[2 * k]) : 0.0f);
+    out.push_back(k >= 0 ? static_cast<float>(1.0 - obj.texcoords[2 * k + 1]) : 1.0f);
+  }
+  return out;
+}
+
+tinygltf::Model obj_scene(const Document& doc, const SaveOptions& options) {
+  const ObjSource& obj = *doc.obj;
+  tinygltf::Model model = empty_model();
+  BufferBuilder builder(model, 0);
+  for (const std::string& name : obj.materials) {
+    tinygltf::Material material;
+    material.name = name;
+    material.pbrMetallicRoughness.metallicFactor = 0.0;
+    model.materials.push_back(material);
+  }
+  const ObjLayout layout = obj_layout(doc);
+  const ShapeDeltas deltas = shape_deltas(doc, options.normal_deltas);
+  const Positions vertex_normal = vertex_normals(*doc.topology, doc.rest);
+  std::vector<tinygltf::Primitive> primitives;
+  for (const ObjPrimitive& p : layout.primitives) {
+    tinygltf::Primitive prim;
+    prim.mode = TINYGLTF_MODE_TRIANGLES;
+    prim.material = p.material;
+    prim.attributes["POSITION"] = builder.add_vec3(in_layout(doc.rest, p.to_document, nullptr), "rest", false);
+    prim.attributes["NORMAL"] = builder.add_vec3(obj_normals(obj, p, vertex_normal), "", false);
+    if (!obj.texcoords.empty()) prim.attributes["TEXCOORD_0"] = builder.add_floats(obj_texcoords(obj, p), 2, "");
+    prim.attributes[kDocumentVertexAttribute] =
+        builder.add_floats(std::vector<float>(p.to_document.begin(), p.to_document.end()), 1, "");
+    prim.indices = builder.add_indices(p.indices);
+    prim.targets = add_targets(builder, doc, deltas, p.to_document, options.sparse, true);
+    prim.extensions["FB_ngon_encoding"] = tinygltf::Value(tinygltf::Value::Object());
+    primitives.push_back(std::move(prim));
+  }
+  tinygltf::Value::Object extras;
+  if (!layout.rotated.empty()) extras[kRotatedFacesKey] = int_list(layout.rotated);
+  if (!std::is_sorted(layout.face_order.begin(), layout.face_order.end()))
+    extras[kFaceOrderKey] = int_list(layout.face_order);
+  add_document_mesh(model, doc, std::move(primitives), extras);
+  return model;
+}
+
+tinygltf::Model fresh_scene(const Document& doc, const SaveOptions& options) {
+  if (has_obj_side_data(doc)) return obj_scene(doc, options);
+  tinygltf::Model model = empty_model();
   BufferBuilder builder(model, 0);
   std::vector<int> identity(static_cast<size_t>(doc.num_vertices()));
   for (size_t i = 0; i < identity.size(); ++i) identity[i] = static_cast<int>(i);
@@ -172,32 +346,9 @@ tinygltf::Model fresh_scene(const Document& doc, const SaveOptions& options) {
     prim.attributes["NORMAL"] =
         builder.add_vec3(in_layout(deltas.rest_normals, identity, nullptr), "", false);
   prim.extensions["FB_ngon_encoding"] = tinygltf::Value(tinygltf::Value::Object());
-  model.extensionsUsed.push_back("FB_ngon_encoding");
-
-  tinygltf::Mesh mesh;
-  const std::string stem = doc.path.empty() ? "sculptkit" : fs::path(doc.path).stem().string();
-  mesh.name = stem;
-  mesh.primitives.push_back(prim);
-  mesh.weights.assign(doc.sculpts.size(), 0.0);
   tinygltf::Value::Object extras;
-  extras["targetNames"] = names_value(doc);
-  extras[kDocumentLayoutKey] = tinygltf::Value(true);
-  if (!rotated.empty()) {
-    tinygltf::Value::Array list;
-    for (int f : rotated) list.emplace_back(f);
-    extras[kRotatedFacesKey] = tinygltf::Value(list);
-  }
-  mesh.extras = tinygltf::Value(extras);
-  model.meshes.push_back(mesh);
-
-  tinygltf::Node node;
-  node.name = stem;
-  node.mesh = 0;
-  model.nodes.push_back(node);
-  tinygltf::Scene scene;
-  scene.nodes.push_back(0);
-  model.scenes.push_back(scene);
-  model.defaultScene = 0;
+  if (!rotated.empty()) extras[kRotatedFacesKey] = int_list(rotated);
+  add_document_mesh(model, doc, {prim}, extras);
   return model;
 }
 

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <string_view>
 
 #include "core/base/atomic_file.h"
@@ -59,6 +60,35 @@ long parse_corner(std::string_view token, size_t line, const std::string& path) 
   return value;
 }
 
+// The `vt` (slot 1) or `vn` (slot 2) index of a face corner: 1-based, negative (relative), or 0
+// when the corner has none; nullopt when it is not a number.
+std::optional<long> corner_attribute(std::string_view token, int slot) {
+  for (int k = 0; k < slot; ++k) {
+    const size_t slash = token.find('/');
+    if (slash == std::string_view::npos) return 0;
+    token.remove_prefix(slash + 1);
+  }
+  token = token.substr(0, token.find('/'));
+  if (token.empty()) return 0;
+  long value = 0;
+  auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  if (ec != std::errc() || end != token.data() + token.size() || value == 0) return std::nullopt;
+  return value;
+}
+
+// `count` finite numbers from the start of `tokens` (missing trailing ones are 0), or nullopt.
+std::optional<std::vector<double>> side_numbers(const std::vector<Token>& tokens, size_t count, size_t required) {
+  if (tokens.size() < required) return std::nullopt;
+  std::vector<double> values(count, 0.0);
+  for (size_t k = 0; k < count && k < tokens.size(); ++k) {
+    std::string_view text = tokens[k].text;
+    if (!text.empty() && text[0] == '+') text.remove_prefix(1);
+    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), values[k]);
+    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(values[k])) return std::nullopt;
+  }
+  return values;
+}
+
 void check_encoding(const std::string& bytes, const std::string& path) {
   if (bytes.empty()) throw Error(path, "file is empty");
   if (bytes.size() >= 2 && ((bytes[0] == '\xFF' && bytes[1] == '\xFE') ||
@@ -91,8 +121,42 @@ void check_material_library(std::string_view rest, size_t line, const std::strin
 
 struct PendingFace {
   std::vector<long> corners;  // resolved 1-based indices (may exceed the count until the end)
+  std::vector<long> texcoords, normals;  // per corner, resolved 1-based, 0 when absent
+  int material;
   size_t line;
 };
+
+bool starts_with_keyword(std::string_view text, std::string_view keyword) {
+  return text.size() > keyword.size() && text.substr(0, keyword.size()) == keyword && is_space(text[keyword.size()]);
+}
+
+// Resolves the side indices of the faces into `source`: 0-based, −1 when absent. A file whose
+// `vt` or `vn` references do not resolve keeps no UVs (or normals), with a warning.
+void resolve_side_indices(const std::vector<PendingFace>& faces, ObjSource& source, bool side_data_ok,
+                          std::vector<std::string>& warnings) {
+  const long num_texcoords = static_cast<long>(source.texcoords.size() / 2);
+  const long num_normals = static_cast<long>(source.normals.size() / 3);
+  bool texcoords_ok = side_data_ok, normals_ok = side_data_ok;
+  for (const PendingFace& face : faces) {
+    for (long t : face.texcoords) texcoords_ok = texcoords_ok && t >= 0 && t <= num_texcoords;
+    for (long n : face.normals) normals_ok = normals_ok && n >= 0 && n <= num_normals;
+    source.face_material.push_back(face.material);
+    for (size_t k = 0; k < face.corners.size(); ++k) {
+      source.corner_texcoord.push_back(static_cast<int>(face.texcoords[k]) - 1);
+      source.corner_normal.push_back(static_cast<int>(face.normals[k]) - 1);
+    }
+  }
+  if (!texcoords_ok) {
+    warnings.push_back("texture coordinates (vt) are malformed or out of range: UVs are not kept");
+    source.texcoords.clear();
+  }
+  if (!normals_ok) {
+    warnings.push_back("normals (vn) are malformed or out of range: file normals are not kept");
+    source.normals.clear();
+  }
+  if (source.texcoords.empty()) std::fill(source.corner_texcoord.begin(), source.corner_texcoord.end(), -1);
+  if (source.normals.empty()) std::fill(source.corner_normal.begin(), source.corner_normal.end(), -1);
+}
 
 }  // namespace
 
@@ -103,6 +167,8 @@ Document parse_obj(std::string bytes, const std::string& path) {
   std::vector<PendingFace> faces;
   Document doc;
   size_t skipped_faces = 0, first_skipped_line = 0;
+  int material = -1;          // the current usemtl group
+  bool side_data_ok = true;   // every vt/vn line and corner reference parsed
 
   size_t pos = bytes.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // UTF-8 byte order mark
   for (size_t line = 1; pos < bytes.size(); ++line) {
@@ -113,6 +179,22 @@ Document parse_obj(std::string bytes, const std::string& path) {
     pos = end + 1;
     if (text.size() > 7 && text.substr(0, 6) == "mtllib" && is_space(text[6])) {
       check_material_library(text.substr(7), line, path, doc.warnings);
+      continue;
+    }
+    if (starts_with_keyword(text, "vt") || starts_with_keyword(text, "vn")) {
+      const bool uv = text[1] == 't';
+      auto values = side_numbers(tokenize(text.substr(3), 0), uv ? 2 : 3, uv ? 1 : 3);
+      side_data_ok = side_data_ok && values.has_value();
+      std::vector<double>& list = uv ? source->texcoords : source->normals;
+      if (values) list.insert(list.end(), values->begin(), values->end());
+      continue;
+    }
+    if (starts_with_keyword(text, "usemtl")) {
+      auto tokens = tokenize(text.substr(7), 0);
+      const std::string name = tokens.empty() ? std::string() : std::string(tokens[0].text);
+      auto it = std::find(source->materials.begin(), source->materials.end(), name);
+      if (it == source->materials.end()) it = source->materials.insert(it, name);
+      material = static_cast<int>(it - source->materials.begin());
       continue;
     }
     if (text.size() < 2 || !is_space(text[1])) {
@@ -136,9 +218,17 @@ Document parse_obj(std::string bytes, const std::string& path) {
         if (!first_skipped_line) first_skipped_line = line;
         continue;
       }
-      PendingFace face{{}, line};
+      PendingFace face{{}, {}, {}, material, line};
       const long count = static_cast<long>(coords.size() / 3);
       for (const Token& t : tokens) {
+        auto resolve_side = [&](int slot, long side_count) -> long {
+          const std::optional<long> index = corner_attribute(t.text, slot);
+          side_data_ok = side_data_ok && index.has_value();
+          const long value = index.value_or(0);
+          return value < 0 ? value + side_count + 1 : value;
+        };
+        face.texcoords.push_back(resolve_side(1, static_cast<long>(source->texcoords.size() / 2)));
+        face.normals.push_back(resolve_side(2, static_cast<long>(source->normals.size() / 3)));
         long index = parse_corner(t.text, line, path);
         if (index < 0) {
           index += count + 1;
@@ -173,6 +263,7 @@ Document parse_obj(std::string bytes, const std::string& path) {
     face_lists.push_back(std::move(list));
   }
 
+  resolve_side_indices(faces, *source, side_data_ok, doc.warnings);
   source->bytes = std::move(bytes);
   source->parsed = Eigen::Map<const Positions>(coords.data(), num_vertices, 3);
   doc.path = path;

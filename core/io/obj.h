@@ -16,6 +16,13 @@ struct ObjSource {
   // to the end of z); everything before and after, including `w`, colours and comments, is kept.
   std::vector<size_t> coord_begin, coord_end;
   Positions parsed;  // the positions as read, so unchanged vertices keep their original text
+
+  // What a glTF writer keeps of the faces' side data. Corners follow Topology::face_vertices().
+  std::vector<double> texcoords;                     // u v per `vt` line
+  std::vector<double> normals;                       // x y z per `vn` line
+  std::vector<int> corner_texcoord, corner_normal;   // per face corner: 0-based index, −1 if none
+  std::vector<std::string> materials;                // `usemtl` names, first-use order
+  std::vector<int> face_material;                    // per face: index into materials, −1 if none
 };
 
 // Inputs: OBJ text and the name used in messages (and to resolve mtllib). Output: document with

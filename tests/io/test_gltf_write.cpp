@@ -6,12 +6,16 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <tuple>
 
 #include "core/base/atomic_file.h"
 #include "core/base/error.h"
 #include "core/io/gltf.h"
+#include "core/io/gltf/accessor.h"
 #include "core/io/gltf/source.h"
 #include "core/io/io.h"
+#include "core/io/obj.h"
 #include "tests/io/gltf/scene_fixture.h"
 #include "tests/support/test_support.h"
 
@@ -259,6 +263,108 @@ TEST(GltfWriteScene, TransferOnScenesEqualsTransferOnFlattenedCharacters) {
   EXPECT_EQ(gltf_meshes_with_sculpt(scene, scene.find_sculpt("blink")), (std::vector<std::string>{"EyeL", "EyeR"}));
 }
 
+// ---- OBJ documents to glTF: UVs split at seams and welded back, normals, material groups ----
+
+// A glTF vertex as (document vertex, u, v in OBJ's convention), from a file sculptkit wrote.
+using UvCorner = std::tuple<int, double, double>;
+
+std::set<UvCorner> gltf_uv_corners(const tinygltf::Model& model, const std::string& where) {
+  std::set<UvCorner> corners;
+  for (const auto& prim : model.meshes.at(0).primitives) {
+    const AccessorValues id = read_accessor(model, prim.attributes.at(kDocumentVertexAttribute), where);
+    const AccessorValues uv = read_accessor(model, prim.attributes.at("TEXCOORD_0"), where);
+    EXPECT_EQ(id.count, uv.count);
+    for (int i = 0; i < id.count; ++i)
+      corners.insert({static_cast<int>(id.values[i]), uv.values[2 * i], 1.0 - uv.values[2 * i + 1]});
+  }
+  return corners;
+}
+
+// The same from the OBJ itself: every face corner's (vertex, vt), rounded to float like the file.
+std::set<UvCorner> obj_uv_corners(const Document& obj_doc) {
+  std::set<UvCorner> corners;
+  const ObjSource& obj = *obj_doc.obj;
+  const auto& vertices = obj_doc.topology->face_vertices();
+  for (size_t c = 0; c < vertices.size(); ++c) {
+    const int t = obj.corner_texcoord[c];
+    corners.insert({vertices[c], static_cast<float>(obj.texcoords[2 * t]),
+                    1.0 - static_cast<double>(static_cast<float>(1.0 - obj.texcoords[2 * t + 1]))});
+  }
+  return corners;
+}
+
+void expect_same_faces(const Topology& a, const Topology& b) {
+  ASSERT_EQ(a.num_faces(), b.num_faces());
+  EXPECT_EQ(a.face_vertices(), b.face_vertices());
+  EXPECT_EQ(a.face_start(), b.face_start());
+}
+
+// Three quads in a row; the middle one (material B, between two A faces) has its own UVs on its
+// left edge (a seam through vertices 2 and 6), the right quad has file normals, vertex 9 is used
+// by no face.
+constexpr const char* kSeamObj =
+    "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nv 0 1 0\nv 1 1 0\nv 2 1 0\nv 3 1 0\nv 5 5 5\n"
+    "vt 0 0\nvt 0.25 0\nvt 0.25 0.5\nvt 0 0.5\nvt 0.5 0\nvt 0.5 0.5\nvt 0.75 0\nvt 0.75 0.5\n"
+    "vt 1 0\nvt 1 0.5\nvn 0 0 2\n"
+    "usemtl A\nf 1/1 2/2 6/3 5/4\nusemtl B\nf 2/5 3/7 7/8 6/6\nusemtl A\nf 3/7/1 4/9/1 8/10/1 7/8/1\n";
+
+TEST(GltfWriteObj, UvSeamsSplitOnWriteAndWeldBackOnRead) {
+  const std::string dir = test::make_temp_dir("gltf-obj-seams");
+  std::ofstream(dir + "/rest.obj") << kSeamObj;
+  Document doc = load_document(dir + "/rest.obj");
+  Positions lifted = doc.rest;
+  lifted(6, 2) = 0.5;  // vertex 7 up, on a seam-free edge shared by B and the second A
+  doc.sculpts.push_back({"lift", lifted});
+  save_document(doc, dir + "/out.glb");
+
+  const Document back = load_document(dir + "/out.glb");
+  ASSERT_EQ(back.num_vertices(), 9);
+  expect_same_faces(*back.topology, *doc.topology);  // the A, B, A order comes back
+  EXPECT_LT(max_difference(back.rest, doc.rest), 1e-7);
+  ASSERT_EQ(back.sculpts.size(), 1u);
+  EXPECT_LT(max_difference(back.sculpts[0].positions, lifted), 1e-7);
+
+  const tinygltf::Model& model = back.gltf->model;
+  ASSERT_EQ(model.meshes.size(), 1u);
+  const auto& prims = model.meshes[0].primitives;
+  ASSERT_EQ(prims.size(), 2u);  // one per material group
+  ASSERT_EQ(model.materials.size(), 2u);
+  EXPECT_EQ(model.materials[prims[0].material].name, "A");
+  EXPECT_EQ(model.materials[prims[1].material].name, "B");
+  for (const auto& prim : prims) {
+    ASSERT_EQ(prim.targets.size(), 1u);
+    EXPECT_TRUE(prim.attributes.count("NORMAL"));
+  }
+  EXPECT_EQ(target_names(model.meshes[0]), std::vector<std::string>{"lift"});
+  EXPECT_EQ(model.meshes[0].weights.size(), 1u);
+  // A: 8 corners of two faces + the unused vertex; B: its 4 corners. Vertex 2 (index 1) is on
+  // the seam: one copy per side, each with its side's UV; vertex 3 (index 2) has the same UV on
+  // both sides but a file normal on one, so it is split too.
+  EXPECT_EQ(gltf_file_vertex_count(back), 13);
+  const std::set<UvCorner> uv = gltf_uv_corners(model, dir);
+  EXPECT_EQ(uv.count({1, 0.25, 0.0}) + uv.count({1, 0.5, 0.0}), 2u);
+  std::set<UvCorner> without_isolated = uv;
+  EXPECT_EQ(without_isolated.erase({8, 0.0, 0.0}), 1u);
+  EXPECT_EQ(without_isolated, obj_uv_corners(doc));
+  // File normals where the OBJ has them (normalised), vertex normals elsewhere.
+  const AccessorValues normals = read_accessor(model, prims[0].attributes.at("NORMAL"), dir);
+  const AccessorValues ids = read_accessor(model, prims[0].attributes.at(kDocumentVertexAttribute), dir);
+  int file_normals = 0;
+  for (int i = 0; i < normals.count; ++i) {
+    EXPECT_NEAR(std::abs(normals.values[3 * i + 2]), 1.0, 1e-6) << "vertex " << ids.values[i];
+    file_normals += ids.values[i] == 3 && normals.values[3 * i + 2] == 1.0;
+  }
+  EXPECT_EQ(file_normals, 1);
+
+  // Written again from the glTF document, the split layout and the welded document stay.
+  save_document(back, dir + "/again.glb");
+  const Document again = load_document(dir + "/again.glb");
+  EXPECT_EQ(again.num_vertices(), 9);
+  expect_same_faces(*again.topology, *doc.topology);
+  EXPECT_EQ(gltf_file_vertex_count(again), 13);
+  EXPECT_LT(max_difference(again.sculpts[0].positions, lifted), 1e-7);
+}
+
 // ---- pack: a rest OBJ and sculpt OBJs as one glTF ----
 
 TEST(GltfWritePack, SculptObjsBecomeNamedTargetsAndComeBackExactly) {
@@ -274,7 +380,23 @@ TEST(GltfWritePack, SculptObjsBecomeNamedTargetsAndComeBackExactly) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Document packed = load_document(out);
   const Document rest_doc = load_document(rest);
-  EXPECT_TRUE(packed.topology->same_connectivity(*rest_doc.topology));
+  expect_same_faces(*packed.topology, *rest_doc.topology);
+  ASSERT_EQ(packed.num_vertices(), rest_doc.num_vertices());
+  // UVs: one glTF vertex per distinct (vertex, vt) corner of the OBJ, welded back on read.
+  EXPECT_EQ(gltf_uv_corners(packed.gltf->model, out), obj_uv_corners(rest_doc));
+  std::set<std::pair<int, int>> vertex_and_vt;  // the split keeps vt indices apart, equal values too
+  for (size_t c = 0; c < rest_doc.obj->corner_texcoord.size(); ++c)
+    vertex_and_vt.insert({rest_doc.topology->face_vertices()[c], rest_doc.obj->corner_texcoord[c]});
+  EXPECT_EQ(static_cast<size_t>(gltf_file_vertex_count(packed)), vertex_and_vt.size());
+  // One primitive per usemtl group, in the file's order, each with every target.
+  const tinygltf::Model& model = packed.gltf->model;
+  ASSERT_EQ(model.meshes[0].primitives.size(), rest_doc.obj->materials.size());
+  for (size_t p = 0; p < model.meshes[0].primitives.size(); ++p) {
+    const auto& prim = model.meshes[0].primitives[p];
+    EXPECT_EQ(model.materials.at(prim.material).name, rest_doc.obj->materials[p]);
+    EXPECT_EQ(prim.targets.size(), names.size());
+  }
+  EXPECT_EQ(target_names(model.meshes[0]), names);
   EXPECT_LT(max_difference(packed.rest, rest_doc.rest), 1e-5);  // float32 of ~30 cm coordinates
   ASSERT_EQ(packed.sculpts.size(), names.size());
   for (size_t s = 0; s < names.size(); ++s) {

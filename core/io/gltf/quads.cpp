@@ -87,19 +87,28 @@ std::vector<std::vector<int>> pair_consecutive_triangles(const std::vector<Trian
   return faces;
 }
 
-std::vector<Triangle> encode_ngon_fans(const Topology& topology, std::vector<int>* rotated) {
+std::vector<Triangle> encode_ngon_fan_corners(const Topology& topology, const std::vector<int>& faces,
+                                              std::vector<int>* rotated) {
   std::vector<Triangle> triangles;
-  triangles.reserve(topology.face_vertices().size());
   int previous_anchor = -1;
-  for (int f = 0; f < topology.num_faces(); ++f) {
-    auto face = topology.face(f);
-    const int n = static_cast<int>(face.size());
-    const int start = face[0] == previous_anchor ? 1 : 0;
-    if (start && rotated) rotated->push_back(f);
-    for (int k = 1; k + 1 < n; ++k)
-      triangles.push_back({face[start], face[(start + k) % n], face[(start + k + 1) % n]});
-    previous_anchor = face[start];
+  for (size_t k = 0; k < faces.size(); ++k) {
+    const int f = faces[k];
+    const int first = topology.face_start()[f], n = topology.face_size(f);
+    const auto corner = [&](int i) { return first + i % n; };
+    const int start = topology.face_vertices()[first] == previous_anchor ? 1 : 0;
+    if (start && rotated) rotated->push_back(static_cast<int>(k));
+    for (int i = 1; i + 1 < n; ++i) triangles.push_back({corner(start), corner(start + i), corner(start + i + 1)});
+    previous_anchor = topology.face_vertices()[corner(start)];
   }
+  return triangles;
+}
+
+std::vector<Triangle> encode_ngon_fans(const Topology& topology, std::vector<int>* rotated) {
+  std::vector<int> faces(static_cast<size_t>(topology.num_faces()));
+  for (size_t f = 0; f < faces.size(); ++f) faces[f] = static_cast<int>(f);
+  std::vector<Triangle> triangles = encode_ngon_fan_corners(topology, faces, rotated);
+  for (Triangle& t : triangles)
+    for (int& c : t) c = topology.face_vertices()[c];
   return triangles;
 }
 

@@ -25,4 +25,9 @@ std::vector<std::vector<int>> pair_consecutive_triangles(const std::vector<Trian
 // faces that had to start elsewhere are listed in `rotated` (face index) so a reader can undo it.
 std::vector<Triangle> encode_ngon_fans(const Topology& topology, std::vector<int>* rotated);
 
+// The same encoding for the faces `faces` of the topology, in that order, as triangles of face
+// corners (indices into Topology::face_vertices()); `rotated` lists positions in `faces`.
+std::vector<Triangle> encode_ngon_fan_corners(const Topology& topology, const std::vector<int>& faces,
+                                              std::vector<int>* rotated);
+
 }  // namespace sk

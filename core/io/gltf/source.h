@@ -47,5 +47,11 @@ struct GltfSource {
 inline constexpr const char* kDocumentLayoutKey = "sculptkit_document_layout";
 // Mesh extras key listing faces whose FB_ngon fan starts at their second vertex.
 inline constexpr const char* kRotatedFacesKey = "sculptkit_rotated_faces";
+// Vertex attribute of a document-layout mesh split at UV seams: each vertex's document vertex
+// (float scalar, so the read welds the copies back into exactly the document's vertices).
+inline constexpr const char* kDocumentVertexAttribute = "_SCULPTKIT_VERTEX";
+// Mesh extras key: per written face (primitives in order), its document face, when material
+// groups changed the order.
+inline constexpr const char* kFaceOrderKey = "sculptkit_face_order";
 
 }  // namespace sk
