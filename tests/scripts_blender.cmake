@@ -2,6 +2,7 @@
 #  (a) Blender builds and exports a quad grid with shape keys; sculptkit must load it.
 #  (b) sculptkit writes morph targets; Blender imports them and checks names and positions.
 #  (c) a character scene: world space, instances, per-mesh keys (see below).
+#  (d) an OBJ sculpt set packed to glTF: keys, UVs and material slots in Blender.
 # Three Blender-free steps and two Blender runs, ordered by fixtures.
 if(NOT SK_BLENDER)
   message(STATUS "blender not found: Blender round-trip tests are not registered")
@@ -94,3 +95,21 @@ add_test(NAME blender_c_scene_check_transfer
 set_tests_properties(blender_c_scene_check_bandage blender_c_scene_check_relax blender_c_scene_check_transfer
   PROPERTIES FIXTURES_REQUIRED blender_scene_edited LABELS blender TIMEOUT 300
   PASS_REGULAR_EXPRESSION "scene check passed" FAIL_REGULAR_EXPRESSION "FAIL:|Traceback")
+
+# (d) An OBJ sculpt set (the ICT neutral with vt seams and 12 usemtl groups, two expression
+# sculpts) packed by sculptkit; Blender checks key names, positions, UVs and material slots
+# against the OBJ files (tests/blender/pack_check.py).
+set(SK_ICT_DIR ${CMAKE_SOURCE_DIR}/../shared/data/ict-facekit)
+set(SK_PACK_INPUTS ${SK_ICT_DIR}/generic_neutral_mesh.obj ${SK_ICT_DIR}/jawOpen.obj ${SK_ICT_DIR}/eyeBlink_L.obj)
+add_test(NAME blender_d_pack
+  COMMAND $<TARGET_FILE:sculptkit-cli> pack --rest ${SK_ICT_DIR}/generic_neutral_mesh.obj
+          --sculpt ${SK_ICT_DIR}/jawOpen.obj --sculpt ${SK_ICT_DIR}/eyeBlink_L.obj
+          -o ${SK_BLENDER_DIR}/packed.glb)
+set_tests_properties(blender_d_pack PROPERTIES
+  FIXTURES_REQUIRED blender_dir FIXTURES_SETUP blender_packed LABELS blender)
+add_test(NAME blender_d_pack_check
+  COMMAND ${SK_BLENDER_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/blender/pack_check.py
+          -- ${SK_BLENDER_DIR}/packed.glb ${SK_PACK_INPUTS})
+set_tests_properties(blender_d_pack_check PROPERTIES
+  FIXTURES_REQUIRED blender_packed LABELS blender TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "pack check passed" FAIL_REGULAR_EXPRESSION "FAIL:|Traceback")

@@ -404,8 +404,24 @@ TEST(GltfWritePack, SculptObjsBecomeNamedTargetsAndComeBackExactly) {
     // Written back as an OBJ in the rest's layout, each sculpt matches its input file.
     const std::string back = dir + "/" + names[s] + ".obj";
     write_obj_shape(rest_doc, packed.sculpts[s].positions, back);
-    EXPECT_LT(max_difference(load_document(back).rest, load_document(ict + "/" + names[s] + ".obj").rest), 1e-5);
+    const Document input = load_document(ict + "/" + names[s] + ".obj");
+    EXPECT_LT(max_difference(load_document(back).rest, input.rest), 1e-5);
+    // Exported from the packed document itself (a plain OBJ), too.
+    const std::string exported = dir + "/exported_" + names[s] + ".obj";
+    write_obj_shape(packed, packed.sculpts[s].positions, exported);
+    const Document exported_doc = load_document(exported);
+    EXPECT_LT(max_difference(exported_doc.rest, input.rest), 1e-5);
+    expect_same_faces(*exported_doc.topology, *input.topology);
   }
+  // info lists every sculpt on the one mesh.
+  const test::CommandResult info = test::run_cli("info " + test::quoted(out));
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  for (const std::string& name : names)
+    EXPECT_NE(info.out.find("  " + name + "  max displacement"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find(std::to_string(rest_doc.num_vertices()) + " welded (" + std::to_string(vertex_and_vt.size()) +
+                          " in the file)"),
+            std::string::npos)
+      << info.out;
   // A sculpt of other connectivity is refused with one line naming it, nothing written.
   const std::string grid = dir + "/grid.obj";
   std::ofstream(grid) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
