@@ -75,11 +75,19 @@ add_test(NAME blender_c_scene_bandage
 add_test(NAME blender_c_scene_relax
   COMMAND $<TARGET_FILE:sculptkit-cli> relax --rest ${SK_SCENE} --mesh ${SK_SCENE}
           -o ${SK_BLENDER_DIR}/scene_relaxed.glb --select ${SK_SCENE_SELECT} --sculpt Smile --free-border)
-# Transfer of the body's keys: the eyes' mesh is shared, and a transfer moves two instances
-# differently, which a write refuses (one mesh holds one shape).
+# Transfer of the body's keys (checked in Blender below). Transferring every key too: the eyes'
+# mesh is shared and the transfer moves its two instances differently; one mesh holds one shape,
+# so the write keeps the first instance's edit and warns in one line naming the file (printed
+# only after the file is written).
 add_test(NAME blender_c_scene_transfer
   COMMAND $<TARGET_FILE:sculptkit-cli> transfer --source ${SK_SCENE} --target ${SK_SCENE_TARGET}
           -o ${SK_BLENDER_DIR}/scene_transferred.glb --only Smile,Puff)
+add_test(NAME blender_c_scene_transfer_shared
+  COMMAND $<TARGET_FILE:sculptkit-cli> transfer --source ${SK_SCENE} --target ${SK_SCENE_TARGET}
+          -o ${SK_BLENDER_DIR}/scene_transferred_all.glb)
+set_tests_properties(blender_c_scene_transfer_shared PROPERTIES
+  FIXTURES_REQUIRED blender_scene LABELS blender
+  PASS_REGULAR_EXPRESSION "sculptkit-cli: warning: [^\n]*scene_transferred_all\.glb: mesh 'EyeMesh' is shared by 'EyeL' and 'EyeR', edited differently in 'Blink' [^\n]*; wrote the first instance's edit \('EyeL'\)")
 set_tests_properties(blender_c_scene_bandage blender_c_scene_relax blender_c_scene_transfer PROPERTIES
   FIXTURES_REQUIRED blender_scene FIXTURES_SETUP blender_scene_edited LABELS blender)
 

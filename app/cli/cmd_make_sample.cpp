@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/cli/commands.h"
+#include "app/cli/shape_output.h"
 #include "core/base/error.h"
 #include "core/io/io.h"
 #include "core/samples/procedural_arm.h"
@@ -36,8 +37,8 @@ int run_make_sample(Args& args) {
 
   const std::string source_path = out_dir + "/sample_arm.glb";
   const std::string target_path = out_dir + "/sample_arm_target.glb";
-  save_document(source, source_path);
-  save_document(target, target_path);
+  save_and_warn(source, source_path);
+  save_and_warn(target, target_path);
   std::cout << "wrote " << source_path << " (" << source.num_vertices() << " vertices, "
             << source.sculpts.size() << " sculpts) and " << target_path << '\n';
   return 0;

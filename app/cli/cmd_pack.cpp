@@ -28,7 +28,7 @@ int run_pack(Args& args) {
   inputs.push_back(rest_path);
   refuse_to_overwrite(out_path, inputs);
   const Document doc = load_sculpt_set(rest_path, sculpt_paths);
-  save_document(doc, out_path);
+  save_and_warn(doc, out_path);
   std::printf("packed %zu sculpts on %d vertices into %s\n", doc.sculpts.size(), doc.num_vertices(),
               out_path.c_str());
   return 0;

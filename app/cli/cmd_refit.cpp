@@ -44,7 +44,7 @@ int run_refit(Args& args) {
   TransferResult result = transfer_sculpts(target, doc.rest, sculpts, options);
   for (size_t i = 0; i < doc.sculpts.size(); ++i) doc.sculpts[i].positions = std::move(result.sculpts[i]);
   doc.rest = edited.rest;
-  save_document(doc, output);
+  save_and_warn(doc, output);
   std::printf("refitted %zu sculpts (%s) of %s onto %s\n", doc.sculpts.size(),
               transfer_method_name(options.method), document_path.c_str(), new_rest_path.c_str());
   std::printf("wrote %s\n", output.c_str());

@@ -187,7 +187,7 @@ void emit(const Request& r, Document& doc, const std::string& name, Positions re
     write_obj_shape(doc, result, r.out);
   } else {
     put_sculpt(doc, name, std::move(result));
-    save_document(doc, r.out);
+    save_and_warn(doc, r.out);
   }
   std::printf("wrote %s\n", r.out.c_str());
 }
@@ -209,7 +209,7 @@ void run_split(const Request& r, Document& doc, const SymmetryOps& ops, const Sy
   const auto names = split_sculpt_names(r.sculpts[0]);
   put_sculpt(doc, names[0], std::move(halves.left));
   put_sculpt(doc, names[1], std::move(halves.right));
-  save_document(doc, r.out);
+  save_and_warn(doc, r.out);
   std::printf("wrote %s\n", r.out.c_str());
 }
 

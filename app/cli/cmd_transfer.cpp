@@ -357,7 +357,7 @@ int run_gltf_route(const TransferArgs& a) {
     }
     const std::string& output = job.outputs[0];
     create_folder_of(output);
-    save_document(target, output);
+    save_and_warn(target, output);
     std::printf("wrote %s\n", output.c_str());
     return static_cast<int>(result.sculpts.size());
   });

@@ -1,5 +1,7 @@
 #include "app/cli/shape_output.h"
 
+#include <cstdio>
+
 #include "core/base/atomic_file.h"
 #include "core/base/error.h"
 #include "core/io/io.h"
@@ -19,11 +21,16 @@ void refuse_to_overwrite(const std::string& out_path, const std::vector<std::str
     if (same_file(out_path, input)) throw Error(out_path, "refusing to overwrite the input " + input);
 }
 
+void save_and_warn(const Document& doc, const std::string& path, const SaveOptions& options) {
+  for (const std::string& warning : save_document(doc, path, options))
+    std::fprintf(stderr, "sculptkit-cli: warning: %s\n", warning.c_str());
+}
+
 void write_edited_shape(const Document& doc, const Positions& shape, const std::string& out_path) {
   if (lower_extension(out_path) == ".obj")
     write_obj_shape(doc, shape, out_path);
   else
-    save_document(doc, out_path);
+    save_and_warn(doc, out_path);
 }
 
 }  // namespace sk::cli

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/io.h"
 #include "core/mesh/document.h"
 
 namespace sk::cli {
@@ -15,6 +16,10 @@ Positions& chosen_shape(Document& doc, const std::optional<std::string>& sculpt_
 
 // Throws sk::Error(out_path, …) if out_path names one of the inputs.
 void refuse_to_overwrite(const std::string& out_path, const std::vector<std::string>& inputs);
+
+// Writes the document (save_document) and prints each of the write's warnings on stderr, one line
+// naming the file.
+void save_and_warn(const Document& doc, const std::string& path, const SaveOptions& options = {});
 
 // .obj: writes only `shape`, in the document's own layout; .gltf/.glb: the whole document (whose
 // chosen shape the caller has already replaced).

@@ -55,10 +55,11 @@ void App::open_file(const std::string& path) {
 }
 
 bool App::save_to(const std::string& path, bool overwrite_ok) {
+  std::vector<std::string> warnings;
   try {
     SaveOptions options = files_.export_options();
     options.allow_overwrite_input = overwrite_ok;
-    save_document(session_->document(), path, options);
+    warnings = save_document(session_->document(), path, options);
   } catch (const std::exception& e) {
     show_error(e.what());
     return false;
@@ -69,6 +70,7 @@ bool App::save_to(const std::string& path, bool overwrite_ok) {
   std::error_code ec;
   std::filesystem::remove(recovery_path_, ec);
   status("saved " + path);
+  for (const std::string& w : warnings) status("warning: " + w);  // the status bar keeps the last
   return true;
 }
 

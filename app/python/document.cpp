@@ -63,12 +63,12 @@ void remove_sculpt(Document& doc, const std::string& name) {
   doc.sculpts.erase(doc.sculpts.begin() + index);
 }
 
-void save(const Document& doc, const std::string& path, bool normal_deltas, bool sparse) {
+std::vector<std::string> save(const Document& doc, const std::string& path, bool normal_deltas, bool sparse) {
   SaveOptions options;
   options.normal_deltas = normal_deltas;
   options.sparse = sparse;
   py::gil_scoped_release unlocked;
-  save_document(doc, path, options);
+  return save_document(doc, path, options);
 }
 
 }  // namespace
@@ -112,12 +112,14 @@ void bind_document(py::module_& m) {
       .def("remove_sculpt", [](DocumentHandle& d, const std::string& name) { remove_sculpt(d.doc, name); },
            py::arg("name"))
       .def("save", [](const DocumentHandle& d, const std::string& path, bool normal_deltas, bool sparse) {
-             save(d.doc, path, normal_deltas, sparse);
+             return save(d.doc, path, normal_deltas, sparse);
            },
            py::arg("path"), py::arg("normal_deltas") = false, py::arg("sparse") = false,
            "Writes the document; the format follows the extension (.obj: the rest shape in the "
            "input's layout; .gltf/.glb: rest + sculpts as morph targets). Atomic (temporary file + "
-           "rename), and refuses to overwrite the file it was loaded from, like sculptkit-cli.")
+           "rename), and refuses to overwrite the file it was loaded from, like sculptkit-cli. Returns "
+           "the write's warnings (a glTF mesh shared by instances edited differently: the first "
+           "instance's edit is written), one line each naming the file.")
       .def("__repr__", [](const DocumentHandle& d) {
         return "<sculptkit.Document '" + d.doc.path + "': " + std::to_string(d.doc.num_vertices()) +
                " vertices, " + std::to_string(d.doc.sculpts.size()) + " sculpts>";

@@ -411,30 +411,51 @@ struct MeshShape {
   int part = -1;         // the instance it comes from
 };
 
+// Shapes of one shared mesh whose instances were edited differently: the first edited instance's
+// edit is written, and the write warns once per mesh.
+struct InstanceConflict {
+  int winner = -1, other = -1;     // parts
+  std::vector<std::string> shapes;  // in document order
+  double gap = 0;                   // the largest difference between two edits, mesh space
+};
+
 // The instances' candidates for one shape of a mesh: the file's values when no instance changed
 // them, else the changed instance's. Instances edited differently cannot both be written to the
-// one mesh they share: that is an error, never a silently dropped edit.
+// one mesh they share: the first of them in scene order wins, and the conflict is recorded.
 MeshShape choose_instance_shape(const std::vector<Positions>& candidates, const std::vector<int>& parts,
-                                const Positions& original, const GltfSource& source, int mesh,
-                                const std::string& shape, const std::string& path) {
+                                const Positions& original, const std::string& shape, InstanceConflict& conflict) {
   // Below the file's float32 resolution a change cannot be stored: it is no edit.
   const double tolerance = 8 * std::numeric_limits<float>::epsilon() * std::max(1.0, original.cwiseAbs().maxCoeff());
   std::vector<size_t> changed;
   for (size_t k = 0; k < candidates.size(); ++k)
     if ((candidates[k] - original).cwiseAbs().maxCoeff() > tolerance) changed.push_back(k);
   if (changed.empty()) return {original, false, parts[0]};
+  double gap = 0;
+  size_t other = 0;
   for (size_t k : changed)
-    if (const double gap = (candidates[k] - candidates[changed[0]]).cwiseAbs().maxCoeff(); gap > tolerance) {
-      auto node_name = [&](size_t i) {
-        const int node = source.parts[parts[i]].node;
-        const std::string& name = source.model.nodes[node].name;
-        return name.empty() ? "node " + std::to_string(node) : "'" + name + "'";
-      };
-      throw Error(path, "mesh '" + source.model.meshes[mesh].name + "' is shared by " + node_name(changed[0]) +
-                            " and " + node_name(k) + ", which were edited differently in '" + shape + "' (by up to " +
-                            std::to_string(gap) + " in mesh space); one mesh holds one shape: edit only one of its instances");
-    }
+    if (const double d = (candidates[k] - candidates[changed[0]]).cwiseAbs().maxCoeff(); d > gap) gap = d, other = k;
+  if (gap > tolerance) {
+    if (conflict.shapes.empty()) conflict = {parts[changed[0]], parts[other], {}, 0};
+    conflict.shapes.push_back(shape);
+    conflict.gap = std::max(conflict.gap, gap);
+  }
   return {candidates[changed[0]], true, parts[changed[0]]};
+}
+
+std::string node_label(const GltfSource& source, int part) {
+  const int node = source.parts[part].node;
+  const std::string& name = source.model.nodes[node].name;
+  return name.empty() ? "node " + std::to_string(node) : "'" + name + "'";
+}
+
+std::string conflict_warning(const GltfSource& source, int mesh, const InstanceConflict& conflict,
+                             const std::string& path) {
+  std::string shapes;
+  for (const std::string& shape : conflict.shapes) shapes += (shapes.empty() ? "'" : ", '") + shape + "'";
+  return path + ": mesh '" + source.model.meshes[mesh].name + "' is shared by " + node_label(source, conflict.winner) +
+         " and " + node_label(source, conflict.other) + ", edited differently in " + shapes + " (by up to " +
+         std::to_string(conflict.gap) + " in mesh space)" +
+         "; wrote the first instance's edit (" + node_label(source, conflict.winner) + "), the other instances follow it";
 }
 
 // What one mesh gets written: its rest and, per document sculpt it carries, the delta.
@@ -448,14 +469,16 @@ Positions part_rows(const Positions& x, const GltfPart& part) {
   return x.middleRows(part.first_vertex, part.vertex_count);
 }
 
-MeshWrite mesh_write(const Document& doc, int mesh, const std::vector<int>& parts, const std::string& path) {
+MeshWrite mesh_write(const Document& doc, int mesh, const std::vector<int>& parts, const std::string& path,
+                     std::vector<std::string>& warnings) {
   const GltfSource& source = *doc.gltf;
   const GltfMeshShapes& original = source.mesh_shapes[mesh];
   const std::vector<std::string>& had = source.target_names[mesh];
   MeshWrite out;
   std::vector<Positions> candidates;
   for (int p : parts) candidates.push_back(points_to_mesh(part_rows(doc.rest, source.parts[p]), source.parts[p].world));
-  out.rest = choose_instance_shape(candidates, parts, original.rest, source, mesh, "basis", path);
+  InstanceConflict conflict;
+  out.rest = choose_instance_shape(candidates, parts, original.rest, "basis", conflict);
   for (size_t s = 0; s < doc.sculpts.size(); ++s) {
     const auto it = std::find(had.begin(), had.end(), doc.sculpts[s].name);
     const bool carried = it != had.end();
@@ -466,11 +489,12 @@ MeshWrite mesh_write(const Document& doc, int mesh, const std::vector<int>& part
       const GltfPart& part = source.parts[p];
       candidates.push_back(vectors_to_mesh(part_rows(doc.sculpts[s].positions - doc.rest, part), part.world));
     }
-    MeshShape delta = choose_instance_shape(candidates, parts, before, source, mesh, doc.sculpts[s].name, path);
+    MeshShape delta = choose_instance_shape(candidates, parts, before, doc.sculpts[s].name, conflict);
     if (!carried && !delta.changed) continue;  // a sculpt that leaves this mesh alone
     out.sculpts.push_back(static_cast<int>(s));
     out.deltas.push_back(std::move(delta));
   }
+  if (!conflict.shapes.empty()) warnings.push_back(conflict_warning(source, mesh, conflict, path));
   return out;
 }
 
@@ -604,10 +628,11 @@ void keep_every_sculpt(const Document& doc, std::map<int, MeshWrite>& writes) {
   }
 }
 
-tinygltf::Model edited_scene(const Document& doc, const SaveOptions& options, const std::string& path) {
+tinygltf::Model edited_scene(const Document& doc, const SaveOptions& options, const std::string& path,
+                             std::vector<std::string>& warnings) {
   const GltfSource& source = *doc.gltf;
   std::map<int, MeshWrite> writes;
-  for (const auto& [m, parts] : parts_by_mesh(source)) writes.emplace(m, mesh_write(doc, m, parts, path));
+  for (const auto& [m, parts] : parts_by_mesh(source)) writes.emplace(m, mesh_write(doc, m, parts, path, warnings));
   keep_every_sculpt(doc, writes);
   tinygltf::Model model = source.model;
   for (auto& buffer : model.buffers) buffer.uri.clear();  // every buffer is embedded
@@ -632,7 +657,7 @@ bool keep_image_uri(const std::string*, const std::string*, const tinygltf::Imag
 }  // namespace
 
 std::string format_gltf(const Document& doc, bool binary, const SaveOptions& options,
-                        const std::string& path) {
+                        const std::string& path, std::vector<std::string>& warnings) {
   const bool keep_scene = doc.gltf && !doc.gltf->primitives.empty() && [&] {
     for (const auto& layout : doc.gltf->primitives)
       for (int v : layout.to_document)
@@ -641,7 +666,7 @@ std::string format_gltf(const Document& doc, bool binary, const SaveOptions& opt
       if (part.first_vertex + part.vertex_count > doc.num_vertices()) return false;
     return true;
   }();
-  const tinygltf::Model model = keep_scene ? edited_scene(doc, options, path) : fresh_scene(doc, options);
+  const tinygltf::Model model = keep_scene ? edited_scene(doc, options, path, warnings) : fresh_scene(doc, options);
   tinygltf::TinyGLTF writer;
   writer.SetImageWriter(keep_image_uri, nullptr);
   std::ostringstream out;

@@ -66,7 +66,7 @@ Document load_sculpt_set(const std::string& rest_path, const std::vector<std::st
   return doc;
 }
 
-void save_document(const Document& doc, const std::string& path, const SaveOptions& options) {
+std::vector<std::string> save_document(const Document& doc, const std::string& path, const SaveOptions& options) {
   const FileFormat format = format_from_extension(path);
   refuse_input_overwrite(doc, path, options.allow_overwrite_input);
   if (!doc.topology) throw Error(path, "document has no mesh");
@@ -76,11 +76,13 @@ void save_document(const Document& doc, const std::string& path, const SaveOptio
       throw Error(path, "sculpt '" + sculpt.name + "' has " +
                             std::to_string(sculpt.positions.rows()) + " vertices, the rest has " +
                             std::to_string(doc.rest.rows()));
+  std::vector<std::string> warnings;
   if (format == FileFormat::obj) {
     write_file_atomic(path, format_obj(doc, doc.rest));
-    return;
+    return warnings;
   }
-  write_file_atomic(path, format_gltf(doc, format == FileFormat::glb, options, path));
+  write_file_atomic(path, format_gltf(doc, format == FileFormat::glb, options, path, warnings));
+  return warnings;
 }
 
 void write_obj_shape(const Document& doc, const Positions& positions, const std::string& path) {

@@ -31,8 +31,10 @@ struct SaveOptions {
 // Writes the document to `path`; the format follows the extension (.obj writes the rest shape
 // with the input's side lines preserved; .gltf/.glb write rest + sculpts as morph targets and keep
 // the rest of the input scene). Throws sk::Error when path is the input file and
-// allow_overwrite_input is false.
-void save_document(const Document& doc, const std::string& path, const SaveOptions& options = {});
+// allow_overwrite_input is false. Returns the write's warnings, one line each naming `path` (a
+// glTF mesh shared by instances edited differently: the first instance's edit is written).
+std::vector<std::string> save_document(const Document& doc, const std::string& path,
+                                       const SaveOptions& options = {});
 
 // Writes one shape as an OBJ in the document's own layout: for an OBJ-loaded document only the
 // `v` lines change (vt/vn/g/o/usemtl/mtllib/f preserved byte for byte); otherwise a plain OBJ of

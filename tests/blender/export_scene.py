@@ -4,6 +4,8 @@
 # material per part and shape keys on the body and the eye mesh only; exports it as glTF.
 # The transfer target is the same export with the body node turned, moved and scaled uniformly
 # (the file's vertex layout stays, so the two characters have the same connectivity).
+# Prints the world-space box and each part's centre and front-most vertex (glTF axes) for the
+# app's screenshot test.
 # Usage: blender -b --factory-startup --python export_scene.py -- OUT.glb TARGET.glb
 import json
 import math
@@ -96,6 +98,25 @@ def write_moved_body(source, path):
     print("wrote", path)
 
 
+def report_world_space():
+    """The scene as Blender places it, in glTF axes (x, z, −y): the world box of every mesh
+    vertex, and per object its box centre and its front-most vertex (largest glTF z)."""
+    everything = []
+    for obj in sorted((o for o in bpy.context.scene.objects if o.type == "MESH"), key=lambda o: o.name):
+        points = [obj.matrix_world @ v.co for v in obj.data.vertices]
+        points = [(p.x, p.z, -p.y) for p in points]
+        everything += points
+        lo = [min(p[k] for p in points) for k in range(3)]
+        hi = [max(p[k] for p in points) for k in range(3)]
+        centre = [(a + b) / 2 for a, b in zip(lo, hi)]
+        front = max(points, key=lambda p: p[2])
+        print("part %s centre %.6f %.6f %.6f front %.6f %.6f %.6f" % (obj.name, *centre, *front))
+    lo = [min(p[k] for p in everything) for k in range(3)]
+    hi = [max(p[k] for p in everything) for k in range(3)]
+    print("world box min %.6f %.6f %.6f max %.6f %.6f %.6f" % (*lo, *hi))
+
+
 build(math.radians(30), (1.2, 0.8, 1.5))
+report_world_space()
 export(out)
 write_moved_body(out, target_out)

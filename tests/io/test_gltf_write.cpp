@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <tuple>
 
 #include "core/base/atomic_file.h"
@@ -168,17 +169,19 @@ TEST(GltfWriteScene, KeptTargetsKeepTheirWeights) {
 }
 
 // A mesh shown by two nodes holds one shape: the instance that was edited is written, and
-// reading back shows the edit on both; two different edits are refused, never half written.
-TEST(GltfWriteScene, SharedMeshTakesTheEditedInstanceAndRefusesTwoEdits) {
+// reading back shows the edit on both; when both were edited differently, the first instance in
+// scene order wins and the write says so in one warning naming the file, mesh, nodes and shape.
+TEST(GltfWriteScene, SharedMeshTakesTheEditedInstanceAndTheFirstOfTwoEdits) {
   Loaded l = load_character("gltf-write-instances");
   Document& doc = l.doc;
   const GltfPartInfo left = part_named(doc, "EyeL"), right = part_named(doc, "EyeR");
   ASSERT_TRUE(right.mirrored);
+  ASSERT_LT(left.first_vertex, right.first_vertex);  // EyeL is the first instance
   Positions& blink = doc.sculpts[2].positions;
   const Positions left_before = part_rows(blink, left) - part_rows(doc.rest, left);
   part_rows(blink, right).col(0).array() += 0.01;  // the mirrored eye, in world x
   const std::string out = l.dir + "/one_eye.glb";
-  save_document(doc, out);
+  EXPECT_TRUE(save_document(doc, out).empty());
   const Document back = load_document(out);
   EXPECT_LT(max_difference(part_rows(back.sculpts[2].positions, right), part_rows(blink, right)), 1e-6);
   // The left eye follows: its change is the same mesh-space change through its own transform.
@@ -188,16 +191,55 @@ TEST(GltfWriteScene, SharedMeshTakesTheEditedInstanceAndRefusesTwoEdits) {
   EXPECT_LT(right_change.cwiseAbs().maxCoeff(), 1e-6);
 
   part_rows(blink, left).col(1).array() += 0.02;  // now both eyes, differently
-  const std::string refused = l.dir + "/two_eyes.glb";
-  try {
-    save_document(doc, refused);
-    ADD_FAILURE() << "two different instance edits were written";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.where(), refused);
-    EXPECT_NE(e.problem().find("mesh 'Eye' is shared by"), std::string::npos) << e.problem();
-    EXPECT_NE(e.problem().find("blink"), std::string::npos) << e.problem();
-  }
-  EXPECT_FALSE(fs::exists(refused));
+  const std::string both = l.dir + "/two_eyes.glb";
+  const std::vector<std::string> warnings = save_document(doc, both);
+  ASSERT_EQ(warnings.size(), 1u);
+  const std::string& warning = warnings[0];
+  EXPECT_EQ(warning.rfind(both + ": mesh 'Eye' is shared by 'EyeL' and 'EyeR'", 0), 0u) << warning;
+  EXPECT_NE(warning.find("'blink'"), std::string::npos) << warning;
+  EXPECT_EQ(warning.find('\n'), std::string::npos);
+  // The left eye's edit is in the file; the right eye shows it through its own transform.
+  const Document first_wins = load_document(both);
+  EXPECT_LT(max_difference(part_rows(first_wins.sculpts[2].positions, left), part_rows(blink, left)), 1e-6);
+  const Positions right_written = part_rows(first_wins.sculpts[2].positions, right) - part_rows(first_wins.rest, right);
+  EXPECT_GT(max_difference(right_written, part_rows(blink, right) - part_rows(doc.rest, right)), 1e-3);
+  // Only the shape the instances disagree on is named.
+  EXPECT_EQ(warning.find("'smile'"), std::string::npos) << warning;
+}
+
+// Transfer onto a scene whose eyes share a mesh, from a source that moves the two eyes
+// differently: the CLI writes the output (first instance wins) and prints one warning line
+// naming the output file.
+TEST(GltfWriteScene, TransferOntoSharedMeshWarnsAndWrites) {
+  Loaded l = load_character("gltf-write-instance-transfer");
+  Document flat;
+  flat.topology = l.doc.topology;
+  flat.rest = l.doc.rest;
+  Positions wink = l.doc.rest;
+  part_rows(wink, part_named(l.doc, "EyeL")).col(2).array() += 0.05;  // world z
+  part_rows(wink, part_named(l.doc, "EyeR")).col(0).array() += 0.05;  // world x
+  flat.sculpts.push_back({"wink", wink});
+  const std::string source = l.dir + "/source.glb";
+  save_document(flat, source);
+  const std::string target = l.scene.write(l.dir + "/target.gltf");
+  const std::string out = l.dir + "/out.glb";
+  const test::CommandResult r = test::run_cli("transfer --source " + test::quoted(source) + " --target " +
+                                              test::quoted(target) + " -o " + test::quoted(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::string warning_lines;
+  for (std::stringstream lines(r.err); std::getline(lines, warning_lines);)
+    if (warning_lines.find("warning") != std::string::npos) break;
+  EXPECT_EQ(warning_lines.rfind("sculptkit-cli: warning: " + out + ": mesh 'Eye' is shared by 'EyeL' and 'EyeR'", 0), 0u) << r.err;
+  EXPECT_NE(warning_lines.find("'wink'"), std::string::npos) << r.err;
+  const Document back = load_document(out);
+  const int wink_index = back.find_sculpt("wink");
+  ASSERT_GE(wink_index, 0);
+  // The first instance (EyeL) wins: it moves as in the source; EyeR shows the same mesh-space
+  // edit through its own (mirrored) transform, not the source's EyeR edit.
+  const Positions& written = back.sculpts[wink_index].positions;
+  const GltfPartInfo left = part_named(back, "EyeL"), right = part_named(back, "EyeR");
+  EXPECT_LT(max_difference(part_rows(written, left), part_rows(wink, left)), 1e-3);
+  EXPECT_GT(max_difference(part_rows(written, right), part_rows(wink, right)), 1e-2);
 }
 
 // ---- transfer on scenes == transfer on the same characters flattened to one mesh ----
