@@ -12,6 +12,7 @@
 
 #include "app/gui/gl_matrix.h"
 #include "core/base/error.h"
+#include "core/io/gltf.h"
 #include "core/samples/procedural_arm.h"
 #include "core/mesh/primitives.h"
 
@@ -424,6 +425,26 @@ void App::frame_view() {
   camera_.width = vp_w_;
   camera_.height = vp_h_;
   camera_.frame(0.5 * (lo + hi), std::max(0.5 * (hi - lo).norm(), 1e-3));
+  // The framed world box and the viewport, so scripts can tell where the parts are drawn.
+  std::printf("sculptkit: framed %s box min (%.6g, %.6g, %.6g) max (%.6g, %.6g, %.6g) in viewport %gx%g+%g+%g\n",
+              any ? "selection" : "mesh", lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z(), vp_w_, vp_h_, vp_x_, vp_y_);
+  std::fflush(stdout);
+}
+
+std::string App::part_of_vertex(int v) const {
+  const std::vector<GltfPartInfo> parts = gltf_parts(session_->document());
+  if (parts.size() < 2) return "";  // one mesh: nothing to tell apart
+  for (const GltfPartInfo& part : parts)
+    if (v >= part.first_vertex && v < part.first_vertex + part.vertex_count) return part.node;
+  return "";
+}
+
+// In a scene, the status names the part the stroke started on and the selection's size.
+void App::report_stroke() {
+  if (stroke_part_.empty()) return;
+  const VertexWeights& selection = session_->selection();
+  const long selected = (selection.array() > 0).count();
+  status("painted on part '" + stroke_part_ + "': " + std::to_string(selected) + " vertices selected");
 }
 
 void App::handle_viewport_input() {
@@ -451,6 +472,7 @@ void App::handle_viewport_input() {
     const bool alt = io.KeyAlt;
     if (button == 0 && !alt && hover_hit_ && !transfer_preview) {
       painting_ = true;
+      stroke_part_ = part_of_vertex(hover_hit_->vertex);
       session_->begin_stroke();
       paint_dab(cx, ly, true);
     } else {
@@ -465,6 +487,7 @@ void App::handle_viewport_input() {
     } else {
       painting_ = false;
       session_->end_stroke();
+      report_stroke();
     }
   }
   if (navigating_) {

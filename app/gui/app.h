@@ -81,6 +81,9 @@ class App {
   void render_viewports();
   void render_transfer_viewports();
   void frame_view();
+  // The glTF node showing document vertex `v` ("" unless the document is a scene of several parts).
+  std::string part_of_vertex(int v) const;
+  void report_stroke();
   void autosave_tick(bool force);
   double now_s() const;
   bool working() const;  // a solve, transfer, stroke or capture needs frames without input
@@ -146,6 +149,7 @@ class App {
   // brush and viewport gestures
   ui::BrushController brush_;
   bool painting_ = false, navigating_ = false;
+  std::string stroke_part_;  // the scene part (glTF node) the current stroke started on
   std::optional<RayHit> hover_hit_;
   int nav_button_ = -1;
   bool nav_alt_ = false;
