@@ -14,7 +14,9 @@ const char* const kPackUsage =
     "\n"
     "Writes REST's mesh with one morph target per sculpt file, named after the file (A.obj → A),\n"
     "in the order given. Every sculpt must have REST's connectivity (same vertices and faces, as\n"
-    "`transfer` checks). REST's polygons come back exactly when sculptkit reads OUT.\n";
+    "`transfer` checks). REST's UVs (split at seams), normals and usemtl groups (one primitive\n"
+    "and material each) are kept; REST's vertices and polygons come back exactly when sculptkit\n"
+    "reads OUT.\n";
 
 int run_pack(Args& args) {
   const std::string rest_path = args.required("--rest");
