@@ -140,6 +140,33 @@ TEST(ObjRead, FaceFormsNegativeIndicesAndNgons) {
   EXPECT_EQ(lines[9], "f -4/1 -3/1 -1/1 -2/1 # comment");
 }
 
+// What a glTF writer takes from the faces: per corner its vt and vn (relative indices resolved),
+// per face its usemtl group (names in first-use order, −1 before the first).
+TEST(ObjRead, FaceSideDataForGltf) {
+  const std::string dir = test::make_temp_dir("obj-side");
+  const Document doc = load_document(test::write_file(
+      dir + "/side.obj",
+      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvn 0 0 1\n"
+      "f 1 2 3\nusemtl skin\nf 1/1 2/2 3/-1\nusemtl eye\nf 1//1 3//-1 4//1\nusemtl skin\nf 2/2/1 3/3/1 4/1/1\n"));
+  ASSERT_TRUE(doc.obj);
+  const ObjSource& obj = *doc.obj;
+  EXPECT_EQ(obj.texcoords, (std::vector<double>{0, 0, 1, 0, 1, 1}));
+  EXPECT_EQ(obj.normals, (std::vector<double>{0, 0, 1}));
+  EXPECT_EQ(obj.materials, (std::vector<std::string>{"skin", "eye"}));
+  EXPECT_EQ(obj.face_material, (std::vector<int>{-1, 0, 1, 0}));
+  EXPECT_EQ(obj.corner_texcoord, (std::vector<int>{-1, -1, -1, 0, 1, 2, -1, -1, -1, 1, 2, 0}));
+  EXPECT_EQ(obj.corner_normal, (std::vector<int>{-1, -1, -1, -1, -1, -1, 0, 0, 0, 0, 0, 0}));
+  for (const std::string& w : doc.warnings) EXPECT_EQ(w.find("(v"), std::string::npos) << w;  // no vt/vn warning
+
+  // A vt reference past the last vt: the file still loads, without UVs, and says so.
+  const Document bad = load_document(test::write_file(
+      dir + "/bad_vt.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/2 3/1\n"));
+  EXPECT_TRUE(bad.obj->texcoords.empty());
+  EXPECT_EQ(bad.obj->corner_texcoord, (std::vector<int>{-1, -1, -1}));
+  ASSERT_EQ(bad.warnings.size(), 1u);
+  EXPECT_NE(bad.warnings[0].find("UVs are not kept"), std::string::npos) << bad.warnings[0];
+}
+
 TEST(ObjRead, MalformedFilesNameLineAndProblem) {
   expect_obj_error("", "empty");
   expect_obj_error("v 0 0 0\nv 1 0 0\nv 0 1 0\n", "no faces");
