@@ -203,11 +203,9 @@ void add_document_mesh(tinygltf::Model& model, const Document& doc, std::vector<
 // ---- a document read from OBJ: its UVs, normals and material groups kept ----
 
 bool has_obj_side_data(const Document& doc) {
-  if (!doc.obj) return false;
+  if (!doc.obj || !doc.obj->faces) return false;
   const ObjSource& obj = *doc.obj;
-  const bool same_faces = obj.face_material.size() == static_cast<size_t>(doc.topology->num_faces()) &&
-                          obj.corner_texcoord.size() == doc.topology->face_vertices().size() &&
-                          obj.corner_normal.size() == obj.corner_texcoord.size();
+  const bool same_faces = obj.faces == doc.topology || obj.faces->same_connectivity(*doc.topology);
   return same_faces && (!obj.texcoords.empty() || !obj.normals.empty() || !obj.materials.empty());
 }
 

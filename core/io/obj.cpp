@@ -270,6 +270,7 @@ Document parse_obj(std::string bytes, const std::string& path) {
   doc.format = FileFormat::obj;
   doc.rest = source->parsed;
   doc.topology = std::make_shared<Topology>(static_cast<int>(num_vertices), face_lists, path);
+  source->faces = doc.topology;
   if (int isolated = doc.topology->num_isolated_vertices(); isolated > 0)
     doc.warnings.push_back(std::to_string(isolated) + " vertices are used by no face");
   if (!doc.topology->non_manifold_faces().empty())

@@ -17,7 +17,9 @@ struct ObjSource {
   std::vector<size_t> coord_begin, coord_end;
   Positions parsed;  // the positions as read, so unchanged vertices keep their original text
 
-  // What a glTF writer keeps of the faces' side data. Corners follow Topology::face_vertices().
+  // What a glTF writer keeps of the faces' side data, for the faces of `faces` (corners follow
+  // its face_vertices()); a document whose connectivity changed since has none of it.
+  TopologyPtr faces;
   std::vector<double> texcoords;                     // u v per `vt` line
   std::vector<double> normals;                       // x y z per `vn` line
   std::vector<int> corner_texcoord, corner_normal;   // per face corner: 0-based index, −1 if none

@@ -36,7 +36,7 @@ def test_gltf_round_trip_keeps_names_order_and_positions(arm, tmp_path):
     edited.set_sculpt("elbow_bend_90", bent + 0.25)  # replaced in place
     edited.set_sculpt("extra", edited.rest * 1.01)   # appended
     path = str(tmp_path / "edited.glb")
-    edited.save(path)
+    assert edited.save(path) == []  # the write's warnings: none for a one-mesh scene
     again = sculptkit.load(path)
     assert again.sculpt_names == ARM_SCULPTS + ["extra"]
     # glTF stores float32 positions and deltas: a few ulps of coordinates of size ~50.
