@@ -1,7 +1,8 @@
 // Writing a glTF scene back (core/io/gltf_write.cpp): world-space edits go back to each mesh's
 // own space (mirrored nodes included), the rest of the scene stays as it was, a target goes only
-// on the meshes that had it or that a sculpt moves, shared meshes take the edited instance, and
-// transfer on a scene equals transfer on the same characters flattened to one mesh.
+// on the meshes that had it or that a sculpt moves, shared meshes take the edited instance (the
+// first of two different edits, with a warning), transfer on a scene equals transfer on the same
+// characters flattened to one mesh, and OBJ documents keep their UVs, normals and material groups.
 #include <gtest/gtest.h>
 
 #include <filesystem>
