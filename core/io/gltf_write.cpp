@@ -253,7 +253,8 @@ ObjLayout obj_layout(const Document& doc) {
       for (int c : t) {
         const int v = topology.face_vertices()[c];
         used[v] = 1;
-        prim.indices.push_back(static_cast<uint32_t>(prim.vertex(v, obj.corner_texcoord[c], obj.corner_normal[c], index)));
+        const int vertex = prim.vertex(v, obj.corner_texcoord[c], obj.corner_normal[c], index);
+        prim.indices.push_back(static_cast<uint32_t>(vertex));
       }
     for (int k : rotated) layout.rotated.push_back(static_cast<int>(layout.face_order.size()) + k);
     layout.face_order.insert(layout.face_order.end(), prim.faces.begin(), prim.faces.end());
@@ -270,7 +271,8 @@ std::vector<float> obj_normals(const ObjSource& obj, const ObjPrimitive& prim, c
   std::vector<float> out;
   for (size_t i = 0; i < prim.to_document.size(); ++i) {
     Eigen::Vector3d n = vertex_normal.row(prim.to_document[i]).transpose();
-    if (const int k = prim.normal[i]; k >= 0) n = Eigen::Vector3d(obj.normals[3 * k], obj.normals[3 * k + 1], obj.normals[3 * k + 2]);
+    if (const int k = prim.normal[i]; k >= 0)
+      n = Eigen::Vector3d(obj.normals[3 * k], obj.normals[3 * k + 1], obj.normals[3 * k + 2]);
     n = n.norm() > 0 ? n.normalized() : Eigen::Vector3d::UnitZ();  // glTF needs unit normals
     for (int c = 0; c < 3; ++c) out.push_back(static_cast<float>(n[c]));
   }
@@ -453,7 +455,8 @@ std::string conflict_warning(const GltfSource& source, int mesh, const InstanceC
   return path + ": mesh '" + source.model.meshes[mesh].name + "' is shared by " + node_label(source, conflict.winner) +
          " and " + node_label(source, conflict.other) + ", edited differently in " + shapes + " (by up to " +
          std::to_string(conflict.gap) + " in mesh space)" +
-         "; wrote the first instance's edit (" + node_label(source, conflict.winner) + "), the other instances follow it";
+         "; wrote the first instance's edit (" + node_label(source, conflict.winner) +
+         "), the other instances follow it";
 }
 
 // What one mesh gets written: its rest and, per document sculpt it carries, the delta.
