@@ -14,7 +14,9 @@ const char* const kPackUsage =
     "\n"
     "Writes REST's mesh with one morph target per sculpt file, named after the file (A.obj → A),\n"
     "in the order given. Every sculpt must have REST's connectivity (same vertices and faces, as\n"
-    "`transfer` checks). REST's polygons come back exactly when sculptkit reads OUT.\n";
+    "`transfer` checks). REST's UVs (split at seams), normals and usemtl groups (one primitive\n"
+    "and material each) are kept; REST's vertices and polygons come back exactly when sculptkit\n"
+    "reads OUT.\n";
 
 int run_pack(Args& args) {
   const std::string rest_path = args.required("--rest");
@@ -28,7 +30,7 @@ int run_pack(Args& args) {
   inputs.push_back(rest_path);
   refuse_to_overwrite(out_path, inputs);
   const Document doc = load_sculpt_set(rest_path, sculpt_paths);
-  save_document(doc, out_path);
+  save_and_warn(doc, out_path);
   std::printf("packed %zu sculpts on %d vertices into %s\n", doc.sculpts.size(), doc.num_vertices(),
               out_path.c_str());
   return 0;

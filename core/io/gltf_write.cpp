@@ -2,8 +2,10 @@
 #include "core/io/gltf/source.h"
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -11,6 +13,7 @@
 #include "core/io/gltf/accessor.h"
 #include "core/io/gltf/compact.h"
 #include "core/io/gltf/quads.h"
+#include "core/io/obj.h"
 #include "core/io/gltf.h"
 
 namespace sk {
@@ -72,6 +75,18 @@ class BufferBuilder {
     } else {
       accessor.bufferView = add_view(xyz.data(), xyz.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER);
     }
+    model_.accessors.push_back(accessor);
+    return static_cast<int>(model_.accessors.size()) - 1;
+  }
+
+  // Float attribute of `components` per vertex (SCALAR or VEC2), no min/max.
+  int add_floats(const std::vector<float>& values, int components, const std::string& name) {
+    tinygltf::Accessor accessor;
+    accessor.name = name;
+    accessor.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    accessor.type = components == 1 ? TINYGLTF_TYPE_SCALAR : TINYGLTF_TYPE_VEC2;
+    accessor.count = values.size() / static_cast<size_t>(components);
+    accessor.bufferView = add_view(values.data(), values.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER);
     model_.accessors.push_back(accessor);
     return static_cast<int>(model_.accessors.size()) - 1;
   }
@@ -160,11 +175,170 @@ std::vector<std::map<std::string, int>> add_targets(BufferBuilder& builder, cons
   return targets;
 }
 
-tinygltf::Model fresh_scene(const Document& doc, const SaveOptions& options) {
+tinygltf::Model empty_model() {
   tinygltf::Model model;
   model.asset.version = "2.0";
   model.asset.generator = "sculptkit";
   model.buffers.emplace_back();
+  model.extensionsUsed.push_back("FB_ngon_encoding");
+  return model;
+}
+
+tinygltf::Value int_list(const std::vector<int>& values) {
+  tinygltf::Value::Array list;
+  for (int v : values) list.emplace_back(v);
+  return tinygltf::Value(list);
+}
+
+// The one mesh of a fresh scene, its node and the scene.
+void add_document_mesh(tinygltf::Model& model, const Document& doc, std::vector<tinygltf::Primitive> primitives,
+                       tinygltf::Value::Object extras) {
+  tinygltf::Mesh mesh;
+  const std::string stem = doc.path.empty() ? "sculptkit" : fs::path(doc.path).stem().string();
+  mesh.name = stem;
+  mesh.primitives = std::move(primitives);
+  mesh.weights.assign(doc.sculpts.size(), 0.0);
+  extras["targetNames"] = names_value(doc);
+  extras[kDocumentLayoutKey] = tinygltf::Value(true);
+  mesh.extras = tinygltf::Value(extras);
+  model.meshes.push_back(mesh);
+  tinygltf::Node node;
+  node.name = stem;
+  node.mesh = 0;
+  model.nodes.push_back(node);
+  tinygltf::Scene scene;
+  scene.nodes.push_back(0);
+  model.scenes.push_back(scene);
+  model.defaultScene = 0;
+}
+
+// ---- a document read from OBJ: its UVs, normals and material groups kept ----
+
+bool has_obj_side_data(const Document& doc) {
+  if (!doc.obj || !doc.obj->faces) return false;
+  const ObjSource& obj = *doc.obj;
+  const bool same_faces = obj.faces == doc.topology || obj.faces->same_connectivity(*doc.topology);
+  return same_faces && (!obj.texcoords.empty() || !obj.normals.empty() || !obj.materials.empty());
+}
+
+// One glTF primitive per `usemtl` group; its vertices are the distinct (vertex, vt, vn) corners
+// of its faces, so a vertex on a UV seam or a hard normal has one copy per side.
+struct ObjPrimitive {
+  int material = -1;            // index into ObjSource::materials
+  std::vector<int> faces;       // document faces, document order
+  std::vector<int> to_document;  // per glTF vertex
+  std::vector<int> texcoord, normal;  // per glTF vertex: OBJ index, −1 when none
+  std::vector<uint32_t> indices;
+
+  int vertex(int v, int t, int n, std::map<std::array<int, 3>, int>& index) {
+    auto [it, added] = index.try_emplace({v, t, n}, static_cast<int>(to_document.size()));
+    if (added) {
+      to_document.push_back(v);
+      texcoord.push_back(t);
+      normal.push_back(n);
+    }
+    return it->second;
+  }
+};
+
+struct ObjLayout {
+  std::vector<ObjPrimitive> primitives;
+  std::vector<int> rotated;     // written face positions whose fan starts at the second vertex
+  std::vector<int> face_order;  // per written face: its document face
+};
+
+ObjLayout obj_layout(const Document& doc) {
+  const ObjSource& obj = *doc.obj;
+  const Topology& topology = *doc.topology;
+  ObjLayout layout;
+  std::map<int, size_t> primitive_of_material;
+  for (int f = 0; f < topology.num_faces(); ++f) {
+    auto [it, added] = primitive_of_material.try_emplace(obj.face_material[f], layout.primitives.size());
+    if (added) layout.primitives.push_back({obj.face_material[f], {}, {}, {}, {}, {}});
+    layout.primitives[it->second].faces.push_back(f);
+  }
+  std::vector<char> used(static_cast<size_t>(doc.num_vertices()), 0);
+  for (ObjPrimitive& prim : layout.primitives) {
+    std::map<std::array<int, 3>, int> index;
+    std::vector<int> rotated;
+    for (const Triangle& t : encode_ngon_fan_corners(topology, prim.faces, &rotated))
+      for (int c : t) {
+        const int v = topology.face_vertices()[c];
+        used[v] = 1;
+        const int vertex = prim.vertex(v, obj.corner_texcoord[c], obj.corner_normal[c], index);
+        prim.indices.push_back(static_cast<uint32_t>(vertex));
+      }
+    for (int k : rotated) layout.rotated.push_back(static_cast<int>(layout.face_order.size()) + k);
+    layout.face_order.insert(layout.face_order.end(), prim.faces.begin(), prim.faces.end());
+  }
+  std::map<std::array<int, 3>, int> isolated;  // vertices no face uses stay in the document
+  for (int v = 0; v < doc.num_vertices(); ++v)
+    if (!used[v]) layout.primitives[0].vertex(v, -1, -1, isolated);
+  return layout;
+}
+
+// NORMAL per glTF vertex: the OBJ's `vn` where the corner has one, else the document's vertex
+// normal (+z for a vertex no face uses). TEXCOORD_0 from `vt`, v flipped (glTF's origin is the top left).
+std::vector<float> obj_normals(const ObjSource& obj, const ObjPrimitive& prim, const Positions& vertex_normal) {
+  std::vector<float> out;
+  for (size_t i = 0; i < prim.to_document.size(); ++i) {
+    Eigen::Vector3d n = vertex_normal.row(prim.to_document[i]).transpose();
+    if (const int k = prim.normal[i]; k >= 0)
+      n = Eigen::Vector3d(obj.normals[3 * k], obj.normals[3 * k + 1], obj.normals[3 * k + 2]);
+    n = n.norm() > 0 ? n.normalized() : Eigen::Vector3d::UnitZ();  // glTF needs unit normals
+    for (int c = 0; c < 3; ++c) out.push_back(static_cast<float>(n[c]));
+  }
+  return out;
+}
+
+std::vector<float> obj_texcoords(const ObjSource& obj, const ObjPrimitive& prim) {
+  std::vector<float> out;
+  for (int k : prim.texcoord) {
+    out.push_back(k >= 0 ? static_cast<float>(obj.texcoords[2 * k]) : 0.0f);
+    out.push_back(k >= 0 ? static_cast<float>(1.0 - obj.texcoords[2 * k + 1]) : 1.0f);
+  }
+  return out;
+}
+
+tinygltf::Model obj_scene(const Document& doc, const SaveOptions& options) {
+  const ObjSource& obj = *doc.obj;
+  tinygltf::Model model = empty_model();
+  BufferBuilder builder(model, 0);
+  for (const std::string& name : obj.materials) {
+    tinygltf::Material material;
+    material.name = name;
+    material.pbrMetallicRoughness.metallicFactor = 0.0;
+    model.materials.push_back(material);
+  }
+  const ObjLayout layout = obj_layout(doc);
+  const ShapeDeltas deltas = shape_deltas(doc, options.normal_deltas);
+  const Positions vertex_normal = vertex_normals(*doc.topology, doc.rest);
+  std::vector<tinygltf::Primitive> primitives;
+  for (const ObjPrimitive& p : layout.primitives) {
+    tinygltf::Primitive prim;
+    prim.mode = TINYGLTF_MODE_TRIANGLES;
+    prim.material = p.material;
+    prim.attributes["POSITION"] = builder.add_vec3(in_layout(doc.rest, p.to_document, nullptr), "rest", false);
+    prim.attributes["NORMAL"] = builder.add_vec3(obj_normals(obj, p, vertex_normal), "", false);
+    if (!obj.texcoords.empty()) prim.attributes["TEXCOORD_0"] = builder.add_floats(obj_texcoords(obj, p), 2, "");
+    prim.attributes[kDocumentVertexAttribute] =
+        builder.add_floats(std::vector<float>(p.to_document.begin(), p.to_document.end()), 1, "");
+    prim.indices = builder.add_indices(p.indices);
+    prim.targets = add_targets(builder, doc, deltas, p.to_document, options.sparse, true);
+    prim.extensions["FB_ngon_encoding"] = tinygltf::Value(tinygltf::Value::Object());
+    primitives.push_back(std::move(prim));
+  }
+  tinygltf::Value::Object extras;
+  if (!layout.rotated.empty()) extras[kRotatedFacesKey] = int_list(layout.rotated);
+  if (!std::is_sorted(layout.face_order.begin(), layout.face_order.end()))
+    extras[kFaceOrderKey] = int_list(layout.face_order);
+  add_document_mesh(model, doc, std::move(primitives), extras);
+  return model;
+}
+
+tinygltf::Model fresh_scene(const Document& doc, const SaveOptions& options) {
+  if (has_obj_side_data(doc)) return obj_scene(doc, options);
+  tinygltf::Model model = empty_model();
   BufferBuilder builder(model, 0);
   std::vector<int> identity(static_cast<size_t>(doc.num_vertices()));
   for (size_t i = 0; i < identity.size(); ++i) identity[i] = static_cast<int>(i);
@@ -184,32 +358,9 @@ tinygltf::Model fresh_scene(const Document& doc, const SaveOptions& options) {
     prim.attributes["NORMAL"] =
         builder.add_vec3(in_layout(deltas.rest_normals, identity, nullptr), "", false);
   prim.extensions["FB_ngon_encoding"] = tinygltf::Value(tinygltf::Value::Object());
-  model.extensionsUsed.push_back("FB_ngon_encoding");
-
-  tinygltf::Mesh mesh;
-  const std::string stem = doc.path.empty() ? "sculptkit" : fs::path(doc.path).stem().string();
-  mesh.name = stem;
-  mesh.primitives.push_back(prim);
-  mesh.weights.assign(doc.sculpts.size(), 0.0);
   tinygltf::Value::Object extras;
-  extras["targetNames"] = names_value(doc);
-  extras[kDocumentLayoutKey] = tinygltf::Value(true);
-  if (!rotated.empty()) {
-    tinygltf::Value::Array list;
-    for (int f : rotated) list.emplace_back(f);
-    extras[kRotatedFacesKey] = tinygltf::Value(list);
-  }
-  mesh.extras = tinygltf::Value(extras);
-  model.meshes.push_back(mesh);
-
-  tinygltf::Node node;
-  node.name = stem;
-  node.mesh = 0;
-  model.nodes.push_back(node);
-  tinygltf::Scene scene;
-  scene.nodes.push_back(0);
-  model.scenes.push_back(scene);
-  model.defaultScene = 0;
+  if (!rotated.empty()) extras[kRotatedFacesKey] = int_list(rotated);
+  add_document_mesh(model, doc, {prim}, extras);
   return model;
 }
 
@@ -272,30 +423,52 @@ struct MeshShape {
   int part = -1;         // the instance it comes from
 };
 
+// Shapes of one shared mesh whose instances were edited differently: the first edited instance's
+// edit is written, and the write warns once per mesh.
+struct InstanceConflict {
+  int winner = -1, other = -1;     // parts
+  std::vector<std::string> shapes;  // in document order
+  double gap = 0;                   // the largest difference between two edits, mesh space
+};
+
 // The instances' candidates for one shape of a mesh: the file's values when no instance changed
 // them, else the changed instance's. Instances edited differently cannot both be written to the
-// one mesh they share: that is an error, never a silently dropped edit.
+// one mesh they share: the first of them in scene order wins, and the conflict is recorded.
 MeshShape choose_instance_shape(const std::vector<Positions>& candidates, const std::vector<int>& parts,
-                                const Positions& original, const GltfSource& source, int mesh,
-                                const std::string& shape, const std::string& path) {
+                                const Positions& original, const std::string& shape, InstanceConflict& conflict) {
   // Below the file's float32 resolution a change cannot be stored: it is no edit.
   const double tolerance = 8 * std::numeric_limits<float>::epsilon() * std::max(1.0, original.cwiseAbs().maxCoeff());
   std::vector<size_t> changed;
   for (size_t k = 0; k < candidates.size(); ++k)
     if ((candidates[k] - original).cwiseAbs().maxCoeff() > tolerance) changed.push_back(k);
   if (changed.empty()) return {original, false, parts[0]};
+  double gap = 0;
+  size_t other = 0;
   for (size_t k : changed)
-    if (const double gap = (candidates[k] - candidates[changed[0]]).cwiseAbs().maxCoeff(); gap > tolerance) {
-      auto node_name = [&](size_t i) {
-        const int node = source.parts[parts[i]].node;
-        const std::string& name = source.model.nodes[node].name;
-        return name.empty() ? "node " + std::to_string(node) : "'" + name + "'";
-      };
-      throw Error(path, "mesh '" + source.model.meshes[mesh].name + "' is shared by " + node_name(changed[0]) +
-                            " and " + node_name(k) + ", which were edited differently in '" + shape + "' (by up to " +
-                            std::to_string(gap) + " in mesh space); one mesh holds one shape: edit only one of its instances");
-    }
+    if (const double d = (candidates[k] - candidates[changed[0]]).cwiseAbs().maxCoeff(); d > gap) gap = d, other = k;
+  if (gap > tolerance) {
+    if (conflict.shapes.empty()) conflict = {parts[changed[0]], parts[other], {}, 0};
+    conflict.shapes.push_back(shape);
+    conflict.gap = std::max(conflict.gap, gap);
+  }
   return {candidates[changed[0]], true, parts[changed[0]]};
+}
+
+std::string node_label(const GltfSource& source, int part) {
+  const int node = source.parts[part].node;
+  const std::string& name = source.model.nodes[node].name;
+  return name.empty() ? "node " + std::to_string(node) : "'" + name + "'";
+}
+
+std::string conflict_warning(const GltfSource& source, int mesh, const InstanceConflict& conflict,
+                             const std::string& path) {
+  std::string shapes;
+  for (const std::string& shape : conflict.shapes) shapes += (shapes.empty() ? "'" : ", '") + shape + "'";
+  return path + ": mesh '" + source.model.meshes[mesh].name + "' is shared by " + node_label(source, conflict.winner) +
+         " and " + node_label(source, conflict.other) + ", edited differently in " + shapes + " (by up to " +
+         std::to_string(conflict.gap) + " in mesh space)" +
+         "; wrote the first instance's edit (" + node_label(source, conflict.winner) +
+         "), the other instances follow it";
 }
 
 // What one mesh gets written: its rest and, per document sculpt it carries, the delta.
@@ -309,14 +482,16 @@ Positions part_rows(const Positions& x, const GltfPart& part) {
   return x.middleRows(part.first_vertex, part.vertex_count);
 }
 
-MeshWrite mesh_write(const Document& doc, int mesh, const std::vector<int>& parts, const std::string& path) {
+MeshWrite mesh_write(const Document& doc, int mesh, const std::vector<int>& parts, const std::string& path,
+                     std::vector<std::string>& warnings) {
   const GltfSource& source = *doc.gltf;
   const GltfMeshShapes& original = source.mesh_shapes[mesh];
   const std::vector<std::string>& had = source.target_names[mesh];
   MeshWrite out;
   std::vector<Positions> candidates;
   for (int p : parts) candidates.push_back(points_to_mesh(part_rows(doc.rest, source.parts[p]), source.parts[p].world));
-  out.rest = choose_instance_shape(candidates, parts, original.rest, source, mesh, "basis", path);
+  InstanceConflict conflict;
+  out.rest = choose_instance_shape(candidates, parts, original.rest, "basis", conflict);
   for (size_t s = 0; s < doc.sculpts.size(); ++s) {
     const auto it = std::find(had.begin(), had.end(), doc.sculpts[s].name);
     const bool carried = it != had.end();
@@ -327,11 +502,12 @@ MeshWrite mesh_write(const Document& doc, int mesh, const std::vector<int>& part
       const GltfPart& part = source.parts[p];
       candidates.push_back(vectors_to_mesh(part_rows(doc.sculpts[s].positions - doc.rest, part), part.world));
     }
-    MeshShape delta = choose_instance_shape(candidates, parts, before, source, mesh, doc.sculpts[s].name, path);
+    MeshShape delta = choose_instance_shape(candidates, parts, before, doc.sculpts[s].name, conflict);
     if (!carried && !delta.changed) continue;  // a sculpt that leaves this mesh alone
     out.sculpts.push_back(static_cast<int>(s));
     out.deltas.push_back(std::move(delta));
   }
+  if (!conflict.shapes.empty()) warnings.push_back(conflict_warning(source, mesh, conflict, path));
   return out;
 }
 
@@ -462,10 +638,11 @@ void keep_every_sculpt(const Document& doc, std::map<int, MeshWrite>& writes) {
   }
 }
 
-tinygltf::Model edited_scene(const Document& doc, const SaveOptions& options, const std::string& path) {
+tinygltf::Model edited_scene(const Document& doc, const SaveOptions& options, const std::string& path,
+                             std::vector<std::string>& warnings) {
   const GltfSource& source = *doc.gltf;
   std::map<int, MeshWrite> writes;
-  for (const auto& [m, parts] : parts_by_mesh(source)) writes.emplace(m, mesh_write(doc, m, parts, path));
+  for (const auto& [m, parts] : parts_by_mesh(source)) writes.emplace(m, mesh_write(doc, m, parts, path, warnings));
   keep_every_sculpt(doc, writes);
   tinygltf::Model model = source.model;
   for (auto& buffer : model.buffers) buffer.uri.clear();  // every buffer is embedded
@@ -490,7 +667,7 @@ bool keep_image_uri(const std::string*, const std::string*, const tinygltf::Imag
 }  // namespace
 
 std::string format_gltf(const Document& doc, bool binary, const SaveOptions& options,
-                        const std::string& path) {
+                        const std::string& path, std::vector<std::string>& warnings) {
   const bool keep_scene = doc.gltf && !doc.gltf->primitives.empty() && [&] {
     for (const auto& layout : doc.gltf->primitives)
       for (int v : layout.to_document)
@@ -499,7 +676,7 @@ std::string format_gltf(const Document& doc, bool binary, const SaveOptions& opt
       if (part.first_vertex + part.vertex_count > doc.num_vertices()) return false;
     return true;
   }();
-  const tinygltf::Model model = keep_scene ? edited_scene(doc, options, path) : fresh_scene(doc, options);
+  const tinygltf::Model model = keep_scene ? edited_scene(doc, options, path, warnings) : fresh_scene(doc, options);
   tinygltf::TinyGLTF writer;
   writer.SetImageWriter(keep_image_uri, nullptr);
   std::ostringstream out;

@@ -1,17 +1,23 @@
 // Writing a glTF scene back (core/io/gltf_write.cpp): world-space edits go back to each mesh's
 // own space (mirrored nodes included), the rest of the scene stays as it was, a target goes only
-// on the meshes that had it or that a sculpt moves, shared meshes take the edited instance, and
-// transfer on a scene equals transfer on the same characters flattened to one mesh.
+// on the meshes that had it or that a sculpt moves, shared meshes take the edited instance (the
+// first of two different edits, with a warning), transfer on a scene equals transfer on the same
+// characters flattened to one mesh, and OBJ documents keep their UVs, normals and material groups.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <sstream>
+#include <tuple>
 
 #include "core/base/atomic_file.h"
 #include "core/base/error.h"
 #include "core/io/gltf.h"
+#include "core/io/gltf/accessor.h"
 #include "core/io/gltf/source.h"
 #include "core/io/io.h"
+#include "core/io/obj.h"
 #include "tests/io/gltf/scene_fixture.h"
 #include "tests/support/test_support.h"
 
@@ -164,17 +170,19 @@ TEST(GltfWriteScene, KeptTargetsKeepTheirWeights) {
 }
 
 // A mesh shown by two nodes holds one shape: the instance that was edited is written, and
-// reading back shows the edit on both; two different edits are refused, never half written.
-TEST(GltfWriteScene, SharedMeshTakesTheEditedInstanceAndRefusesTwoEdits) {
+// reading back shows the edit on both; when both were edited differently, the first instance in
+// scene order wins and the write says so in one warning naming the file, mesh, nodes and shape.
+TEST(GltfWriteScene, SharedMeshTakesTheEditedInstanceAndTheFirstOfTwoEdits) {
   Loaded l = load_character("gltf-write-instances");
   Document& doc = l.doc;
   const GltfPartInfo left = part_named(doc, "EyeL"), right = part_named(doc, "EyeR");
   ASSERT_TRUE(right.mirrored);
+  ASSERT_LT(left.first_vertex, right.first_vertex);  // EyeL is the first instance
   Positions& blink = doc.sculpts[2].positions;
   const Positions left_before = part_rows(blink, left) - part_rows(doc.rest, left);
   part_rows(blink, right).col(0).array() += 0.01;  // the mirrored eye, in world x
   const std::string out = l.dir + "/one_eye.glb";
-  save_document(doc, out);
+  EXPECT_TRUE(save_document(doc, out).empty());
   const Document back = load_document(out);
   EXPECT_LT(max_difference(part_rows(back.sculpts[2].positions, right), part_rows(blink, right)), 1e-6);
   // The left eye follows: its change is the same mesh-space change through its own transform.
@@ -184,16 +192,55 @@ TEST(GltfWriteScene, SharedMeshTakesTheEditedInstanceAndRefusesTwoEdits) {
   EXPECT_LT(right_change.cwiseAbs().maxCoeff(), 1e-6);
 
   part_rows(blink, left).col(1).array() += 0.02;  // now both eyes, differently
-  const std::string refused = l.dir + "/two_eyes.glb";
-  try {
-    save_document(doc, refused);
-    ADD_FAILURE() << "two different instance edits were written";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.where(), refused);
-    EXPECT_NE(e.problem().find("mesh 'Eye' is shared by"), std::string::npos) << e.problem();
-    EXPECT_NE(e.problem().find("blink"), std::string::npos) << e.problem();
-  }
-  EXPECT_FALSE(fs::exists(refused));
+  const std::string both = l.dir + "/two_eyes.glb";
+  const std::vector<std::string> warnings = save_document(doc, both);
+  ASSERT_EQ(warnings.size(), 1u);
+  const std::string& warning = warnings[0];
+  EXPECT_EQ(warning.rfind(both + ": mesh 'Eye' is shared by 'EyeL' and 'EyeR'", 0), 0u) << warning;
+  EXPECT_NE(warning.find("'blink'"), std::string::npos) << warning;
+  EXPECT_EQ(warning.find('\n'), std::string::npos);
+  // The left eye's edit is in the file; the right eye shows it through its own transform.
+  const Document first_wins = load_document(both);
+  EXPECT_LT(max_difference(part_rows(first_wins.sculpts[2].positions, left), part_rows(blink, left)), 1e-6);
+  const Positions right_written = part_rows(first_wins.sculpts[2].positions, right) - part_rows(first_wins.rest, right);
+  EXPECT_GT(max_difference(right_written, part_rows(blink, right) - part_rows(doc.rest, right)), 1e-3);
+  // Only the shape the instances disagree on is named.
+  EXPECT_EQ(warning.find("'smile'"), std::string::npos) << warning;
+}
+
+// Transfer onto a scene whose eyes share a mesh, from a source that moves the two eyes
+// differently: the CLI writes the output (first instance wins) and prints one warning line
+// naming the output file.
+TEST(GltfWriteScene, TransferOntoSharedMeshWarnsAndWrites) {
+  Loaded l = load_character("gltf-write-instance-transfer");
+  Document flat;
+  flat.topology = l.doc.topology;
+  flat.rest = l.doc.rest;
+  Positions wink = l.doc.rest;
+  part_rows(wink, part_named(l.doc, "EyeL")).col(2).array() += 0.05;  // world z
+  part_rows(wink, part_named(l.doc, "EyeR")).col(0).array() += 0.05;  // world x
+  flat.sculpts.push_back({"wink", wink});
+  const std::string source = l.dir + "/source.glb";
+  save_document(flat, source);
+  const std::string target = l.scene.write(l.dir + "/target.gltf");
+  const std::string out = l.dir + "/out.glb";
+  const test::CommandResult r = test::run_cli("transfer --source " + test::quoted(source) + " --target " +
+                                              test::quoted(target) + " -o " + test::quoted(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::string warning_lines;
+  for (std::stringstream lines(r.err); std::getline(lines, warning_lines);)
+    if (warning_lines.find("warning") != std::string::npos) break;
+  EXPECT_EQ(warning_lines.rfind("sculptkit-cli: warning: " + out + ": mesh 'Eye' is shared by 'EyeL' and 'EyeR'", 0), 0u) << r.err;
+  EXPECT_NE(warning_lines.find("'wink'"), std::string::npos) << r.err;
+  const Document back = load_document(out);
+  const int wink_index = back.find_sculpt("wink");
+  ASSERT_GE(wink_index, 0);
+  // The first instance (EyeL) wins: it moves as in the source; EyeR shows the same mesh-space
+  // edit through its own (mirrored) transform, not the source's EyeR edit.
+  const Positions& written = back.sculpts[wink_index].positions;
+  const GltfPartInfo left = part_named(back, "EyeL"), right = part_named(back, "EyeR");
+  EXPECT_LT(max_difference(part_rows(written, left), part_rows(wink, left)), 1e-3);
+  EXPECT_GT(max_difference(part_rows(written, right), part_rows(wink, right)), 1e-2);
 }
 
 // ---- transfer on scenes == transfer on the same characters flattened to one mesh ----
@@ -259,6 +306,108 @@ TEST(GltfWriteScene, TransferOnScenesEqualsTransferOnFlattenedCharacters) {
   EXPECT_EQ(gltf_meshes_with_sculpt(scene, scene.find_sculpt("blink")), (std::vector<std::string>{"EyeL", "EyeR"}));
 }
 
+// ---- OBJ documents to glTF: UVs split at seams and welded back, normals, material groups ----
+
+// A glTF vertex as (document vertex, u, v in OBJ's convention), from a file sculptkit wrote.
+using UvCorner = std::tuple<int, double, double>;
+
+std::set<UvCorner> gltf_uv_corners(const tinygltf::Model& model, const std::string& where) {
+  std::set<UvCorner> corners;
+  for (const auto& prim : model.meshes.at(0).primitives) {
+    const AccessorValues id = read_accessor(model, prim.attributes.at(kDocumentVertexAttribute), where);
+    const AccessorValues uv = read_accessor(model, prim.attributes.at("TEXCOORD_0"), where);
+    EXPECT_EQ(id.count, uv.count);
+    for (int i = 0; i < id.count; ++i)
+      corners.insert({static_cast<int>(id.values[i]), uv.values[2 * i], 1.0 - uv.values[2 * i + 1]});
+  }
+  return corners;
+}
+
+// The same from the OBJ itself: every face corner's (vertex, vt), rounded to float like the file.
+std::set<UvCorner> obj_uv_corners(const Document& obj_doc) {
+  std::set<UvCorner> corners;
+  const ObjSource& obj = *obj_doc.obj;
+  const auto& vertices = obj_doc.topology->face_vertices();
+  for (size_t c = 0; c < vertices.size(); ++c) {
+    const int t = obj.corner_texcoord[c];
+    corners.insert({vertices[c], static_cast<float>(obj.texcoords[2 * t]),
+                    1.0 - static_cast<double>(static_cast<float>(1.0 - obj.texcoords[2 * t + 1]))});
+  }
+  return corners;
+}
+
+void expect_same_faces(const Topology& a, const Topology& b) {
+  ASSERT_EQ(a.num_faces(), b.num_faces());
+  EXPECT_EQ(a.face_vertices(), b.face_vertices());
+  EXPECT_EQ(a.face_start(), b.face_start());
+}
+
+// Three quads in a row; the middle one (material B, between two A faces) has its own UVs on its
+// left edge (a seam through vertices 2 and 6), the right quad has file normals, vertex 9 is used
+// by no face.
+constexpr const char* kSeamObj =
+    "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nv 0 1 0\nv 1 1 0\nv 2 1 0\nv 3 1 0\nv 5 5 5\n"
+    "vt 0 0\nvt 0.25 0\nvt 0.25 0.5\nvt 0 0.5\nvt 0.5 0\nvt 0.5 0.5\nvt 0.75 0\nvt 0.75 0.5\n"
+    "vt 1 0\nvt 1 0.5\nvn 0 0 2\n"
+    "usemtl A\nf 1/1 2/2 6/3 5/4\nusemtl B\nf 2/5 3/7 7/8 6/6\nusemtl A\nf 3/7/1 4/9/1 8/10/1 7/8/1\n";
+
+TEST(GltfWriteObj, UvSeamsSplitOnWriteAndWeldBackOnRead) {
+  const std::string dir = test::make_temp_dir("gltf-obj-seams");
+  std::ofstream(dir + "/rest.obj") << kSeamObj;
+  Document doc = load_document(dir + "/rest.obj");
+  Positions lifted = doc.rest;
+  lifted(6, 2) = 0.5;  // vertex 7 up, on a seam-free edge shared by B and the second A
+  doc.sculpts.push_back({"lift", lifted});
+  save_document(doc, dir + "/out.glb");
+
+  const Document back = load_document(dir + "/out.glb");
+  ASSERT_EQ(back.num_vertices(), 9);
+  expect_same_faces(*back.topology, *doc.topology);  // the A, B, A order comes back
+  EXPECT_LT(max_difference(back.rest, doc.rest), 1e-7);
+  ASSERT_EQ(back.sculpts.size(), 1u);
+  EXPECT_LT(max_difference(back.sculpts[0].positions, lifted), 1e-7);
+
+  const tinygltf::Model& model = back.gltf->model;
+  ASSERT_EQ(model.meshes.size(), 1u);
+  const auto& prims = model.meshes[0].primitives;
+  ASSERT_EQ(prims.size(), 2u);  // one per material group
+  ASSERT_EQ(model.materials.size(), 2u);
+  EXPECT_EQ(model.materials[prims[0].material].name, "A");
+  EXPECT_EQ(model.materials[prims[1].material].name, "B");
+  for (const auto& prim : prims) {
+    ASSERT_EQ(prim.targets.size(), 1u);
+    EXPECT_TRUE(prim.attributes.count("NORMAL"));
+  }
+  EXPECT_EQ(target_names(model.meshes[0]), std::vector<std::string>{"lift"});
+  EXPECT_EQ(model.meshes[0].weights.size(), 1u);
+  // A: 8 corners of two faces + the unused vertex; B: its 4 corners. Vertex 2 (index 1) is on
+  // the seam: one copy per side, each with its side's UV; vertex 3 (index 2) has the same UV on
+  // both sides but a file normal on one, so it is split too.
+  EXPECT_EQ(gltf_file_vertex_count(back), 13);
+  const std::set<UvCorner> uv = gltf_uv_corners(model, dir);
+  EXPECT_EQ(uv.count({1, 0.25, 0.0}) + uv.count({1, 0.5, 0.0}), 2u);
+  std::set<UvCorner> without_isolated = uv;
+  EXPECT_EQ(without_isolated.erase({8, 0.0, 0.0}), 1u);
+  EXPECT_EQ(without_isolated, obj_uv_corners(doc));
+  // File normals where the OBJ has them (normalised), vertex normals elsewhere.
+  const AccessorValues normals = read_accessor(model, prims[0].attributes.at("NORMAL"), dir);
+  const AccessorValues ids = read_accessor(model, prims[0].attributes.at(kDocumentVertexAttribute), dir);
+  int file_normals = 0;
+  for (int i = 0; i < normals.count; ++i) {
+    EXPECT_NEAR(std::abs(normals.values[3 * i + 2]), 1.0, 1e-6) << "vertex " << ids.values[i];
+    file_normals += ids.values[i] == 3 && normals.values[3 * i + 2] == 1.0;
+  }
+  EXPECT_EQ(file_normals, 1);
+
+  // Written again from the glTF document, the split layout and the welded document stay.
+  save_document(back, dir + "/again.glb");
+  const Document again = load_document(dir + "/again.glb");
+  EXPECT_EQ(again.num_vertices(), 9);
+  expect_same_faces(*again.topology, *doc.topology);
+  EXPECT_EQ(gltf_file_vertex_count(again), 13);
+  EXPECT_LT(max_difference(again.sculpts[0].positions, lifted), 1e-7);
+}
+
 // ---- pack: a rest OBJ and sculpt OBJs as one glTF ----
 
 TEST(GltfWritePack, SculptObjsBecomeNamedTargetsAndComeBackExactly) {
@@ -274,7 +423,23 @@ TEST(GltfWritePack, SculptObjsBecomeNamedTargetsAndComeBackExactly) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Document packed = load_document(out);
   const Document rest_doc = load_document(rest);
-  EXPECT_TRUE(packed.topology->same_connectivity(*rest_doc.topology));
+  expect_same_faces(*packed.topology, *rest_doc.topology);
+  ASSERT_EQ(packed.num_vertices(), rest_doc.num_vertices());
+  // UVs: one glTF vertex per distinct (vertex, vt) corner of the OBJ, welded back on read.
+  EXPECT_EQ(gltf_uv_corners(packed.gltf->model, out), obj_uv_corners(rest_doc));
+  std::set<std::pair<int, int>> vertex_and_vt;  // the split keeps vt indices apart, equal values too
+  for (size_t c = 0; c < rest_doc.obj->corner_texcoord.size(); ++c)
+    vertex_and_vt.insert({rest_doc.topology->face_vertices()[c], rest_doc.obj->corner_texcoord[c]});
+  EXPECT_EQ(static_cast<size_t>(gltf_file_vertex_count(packed)), vertex_and_vt.size());
+  // One primitive per usemtl group, in the file's order, each with every target.
+  const tinygltf::Model& model = packed.gltf->model;
+  ASSERT_EQ(model.meshes[0].primitives.size(), rest_doc.obj->materials.size());
+  for (size_t p = 0; p < model.meshes[0].primitives.size(); ++p) {
+    const auto& prim = model.meshes[0].primitives[p];
+    EXPECT_EQ(model.materials.at(prim.material).name, rest_doc.obj->materials[p]);
+    EXPECT_EQ(prim.targets.size(), names.size());
+  }
+  EXPECT_EQ(target_names(model.meshes[0]), names);
   EXPECT_LT(max_difference(packed.rest, rest_doc.rest), 1e-5);  // float32 of ~30 cm coordinates
   ASSERT_EQ(packed.sculpts.size(), names.size());
   for (size_t s = 0; s < names.size(); ++s) {
@@ -282,8 +447,24 @@ TEST(GltfWritePack, SculptObjsBecomeNamedTargetsAndComeBackExactly) {
     // Written back as an OBJ in the rest's layout, each sculpt matches its input file.
     const std::string back = dir + "/" + names[s] + ".obj";
     write_obj_shape(rest_doc, packed.sculpts[s].positions, back);
-    EXPECT_LT(max_difference(load_document(back).rest, load_document(ict + "/" + names[s] + ".obj").rest), 1e-5);
+    const Document input = load_document(ict + "/" + names[s] + ".obj");
+    EXPECT_LT(max_difference(load_document(back).rest, input.rest), 1e-5);
+    // Exported from the packed document itself (a plain OBJ), too.
+    const std::string exported = dir + "/exported_" + names[s] + ".obj";
+    write_obj_shape(packed, packed.sculpts[s].positions, exported);
+    const Document exported_doc = load_document(exported);
+    EXPECT_LT(max_difference(exported_doc.rest, input.rest), 1e-5);
+    expect_same_faces(*exported_doc.topology, *input.topology);
   }
+  // info lists every sculpt on the one mesh.
+  const test::CommandResult info = test::run_cli("info " + test::quoted(out));
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  for (const std::string& name : names)
+    EXPECT_NE(info.out.find("  " + name + "  max displacement"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find(std::to_string(rest_doc.num_vertices()) + " welded (" + std::to_string(vertex_and_vt.size()) +
+                          " in the file)"),
+            std::string::npos)
+      << info.out;
   // A sculpt of other connectivity is refused with one line naming it, nothing written.
   const std::string grid = dir + "/grid.obj";
   std::ofstream(grid) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
