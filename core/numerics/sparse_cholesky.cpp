@@ -5,7 +5,9 @@
 #include <cholmod.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <stdexcept>
+#include <vector>
 
 namespace sk {
 
@@ -139,7 +141,17 @@ SparseCholesky::~SparseCholesky() = default;
 SparseCholesky::SparseCholesky(SparseCholesky&&) noexcept = default;
 SparseCholesky& SparseCholesky::operator=(SparseCholesky&&) noexcept = default;
 
-bool SparseCholesky::factor(const Eigen::SparseMatrix<double>& A_in) {
+bool SparseCholesky::factor(const Eigen::SparseMatrix<double>& A) { return factor_with(A, {}); }
+
+bool SparseCholesky::factor(const Eigen::SparseMatrix<double>& A, std::span<const int> ordering) {
+  if (static_cast<Eigen::Index>(ordering.size()) != A.rows())
+    throw std::invalid_argument("SparseCholesky: ordering size mismatch");
+  return factor_with(A, ordering);
+}
+
+// An empty ordering: AMD (or METIS), analysis reused for an unchanged pattern; otherwise the
+// given ordering and always a fresh analysis.
+bool SparseCholesky::factor_with(const Eigen::SparseMatrix<double>& A_in, std::span<const int> ordering) {
   failure_.clear();
   if (A_in.rows() != A_in.cols()) throw std::invalid_argument("SparseCholesky: matrix not square");
   Eigen::SparseMatrix<double> lower = A_in.triangularView<Eigen::Lower>();
@@ -150,9 +162,19 @@ bool SparseCholesky::factor(const Eigen::SparseMatrix<double>& A_in) {
   // A factor converted for row modifications is simplicial; a supernodal request re-analyzes.
   const bool kind_matches =
       impl_->factor && (impl_->factor->is_super != 0) == impl_->options.supernodal;
-  if (!kind_matches || !impl_->same_pattern(lower)) {
+  if (!ordering.empty() || !kind_matches || !impl_->same_pattern(lower)) {
     if (impl_->factor) cholmod_free_factor(&impl_->factor, &c);
-    impl_->factor = cholmod_analyze(&view, &c);
+    if (ordering.empty()) {
+      impl_->factor = cholmod_analyze(&view, &c);
+    } else {
+      const auto methods = c.nmethods;
+      const auto method = c.method[0];
+      c.nmethods = 1;
+      c.method[0].ordering = CHOLMOD_GIVEN;
+      impl_->factor = cholmod_analyze_p(&view, const_cast<int*>(ordering.data()), nullptr, 0, &c);
+      c.nmethods = methods;
+      c.method[0] = method;
+    }
     ++analyses_;
     if (!impl_->factor) {
       failure_ = "symbolic analysis failed (CHOLMOD status " + std::to_string(c.status) + ")";
@@ -160,6 +182,8 @@ bool SparseCholesky::factor(const Eigen::SparseMatrix<double>& A_in) {
       return false;
     }
     impl_->remember_pattern(lower);
+    // A given ordering is not the pattern's own: the next plain factor() must analyze afresh.
+    if (!ordering.empty()) impl_->analyzed_outer.clear();
   }
   cholmod_factorize(&view, impl_->factor, &c);
   if (c.status == CHOLMOD_NOT_POSDEF || impl_->factor->minor < impl_->factor->n) {
@@ -208,6 +232,99 @@ Eigen::MatrixXd SparseCholesky::Impl::solve_dense(const Eigen::MatrixXd& B) {
     X.rightCols(columns - first_lane) = Eigen::Map<const Eigen::MatrixXd>(
         static_cast<const double*>(lanes[1].solution->x), B.rows(), columns - first_lane);
   return X;
+}
+
+namespace {
+
+// Columns per block of solve_in_place(): a block row is two cache lines, so the rows L touches
+// stay in cache while each entry of L costs one vector update.
+constexpr int kBlockColumns = 16;
+
+// L D Lᵀ y = y (or L Lᵀ) in place for one block: y holds the permuted rows, kBlockColumns each.
+// CHOLMOD keeps each column's diagonal entry first.
+void substitute_block(const cholmod_factor& L, double* y) {
+  constexpr int W = kBlockColumns;
+  const int n = static_cast<int>(L.n);
+  const int* start = static_cast<const int*>(L.p);
+  const int* count = static_cast<const int*>(L.nz);
+  const int* row = static_cast<const int*>(L.i);
+  const double* value = static_cast<const double*>(L.x);
+  const bool ll = L.is_ll != 0;
+  for (int j = 0; j < n; ++j) {
+    double yj[W];
+    const int diagonal = start[j];
+    for (int w = 0; w < W; ++w) yj[w] = ll ? y[j * W + w] / value[diagonal] : y[j * W + w];
+    for (int w = 0; w < W; ++w) y[j * W + w] = yj[w];
+    for (int q = diagonal + 1; q < diagonal + count[j]; ++q) {
+      double* yi = y + static_cast<std::ptrdiff_t>(row[q]) * W;
+      const double l = value[q];
+      for (int w = 0; w < W; ++w) yi[w] -= l * yj[w];
+    }
+  }
+  if (!ll)
+    for (int j = 0; j < n; ++j)
+      for (int w = 0; w < W; ++w) y[j * W + w] /= value[start[j]];
+  for (int j = n - 1; j >= 0; --j) {
+    double yj[W];
+    const int diagonal = start[j];
+    for (int w = 0; w < W; ++w) yj[w] = y[j * W + w];
+    for (int q = diagonal + 1; q < diagonal + count[j]; ++q) {
+      const double* yi = y + static_cast<std::ptrdiff_t>(row[q]) * W;
+      const double l = value[q];
+      for (int w = 0; w < W; ++w) yj[w] -= l * yi[w];
+    }
+    for (int w = 0; w < W; ++w) y[j * W + w] = ll ? yj[w] / value[diagonal] : yj[w];
+  }
+}
+
+}  // namespace
+
+void SparseCholesky::solve_in_place(Eigen::MatrixXd& B, int threads) const {
+  if (!factored()) throw std::logic_error("SparseCholesky::solve before a successful factor()");
+  if (B.rows() != rows()) throw std::invalid_argument("SparseCholesky::solve: size mismatch");
+  const cholmod_factor* L = impl_->factor;
+  if (L->is_super) {
+    B = impl_->solve_dense(B);
+    return;
+  }
+  constexpr int W = kBlockColumns;
+  const int n = rows();
+  const int* perm = static_cast<const int*>(L->Perm);
+  const int blocks = static_cast<int>((B.cols() + W - 1) / W);
+  const int team = team_size(threads, blocks, 1);
+  run_team(team, [&](int t) {
+    std::vector<double> y(static_cast<size_t>(n) * W);
+    for (int block = chunk_begin(blocks, t, team); block < chunk_begin(blocks, t + 1, team); ++block) {
+      const int first = block * W;
+      const int width = std::min<int>(W, static_cast<int>(B.cols()) - first);
+      std::fill(y.begin(), y.end(), 0.0);
+      for (int w = 0; w < width; ++w) {
+        const double* b = B.col(first + w).data();
+        for (int k = 0; k < n; ++k) y[static_cast<size_t>(k) * W + w] = b[perm[k]];
+      }
+      substitute_block(*L, y.data());
+      for (int w = 0; w < width; ++w) {
+        double* b = B.col(first + w).data();
+        for (int k = 0; k < n; ++k) b[perm[k]] = y[static_cast<size_t>(k) * W + w];
+      }
+    }
+  });
+}
+
+std::span<const int> SparseCholesky::ordering() const {
+  if (!impl_ || !impl_->factor) return {};
+  return {static_cast<const int*>(impl_->factor->Perm), impl_->factor->n};
+}
+
+std::vector<int> restrict_ordering(std::span<const int> parent_ordering, std::span<const int> subset,
+                                   int parent_rows) {
+  std::vector<int> index(static_cast<size_t>(parent_rows), -1);
+  for (size_t i = 0; i < subset.size(); ++i) index[static_cast<size_t>(subset[i])] = static_cast<int>(i);
+  std::vector<int> ordering;
+  ordering.reserve(subset.size());
+  for (int v : parent_ordering)
+    if (index[static_cast<size_t>(v)] >= 0) ordering.push_back(index[static_cast<size_t>(v)]);
+  return ordering;
 }
 
 void SparseCholesky::make_modifiable() {

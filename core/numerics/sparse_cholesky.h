@@ -31,6 +31,11 @@ struct CholeskyOptions {
   bool metis = false;
 };
 
+// The parent's ordering restricted to the ascending index list `subset`, renumbered into the
+// subset: an ordering for the principal submatrix A(subset, subset).
+std::vector<int> restrict_ordering(std::span<const int> parent_ordering, std::span<const int> subset,
+                                   int parent_rows);
+
 class SparseCholesky {
  public:
   explicit SparseCholesky(CholeskyOptions options = {});
@@ -44,10 +49,23 @@ class SparseCholesky {
   // lower triangle's sparsity pattern is identical to the last analyzed one.
   // Returns false (and sets failure()) when A is not positive definite.
   bool factor(const Eigen::SparseMatrix<double>& A);
+  // As factor(A), but with the given fill-reducing ordering (ordering[k] = the row eliminated
+  // k-th; CHOLMOD may postorder it) instead of AMD: a fresh symbolic analysis without the ordering's cost, e.g. for
+  // principal submatrices ordered like an already analyzed parent (see restrict_ordering()).
+  bool factor(const Eigen::SparseMatrix<double>& A, std::span<const int> ordering);
+
+  // The fill-reducing ordering of the current analysis (ordering[k] = row eliminated k-th).
+  std::span<const int> ordering() const;
 
   // Solve A X = B for all columns of B (one CHOLMOD call; for simplicial factors from 20k rows on,
   // two threads, each taking half of the columns). Requires a successful factor().
   Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const;
+
+  // Solve A X = B in place for all columns of B. Simplicial factors back-substitute blocks of
+  // columns held row by row (each entry of L updates a whole row of a block, which is what makes
+  // many right-hand sides cheap), the blocks split over `threads` (0 = hardware concurrency);
+  // supernodal ones call solve(). Requires a successful factor().
+  void solve_in_place(Eigen::MatrixXd& B, int threads = 0) const;
 
   // Converts the factor to simplicial LDLᵀ (cheap: O(entries)), keeping its pattern, so that
   // add_row()/delete_row() can modify it. Requires a successful factor().
@@ -73,6 +91,8 @@ class SparseCholesky {
   std::unique_ptr<Impl> impl_;
   std::string failure_;
   int analyses_ = 0;
+
+  bool factor_with(const Eigen::SparseMatrix<double>& A, std::span<const int> ordering);
 };
 
 }  // namespace sk

@@ -58,6 +58,52 @@ TEST(SparseCholesky, LargeSimplicialSolvesMatchOneColumnAtATime) {
   }
 }
 
+// In-place blocked solves (simplicial LDLᵀ, and the supernodal fallback) against the CHOLMOD
+// solve, with column counts that are not a multiple of the block and one or two threads.
+TEST(SparseCholesky, InPlaceSolvesMatchSolve) {
+  const Eigen::SparseMatrix<double> A = grid_matrix(60, 50, 0.1);
+  for (bool supernodal : {false, true}) {
+    SparseCholesky chol(CholeskyOptions{supernodal, true, false});
+    ASSERT_TRUE(chol.factor(A)) << chol.failure();
+    for (int columns : {1, 16, 37})
+      for (int threads : {1, 2}) {
+        const Eigen::MatrixXd B = Eigen::MatrixXd::Random(A.rows(), columns);
+        Eigen::MatrixXd X = B;
+        chol.solve_in_place(X, threads);
+        EXPECT_LE(relative_error(X, chol.solve(B)), 1e-13) << columns << " " << threads;
+        EXPECT_LE((A * X - B).norm() / B.norm(), 1e-12);
+      }
+  }
+}
+
+// A principal submatrix factored with its parent's ordering restricted to it matches a dense
+// solve.
+TEST(SparseCholesky, GivenOrderingOfASubmatrix) {
+  const Eigen::SparseMatrix<double> A = grid_matrix(30, 20, 0.1);
+  SparseCholesky parent(CholeskyOptions{false, true, false});
+  ASSERT_TRUE(parent.factor(A));
+  std::vector<int> subset;
+  for (int i = 0; i < A.rows(); ++i)
+    if (i % 7 != 3) subset.push_back(i);
+  const Eigen::MatrixXd dense = Eigen::MatrixXd(A);
+  Eigen::MatrixXd sub_dense(subset.size(), subset.size());
+  for (size_t i = 0; i < subset.size(); ++i)
+    for (size_t j = 0; j < subset.size(); ++j) sub_dense(i, j) = dense(subset[i], subset[j]);
+  const Eigen::SparseMatrix<double> sub = sub_dense.sparseView();
+  const std::vector<int> ordering =
+      restrict_ordering(parent.ordering(), subset, static_cast<int>(A.rows()));
+  ASSERT_EQ(ordering.size(), subset.size());
+  SparseCholesky chol(CholeskyOptions{false, true, false});
+  ASSERT_TRUE(chol.factor(sub, ordering)) << chol.failure();
+  EXPECT_EQ(chol.analyses(), 1);
+  EXPECT_EQ(chol.ordering().size(), subset.size());
+  const Eigen::MatrixXd B = Eigen::MatrixXd::Random(sub.rows(), 3);
+  EXPECT_LE(relative_error(chol.solve(B), sub_dense.ldlt().solve(B)), 1e-12);
+  // A plain factor() of the same matrix analyses afresh with AMD.
+  ASSERT_TRUE(chol.factor(sub));
+  EXPECT_EQ(chol.analyses(), 2);
+}
+
 TEST(SparseCholesky, ReusesAnalysisOnlyForTheSamePattern) {
   Eigen::SparseMatrix<double> A = grid_matrix(6, 6, 0.5);
   SparseCholesky chol;

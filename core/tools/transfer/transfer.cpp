@@ -14,6 +14,10 @@
 #include "core/numerics/sparse_cholesky.h"
 
 namespace sk {
+
+// Transfer's factors: simplicial LDLᵀ, AMD.
+constexpr CholeskyOptions kSimplicial{false, true, false};
+
 namespace detail {
 
 struct TransferTargetData {
@@ -32,7 +36,9 @@ struct TransferTargetData {
   std::vector<int> incidence_slot;
   std::vector<signed char> incidence_sign;
   Eigen::SparseMatrix<double> laplacian;  // K, lower triangle
-  SparseCholesky factor;                  // K with one row/column pinned per component
+  // K with one row/column pinned per component. Simplicial: the mesh Laplacian's supernodes are
+  // too small for BLAS-3, and its blocked in-place solve serves many sculpts per pass.
+  SparseCholesky factor{kSimplicial};
 };
 
 }  // namespace detail
@@ -302,17 +308,11 @@ void assemble_rhs(const TargetData& target, const Eigen::Matrix3Xd& g, int threa
   });
 }
 
-// Solves the pinned K (one vertex per component held at u = 0) for every column of rhs.
-Eigen::MatrixXd solve_shared(const TargetData& target, Eigen::MatrixXd& rhs) {
-  Eigen::MatrixXd pinned_rows(target.pinned_vertex.size(), rhs.cols());
-  for (size_t i = 0; i < target.pinned_vertex.size(); ++i) {
-    pinned_rows.row(i) = rhs.row(target.pinned_vertex[i]);
-    rhs.row(target.pinned_vertex[i]).setZero();
-  }
-  Eigen::MatrixXd u = target.factor.solve(rhs);
-  for (size_t i = 0; i < target.pinned_vertex.size(); ++i)
-    rhs.row(target.pinned_vertex[i]) = pinned_rows.row(i);
-  return u;
+// Solves the pinned K (one vertex per component held at u = 0) for every column of rhs into u.
+void solve_shared(const TargetData& target, const Eigen::MatrixXd& rhs, int threads, Eigen::MatrixXd& u) {
+  u = rhs;
+  for (int v : target.pinned_vertex) u.row(v).setZero();
+  target.factor.solve_in_place(u, threads);
 }
 
 // Vertices of each component, CSR.
@@ -398,7 +398,7 @@ SculptPlan plan_sculpt(const TargetData& t, const ComponentLists& lists,
 // factoring K_MM once per distinct moved set.
 class AnchoredSolver {
  public:
-  explicit AnchoredSolver(const TargetData& target) : target_(target) {}
+  AnchoredSolver(const TargetData& target, int threads) : target_(target), threads_(threads) {}
 
   // Sculpts `columns` (3 right-hand-side columns each, all with moved set `moved`) of rhs,
   // solved into the same columns of u (rows of `moved` only).
@@ -410,21 +410,25 @@ class AnchoredSolver {
     Eigen::MatrixXd b(m, 3 * count);
     for (int i = 0; i < count; ++i)
       for (int k = 0; k < m; ++k) b.block<1, 3>(k, 3 * i) = rhs.block<1, 3>(moved[k], columns[i]);
-    const Eigen::MatrixXd x = factor_.solve(b);
+    factor_.solve_in_place(b, threads_);
     for (int i = 0; i < count; ++i)
-      for (int k = 0; k < m; ++k) u.block<1, 3>(moved[k], columns[i]) = x.block<1, 3>(k, 3 * i);
+      for (int k = 0; k < m; ++k) u.block<1, 3>(moved[k], columns[i]) = b.block<1, 3>(k, 3 * i);
   }
 
  private:
   void refactor(const std::vector<int>& moved) {
     factored_set_.clear();
-    if (!factor_.factor(restrict_matrix(target_.laplacian, moved)))
+    // The shared factor's ordering restricted to the moved set: no fresh AMD per set.
+    const std::vector<int> ordering =
+        restrict_ordering(target_.factor.ordering(), moved, target_.topology->num_vertices());
+    if (!factor_.factor(restrict_matrix(target_.laplacian, moved), ordering))
       throw Error("transfer", "restricted system is not positive definite: " + factor_.failure());
     factored_set_ = moved;
   }
 
   const TargetData& target_;
-  SparseCholesky factor_;
+  const int threads_;
+  SparseCholesky factor_{kSimplicial};
   std::vector<int> factored_set_;
 };
 
@@ -583,7 +587,7 @@ TransferResult transfer_sculpts(const TransferTarget& precompute, const Position
     ++steps_done;
     return !progress || progress(double(steps_done) / (2.0 * total));
   };
-  AnchoredSolver anchored(target);
+  AnchoredSolver anchored(target, threads);
   for (int first = 0; first < total; first += block) {
     const int count = std::min(block, total - first);
     rhs.resize(nv, 3 * count);
@@ -598,7 +602,7 @@ TransferResult transfer_sculpts(const TransferTarget& precompute, const Position
       assemble_rhs(target, g, threads, rhs, 3 * j);
       if (!report()) return result.cancelled = true, result;
     }
-    if (needs_shared_factor) u = solve_shared(target, rhs);
+    if (needs_shared_factor) solve_shared(target, rhs, threads, u);
     else u.setZero(nv, 3 * count);
     solve_anchored(anchored, plans, rhs, u);
     for (int j = 0; j < count; ++j) {
