@@ -31,10 +31,6 @@ struct TransferTargetData {
   // Target rest edge vectors, 3 per corner slot (slot = face_start[f] + k is edge k of f).
   Eigen::Matrix3Xd rest_edges;
   Eigen::Matrix3Xd rest_normals;  // per face √area·n̂ (the augmentation column)
-  // Per vertex: the weighted edge slots it ends (+1) or starts (−1), as CSR.
-  std::vector<int> incidence_start;
-  std::vector<int> incidence_slot;
-  std::vector<signed char> incidence_sign;
   Eigen::SparseMatrix<double> laplacian;  // K, lower triangle
   // K with one row/column pinned per component. Simplicial: the mesh Laplacian's supernodes are
   // too small for BLAS-3, and its blocked in-place solve serves many sculpts per pass.
@@ -85,33 +81,6 @@ void label_components(TargetData& t) {
   t.pinned_vertex.assign(t.num_components, -1);
   for (int v = t.topology->num_vertices() - 1; v >= 0; --v)
     t.pinned_vertex[t.component[v]] = v;  // lowest index of the component
-}
-
-void build_incidence(TargetData& t) {
-  const Topology& topo = *t.topology;
-  const auto& start = topo.face_start();
-  std::vector<int> count(topo.num_vertices() + 1, 0);
-  for (int f = 0; f < topo.num_faces(); ++f)
-    if (t.face_weight[f] != 0)
-      for (int v : topo.face(f)) count[v + 1] += 2;  // each corner starts one edge, ends one
-  std::partial_sum(count.begin(), count.end(), count.begin());
-  t.incidence_start = count;
-  const int total = count.back();
-  t.incidence_slot.resize(total);
-  t.incidence_sign.resize(total);
-  for (int f = 0; f < topo.num_faces(); ++f) {
-    if (t.face_weight[f] == 0) continue;
-    auto fv = topo.face(f);
-    const int n = static_cast<int>(fv.size());
-    for (int k = 0; k < n; ++k) {
-      const int slot = start[f] + k;
-      for (auto [v, sign] : {std::pair{fv[k], -1}, std::pair{fv[(k + 1) % n], +1}}) {
-        int at = count[v]++;
-        t.incidence_slot[at] = slot;
-        t.incidence_sign[at] = static_cast<signed char>(sign);
-      }
-    }
-  }
 }
 
 // Lower triangle of K = Σ_f w_f D_fᵀ D_f, a weighted graph Laplacian over polygon edges.
@@ -171,12 +140,25 @@ Eigen::SparseMatrix<double> pin_components(const TargetData& t) {
 // Per-call data that depends on the source rest: per face, R_f and Q_f = P_f R_fᵀ with
 // P_f = Āᵀ(ĀĀᵀ)⁻¹ the pseudo-inverse of the source rest's augmented edges, so that
 // F_f = R_f Σ_k b_k q_kᵀ over the sculpt's augmented edge columns b_k.
+//
+// Since Ā P_f = I, w_f (F_f dX̄ − dX̄) = w_f R_f ΔB P_f R_fᵀ dX̄ with ΔB the sculpt's augmented
+// edges minus the rest's, which is linear in the face's vertex displacements d (rows d_k) and
+// its normal change Δν: face f adds (H_f d + h_f Δνᵀ) R_fᵀ to the right-hand side rows of its
+// vertices, with H_f (n × n) and h_f (n) fixed per pair. A sculpt's work per face is that small
+// product, and nothing at all where it leaves the face exactly at rest.
 struct SourceFrames {
   std::vector<Eigen::Matrix3d> rotation;
   std::vector<double> q;  // rows of Q_f, 3 doubles each, face f starts at 3·(face_start[f] + f)
   std::vector<char> degenerate;
-  // Source-degenerate faces in fill order, each with the faces whose mean transform it takes.
+  std::vector<char> linear;  // weighted, source-valid faces: those the operator covers
+  // Per face: H_f row-major, then h_f; face f starts at operator_start[f].
+  std::vector<double> op;
+  std::vector<int> operator_start;
+  Eigen::Matrix3Xd rest_normal;  // per face: the source rest's √area·n̂
+  // Source-degenerate faces in fill order, each with the faces whose mean transform it takes
+  // (fill_donor: face indices while filling, then slots in donor_face + fill_face order).
   std::vector<int> fill_face, fill_start{0}, fill_donor;
+  std::vector<int> donor_face;  // the source-valid faces some fill face takes F from
   int num_degenerate = 0;
 };
 
@@ -213,6 +195,20 @@ void fill_order(const Topology& topo, const TargetData& target, SourceFrames& s)
   }
 }
 
+// H_f and h_f from C = Q_f dX̄_f ((n + 1) × n): edge m = d_{m+1} − d_m contributes C(m, k) to
+// edge k's change g_k, and g_k adds to vertex k + 1 and subtracts from vertex k.
+void linear_operator(double weight, const Eigen::MatrixXd& C, double* out) {
+  const int n = static_cast<int>(C.cols());
+  auto prev = [n](int i) { return (i + n - 1) % n; };
+  Eigen::MatrixXd E(n, n);  // E(k, u): weight of d_u in edge k's change
+  for (int k = 0; k < n; ++k)
+    for (int u = 0; u < n; ++u) E(k, u) = C(prev(u), k) - C(u, k);
+  for (int v = 0; v < n; ++v) {
+    for (int u = 0; u < n; ++u) out[v * n + u] = weight * (E(prev(v), u) - E(v, u));
+    out[n * n + v] = weight * (C(n, prev(v)) - C(n, v));
+  }
+}
+
 SourceFrames prepare_source(const TargetData& target, const Positions& source_rest,
                             TransferMethod method, int threads) {
   const Topology& topo = *target.topology;
@@ -221,6 +217,14 @@ SourceFrames prepare_source(const TargetData& target, const Positions& source_re
   s.rotation.assign(topo.num_faces(), Eigen::Matrix3d::Identity());
   s.q.assign(3 * (start.back() + topo.num_faces()), 0.0);
   s.degenerate.assign(topo.num_faces(), 0);
+  s.linear.assign(topo.num_faces(), 0);
+  s.rest_normal.setZero(3, topo.num_faces());
+  s.operator_start.assign(topo.num_faces() + 1, 0);
+  for (int f = 0; f < topo.num_faces(); ++f) {
+    const int n = topo.face_size(f);
+    s.operator_start[f + 1] = s.operator_start[f] + n * n + n;
+  }
+  s.op.assign(s.operator_start.back(), 0.0);
   parallel_for(topo.num_faces(), threads, kMinItemsPerThread, [&](int begin, int end) {
     for (int f = begin; f < end; ++f) {
       if (target.face_weight[f] == 0) continue;
@@ -243,74 +247,95 @@ SourceFrames prepare_source(const TargetData& target, const Positions& source_re
       double* q = s.q.data() + 3 * (start[f] + f);
       for (int k = 0; k <= n; ++k)
         for (int c = 0; c < 3; ++c) q[3 * k + c] = Q(k, c);
+      linear_operator(target.face_weight[f], Q * target.rest_edges.middleCols(start[f], n),
+                      s.op.data() + s.operator_start[f]);
+      s.rest_normal.col(f) = a.col(n);
+      s.linear[f] = 1;
     }
   });
   fill_order(topo, target, s);
+  // Donors renumbered into a sculpt's transform list: source-valid donors, then the fill faces.
+  std::vector<int> slot(topo.num_faces(), -1);
+  for (int g : s.fill_donor)
+    if (!s.degenerate[g] && slot[g] < 0) {
+      slot[g] = static_cast<int>(s.donor_face.size());
+      s.donor_face.push_back(g);
+    }
+  for (size_t i = 0; i < s.fill_face.size(); ++i)
+    slot[s.fill_face[i]] = static_cast<int>(s.donor_face.size() + i);
+  for (int& g : s.fill_donor) g = slot[g];
   return s;
 }
 
-// g_slot = w_f (F_f dX̄ − dX̄) for the edges of face f: its wanted change of each rest edge.
-void edge_changes(const TargetData& target, int f, const Eigen::Matrix3d& F, Eigen::Matrix3Xd& g) {
-  const int first = target.topology->face_start()[f], n = target.topology->face_size(f);
-  const Eigen::Matrix3d change = target.face_weight[f] * (F - Eigen::Matrix3d::Identity());
-  g.middleCols(first, n).noalias() = change * target.rest_edges.middleCols(first, n);
+// F_f of one weighted, source-valid face of a sculpt.
+Eigen::Matrix3d face_transform(const TargetData& target, const SourceFrames& s, const Positions& sculpt,
+                               int f) {
+  const Topology& topo = *target.topology;
+  auto fv = topo.face(f);
+  const int n = static_cast<int>(fv.size());
+  const double* q = s.q.data() + 3 * (topo.face_start()[f] + f);
+  Eigen::Matrix3d fit = Eigen::Matrix3d::Zero();  // F̄_f = Σ_k b_k p_kᵀ, here already · Rᵀ
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Vector3d edge = (sculpt.row(fv[(k + 1) % n]) - sculpt.row(fv[k])).transpose();
+    fit += edge * Eigen::Map<const Eigen::RowVector3d>(q + 3 * k);
+  }
+  fit += scaled_normal(face_vector_area(topo, sculpt, f)) * Eigen::Map<const Eigen::RowVector3d>(q + 3 * n);
+  return s.rotation[f] * fit;
 }
 
-// F_f for every weighted face of one sculpt (identity where nothing can be inferred) and the
-// resulting edge changes g (3 per corner slot; zero for weight-0 faces).
-void face_transforms(const TargetData& target, const SourceFrames& s, const Positions& sculpt,
-                     int threads, std::vector<Eigen::Matrix3d>& F, Eigen::Matrix3Xd& g) {
+// Right-hand side r of K u = Σ_f w_f D_fᵀ (F_f dX̄_f − dX̄_f)ᵀ for one sculpt (#V × 3), in
+// displacement form, so a sculpt that moves nothing gives exactly zero: the per-pair operator on
+// the faces it covers, then the source-degenerate faces, which take the mean F of their donors.
+void assemble_rhs(const TargetData& target, const SourceFrames& s, const Positions& source_rest,
+                  const Positions& sculpt, Positions& r) {
   const Topology& topo = *target.topology;
-  const auto& start = topo.face_start();
-  F.resize(topo.num_faces());
-  g.resize(3, start.back());
-  parallel_for(topo.num_faces(), threads, kMinItemsPerThread, [&](int begin, int end) {
-    for (int f = begin; f < end; ++f) {
-      F[f].setIdentity();
-      if (target.face_weight[f] == 0 || s.degenerate[f]) {
-        g.middleCols(start[f], topo.face_size(f)).setZero();
-        continue;
-      }
-      auto fv = topo.face(f);
-      const int n = static_cast<int>(fv.size());
-      const double* q = s.q.data() + 3 * (start[f] + f);
-      Eigen::Matrix3d fit = Eigen::Matrix3d::Zero();  // F̄_f = Σ_k b_k p_kᵀ, here already · Rᵀ
-      for (int k = 0; k < n; ++k) {
-        const Eigen::Vector3d edge = (sculpt.row(fv[(k + 1) % n]) - sculpt.row(fv[k])).transpose();
-        fit += edge * Eigen::Map<const Eigen::RowVector3d>(q + 3 * k);
-      }
-      fit += scaled_normal(face_vector_area(topo, sculpt, f)) *
-             Eigen::Map<const Eigen::RowVector3d>(q + 3 * n);
-      F[f] = s.rotation[f] * fit;
-      edge_changes(target, f, F[f], g);
+  r.setZero(topo.num_vertices(), 3);
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> d;
+  for (int f = 0; f < topo.num_faces(); ++f) {
+    if (!s.linear[f]) continue;
+    auto fv = topo.face(f);
+    const int n = static_cast<int>(fv.size());
+    d.resize(n, 3);
+    bool moved = false;
+    for (int k = 0; k < n; ++k) {
+      d.row(k) = sculpt.row(fv[k]) - source_rest.row(fv[k]);
+      moved |= d.row(k) != Eigen::RowVector3d::Zero();
     }
-  });
+    if (!moved) continue;  // ΔB = 0 exactly
+    const Eigen::RowVector3d normal_change =
+        (scaled_normal(face_vector_area(topo, sculpt, f)) - s.rest_normal.col(f)).transpose();
+    const double* H = s.op.data() + s.operator_start[f];
+    const double* h = H + n * n;
+    const Eigen::Matrix3d Rt = s.rotation[f].transpose();
+    for (int v = 0; v < n; ++v) {
+      Eigen::RowVector3d t = h[v] * normal_change;
+      for (int u = 0; u < n; ++u) t += H[v * n + u] * d.row(u);
+      r.row(fv[v]) += t * Rt;
+    }
+  }
+  if (s.fill_face.empty()) return;
+  std::vector<Eigen::Matrix3d> F(s.donor_face.size() + s.fill_face.size());
+  for (size_t i = 0; i < s.donor_face.size(); ++i) F[i] = face_transform(target, s, sculpt, s.donor_face[i]);
+  const auto& start = topo.face_start();
   for (size_t i = 0; i < s.fill_face.size(); ++i) {
-    Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
-    for (int j = s.fill_start[i]; j < s.fill_start[i + 1]; ++j) sum += F[s.fill_donor[j]];
-    F[s.fill_face[i]] = sum / double(s.fill_start[i + 1] - s.fill_start[i]);
-    edge_changes(target, s.fill_face[i], F[s.fill_face[i]], g);
+    Eigen::Matrix3d& Ff = F[s.donor_face.size() + i];
+    Ff.setZero();
+    for (int j = s.fill_start[i]; j < s.fill_start[i + 1]; ++j) Ff += F[s.fill_donor[j]];
+    Ff /= double(s.fill_start[i + 1] - s.fill_start[i]);
+    const int f = s.fill_face[i];
+    const int n = topo.face_size(f);
+    const Eigen::Matrix3Xd g = target.face_weight[f] * (Ff - Eigen::Matrix3d::Identity()) *
+                               target.rest_edges.middleCols(start[f], n);
+    auto fv = topo.face(f);
+    for (int k = 0; k < n; ++k) {
+      r.row(fv[(k + 1) % n]) += g.col(k).transpose();
+      r.row(fv[k]) -= g.col(k).transpose();
+    }
   }
 }
 
-// Right-hand side r of K u = Σ_f w_f D_fᵀ (F_f dX̄_f − dX̄_f)ᵀ (displacement form, so a sculpt
-// that moves nothing gives exactly zero) into columns [column, column + 3) of rhs.
-void assemble_rhs(const TargetData& target, const Eigen::Matrix3Xd& g, int threads,
-                  Eigen::MatrixXd& rhs, int column) {
-  const int nv = target.topology->num_vertices();
-  parallel_for(nv, threads, kMinItemsPerThread, [&](int begin, int end) {
-    for (int v = begin; v < end; ++v) {
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      for (int i = target.incidence_start[v]; i < target.incidence_start[v + 1]; ++i)
-        sum += target.incidence_sign[i] * g.col(target.incidence_slot[i]);
-      rhs.block<1, 3>(v, column) = sum.transpose();
-    }
-  });
-}
-
-// Solves the pinned K (one vertex per component held at u = 0) for every column of rhs into u.
-void solve_shared(const TargetData& target, const Eigen::MatrixXd& rhs, int threads, Eigen::MatrixXd& u) {
-  u = rhs;
+// Solves the pinned K (one vertex per component held at u = 0) for every column of rhs, in place.
+void solve_shared(const TargetData& target, int threads, Eigen::MatrixXd& u) {
   for (int v : target.pinned_vertex) u.row(v).setZero();
   target.factor.solve_in_place(u, threads);
 }
@@ -400,10 +425,10 @@ class AnchoredSolver {
  public:
   AnchoredSolver(const TargetData& target, int threads) : target_(target), threads_(threads) {}
 
-  // Sculpts `columns` (3 right-hand-side columns each, all with moved set `moved`) of rhs,
-  // solved into the same columns of u (rows of `moved` only).
-  void solve(const std::vector<int>& moved, const Eigen::MatrixXd& rhs, std::span<const int> columns,
-             Eigen::MatrixXd& u) {
+  // Solves sculpts `columns` (3 right-hand-side columns each, all with moved set `moved`) of rhs:
+  // m × 3·columns, row k the moved vertex moved[k].
+  Eigen::MatrixXd solve(const std::vector<int>& moved, const Eigen::MatrixXd& rhs,
+                        std::span<const int> columns) {
     if (moved != factored_set_) refactor(moved);
     const int count = static_cast<int>(columns.size());
     const int m = static_cast<int>(moved.size());
@@ -411,8 +436,7 @@ class AnchoredSolver {
     for (int i = 0; i < count; ++i)
       for (int k = 0; k < m; ++k) b.block<1, 3>(k, 3 * i) = rhs.block<1, 3>(moved[k], columns[i]);
     factor_.solve_in_place(b, threads_);
-    for (int i = 0; i < count; ++i)
-      for (int k = 0; k < m; ++k) u.block<1, 3>(moved[k], columns[i]) = b.block<1, 3>(k, 3 * i);
+    return b;
   }
 
  private:
@@ -432,23 +456,41 @@ class AnchoredSolver {
   std::vector<int> factored_set_;
 };
 
+// The solved moved vertices of the sculpts of a block that share one moved set.
+struct AnchoredGroup {
+  int plan = 0;              // a sculpt of the group (its plan holds the moved set)
+  std::vector<int> columns;  // first right-hand-side column of each sculpt
+  Eigen::MatrixXd solution;  // AnchoredSolver::solve()
+
+  void write(const std::vector<SculptPlan>& plans, Eigen::MatrixXd& u) const {
+    const std::vector<int>& moved = plans[plan].moved;
+    for (size_t i = 0; i < columns.size(); ++i)
+      for (size_t k = 0; k < moved.size(); ++k)
+        u.block<1, 3>(moved[k], columns[i]) = solution.block<1, 3>(k, 3 * i);
+  }
+};
+
 // Held mode: solves the anchored parts of sculpts [0, plans.size()) of a block, one
 // factorization per distinct moved set (sculpts with equal sets share it and one solve).
-void solve_anchored(AnchoredSolver& solver, const std::vector<SculptPlan>& plans,
-                    const Eigen::MatrixXd& rhs, Eigen::MatrixXd& u) {
+std::vector<AnchoredGroup> solve_anchored(AnchoredSolver& solver, const std::vector<SculptPlan>& plans,
+                                          const Eigen::MatrixXd& rhs) {
   std::vector<int> order;
   for (int j = 0; j < static_cast<int>(plans.size()); ++j)
     if (!plans[j].moved.empty()) order.push_back(j);
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return plans[a].moved < plans[b].moved; });
+  std::vector<AnchoredGroup> groups;
   for (size_t first = 0; first < order.size();) {
     size_t last = first + 1;
     while (last < order.size() && plans[order[last]].moved == plans[order[first]].moved) ++last;
-    std::vector<int> columns;
-    for (size_t i = first; i < last; ++i) columns.push_back(3 * order[i]);
-    solver.solve(plans[order[first]].moved, rhs, columns, u);
+    AnchoredGroup group;
+    group.plan = order[first];
+    for (size_t i = first; i < last; ++i) group.columns.push_back(3 * order[i]);
+    group.solution = solver.solve(plans[group.plan].moved, rhs, group.columns);
+    groups.push_back(std::move(group));
     first = last;
   }
+  return groups;
 }
 
 // Final positions from the solved displacements u: untouched parts keep the rest, anchored parts
@@ -549,7 +591,6 @@ TransferTarget precompute_transfer_target(TopologyPtr topology, const Positions&
   t.num_degenerate_faces =
       static_cast<int>(std::count(t.face_weight.begin(), t.face_weight.end(), 0.0));
   label_components(t);
-  build_incidence(t);
   t.laplacian = assemble_laplacian(t);
   if (!t.factor.factor(pin_components(t)))
     throw Error(target_name, "transfer matrix factorization failed: " + t.factor.failure());
@@ -579,9 +620,7 @@ TransferResult transfer_sculpts(const TransferTarget& precompute, const Position
   const int total = static_cast<int>(source_sculpts.size());
   const int block = std::max(1, options.sculpts_per_solve);
   result.sculpts.reserve(total);
-  std::vector<Eigen::Matrix3d> F;
-  Eigen::Matrix3Xd g;
-  Eigen::MatrixXd rhs, u;
+  Eigen::MatrixXd rhs;
   int steps_done = 0;
   auto report = [&] {
     ++steps_done;
@@ -591,20 +630,27 @@ TransferResult transfer_sculpts(const TransferTarget& precompute, const Position
   for (int first = 0; first < total; first += block) {
     const int count = std::min(block, total - first);
     rhs.resize(nv, 3 * count);
-    std::vector<SculptPlan> plans;
-    bool needs_shared_factor = false;
-    for (int j = 0; j < count; ++j) {
-      const Positions& sculpt = *source_sculpts[first + j];
-      plans.push_back(plan_sculpt(target, lists, source_rest, sculpt, tolerance,
-                                  options.hold_static_vertices));
-      needs_shared_factor |= plans.back().needs_shared_factor;
-      face_transforms(target, frames, sculpt, threads, F, g);
-      assemble_rhs(target, g, threads, rhs, 3 * j);
+    std::vector<SculptPlan> plans(count);
+    const int team = team_size(threads, count, 1);
+    run_team(team, [&](int t) {
+      Positions r;
+      for (int j = chunk_begin(count, t, team); j < chunk_begin(count, t + 1, team); ++j) {
+        const Positions& sculpt = *source_sculpts[first + j];
+        plans[j] = plan_sculpt(target, lists, source_rest, sculpt, tolerance, options.hold_static_vertices);
+        assemble_rhs(target, frames, source_rest, sculpt, r);
+        rhs.middleCols(3 * j, 3) = r;
+      }
+    });
+    for (int j = 0; j < count; ++j)
       if (!report()) return result.cancelled = true, result;
-    }
-    if (needs_shared_factor) solve_shared(target, rhs, threads, u);
-    else u.setZero(nv, 3 * count);
-    solve_anchored(anchored, plans, rhs, u);
+    bool needs_shared_factor = false;
+    for (const SculptPlan& plan : plans) needs_shared_factor |= plan.needs_shared_factor;
+    // The anchored parts read rhs before the shared solve overwrites it with u.
+    std::vector<AnchoredGroup> groups = solve_anchored(anchored, plans, rhs);
+    Eigen::MatrixXd& u = rhs;
+    if (needs_shared_factor) solve_shared(target, threads, u);
+    else u.setZero();
+    for (const AnchoredGroup& group : groups) group.write(plans, u);
     for (int j = 0; j < count; ++j) {
       const Positions& sculpt = *source_sculpts[first + j];
       result.sculpts.push_back(place_components(target, lists, plans[j], rotations, source_rest,
