@@ -236,14 +236,10 @@ Eigen::MatrixXd SparseCholesky::Impl::solve_dense(const Eigen::MatrixXd& B) {
 
 namespace {
 
-// Columns per block of solve_in_place(): a block row is two cache lines, so the rows L touches
-// stay in cache while each entry of L costs one vector update.
-constexpr int kBlockColumns = 16;
-
-// L D Lᵀ y = y (or L Lᵀ) in place for one block: y holds the permuted rows, kBlockColumns each.
+// L D Lᵀ y = y (or L Lᵀ) in place for one block: y holds the permuted rows, W columns each.
 // CHOLMOD keeps each column's diagonal entry first.
+template <int W>
 void substitute_block(const cholmod_factor& L, double* y) {
-  constexpr int W = kBlockColumns;
   const int n = static_cast<int>(L.n);
   const int* start = static_cast<const int*>(L.p);
   const int* count = static_cast<const int*>(L.nz);
@@ -287,7 +283,9 @@ void SparseCholesky::solve_in_place(Eigen::MatrixXd& B, int threads) const {
     B = impl_->solve_dense(B);
     return;
   }
-  constexpr int W = kBlockColumns;
+  // Columns per block: up to two cache lines per block row, so the rows L touches stay in cache
+  // while each entry of L costs one vector update; fewer for a few columns.
+  const int W = B.cols() <= 4 ? 4 : B.cols() <= 8 ? 8 : 16;
   const int n = rows();
   const int* perm = static_cast<const int*>(L->Perm);
   const int blocks = static_cast<int>((B.cols() + W - 1) / W);
@@ -302,7 +300,9 @@ void SparseCholesky::solve_in_place(Eigen::MatrixXd& B, int threads) const {
         const double* b = B.col(first + w).data();
         for (int k = 0; k < n; ++k) y[static_cast<size_t>(k) * W + w] = b[perm[k]];
       }
-      substitute_block(*L, y.data());
+      if (W == 4) substitute_block<4>(*L, y.data());
+      else if (W == 8) substitute_block<8>(*L, y.data());
+      else substitute_block<16>(*L, y.data());
       for (int w = 0; w < width; ++w) {
         double* b = B.col(first + w).data();
         for (int k = 0; k < n; ++k) b[perm[k]] = y[static_cast<size_t>(k) * W + w];

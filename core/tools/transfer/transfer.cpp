@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <numeric>
 #include <utility>
 
@@ -106,17 +107,21 @@ Eigen::SparseMatrix<double> assemble_laplacian(const TargetData& t) {
   return K;
 }
 
-// The principal submatrix K_MM of the lower-triangular K for the ascending vertex list M.
+// The principal submatrix K_MM of the lower-triangular K for the ascending vertex list M
+// (column by column: an ascending M keeps every column's rows sorted).
 Eigen::SparseMatrix<double> restrict_matrix(const Eigen::SparseMatrix<double>& K,
                                             const std::vector<int>& M) {
   std::vector<int> index(K.rows(), -1);
   for (size_t i = 0; i < M.size(); ++i) index[M[i]] = static_cast<int>(i);
-  std::vector<Eigen::Triplet<double>> entries;
-  for (size_t j = 0; j < M.size(); ++j)
+  const int m = static_cast<int>(M.size());
+  Eigen::SparseMatrix<double> sub(m, m);
+  sub.reserve(K.nonZeros() * static_cast<Eigen::Index>(m) / std::max<Eigen::Index>(K.rows(), 1) + m);
+  for (int j = 0; j < m; ++j) {
+    sub.startVec(j);
     for (Eigen::SparseMatrix<double>::InnerIterator it(K, M[j]); it; ++it)
-      if (index[it.row()] >= 0) entries.emplace_back(index[it.row()], static_cast<int>(j), it.value());
-  Eigen::SparseMatrix<double> sub(static_cast<int>(M.size()), static_cast<int>(M.size()));
-  sub.setFromTriplets(entries.begin(), entries.end());
+      if (index[it.row()] >= 0) sub.insertBack(index[it.row()], j) = it.value();
+  }
+  sub.finalize();
   return sub;
 }
 
@@ -423,19 +428,19 @@ SculptPlan plan_sculpt(const TargetData& t, const ComponentLists& lists,
 // factoring K_MM once per distinct moved set.
 class AnchoredSolver {
  public:
-  AnchoredSolver(const TargetData& target, int threads) : target_(target), threads_(threads) {}
+  explicit AnchoredSolver(const TargetData& target) : target_(target) {}
 
   // Solves sculpts `columns` (3 right-hand-side columns each, all with moved set `moved`) of rhs:
   // m × 3·columns, row k the moved vertex moved[k].
   Eigen::MatrixXd solve(const std::vector<int>& moved, const Eigen::MatrixXd& rhs,
-                        std::span<const int> columns) {
+                        std::span<const int> columns, int threads) {
     if (moved != factored_set_) refactor(moved);
     const int count = static_cast<int>(columns.size());
     const int m = static_cast<int>(moved.size());
     Eigen::MatrixXd b(m, 3 * count);
     for (int i = 0; i < count; ++i)
       for (int k = 0; k < m; ++k) b.block<1, 3>(k, 3 * i) = rhs.block<1, 3>(moved[k], columns[i]);
-    factor_.solve_in_place(b, threads_);
+    factor_.solve_in_place(b, threads);
     return b;
   }
 
@@ -451,7 +456,6 @@ class AnchoredSolver {
   }
 
   const TargetData& target_;
-  const int threads_;
   SparseCholesky factor_{kSimplicial};
   std::vector<int> factored_set_;
 };
@@ -471,9 +475,11 @@ struct AnchoredGroup {
 };
 
 // Held mode: solves the anchored parts of sculpts [0, plans.size()) of a block, one
-// factorization per distinct moved set (sculpts with equal sets share it and one solve).
-std::vector<AnchoredGroup> solve_anchored(AnchoredSolver& solver, const std::vector<SculptPlan>& plans,
-                                          const Eigen::MatrixXd& rhs) {
+// factorization per distinct moved set (sculpts with equal sets share it and one solve), the
+// sets split over the solvers, one thread each.
+std::vector<AnchoredGroup> solve_anchored(std::vector<AnchoredSolver>& solvers,
+                                          const std::vector<SculptPlan>& plans,
+                                          const Eigen::MatrixXd& rhs, int threads) {
   std::vector<int> order;
   for (int j = 0; j < static_cast<int>(plans.size()); ++j)
     if (!plans[j].moved.empty()) order.push_back(j);
@@ -486,10 +492,23 @@ std::vector<AnchoredGroup> solve_anchored(AnchoredSolver& solver, const std::vec
     AnchoredGroup group;
     group.plan = order[first];
     for (size_t i = first; i < last; ++i) group.columns.push_back(3 * order[i]);
-    group.solution = solver.solve(plans[group.plan].moved, rhs, group.columns);
     groups.push_back(std::move(group));
     first = last;
   }
+  const int num_groups = static_cast<int>(groups.size());
+  const int team = std::min(team_size(threads, num_groups, 1), static_cast<int>(solvers.size()));
+  std::vector<std::exception_ptr> failure(team);
+  run_team(team, [&](int t) {
+    try {
+      for (int g = chunk_begin(num_groups, t, team); g < chunk_begin(num_groups, t + 1, team); ++g)
+        groups[g].solution = solvers[t].solve(plans[groups[g].plan].moved, rhs, groups[g].columns,
+                                              team == 1 ? threads : 1);
+    } catch (...) {
+      failure[t] = std::current_exception();
+    }
+  });
+  for (const auto& error : failure)
+    if (error) std::rethrow_exception(error);
   return groups;
 }
 
@@ -626,7 +645,8 @@ TransferResult transfer_sculpts(const TransferTarget& precompute, const Position
     ++steps_done;
     return !progress || progress(double(steps_done) / (2.0 * total));
   };
-  AnchoredSolver anchored(target, threads);
+  std::vector<AnchoredSolver> anchored;
+  for (int t = 0; t < team_size(threads, block, 1); ++t) anchored.emplace_back(target);
   for (int first = 0; first < total; first += block) {
     const int count = std::min(block, total - first);
     rhs.resize(nv, 3 * count);
@@ -646,7 +666,7 @@ TransferResult transfer_sculpts(const TransferTarget& precompute, const Position
     bool needs_shared_factor = false;
     for (const SculptPlan& plan : plans) needs_shared_factor |= plan.needs_shared_factor;
     // The anchored parts read rhs before the shared solve overwrites it with u.
-    std::vector<AnchoredGroup> groups = solve_anchored(anchored, plans, rhs);
+    std::vector<AnchoredGroup> groups = solve_anchored(anchored, plans, rhs, threads);
     Eigen::MatrixXd& u = rhs;
     if (needs_shared_factor) solve_shared(target, threads, u);
     else u.setZero();
