@@ -239,7 +239,7 @@ namespace {
 // L D Lᵀ y = y (or L Lᵀ) in place for one block: y holds the permuted rows, W columns each.
 // CHOLMOD keeps each column's diagonal entry first.
 template <int W>
-void substitute_block(const cholmod_factor& L, double* y) {
+inline __attribute__((always_inline)) void substitute_block(const cholmod_factor& L, double* y) {
   const int n = static_cast<int>(L.n);
   const int* start = static_cast<const int*>(L.p);
   const int* count = static_cast<const int*>(L.nz);
@@ -250,7 +250,12 @@ void substitute_block(const cholmod_factor& L, double* y) {
     double yj[W];
     const int diagonal = start[j];
     for (int w = 0; w < W; ++w) yj[w] = ll ? y[j * W + w] / value[diagonal] : y[j * W + w];
-    for (int w = 0; w < W; ++w) y[j * W + w] = yj[w];
+    bool zero = true;
+    for (int w = 0; w < W; ++w) {
+      y[j * W + w] = yj[w];
+      zero &= yj[w] == 0.0;
+    }
+    if (zero) continue;  // sparse right-hand sides: nothing to propagate
     for (int q = diagonal + 1; q < diagonal + count[j]; ++q) {
       double* yi = y + static_cast<std::ptrdiff_t>(row[q]) * W;
       const double l = value[q];
@@ -271,6 +276,17 @@ void substitute_block(const cholmod_factor& L, double* y) {
     }
     for (int w = 0; w < W; ++w) y[j * W + w] = ll ? yj[w] / value[diagonal] : yj[w];
   }
+}
+
+// The block widths solve_in_place() uses, each also compiled for AVX2 + FMA (Haswell and later, picked at load time).
+__attribute__((target_clones("arch=haswell", "default"))) void substitute_4(const cholmod_factor& L, double* y) {
+  substitute_block<4>(L, y);
+}
+__attribute__((target_clones("arch=haswell", "default"))) void substitute_8(const cholmod_factor& L, double* y) {
+  substitute_block<8>(L, y);
+}
+__attribute__((target_clones("arch=haswell", "default"))) void substitute_16(const cholmod_factor& L, double* y) {
+  substitute_block<16>(L, y);
 }
 
 }  // namespace
@@ -300,9 +316,9 @@ void SparseCholesky::solve_in_place(Eigen::MatrixXd& B, int threads) const {
         const double* b = B.col(first + w).data();
         for (int k = 0; k < n; ++k) y[static_cast<size_t>(k) * W + w] = b[perm[k]];
       }
-      if (W == 4) substitute_block<4>(*L, y.data());
-      else if (W == 8) substitute_block<8>(*L, y.data());
-      else substitute_block<16>(*L, y.data());
+      if (W == 4) substitute_4(*L, y.data());
+      else if (W == 8) substitute_8(*L, y.data());
+      else substitute_16(*L, y.data());
       for (int w = 0; w < width; ++w) {
         double* b = B.col(first + w).data();
         for (int k = 0; k < n; ++k) b[perm[k]] = y[static_cast<size_t>(k) * W + w];

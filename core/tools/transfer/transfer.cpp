@@ -288,6 +288,30 @@ Eigen::Matrix3d face_transform(const TargetData& target, const SourceFrames& s, 
   return s.rotation[f] * fit;
 }
 
+// Face f's (H_f d + h_f Δνᵀ) R_fᵀ added to its vertices' rows of r; nothing where the sculpt
+// leaves the face exactly at rest (then ΔB = 0 exactly). N: the face size, or Eigen::Dynamic.
+template <int N>
+void add_face_rhs(const Topology& topo, const SourceFrames& s, const Positions& source_rest,
+                  const Positions& sculpt, int f, Positions& r) {
+  auto fv = topo.face(f);
+  const int n = static_cast<int>(fv.size());
+  Eigen::Matrix<double, N, 3, Eigen::RowMajor> d(n, 3);
+  bool moved = false;
+  for (int k = 0; k < n; ++k) {
+    d.row(k) = sculpt.row(fv[k]) - source_rest.row(fv[k]);
+    moved |= d.row(k) != Eigen::RowVector3d::Zero();
+  }
+  if (!moved) return;
+  const Eigen::RowVector3d normal_change =
+      (scaled_normal(face_vector_area(topo, sculpt, f)) - s.rest_normal.col(f)).transpose();
+  const double* op = s.op.data() + s.operator_start[f];
+  const Eigen::Map<const Eigen::Matrix<double, N, N, Eigen::RowMajor>> H(op, n, n);
+  const Eigen::Map<const Eigen::Matrix<double, N, 1>> h(op + n * n, n);
+  const Eigen::Matrix<double, N, 3, Eigen::RowMajor> t =
+      (H * d + h * normal_change) * s.rotation[f].transpose();
+  for (int k = 0; k < n; ++k) r.row(fv[k]) += t.row(k);
+}
+
 // Right-hand side r of K u = Σ_f w_f D_fᵀ (F_f dX̄_f − dX̄_f)ᵀ for one sculpt (#V × 3), in
 // displacement form, so a sculpt that moves nothing gives exactly zero: the per-pair operator on
 // the faces it covers, then the source-degenerate faces, which take the mean F of their donors.
@@ -295,27 +319,12 @@ void assemble_rhs(const TargetData& target, const SourceFrames& s, const Positio
                   const Positions& sculpt, Positions& r) {
   const Topology& topo = *target.topology;
   r.setZero(topo.num_vertices(), 3);
-  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> d;
   for (int f = 0; f < topo.num_faces(); ++f) {
     if (!s.linear[f]) continue;
-    auto fv = topo.face(f);
-    const int n = static_cast<int>(fv.size());
-    d.resize(n, 3);
-    bool moved = false;
-    for (int k = 0; k < n; ++k) {
-      d.row(k) = sculpt.row(fv[k]) - source_rest.row(fv[k]);
-      moved |= d.row(k) != Eigen::RowVector3d::Zero();
-    }
-    if (!moved) continue;  // ΔB = 0 exactly
-    const Eigen::RowVector3d normal_change =
-        (scaled_normal(face_vector_area(topo, sculpt, f)) - s.rest_normal.col(f)).transpose();
-    const double* H = s.op.data() + s.operator_start[f];
-    const double* h = H + n * n;
-    const Eigen::Matrix3d Rt = s.rotation[f].transpose();
-    for (int v = 0; v < n; ++v) {
-      Eigen::RowVector3d t = h[v] * normal_change;
-      for (int u = 0; u < n; ++u) t += H[v * n + u] * d.row(u);
-      r.row(fv[v]) += t * Rt;
+    switch (topo.face_size(f)) {
+      case 3: add_face_rhs<3>(topo, s, source_rest, sculpt, f, r); break;
+      case 4: add_face_rhs<4>(topo, s, source_rest, sculpt, f, r); break;
+      default: add_face_rhs<Eigen::Dynamic>(topo, s, source_rest, sculpt, f, r);
     }
   }
   if (s.fill_face.empty()) return;
