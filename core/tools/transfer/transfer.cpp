@@ -680,12 +680,18 @@ TransferResult transfer_sculpts(const TransferTarget& precompute, const Position
     if (needs_shared_factor) solve_shared(target, threads, u);
     else u.setZero();
     for (const AnchoredGroup& group : groups) group.write(plans, u);
-    for (int j = 0; j < count; ++j) {
-      const Positions& sculpt = *source_sculpts[first + j];
-      result.sculpts.push_back(place_components(target, lists, plans[j], rotations, source_rest,
-                                                sculpt, u, 3 * j, options.mask));
-      if (!report() && first + j + 1 < total) return result.cancelled = true, result;
-    }
+    const size_t placed = result.sculpts.size();
+    result.sculpts.resize(placed + count);
+    run_team(team, [&](int t) {
+      for (int j = chunk_begin(count, t, team); j < chunk_begin(count, t + 1, team); ++j)
+        result.sculpts[placed + j] = place_components(target, lists, plans[j], rotations, source_rest,
+                                                      *source_sculpts[first + j], u, 3 * j, options.mask);
+    });
+    for (int j = 0; j < count; ++j)
+      if (!report() && first + j + 1 < total) {
+        result.sculpts.resize(placed + j + 1);
+        return result.cancelled = true, result;
+      }
   }
   return result;
 }

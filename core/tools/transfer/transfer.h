@@ -1,7 +1,8 @@
 // Sculpt Transfer (Pixar, "Sculpt Processing for Character Rigging", §2): refit a source
 // character's sculpts onto a target character with the same connectivity but a different shape
-// and world orientation. Precompute once per target (the factored edge Laplacian K), then solve
-// any number of sculpts by back-substitution, many right-hand sides per CHOLMOD call.
+// and world orientation. Precompute once per target (the factored edge Laplacian K) and once per
+// source rest (per-face rotations and right-hand-side operators), then solve any number of
+// sculpts by back-substitution, many right-hand sides per pass.
 //
 // Per face f (triangles, quads and n-gons alike), with edge matrices dȲ (source rest),
 // dY (source sculpt), dX̄ (target rest), each augmented by the column √area·n̂:
@@ -16,7 +17,8 @@
 //   - every vertex static → the component is the target rest, bit for bit;
 //   - some static        → the static vertices are held exactly at the target rest (Dirichlet)
 //                          and the moved ones solved with K restricted to them (one extra
-//                          factorization per distinct moved set; sculpts sharing a set share it);
+//                          factorization per distinct moved set, ordered like K; sculpts
+//                          sharing a set share it);
 //   - none static        → solved with the shared factor, then translated so the component's
 //                          mean displacement is R_c·mean(d_i), R_c the Kabsch rotation of the
 //                          source component onto the target's (identity for sp04): a rigidly
@@ -52,7 +54,7 @@ struct TransferOptions {
   // the static vertices just fix the part's translation (their mean displacement is zero); they
   // may then drift slightly (a few percent of the motion on a face's jawOpen).
   bool hold_static_vertices = true;
-  // Sculpts back-substituted per CHOLMOD call (3 columns each); bounds the RHS memory.
+  // Sculpts back-substituted per pass (3 columns each); bounds the RHS memory.
   int sculpts_per_solve = 32;
   int threads = 0;  // face/vertex loops; 0 = hardware concurrency
 };
