@@ -153,7 +153,7 @@ std::vector<int> DirichletSolver::Region::elimination_order(
   A_FF.setFromTriplets(entries.begin(), entries.end());
   std::vector<int> order;
   order.reserve(rows.size());
-  for (int p : amd_order(A_FF)) order.push_back(free_local[static_cast<size_t>(p)]);
+  for (int p : SparseCholesky::amd_ordering(A_FF)) order.push_back(free_local[static_cast<size_t>(p)]);
   for (int v : margin) order.push_back(local[static_cast<size_t>(v)]);
   return order;
 }

@@ -5,39 +5,11 @@
 #include <cholmod.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <stdexcept>
+#include <vector>
 
 namespace sk {
-namespace {
-
-// A non-owning CHOLMOD view of the lower triangle of a compressed column-major matrix.
-cholmod_sparse view_lower(const Eigen::SparseMatrix<double>& A) {
-  cholmod_sparse s{};
-  s.nrow = static_cast<size_t>(A.rows());
-  s.ncol = static_cast<size_t>(A.cols());
-  s.nzmax = static_cast<size_t>(A.nonZeros());
-  s.p = const_cast<int*>(A.outerIndexPtr());
-  s.i = const_cast<int*>(A.innerIndexPtr());
-  s.nz = nullptr;
-  s.x = const_cast<double*>(A.valuePtr());
-  s.z = nullptr;
-  s.stype = -1;  // symmetric, lower triangle used
-  s.itype = CHOLMOD_INT;
-  s.xtype = CHOLMOD_REAL;
-  s.dtype = CHOLMOD_DOUBLE;
-  s.sorted = 1;
-  s.packed = 1;
-  return s;
-}
-
-Eigen::SparseMatrix<double> lower_triangle(const Eigen::SparseMatrix<double>& A) {
-  if (A.rows() != A.cols()) throw std::invalid_argument("SparseCholesky: matrix not square");
-  Eigen::SparseMatrix<double> lower = A.triangularView<Eigen::Lower>();
-  lower.makeCompressed();
-  return lower;
-}
-
-}  // namespace
 
 // The CHOLMOD state behind SparseCholesky.
 struct SparseCholesky::Impl {
@@ -46,13 +18,11 @@ struct SparseCholesky::Impl {
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
 
+  // A non-owning CHOLMOD view of the lower triangle of a compressed column-major matrix.
+  static cholmod_sparse view_lower(const Eigen::SparseMatrix<double>& lower);
   bool same_pattern(const Eigen::SparseMatrix<double>& lower) const;
   void remember_pattern(const Eigen::SparseMatrix<double>& lower);
   Eigen::MatrixXd solve_dense(const Eigen::MatrixXd& B);
-  // After an analysis: false (and `failure`) if it failed, else remembers its pattern.
-  bool analyzed(const Eigen::SparseMatrix<double>& lower, std::string& failure);
-  // Numeric factorization with the current analysis; false (and `failure`) on failure.
-  bool factor_numeric(cholmod_sparse& view, std::string& failure);
 
   // One solve's CHOLMOD state: its Common (CHOLMOD is thread-safe per Common) and the buffers
   // cholmod_solve2 reuses across calls.
@@ -130,6 +100,24 @@ bool SparseCholesky::Impl::SolveLane::solve(const cholmod_factor* L, const Eigen
                         &workspace_y, &workspace_e, &common) != 0;
 }
 
+cholmod_sparse SparseCholesky::Impl::view_lower(const Eigen::SparseMatrix<double>& A) {
+  cholmod_sparse s{};
+  s.nrow = static_cast<size_t>(A.rows());
+  s.ncol = static_cast<size_t>(A.cols());
+  s.nzmax = static_cast<size_t>(A.nonZeros());
+  s.p = const_cast<int*>(A.outerIndexPtr());
+  s.i = const_cast<int*>(A.innerIndexPtr());
+  s.nz = nullptr;
+  s.x = const_cast<double*>(A.valuePtr());
+  s.z = nullptr;
+  s.stype = -1;  // symmetric, lower triangle used
+  s.itype = CHOLMOD_INT;
+  s.xtype = CHOLMOD_REAL;
+  s.dtype = CHOLMOD_DOUBLE;
+  s.sorted = 1;
+  s.packed = 1;
+  return s;
+}
 
 bool SparseCholesky::Impl::same_pattern(const Eigen::SparseMatrix<double>& lower) const {
   const size_t cols = static_cast<size_t>(lower.cols()) + 1;
@@ -153,82 +141,76 @@ SparseCholesky::~SparseCholesky() = default;
 SparseCholesky::SparseCholesky(SparseCholesky&&) noexcept = default;
 SparseCholesky& SparseCholesky::operator=(SparseCholesky&&) noexcept = default;
 
-
-std::vector<int> amd_order(const Eigen::SparseMatrix<double>& A) {
-  const Eigen::SparseMatrix<double> lower = lower_triangle(A);
-  cholmod_sparse view = view_lower(lower);
+std::vector<int> SparseCholesky::amd_ordering(const Eigen::SparseMatrix<double>& A) {
+  Eigen::SparseMatrix<double> lower = A.triangularView<Eigen::Lower>();
+  lower.makeCompressed();
+  cholmod_sparse view = Impl::view_lower(lower);
   cholmod_common c;
   cholmod_start(&c);
   c.print = 0;
   c.error_handler = nullptr;
-  std::vector<int> order(static_cast<size_t>(A.rows()));
-  const bool ok = cholmod_amd(&view, nullptr, 0, order.data(), &c) != 0;
+  std::vector<int> ordering(static_cast<size_t>(A.rows()));
+  const bool ok = cholmod_amd(&view, nullptr, 0, ordering.data(), &c) != 0;
   cholmod_finish(&c);
   if (!ok) throw std::runtime_error("AMD ordering failed");
-  return order;
+  return ordering;
 }
 
-bool SparseCholesky::factor(const Eigen::SparseMatrix<double>& A_in) {
+bool SparseCholesky::factor(const Eigen::SparseMatrix<double>& A) { return factor_with(A, {}); }
+
+bool SparseCholesky::factor(const Eigen::SparseMatrix<double>& A, std::span<const int> ordering) {
+  if (static_cast<Eigen::Index>(ordering.size()) != A.rows())
+    throw std::invalid_argument("SparseCholesky: ordering size mismatch");
+  return factor_with(A, ordering);
+}
+
+// An empty ordering: AMD (or METIS), analysis reused for an unchanged pattern; otherwise the
+// given ordering and always a fresh analysis.
+bool SparseCholesky::factor_with(const Eigen::SparseMatrix<double>& A_in, std::span<const int> ordering) {
   failure_.clear();
-  const Eigen::SparseMatrix<double> lower = lower_triangle(A_in);
-  cholmod_sparse view = view_lower(lower);
+  if (A_in.rows() != A_in.cols()) throw std::invalid_argument("SparseCholesky: matrix not square");
+  Eigen::SparseMatrix<double> lower = A_in.triangularView<Eigen::Lower>();
+  lower.makeCompressed();
+  cholmod_sparse view = Impl::view_lower(lower);
   auto& c = impl_->common;
   impl_->factored = false;
   // A factor converted for row modifications is simplicial; a supernodal request re-analyzes.
   const bool kind_matches =
       impl_->factor && (impl_->factor->is_super != 0) == impl_->options.supernodal;
-  if (!kind_matches || !impl_->same_pattern(lower)) {
+  if (!ordering.empty() || !kind_matches || !impl_->same_pattern(lower)) {
     if (impl_->factor) cholmod_free_factor(&impl_->factor, &c);
-    impl_->factor = cholmod_analyze(&view, &c);
+    if (ordering.empty()) {
+      impl_->factor = cholmod_analyze(&view, &c);
+    } else {
+      const auto methods = c.nmethods;
+      const auto method = c.method[0];
+      c.nmethods = 1;
+      c.method[0].ordering = CHOLMOD_GIVEN;
+      impl_->factor = cholmod_analyze_p(&view, const_cast<int*>(ordering.data()), nullptr, 0, &c);
+      c.nmethods = methods;
+      c.method[0] = method;
+    }
     ++analyses_;
-    if (!impl_->analyzed(lower, failure_)) return false;
+    if (!impl_->factor) {
+      failure_ = "symbolic analysis failed (CHOLMOD status " + std::to_string(c.status) + ")";
+      impl_->analyzed_outer.clear();
+      return false;
+    }
+    impl_->remember_pattern(lower);
+    // A given ordering is not the pattern's own: the next plain factor() must analyze afresh.
+    if (!ordering.empty()) impl_->analyzed_outer.clear();
   }
-  return impl_->factor_numeric(view, failure_);
-}
-
-bool SparseCholesky::factor(const Eigen::SparseMatrix<double>& A_in, std::span<const int> order) {
-  failure_.clear();
-  if (order.size() != static_cast<size_t>(A_in.rows()))
-    throw std::invalid_argument("SparseCholesky::factor: order size differs from the matrix");
-  const Eigen::SparseMatrix<double> lower = lower_triangle(A_in);
-  cholmod_sparse view = view_lower(lower);
-  auto& c = impl_->common;
-  impl_->factored = false;
-  if (impl_->factor) cholmod_free_factor(&impl_->factor, &c);
-  const int nmethods = c.nmethods, method0 = c.method[0].ordering;
-  c.nmethods = 1;
-  c.method[0].ordering = CHOLMOD_GIVEN;
-  impl_->factor = cholmod_analyze_p(&view, const_cast<int*>(order.data()), nullptr, 0, &c);
-  c.nmethods = nmethods;
-  c.method[0].ordering = method0;
-  ++analyses_;
-  if (!impl_->analyzed(lower, failure_)) return false;
-  return impl_->factor_numeric(view, failure_);
-}
-
-bool SparseCholesky::Impl::analyzed(const Eigen::SparseMatrix<double>& lower,
-                                    std::string& failure) {
-  if (!factor) {
-    failure = "symbolic analysis failed (CHOLMOD status " + std::to_string(common.status) + ")";
-    analyzed_outer.clear();
+  cholmod_factorize(&view, impl_->factor, &c);
+  if (c.status == CHOLMOD_NOT_POSDEF || impl_->factor->minor < impl_->factor->n) {
+    failure_ = "matrix is not positive definite (pivot " + std::to_string(impl_->factor->minor) +
+               " of " + std::to_string(impl_->factor->n) + ")";
     return false;
   }
-  remember_pattern(lower);
-  return true;
-}
-
-bool SparseCholesky::Impl::factor_numeric(cholmod_sparse& view, std::string& failure) {
-  cholmod_factorize(&view, factor, &common);
-  if (common.status == CHOLMOD_NOT_POSDEF || factor->minor < factor->n) {
-    failure = "matrix is not positive definite (pivot " + std::to_string(factor->minor) + " of " +
-              std::to_string(factor->n) + ")";
+  if (c.status < CHOLMOD_OK) {
+    failure_ = "numeric factorization failed (CHOLMOD status " + std::to_string(c.status) + ")";
     return false;
   }
-  if (common.status < CHOLMOD_OK) {
-    failure = "numeric factorization failed (CHOLMOD status " + std::to_string(common.status) + ")";
-    return false;
-  }
-  factored = true;
+  impl_->factored = true;
   return true;
 }
 
@@ -265,6 +247,115 @@ Eigen::MatrixXd SparseCholesky::Impl::solve_dense(const Eigen::MatrixXd& B) {
     X.rightCols(columns - first_lane) = Eigen::Map<const Eigen::MatrixXd>(
         static_cast<const double*>(lanes[1].solution->x), B.rows(), columns - first_lane);
   return X;
+}
+
+namespace {
+
+// L D Lᵀ y = y (or L Lᵀ) in place for one block: y holds the permuted rows, W columns each.
+// CHOLMOD keeps each column's diagonal entry first.
+template <int W>
+inline __attribute__((always_inline)) void substitute_block(const cholmod_factor& L, double* y) {
+  const int n = static_cast<int>(L.n);
+  const int* start = static_cast<const int*>(L.p);
+  const int* count = static_cast<const int*>(L.nz);
+  const int* row = static_cast<const int*>(L.i);
+  const double* value = static_cast<const double*>(L.x);
+  const bool ll = L.is_ll != 0;
+  for (int j = 0; j < n; ++j) {
+    double yj[W];
+    const int diagonal = start[j];
+    for (int w = 0; w < W; ++w) yj[w] = ll ? y[j * W + w] / value[diagonal] : y[j * W + w];
+    bool zero = true;
+    for (int w = 0; w < W; ++w) {
+      y[j * W + w] = yj[w];
+      zero &= yj[w] == 0.0;
+    }
+    if (zero) continue;  // sparse right-hand sides: nothing to propagate
+    for (int q = diagonal + 1; q < diagonal + count[j]; ++q) {
+      double* yi = y + static_cast<std::ptrdiff_t>(row[q]) * W;
+      const double l = value[q];
+      for (int w = 0; w < W; ++w) yi[w] -= l * yj[w];
+    }
+  }
+  if (!ll)
+    for (int j = 0; j < n; ++j)
+      for (int w = 0; w < W; ++w) y[j * W + w] /= value[start[j]];
+  for (int j = n - 1; j >= 0; --j) {
+    double yj[W];
+    const int diagonal = start[j];
+    for (int w = 0; w < W; ++w) yj[w] = y[j * W + w];
+    for (int q = diagonal + 1; q < diagonal + count[j]; ++q) {
+      const double* yi = y + static_cast<std::ptrdiff_t>(row[q]) * W;
+      const double l = value[q];
+      for (int w = 0; w < W; ++w) yj[w] -= l * yi[w];
+    }
+    for (int w = 0; w < W; ++w) y[j * W + w] = ll ? yj[w] / value[diagonal] : yj[w];
+  }
+}
+
+// The block widths solve_in_place() uses, each also compiled for AVX2 + FMA (Haswell and later, picked at load time).
+__attribute__((target_clones("arch=haswell", "default"))) void substitute_4(const cholmod_factor& L, double* y) {
+  substitute_block<4>(L, y);
+}
+__attribute__((target_clones("arch=haswell", "default"))) void substitute_8(const cholmod_factor& L, double* y) {
+  substitute_block<8>(L, y);
+}
+__attribute__((target_clones("arch=haswell", "default"))) void substitute_16(const cholmod_factor& L, double* y) {
+  substitute_block<16>(L, y);
+}
+
+}  // namespace
+
+void SparseCholesky::solve_in_place(Eigen::MatrixXd& B, int threads) const {
+  if (!factored()) throw std::logic_error("SparseCholesky::solve before a successful factor()");
+  if (B.rows() != rows()) throw std::invalid_argument("SparseCholesky::solve: size mismatch");
+  const cholmod_factor* L = impl_->factor;
+  if (L->is_super) {
+    B = impl_->solve_dense(B);
+    return;
+  }
+  // Columns per block: up to two cache lines per block row, so the rows L touches stay in cache
+  // while each entry of L costs one vector update; fewer for a few columns.
+  const int W = B.cols() <= 4 ? 4 : B.cols() <= 8 ? 8 : 16;
+  const int n = rows();
+  const int* perm = static_cast<const int*>(L->Perm);
+  const int blocks = static_cast<int>((B.cols() + W - 1) / W);
+  const int team = team_size(threads, blocks, 1);
+  run_team(team, [&](int t) {
+    std::vector<double> y(static_cast<size_t>(n) * W);
+    for (int block = chunk_begin(blocks, t, team); block < chunk_begin(blocks, t + 1, team); ++block) {
+      const int first = block * W;
+      const int width = std::min<int>(W, static_cast<int>(B.cols()) - first);
+      std::fill(y.begin(), y.end(), 0.0);
+      for (int w = 0; w < width; ++w) {
+        const double* b = B.col(first + w).data();
+        for (int k = 0; k < n; ++k) y[static_cast<size_t>(k) * W + w] = b[perm[k]];
+      }
+      if (W == 4) substitute_4(*L, y.data());
+      else if (W == 8) substitute_8(*L, y.data());
+      else substitute_16(*L, y.data());
+      for (int w = 0; w < width; ++w) {
+        double* b = B.col(first + w).data();
+        for (int k = 0; k < n; ++k) b[perm[k]] = y[static_cast<size_t>(k) * W + w];
+      }
+    }
+  });
+}
+
+std::span<const int> SparseCholesky::ordering() const {
+  if (!impl_ || !impl_->factor) return {};
+  return {static_cast<const int*>(impl_->factor->Perm), impl_->factor->n};
+}
+
+std::vector<int> restrict_ordering(std::span<const int> parent_ordering, std::span<const int> subset,
+                                   int parent_rows) {
+  std::vector<int> index(static_cast<size_t>(parent_rows), -1);
+  for (size_t i = 0; i < subset.size(); ++i) index[static_cast<size_t>(subset[i])] = static_cast<int>(i);
+  std::vector<int> ordering;
+  ordering.reserve(subset.size());
+  for (int v : parent_ordering)
+    if (index[static_cast<size_t>(v)] >= 0) ordering.push_back(index[static_cast<size_t>(v)]);
+  return ordering;
 }
 
 void SparseCholesky::make_modifiable() {

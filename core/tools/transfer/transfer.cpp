@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <numeric>
 #include <utility>
 
@@ -14,6 +15,10 @@
 #include "core/numerics/sparse_cholesky.h"
 
 namespace sk {
+
+// Transfer's factors: simplicial LDLᵀ, AMD.
+constexpr CholeskyOptions kSimplicial{false, true, false};
+
 namespace detail {
 
 struct TransferTargetData {
@@ -27,12 +32,10 @@ struct TransferTargetData {
   // Target rest edge vectors, 3 per corner slot (slot = face_start[f] + k is edge k of f).
   Eigen::Matrix3Xd rest_edges;
   Eigen::Matrix3Xd rest_normals;  // per face √area·n̂ (the augmentation column)
-  // Per vertex: the weighted edge slots it ends (+1) or starts (−1), as CSR.
-  std::vector<int> incidence_start;
-  std::vector<int> incidence_slot;
-  std::vector<signed char> incidence_sign;
   Eigen::SparseMatrix<double> laplacian;  // K, lower triangle
-  SparseCholesky factor;                  // K with one row/column pinned per component
+  // K with one row/column pinned per component. Simplicial: the mesh Laplacian's supernodes are
+  // too small for BLAS-3, and its blocked in-place solve serves many sculpts per pass.
+  SparseCholesky factor{kSimplicial};
 };
 
 }  // namespace detail
@@ -81,33 +84,6 @@ void label_components(TargetData& t) {
     t.pinned_vertex[t.component[v]] = v;  // lowest index of the component
 }
 
-void build_incidence(TargetData& t) {
-  const Topology& topo = *t.topology;
-  const auto& start = topo.face_start();
-  std::vector<int> count(topo.num_vertices() + 1, 0);
-  for (int f = 0; f < topo.num_faces(); ++f)
-    if (t.face_weight[f] != 0)
-      for (int v : topo.face(f)) count[v + 1] += 2;  // each corner starts one edge, ends one
-  std::partial_sum(count.begin(), count.end(), count.begin());
-  t.incidence_start = count;
-  const int total = count.back();
-  t.incidence_slot.resize(total);
-  t.incidence_sign.resize(total);
-  for (int f = 0; f < topo.num_faces(); ++f) {
-    if (t.face_weight[f] == 0) continue;
-    auto fv = topo.face(f);
-    const int n = static_cast<int>(fv.size());
-    for (int k = 0; k < n; ++k) {
-      const int slot = start[f] + k;
-      for (auto [v, sign] : {std::pair{fv[k], -1}, std::pair{fv[(k + 1) % n], +1}}) {
-        int at = count[v]++;
-        t.incidence_slot[at] = slot;
-        t.incidence_sign[at] = static_cast<signed char>(sign);
-      }
-    }
-  }
-}
-
 // Lower triangle of K = Σ_f w_f D_fᵀ D_f, a weighted graph Laplacian over polygon edges.
 Eigen::SparseMatrix<double> assemble_laplacian(const TargetData& t) {
   const Topology& topo = *t.topology;
@@ -131,17 +107,21 @@ Eigen::SparseMatrix<double> assemble_laplacian(const TargetData& t) {
   return K;
 }
 
-// The principal submatrix K_MM of the lower-triangular K for the ascending vertex list M.
+// The principal submatrix K_MM of the lower-triangular K for the ascending vertex list M
+// (column by column: an ascending M keeps every column's rows sorted).
 Eigen::SparseMatrix<double> restrict_matrix(const Eigen::SparseMatrix<double>& K,
                                             const std::vector<int>& M) {
   std::vector<int> index(K.rows(), -1);
   for (size_t i = 0; i < M.size(); ++i) index[M[i]] = static_cast<int>(i);
-  std::vector<Eigen::Triplet<double>> entries;
-  for (size_t j = 0; j < M.size(); ++j)
+  const int m = static_cast<int>(M.size());
+  Eigen::SparseMatrix<double> sub(m, m);
+  sub.reserve(K.nonZeros() * static_cast<Eigen::Index>(m) / std::max<Eigen::Index>(K.rows(), 1) + m);
+  for (int j = 0; j < m; ++j) {
+    sub.startVec(j);
     for (Eigen::SparseMatrix<double>::InnerIterator it(K, M[j]); it; ++it)
-      if (index[it.row()] >= 0) entries.emplace_back(index[it.row()], static_cast<int>(j), it.value());
-  Eigen::SparseMatrix<double> sub(static_cast<int>(M.size()), static_cast<int>(M.size()));
-  sub.setFromTriplets(entries.begin(), entries.end());
+      if (index[it.row()] >= 0) sub.insertBack(index[it.row()], j) = it.value();
+  }
+  sub.finalize();
   return sub;
 }
 
@@ -165,12 +145,25 @@ Eigen::SparseMatrix<double> pin_components(const TargetData& t) {
 // Per-call data that depends on the source rest: per face, R_f and Q_f = P_f R_fᵀ with
 // P_f = Āᵀ(ĀĀᵀ)⁻¹ the pseudo-inverse of the source rest's augmented edges, so that
 // F_f = R_f Σ_k b_k q_kᵀ over the sculpt's augmented edge columns b_k.
+//
+// Since Ā P_f = I, w_f (F_f dX̄ − dX̄) = w_f R_f ΔB P_f R_fᵀ dX̄ with ΔB the sculpt's augmented
+// edges minus the rest's, which is linear in the face's vertex displacements d (rows d_k) and
+// its normal change Δν: face f adds (H_f d + h_f Δνᵀ) R_fᵀ to the right-hand side rows of its
+// vertices, with H_f (n × n) and h_f (n) fixed per pair. A sculpt's work per face is that small
+// product, and nothing at all where it leaves the face exactly at rest.
 struct SourceFrames {
   std::vector<Eigen::Matrix3d> rotation;
   std::vector<double> q;  // rows of Q_f, 3 doubles each, face f starts at 3·(face_start[f] + f)
   std::vector<char> degenerate;
-  // Source-degenerate faces in fill order, each with the faces whose mean transform it takes.
+  std::vector<char> linear;  // weighted, source-valid faces: those the operator covers
+  // Per face: H_f row-major, then h_f; face f starts at operator_start[f].
+  std::vector<double> op;
+  std::vector<int> operator_start;
+  Eigen::Matrix3Xd rest_normal;  // per face: the source rest's √area·n̂
+  // Source-degenerate faces in fill order, each with the faces whose mean transform it takes
+  // (fill_donor: face indices while filling, then slots in donor_face + fill_face order).
   std::vector<int> fill_face, fill_start{0}, fill_donor;
+  std::vector<int> donor_face;  // the source-valid faces some fill face takes F from
   int num_degenerate = 0;
 };
 
@@ -207,6 +200,20 @@ void fill_order(const Topology& topo, const TargetData& target, SourceFrames& s)
   }
 }
 
+// H_f and h_f from C = Q_f dX̄_f ((n + 1) × n): edge m = d_{m+1} − d_m contributes C(m, k) to
+// edge k's change g_k, and g_k adds to vertex k + 1 and subtracts from vertex k.
+void linear_operator(double weight, const Eigen::MatrixXd& C, double* out) {
+  const int n = static_cast<int>(C.cols());
+  auto prev = [n](int i) { return (i + n - 1) % n; };
+  Eigen::MatrixXd E(n, n);  // E(k, u): weight of d_u in edge k's change
+  for (int k = 0; k < n; ++k)
+    for (int u = 0; u < n; ++u) E(k, u) = C(prev(u), k) - C(u, k);
+  for (int v = 0; v < n; ++v) {
+    for (int u = 0; u < n; ++u) out[v * n + u] = weight * (E(prev(v), u) - E(v, u));
+    out[n * n + v] = weight * (C(n, prev(v)) - C(n, v));
+  }
+}
+
 SourceFrames prepare_source(const TargetData& target, const Positions& source_rest,
                             TransferMethod method, int threads) {
   const Topology& topo = *target.topology;
@@ -215,6 +222,14 @@ SourceFrames prepare_source(const TargetData& target, const Positions& source_re
   s.rotation.assign(topo.num_faces(), Eigen::Matrix3d::Identity());
   s.q.assign(3 * (start.back() + topo.num_faces()), 0.0);
   s.degenerate.assign(topo.num_faces(), 0);
+  s.linear.assign(topo.num_faces(), 0);
+  s.rest_normal.setZero(3, topo.num_faces());
+  s.operator_start.assign(topo.num_faces() + 1, 0);
+  for (int f = 0; f < topo.num_faces(); ++f) {
+    const int n = topo.face_size(f);
+    s.operator_start[f + 1] = s.operator_start[f] + n * n + n;
+  }
+  s.op.assign(s.operator_start.back(), 0.0);
   parallel_for(topo.num_faces(), threads, kMinItemsPerThread, [&](int begin, int end) {
     for (int f = begin; f < end; ++f) {
       if (target.face_weight[f] == 0) continue;
@@ -237,82 +252,106 @@ SourceFrames prepare_source(const TargetData& target, const Positions& source_re
       double* q = s.q.data() + 3 * (start[f] + f);
       for (int k = 0; k <= n; ++k)
         for (int c = 0; c < 3; ++c) q[3 * k + c] = Q(k, c);
+      linear_operator(target.face_weight[f], Q * target.rest_edges.middleCols(start[f], n),
+                      s.op.data() + s.operator_start[f]);
+      s.rest_normal.col(f) = a.col(n);
+      s.linear[f] = 1;
     }
   });
   fill_order(topo, target, s);
+  // Donors renumbered into a sculpt's transform list: source-valid donors, then the fill faces.
+  std::vector<int> slot(topo.num_faces(), -1);
+  for (int g : s.fill_donor)
+    if (!s.degenerate[g] && slot[g] < 0) {
+      slot[g] = static_cast<int>(s.donor_face.size());
+      s.donor_face.push_back(g);
+    }
+  for (size_t i = 0; i < s.fill_face.size(); ++i)
+    slot[s.fill_face[i]] = static_cast<int>(s.donor_face.size() + i);
+  for (int& g : s.fill_donor) g = slot[g];
   return s;
 }
 
-// g_slot = w_f (F_f dX̄ − dX̄) for the edges of face f: its wanted change of each rest edge.
-void edge_changes(const TargetData& target, int f, const Eigen::Matrix3d& F, Eigen::Matrix3Xd& g) {
-  const int first = target.topology->face_start()[f], n = target.topology->face_size(f);
-  const Eigen::Matrix3d change = target.face_weight[f] * (F - Eigen::Matrix3d::Identity());
-  g.middleCols(first, n).noalias() = change * target.rest_edges.middleCols(first, n);
-}
-
-// F_f for every weighted face of one sculpt (identity where nothing can be inferred) and the
-// resulting edge changes g (3 per corner slot; zero for weight-0 faces).
-void face_transforms(const TargetData& target, const SourceFrames& s, const Positions& sculpt,
-                     int threads, std::vector<Eigen::Matrix3d>& F, Eigen::Matrix3Xd& g) {
+// F_f of one weighted, source-valid face of a sculpt.
+Eigen::Matrix3d face_transform(const TargetData& target, const SourceFrames& s, const Positions& sculpt,
+                               int f) {
   const Topology& topo = *target.topology;
+  auto fv = topo.face(f);
+  const int n = static_cast<int>(fv.size());
+  const double* q = s.q.data() + 3 * (topo.face_start()[f] + f);
+  Eigen::Matrix3d fit = Eigen::Matrix3d::Zero();  // F̄_f = Σ_k b_k p_kᵀ, here already · Rᵀ
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Vector3d edge = (sculpt.row(fv[(k + 1) % n]) - sculpt.row(fv[k])).transpose();
+    fit += edge * Eigen::Map<const Eigen::RowVector3d>(q + 3 * k);
+  }
+  fit += scaled_normal(face_vector_area(topo, sculpt, f)) * Eigen::Map<const Eigen::RowVector3d>(q + 3 * n);
+  return s.rotation[f] * fit;
+}
+
+// Face f's (H_f d + h_f Δνᵀ) R_fᵀ added to its vertices' rows of r; nothing where the sculpt
+// leaves the face exactly at rest (then ΔB = 0 exactly). N: the face size, or Eigen::Dynamic.
+template <int N>
+void add_face_rhs(const Topology& topo, const SourceFrames& s, const Positions& source_rest,
+                  const Positions& sculpt, int f, Positions& r) {
+  auto fv = topo.face(f);
+  const int n = static_cast<int>(fv.size());
+  Eigen::Matrix<double, N, 3, Eigen::RowMajor> d(n, 3);
+  bool moved = false;
+  for (int k = 0; k < n; ++k) {
+    d.row(k) = sculpt.row(fv[k]) - source_rest.row(fv[k]);
+    moved |= d.row(k) != Eigen::RowVector3d::Zero();
+  }
+  if (!moved) return;
+  const Eigen::RowVector3d normal_change =
+      (scaled_normal(face_vector_area(topo, sculpt, f)) - s.rest_normal.col(f)).transpose();
+  const double* op = s.op.data() + s.operator_start[f];
+  const Eigen::Map<const Eigen::Matrix<double, N, N, Eigen::RowMajor>> H(op, n, n);
+  const Eigen::Map<const Eigen::Matrix<double, N, 1>> h(op + n * n, n);
+  const Eigen::Matrix<double, N, 3, Eigen::RowMajor> t =
+      (H * d + h * normal_change) * s.rotation[f].transpose();
+  for (int k = 0; k < n; ++k) r.row(fv[k]) += t.row(k);
+}
+
+// Right-hand side r of K u = Σ_f w_f D_fᵀ (F_f dX̄_f − dX̄_f)ᵀ for one sculpt (#V × 3), in
+// displacement form, so a sculpt that moves nothing gives exactly zero: the per-pair operator on
+// the faces it covers, then the source-degenerate faces, which take the mean F of their donors.
+void assemble_rhs(const TargetData& target, const SourceFrames& s, const Positions& source_rest,
+                  const Positions& sculpt, Positions& r) {
+  const Topology& topo = *target.topology;
+  r.setZero(topo.num_vertices(), 3);
+  for (int f = 0; f < topo.num_faces(); ++f) {
+    if (!s.linear[f]) continue;
+    switch (topo.face_size(f)) {
+      case 3: add_face_rhs<3>(topo, s, source_rest, sculpt, f, r); break;
+      case 4: add_face_rhs<4>(topo, s, source_rest, sculpt, f, r); break;
+      default: add_face_rhs<Eigen::Dynamic>(topo, s, source_rest, sculpt, f, r);
+    }
+  }
+  if (s.fill_face.empty()) return;
+  std::vector<Eigen::Matrix3d> F(s.donor_face.size() + s.fill_face.size());
+  for (size_t i = 0; i < s.donor_face.size(); ++i) F[i] = face_transform(target, s, sculpt, s.donor_face[i]);
   const auto& start = topo.face_start();
-  F.resize(topo.num_faces());
-  g.resize(3, start.back());
-  parallel_for(topo.num_faces(), threads, kMinItemsPerThread, [&](int begin, int end) {
-    for (int f = begin; f < end; ++f) {
-      F[f].setIdentity();
-      if (target.face_weight[f] == 0 || s.degenerate[f]) {
-        g.middleCols(start[f], topo.face_size(f)).setZero();
-        continue;
-      }
-      auto fv = topo.face(f);
-      const int n = static_cast<int>(fv.size());
-      const double* q = s.q.data() + 3 * (start[f] + f);
-      Eigen::Matrix3d fit = Eigen::Matrix3d::Zero();  // F̄_f = Σ_k b_k p_kᵀ, here already · Rᵀ
-      for (int k = 0; k < n; ++k) {
-        const Eigen::Vector3d edge = (sculpt.row(fv[(k + 1) % n]) - sculpt.row(fv[k])).transpose();
-        fit += edge * Eigen::Map<const Eigen::RowVector3d>(q + 3 * k);
-      }
-      fit += scaled_normal(face_vector_area(topo, sculpt, f)) *
-             Eigen::Map<const Eigen::RowVector3d>(q + 3 * n);
-      F[f] = s.rotation[f] * fit;
-      edge_changes(target, f, F[f], g);
-    }
-  });
   for (size_t i = 0; i < s.fill_face.size(); ++i) {
-    Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
-    for (int j = s.fill_start[i]; j < s.fill_start[i + 1]; ++j) sum += F[s.fill_donor[j]];
-    F[s.fill_face[i]] = sum / double(s.fill_start[i + 1] - s.fill_start[i]);
-    edge_changes(target, s.fill_face[i], F[s.fill_face[i]], g);
-  }
-}
-
-// Right-hand side r of K u = Σ_f w_f D_fᵀ (F_f dX̄_f − dX̄_f)ᵀ (displacement form, so a sculpt
-// that moves nothing gives exactly zero) into columns [column, column + 3) of rhs.
-void assemble_rhs(const TargetData& target, const Eigen::Matrix3Xd& g, int threads,
-                  Eigen::MatrixXd& rhs, int column) {
-  const int nv = target.topology->num_vertices();
-  parallel_for(nv, threads, kMinItemsPerThread, [&](int begin, int end) {
-    for (int v = begin; v < end; ++v) {
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      for (int i = target.incidence_start[v]; i < target.incidence_start[v + 1]; ++i)
-        sum += target.incidence_sign[i] * g.col(target.incidence_slot[i]);
-      rhs.block<1, 3>(v, column) = sum.transpose();
+    Eigen::Matrix3d& Ff = F[s.donor_face.size() + i];
+    Ff.setZero();
+    for (int j = s.fill_start[i]; j < s.fill_start[i + 1]; ++j) Ff += F[s.fill_donor[j]];
+    Ff /= double(s.fill_start[i + 1] - s.fill_start[i]);
+    const int f = s.fill_face[i];
+    const int n = topo.face_size(f);
+    const Eigen::Matrix3Xd g = target.face_weight[f] * (Ff - Eigen::Matrix3d::Identity()) *
+                               target.rest_edges.middleCols(start[f], n);
+    auto fv = topo.face(f);
+    for (int k = 0; k < n; ++k) {
+      r.row(fv[(k + 1) % n]) += g.col(k).transpose();
+      r.row(fv[k]) -= g.col(k).transpose();
     }
-  });
+  }
 }
 
-// Solves the pinned K (one vertex per component held at u = 0) for every column of rhs.
-Eigen::MatrixXd solve_shared(const TargetData& target, Eigen::MatrixXd& rhs) {
-  Eigen::MatrixXd pinned_rows(target.pinned_vertex.size(), rhs.cols());
-  for (size_t i = 0; i < target.pinned_vertex.size(); ++i) {
-    pinned_rows.row(i) = rhs.row(target.pinned_vertex[i]);
-    rhs.row(target.pinned_vertex[i]).setZero();
-  }
-  Eigen::MatrixXd u = target.factor.solve(rhs);
-  for (size_t i = 0; i < target.pinned_vertex.size(); ++i)
-    rhs.row(target.pinned_vertex[i]) = pinned_rows.row(i);
-  return u;
+// Solves the pinned K (one vertex per component held at u = 0) for every column of rhs, in place.
+void solve_shared(const TargetData& target, int threads, Eigen::MatrixXd& u) {
+  for (int v : target.pinned_vertex) u.row(v).setZero();
+  target.factor.solve_in_place(u, threads);
 }
 
 // Vertices of each component, CSR.
@@ -400,51 +439,86 @@ class AnchoredSolver {
  public:
   explicit AnchoredSolver(const TargetData& target) : target_(target) {}
 
-  // Sculpts `columns` (3 right-hand-side columns each, all with moved set `moved`) of rhs,
-  // solved into the same columns of u (rows of `moved` only).
-  void solve(const std::vector<int>& moved, const Eigen::MatrixXd& rhs, std::span<const int> columns,
-             Eigen::MatrixXd& u) {
+  // Solves sculpts `columns` (3 right-hand-side columns each, all with moved set `moved`) of rhs:
+  // m × 3·columns, row k the moved vertex moved[k].
+  Eigen::MatrixXd solve(const std::vector<int>& moved, const Eigen::MatrixXd& rhs,
+                        std::span<const int> columns, int threads) {
     if (moved != factored_set_) refactor(moved);
     const int count = static_cast<int>(columns.size());
     const int m = static_cast<int>(moved.size());
     Eigen::MatrixXd b(m, 3 * count);
     for (int i = 0; i < count; ++i)
       for (int k = 0; k < m; ++k) b.block<1, 3>(k, 3 * i) = rhs.block<1, 3>(moved[k], columns[i]);
-    const Eigen::MatrixXd x = factor_.solve(b);
-    for (int i = 0; i < count; ++i)
-      for (int k = 0; k < m; ++k) u.block<1, 3>(moved[k], columns[i]) = x.block<1, 3>(k, 3 * i);
+    factor_.solve_in_place(b, threads);
+    return b;
   }
 
  private:
   void refactor(const std::vector<int>& moved) {
     factored_set_.clear();
-    if (!factor_.factor(restrict_matrix(target_.laplacian, moved)))
+    // The shared factor's ordering restricted to the moved set: no fresh AMD per set.
+    const std::vector<int> ordering =
+        restrict_ordering(target_.factor.ordering(), moved, target_.topology->num_vertices());
+    if (!factor_.factor(restrict_matrix(target_.laplacian, moved), ordering))
       throw Error("transfer", "restricted system is not positive definite: " + factor_.failure());
     factored_set_ = moved;
   }
 
   const TargetData& target_;
-  SparseCholesky factor_;
+  SparseCholesky factor_{kSimplicial};
   std::vector<int> factored_set_;
 };
 
+// The solved moved vertices of the sculpts of a block that share one moved set.
+struct AnchoredGroup {
+  int plan = 0;              // a sculpt of the group (its plan holds the moved set)
+  std::vector<int> columns;  // first right-hand-side column of each sculpt
+  Eigen::MatrixXd solution;  // AnchoredSolver::solve()
+
+  void write(const std::vector<SculptPlan>& plans, Eigen::MatrixXd& u) const {
+    const std::vector<int>& moved = plans[plan].moved;
+    for (size_t i = 0; i < columns.size(); ++i)
+      for (size_t k = 0; k < moved.size(); ++k)
+        u.block<1, 3>(moved[k], columns[i]) = solution.block<1, 3>(k, 3 * i);
+  }
+};
+
 // Held mode: solves the anchored parts of sculpts [0, plans.size()) of a block, one
-// factorization per distinct moved set (sculpts with equal sets share it and one solve).
-void solve_anchored(AnchoredSolver& solver, const std::vector<SculptPlan>& plans,
-                    const Eigen::MatrixXd& rhs, Eigen::MatrixXd& u) {
+// factorization per distinct moved set (sculpts with equal sets share it and one solve), the
+// sets split over the solvers, one thread each.
+std::vector<AnchoredGroup> solve_anchored(std::vector<AnchoredSolver>& solvers,
+                                          const std::vector<SculptPlan>& plans,
+                                          const Eigen::MatrixXd& rhs, int threads) {
   std::vector<int> order;
   for (int j = 0; j < static_cast<int>(plans.size()); ++j)
     if (!plans[j].moved.empty()) order.push_back(j);
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return plans[a].moved < plans[b].moved; });
+  std::vector<AnchoredGroup> groups;
   for (size_t first = 0; first < order.size();) {
     size_t last = first + 1;
     while (last < order.size() && plans[order[last]].moved == plans[order[first]].moved) ++last;
-    std::vector<int> columns;
-    for (size_t i = first; i < last; ++i) columns.push_back(3 * order[i]);
-    solver.solve(plans[order[first]].moved, rhs, columns, u);
+    AnchoredGroup group;
+    group.plan = order[first];
+    for (size_t i = first; i < last; ++i) group.columns.push_back(3 * order[i]);
+    groups.push_back(std::move(group));
     first = last;
   }
+  const int num_groups = static_cast<int>(groups.size());
+  const int team = std::min(team_size(threads, num_groups, 1), static_cast<int>(solvers.size()));
+  std::vector<std::exception_ptr> failure(team);
+  run_team(team, [&](int t) {
+    try {
+      for (int g = chunk_begin(num_groups, t, team); g < chunk_begin(num_groups, t + 1, team); ++g)
+        groups[g].solution = solvers[t].solve(plans[groups[g].plan].moved, rhs, groups[g].columns,
+                                              team == 1 ? threads : 1);
+    } catch (...) {
+      failure[t] = std::current_exception();
+    }
+  });
+  for (const auto& error : failure)
+    if (error) std::rethrow_exception(error);
+  return groups;
 }
 
 // Final positions from the solved displacements u: untouched parts keep the rest, anchored parts
@@ -545,7 +619,6 @@ TransferTarget precompute_transfer_target(TopologyPtr topology, const Positions&
   t.num_degenerate_faces =
       static_cast<int>(std::count(t.face_weight.begin(), t.face_weight.end(), 0.0));
   label_components(t);
-  build_incidence(t);
   t.laplacian = assemble_laplacian(t);
   if (!t.factor.factor(pin_components(t)))
     throw Error(target_name, "transfer matrix factorization failed: " + t.factor.failure());
@@ -575,38 +648,50 @@ TransferResult transfer_sculpts(const TransferTarget& precompute, const Position
   const int total = static_cast<int>(source_sculpts.size());
   const int block = std::max(1, options.sculpts_per_solve);
   result.sculpts.reserve(total);
-  std::vector<Eigen::Matrix3d> F;
-  Eigen::Matrix3Xd g;
-  Eigen::MatrixXd rhs, u;
+  Eigen::MatrixXd rhs;
   int steps_done = 0;
   auto report = [&] {
     ++steps_done;
     return !progress || progress(double(steps_done) / (2.0 * total));
   };
-  AnchoredSolver anchored(target);
+  std::vector<AnchoredSolver> anchored;
+  for (int t = 0; t < team_size(threads, block, 1); ++t) anchored.emplace_back(target);
   for (int first = 0; first < total; first += block) {
     const int count = std::min(block, total - first);
     rhs.resize(nv, 3 * count);
-    std::vector<SculptPlan> plans;
-    bool needs_shared_factor = false;
-    for (int j = 0; j < count; ++j) {
-      const Positions& sculpt = *source_sculpts[first + j];
-      plans.push_back(plan_sculpt(target, lists, source_rest, sculpt, tolerance,
-                                  options.hold_static_vertices));
-      needs_shared_factor |= plans.back().needs_shared_factor;
-      face_transforms(target, frames, sculpt, threads, F, g);
-      assemble_rhs(target, g, threads, rhs, 3 * j);
+    std::vector<SculptPlan> plans(count);
+    const int team = team_size(threads, count, 1);
+    run_team(team, [&](int t) {
+      Positions r;
+      for (int j = chunk_begin(count, t, team); j < chunk_begin(count, t + 1, team); ++j) {
+        const Positions& sculpt = *source_sculpts[first + j];
+        plans[j] = plan_sculpt(target, lists, source_rest, sculpt, tolerance, options.hold_static_vertices);
+        assemble_rhs(target, frames, source_rest, sculpt, r);
+        rhs.middleCols(3 * j, 3) = r;
+      }
+    });
+    for (int j = 0; j < count; ++j)
       if (!report()) return result.cancelled = true, result;
-    }
-    if (needs_shared_factor) u = solve_shared(target, rhs);
-    else u.setZero(nv, 3 * count);
-    solve_anchored(anchored, plans, rhs, u);
-    for (int j = 0; j < count; ++j) {
-      const Positions& sculpt = *source_sculpts[first + j];
-      result.sculpts.push_back(place_components(target, lists, plans[j], rotations, source_rest,
-                                                sculpt, u, 3 * j, options.mask));
-      if (!report() && first + j + 1 < total) return result.cancelled = true, result;
-    }
+    bool needs_shared_factor = false;
+    for (const SculptPlan& plan : plans) needs_shared_factor |= plan.needs_shared_factor;
+    // The anchored parts read rhs before the shared solve overwrites it with u.
+    std::vector<AnchoredGroup> groups = solve_anchored(anchored, plans, rhs, threads);
+    Eigen::MatrixXd& u = rhs;
+    if (needs_shared_factor) solve_shared(target, threads, u);
+    else u.setZero();
+    for (const AnchoredGroup& group : groups) group.write(plans, u);
+    const size_t placed = result.sculpts.size();
+    result.sculpts.resize(placed + count);
+    run_team(team, [&](int t) {
+      for (int j = chunk_begin(count, t, team); j < chunk_begin(count, t + 1, team); ++j)
+        result.sculpts[placed + j] = place_components(target, lists, plans[j], rotations, source_rest,
+                                                      *source_sculpts[first + j], u, 3 * j, options.mask);
+    });
+    for (int j = 0; j < count; ++j)
+      if (!report() && first + j + 1 < total) {
+        result.sculpts.resize(placed + j + 1);
+        return result.cancelled = true, result;
+      }
   }
   return result;
 }
