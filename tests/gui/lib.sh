@@ -60,16 +60,24 @@ shot() { import -window root "$1"; }
 settle() { sleep "${1:-0.7}"; }
 running() { [ -e "/proc/$1" ] && [ "$(awk '{ print $3 }' "/proc/$1/stat")" != "Z" ]; }
 
-# Ctrl+E, type PATH into the file browser, Enter; LOG must then report the save. PAUSE (default
-# 0.7 s) lets the browser open before typing.
-export_to() {
-  local path=$1 log=$2 pause=${3:-0.7}
+# Ctrl+E, the file name cleared with held keys (the app idles between frames, and Dear ImGui 1.86
+# loses a chord pressed and released between two of them; the typed path would then land after
+# the old name), PATH typed, Enter. True once LOG reports the save, false after SECONDS (default
+# 60). PAUSE (default 1.5 s) lets the browser open before typing.
+try_export() {
+  local path=$1 log=$2 seconds=${3:-60} pause=${4:-1.5}
   xdotool key ctrl+e
   settle "$pause"
-  xdotool key ctrl+a
+  xdotool keydown ctrl+a; settle 0.3; xdotool keyup ctrl+a
+  xdotool keydown BackSpace; settle 1.5; xdotool keyup BackSpace
   xdotool type --delay 20 "$path"
   xdotool key Return
-  wait_for_log "$log" "saved $path" 60 || fail "export to $path not reported: $(cat "$log")"
+  wait_for_log "$log" "saved $path" "$seconds"
+}
+
+# try_export, failing the test when the save is not reported.
+export_to() {
+  try_export "$1" "$2" 60 "${3:-1.5}" || fail "export to $1 not reported: $(tail -5 "$2")"
 }
 
 # Mean brightness (0–1) of a region WxH+X+Y of an image.

@@ -162,20 +162,12 @@ settle 3
 cmp -s "$RECOVERY" "$WORK/monkey.skr" || fail "the autosave kept changing without input"
 shot "$WORK/1_after_monkey.png"
 
-# Export through the file popup, clearing its name field first with held keys (a chord pressed
-# and released between two frames of the idling app can be lost, and the typed path then lands
-# after the old name); a second attempt after closing the error is allowed and reported.
+# Export through the file popup (try_export); a second attempt after closing the error is allowed
+# and reported.
 export_final() {
   local path=$1 log=$2 attempt
   for attempt in 1 2; do
-    xdotool key ctrl+e
-    settle 2
-    # Held keys: the app idles between frames, and a press released before the next frame is lost.
-    xdotool keydown ctrl+a; settle 0.3; xdotool keyup ctrl+a
-    xdotool keydown BackSpace; settle 1.5; xdotool keyup BackSpace
-    xdotool type --delay 20 "$path"
-    xdotool key Return
-    wait_for_log "$log" "saved $path" 30 && return 0
+    try_export "$path" "$log" 30 2 && return 0
     echo "monkey: export attempt $attempt not reported: $(grep 'error' "$log" | tail -1)"
     xdotool key Escape
     settle 1

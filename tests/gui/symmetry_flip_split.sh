@@ -24,19 +24,6 @@ click_at() {
   sleep 0.3
 }
 
-# Ctrl+E, the name field cleared with held keys (ImGui 1.86 loses a chord pressed and released
-# between two frames), PATH typed, Enter; LOG must report the save.
-export_held() {
-  local path=$1 log=$2
-  xdotool key ctrl+e
-  settle 1.5
-  xdotool keydown ctrl+a; settle 0.3; xdotool keyup ctrl+a
-  xdotool keydown BackSpace; settle 1.5; xdotool keyup BackSpace
-  xdotool type --delay 20 "$path"
-  xdotool key Return
-  wait_for_log "$log" "saved $path" 60 || fail "export to $path not reported: $(tail -5 "$log")"
-}
-
 "$CLI" pack --rest "$ICT/generic_neutral_mesh.obj" --sculpt "$ICT/mouthSmile_L.obj" -o "$WORK/face.glb" \
   >"$WORK/pack.txt" 2>&1 || fail "pack failed: $(cat "$WORK/pack.txt")"
 
@@ -76,7 +63,7 @@ echo "pixels changed by the flip: mouth $mouth, forehead $forehead"
 [ "$mouth" -gt 150 ] || fail "the flipped smile does not show ($mouth mouth pixels changed)"
 [ "$forehead" -lt 20 ] || fail "the flip changed the forehead on screen ($forehead pixels)"
 
-export_held "$WORK/app.glb" "$LOG"
+export_to "$WORK/app.glb" "$LOG"
 "$CLI" symmetry split --mesh "$WORK/face.glb" --sculpt mouthSmile_L --width "$WIDTH" -o "$WORK/cli_split.glb" \
   >"$WORK/cli_split.txt" 2>&1 || fail "CLI split failed: $(cat "$WORK/cli_split.txt")"
 "$CLI" symmetry flip --mesh "$WORK/face.glb" --sculpt mouthSmile_L -o "$WORK/cli_flip.glb" \
