@@ -11,7 +11,10 @@
 //   Transfer/Sculpts100Naive/<n>  per-face dense fits + SimplicialLDLT, one column at a time
 //   Transfer/Library/<n>          a real shape library (the 11 ICT expressions + 89 mixes) onto
 //                                 the 4 ICT identities, factor included, as the CLI batch runs it
-// The Sculpts100 family reports peak_rss_mb, the process's peak resident memory so far.
+// The Sculpts100 family reports peak_rss_mb, the process's peak resident memory so far (all
+// inputs of every size run before included), transfer_peak_mb, the peak the transfer call adds
+// to what is resident before it (its output included), factor_mb, the factor's entries, and
+// output_mb, the output in doubles.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
@@ -47,6 +50,18 @@ double peak_rss_mb() {
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_maxrss / 1024.0;  // Linux reports KiB
 }
+
+// A line "Key:   N kB" of /proc/self/status, in MB (0 if absent).
+double status_mb(const std::string& key) {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind(key + ":", 0) == 0) return std::stod(line.substr(key.size() + 1)) / 1024.0;
+  return 0;
+}
+
+// Resets the peak resident size to the current one (Linux ≥ 4.0), so that a later
+// status_mb("VmHWM") is the peak of what runs in between.
+void reset_peak_rss() { std::ofstream("/proc/self/clear_refs") << "5"; }
 
 struct Case {
   TopologyPtr topology;
@@ -137,12 +152,18 @@ void run_sculpts(benchmark::State& state, bool hold) {
   const TransferTarget t = precompute_transfer_target(c.topology, c.target_rest);
   TransferOptions options;
   options.hold_static_vertices = hold;
+  const double resident_before = status_mb("VmRSS");
+  reset_peak_rss();
   for (auto _ : state) {
     TransferResult r = transfer_sculpts(t, c.source_rest, c.pointers, options);
     benchmark::DoNotOptimize(r.sculpts.data());
   }
   state.counters["vertices"] = c.topology->num_vertices();
   state.counters["peak_rss_mb"] = peak_rss_mb();
+  // What the transfer adds on top of the resident inputs and factor (output included).
+  state.counters["transfer_peak_mb"] = status_mb("VmHWM") - resident_before;
+  state.counters["factor_mb"] = t.factor_entries() * (sizeof(double) + sizeof(int)) / double(1 << 20);
+  state.counters["output_mb"] = 100.0 * c.topology->num_vertices() * 3 * sizeof(double) / (1 << 20);
 }
 
 void BM_Sculpts100(benchmark::State& state) { run_sculpts(state, false); }

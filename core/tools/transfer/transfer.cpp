@@ -593,6 +593,7 @@ int TransferTarget::num_degenerate_faces() const { return data_->num_degenerate_
 int TransferTarget::num_components() const { return data_->num_components; }
 const Eigen::SparseMatrix<double>& TransferTarget::laplacian() const { return data_->laplacian; }
 std::span<const int> TransferTarget::pinned_vertices() const { return data_->pinned_vertex; }
+long TransferTarget::factor_entries() const { return data_->factor.factor_entries(); }
 
 TransferTarget precompute_transfer_target(TopologyPtr topology, const Positions& target_rest,
                                           const std::string& target_name) {

@@ -86,6 +86,8 @@ class TransferTarget {
   // component; the factor is K with those rows and columns replaced by the identity.
   const Eigen::SparseMatrix<double>& laplacian() const;
   std::span<const int> pinned_vertices() const;
+  // Stored entries of the factor (a value and a row index each).
+  long factor_entries() const;
 
  private:
   explicit TransferTarget(std::unique_ptr<detail::TransferTargetData> data);
