@@ -1,5 +1,6 @@
 #include "core/numerics/sparse_cholesky.h"
 
+#include "core/base/cpu_clones.h"
 #include "core/numerics/parallel.h"
 
 #include <cholmod.h>
@@ -293,14 +294,14 @@ inline __attribute__((always_inline)) void substitute_block(const cholmod_factor
   }
 }
 
-// The block widths solve_in_place() uses, each also compiled for AVX2 + FMA (Haswell and later, picked at load time).
-__attribute__((target_clones("arch=haswell", "default"))) void substitute_4(const cholmod_factor& L, double* y) {
+// The block widths solve_in_place() uses.
+SK_X86_64_V3_CLONES void substitute_4(const cholmod_factor& L, double* y) {
   substitute_block<4>(L, y);
 }
-__attribute__((target_clones("arch=haswell", "default"))) void substitute_8(const cholmod_factor& L, double* y) {
+SK_X86_64_V3_CLONES void substitute_8(const cholmod_factor& L, double* y) {
   substitute_block<8>(L, y);
 }
-__attribute__((target_clones("arch=haswell", "default"))) void substitute_16(const cholmod_factor& L, double* y) {
+SK_X86_64_V3_CLONES void substitute_16(const cholmod_factor& L, double* y) {
   substitute_block<16>(L, y);
 }
 

@@ -1,5 +1,5 @@
-// The explicit Relax sweeps. This file alone holds the compiler-specific code: GCC/Clang vector
-// types for the blocked rotation fits and a target_clones x86-64-v3 variant.
+// The explicit Relax sweeps, with GCC/Clang vector types for the blocked rotation fits (and an
+// x86-64-v3 clone of them, core/base/cpu_clones.h).
 #include "core/tools/relax/relax_sweeps.h"
 
 #include <Eigen/Geometry>
@@ -10,6 +10,7 @@
 #include <limits>
 #include <numbers>
 
+#include "core/base/cpu_clones.h"
 #include "core/geometry/decal_map.h"
 #include "core/numerics/rotation.h"
 
@@ -143,10 +144,7 @@ inline Lanes max(const Lanes& a, const Lanes& b) { return a < b ? b : a; }
 
 // Up to max_steps Newton steps per lane; a lane stops (R frozen) after a non-finite step or one
 // below kFitTolerance, exactly like the scalar loop. Then target = α R δ̄ and the update.
-// GCC: an x86-64-v3 (AVX2 + FMA) clone is picked at load time when the CPU has those features.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("arch=x86-64-v3", "default")))
-#endif
+SK_X86_64_V3_CLONES
 void fit_lanes(FitLanes& b, int lanes, double alpha, int max_steps) {
   double C[9][kBlock];
   for (int c = 0; c < 3; ++c)
