@@ -48,32 +48,31 @@ def _mesh_poll(context):
     return obj is not None and obj.type == 'MESH'
 
 
-class SCULPTKIT_OT_bandage(bpy.types.Operator):
+class _ShapeToolOperator:
+    """The shared part of the shape-key tools: `tool` names the one _run_shape_tool runs"""
+    bl_options = {'REGISTER', 'UNDO'}
+    tool = ''
+
+    @classmethod
+    def poll(cls, context):
+        return _mesh_poll(context)
+
+    def execute(self, context):
+        return _run_shape_tool(self, context, self.tool)
+
+
+class SCULPTKIT_OT_bandage(_ShapeToolOperator, bpy.types.Operator):
     """Replace the selection of the active shape key by the smooth fill of Pixar's Bandage"""
     bl_idname = "sculptkit.bandage"
     bl_label = "Bandage"
-    bl_options = {'REGISTER', 'UNDO'}
-
-    @classmethod
-    def poll(cls, context):
-        return _mesh_poll(context)
-
-    def execute(self, context):
-        return _run_shape_tool(self, context, 'BANDAGE')
+    tool = 'BANDAGE'
 
 
-class SCULPTKIT_OT_relax(bpy.types.Operator):
+class SCULPTKIT_OT_relax(_ShapeToolOperator, bpy.types.Operator):
     """Relax the selection of the active shape key towards the rest shape's detail and spans"""
     bl_idname = "sculptkit.relax"
     bl_label = "Relax"
-    bl_options = {'REGISTER', 'UNDO'}
-
-    @classmethod
-    def poll(cls, context):
-        return _mesh_poll(context)
-
-    def execute(self, context):
-        return _run_shape_tool(self, context, 'RELAX')
+    tool = 'RELAX'
 
 
 class SCULPTKIT_OT_transfer(bpy.types.Operator):
