@@ -10,25 +10,24 @@ const Positions& VertexNormalCache::update(const Topology& topology, const Posit
     mark_.assign(static_cast<size_t>(x.rows()), 0);
     return normals_;
   }
-  std::vector<int> changed;
+  changed_.clear();
   for (Eigen::Index v = 0; v < x.rows(); ++v)
-    if (x.row(v) != shape_.row(v)) changed.push_back(static_cast<int>(v));
-  if (4 * changed.size() > static_cast<size_t>(x.rows())) {
+    if (x.row(v) != shape_.row(v)) changed_.push_back(static_cast<int>(v));
+  if (4 * changed_.size() > static_cast<size_t>(x.rows())) {
     shape_ = x;
     normals_ = vertex_normals(topology, x);
-  } else if (!changed.empty()) {
-    for (int v : changed) shape_.row(v) = x.row(v);
-    recompute_around(topology, x, changed);
+  } else if (!changed_.empty()) {
+    for (int v : changed_) shape_.row(v) = x.row(v);
+    recompute_around(topology, x);
   }
   return normals_;
 }
 
 // Every vertex of a face touching a changed vertex: its faces in ascending order, as in
 // vertex_normals(), so the floating-point sum is the same.
-void VertexNormalCache::recompute_around(const Topology& topology, const Positions& x,
-                                         const std::vector<int>& changed) {
+void VertexNormalCache::recompute_around(const Topology& topology, const Positions& x) {
   ++call_;
-  for (int c : changed)
+  for (int c : changed_)
     for (int f : topology.vertex_faces(c))
       for (int v : topology.face(f)) {
         if (mark_[static_cast<size_t>(v)] == call_) continue;

@@ -16,12 +16,13 @@ class VertexNormalCache {
   const Positions& update(const Topology& topology, const Positions& x);
 
  private:
-  void recompute_around(const Topology& topology, const Positions& x,
-                        const std::vector<int>& changed);
+  // The normals of every vertex sharing a face with a vertex in changed_.
+  void recompute_around(const Topology& topology, const Positions& x);
   const Topology* topology_ = nullptr;  // the topology and shape the normals belong to
   Positions shape_;
   Positions normals_;
-  std::vector<int> mark_;  // scratch: vertices already recomputed in this call
+  std::vector<int> changed_;  // scratch, reused per call (a preview arrives every dab)
+  std::vector<int> mark_;     // scratch: vertices already recomputed in this call
   int call_ = 0;
 };
 
