@@ -19,12 +19,21 @@ namespace sk {
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 
+namespace {
+
+// The unit normal of a ring's summed edge cross products; zero when it has no direction.
+Vector3d ring_normal_of_sum(const Vector3d& sum) {
+  const double length = sum.norm();
+  return length > 0 && std::isfinite(length) ? Vector3d(sum / length) : Vector3d::Zero();
+}
+
+}  // namespace
+
 Vector3d ring_normal(const Vector3d* edges, int n, bool closed) {
   Vector3d normal = Vector3d::Zero();
   for (int k = 0; k + 1 < n; ++k) normal += edges[k].cross(edges[k + 1]);
   if (closed && n > 2) normal += edges[n - 1].cross(edges[0]);
-  const double length = normal.norm();
-  return length > 0 && std::isfinite(length) ? Vector3d(normal / length) : Vector3d::Zero();
+  return ring_normal_of_sum(normal);
 }
 
 namespace {
@@ -142,10 +151,30 @@ inline void store_mask(std::int64_t* p, const Mask& v) { std::memcpy(p, &v, size
 inline Lanes abs(const Lanes& v) { return v < 0.0 ? -v : v; }
 inline Lanes max(const Lanes& a, const Lanes& b) { return a < b ? b : a; }
 
+// Unit ring normals from the gathered sums (zero where the sum is zero or not finite), and the
+// ridge that keeps C_i regular where either normal is missing.
+inline void normalise_normals(FitLanes& b) {
+  const double huge = std::numeric_limits<double>::max();
+  const Lanes zero = {0.0, 0.0, 0.0, 0.0}, one = {1.0, 1.0, 1.0, 1.0};
+  for (int l = 0; l < kBlock; l += kWidth) {
+    Lanes n[3];
+    for (int c = 0; c < 3; ++c) n[c] = load(&b.normal[c][l]);
+    Lanes length;
+    const Lanes length2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+    for (int k = 0; k < kWidth; ++k) length[k] = std::sqrt(length2[k]);
+    const Mask valid = (length > 0.0) & (length <= huge);
+    const Lanes divisor = valid ? length : one;
+    for (int c = 0; c < 3; ++c) store(&b.normal[c][l], valid ? n[c] / divisor : zero);
+    const Lanes ridge = load(&b.ridge[l]);
+    store(&b.ridge[l], valid ? ridge : 1e-9 * load(&b.lambda[l]));
+  }
+}
+
 // Up to max_steps Newton steps per lane; a lane stops (R frozen) after a non-finite step or one
 // below kFitTolerance, exactly like the scalar loop. Then target = α R δ̄ and the update.
 SK_X86_64_V3_CLONES
 void fit_lanes(FitLanes& b, int lanes, double alpha, int max_steps) {
+  normalise_normals(b);
   double C[9][kBlock];
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r)
@@ -158,6 +187,8 @@ void fit_lanes(FitLanes& b, int lanes, double alpha, int max_steps) {
   for (int step = 0; step < max_steps; ++step) {
     Mask any_active = {0, 0, 0, 0};
     for (int l = 0; l < kBlock; l += kWidth) {
+      const Mask was_active = load_mask(&b.active[l]);
+      if (!(was_active[0] | was_active[1] | was_active[2] | was_active[3])) continue;
       Lanes R[9];
       for (int e = 0; e < 9; ++e) R[e] = load(&b.R[e][l]);
       Lanes Cl[9];
@@ -187,7 +218,7 @@ void fit_lanes(FitLanes& b, int lanes, double alpha, int max_steps) {
       const Lanes wz = f * (c02 * ax + c12 * ay + c22 * az) + g * az;
       const double huge = std::numeric_limits<double>::max();
       const Mask finite = (abs(wx) <= huge) & (abs(wy) <= huge) & (abs(wz) <= huge);
-      const Mask apply = finite & load_mask(&b.active[l]);
+      const Mask apply = finite & was_active;
       const Lanes vx = apply ? 0.5 * wx : zero, vy = apply ? 0.5 * wy : zero,
                   vz = apply ? 0.5 * wz : zero;
       const Lanes s = 2.0 / (1.0 + vx * vx + vy * vy + vz * vz);
@@ -218,57 +249,57 @@ void fit_lanes(FitLanes& b, int lanes, double alpha, int max_steps) {
     }
 }
 
-// Gathers lane l of the block from vertex i: one pass over the ring for δ_i, C_i and the normal;
-// in the first sweep also the frame guess of R_i.
-void gather_lane(const Relaxer::Region& r, const double* in, int i, int l, bool first,
-                 const Eigen::Matrix3d* rotation, FitLanes& b) {
-  const double x0 = in[3 * i], x1 = in[3 * i + 1], x2 = in[3 * i + 2];
-  double d[3] = {0, 0, 0}, C[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0}, n[3] = {0, 0, 0};
-  double e0[3] = {0, 0, 0}, previous[3] = {0, 0, 0}, strongest[3] = {0, 0, 0};
+// x, y, z and a zero in one vector.
+inline Lanes load_point(const double* p) { return Lanes{p[0], p[1], p[2], 0.0}; }
+inline Lanes cross(const Lanes& a, const Lanes& b) {
+  const Mask yzx = {1, 2, 0, 3}, zxy = {2, 0, 1, 3};
+  return __builtin_shuffle(a, yzx) * __builtin_shuffle(b, zxy) -
+         __builtin_shuffle(a, zxy) * __builtin_shuffle(b, yzx);
+}
+
+// Gathers lane l of the block from vertex i: one pass over the ring for δ_i, C_i and the
+// (unnormalised) ring normal, each edge a vector; R_i from the previous sweep, or in the first
+// sweep the frame guess.
+[[gnu::always_inline]] inline void gather_lane(const Relaxer::Region& r, const double* in, int i,
+                                               int l, bool first, const Eigen::Matrix3d* rotation,
+                                               FitLanes& b) {
+  const Lanes xi = load_point(in + 3 * i);
+  const Lanes zero = {0.0, 0.0, 0.0, 0.0};
+  Lanes d = zero, C[3] = {zero, zero, zero}, n = zero, previous = zero, e0 = zero;
   const int row = r.row_start[i], valence = r.row_start[i + 1] - row;
   for (int k = 0; k < valence; ++k) {
-    const double* xj = in + 3 * r.col[row + k];
-    const double e[3] = {xj[0] - x0, xj[1] - x1, xj[2] - x2};
-    const double w = r.weight[row + k];
-    const Vector3d& u = r.weighted_rest_edge[row + k];
-    for (int c = 0; c < 3; ++c) {
-      d[c] += w * e[c];
-      for (int q = 0; q < 3; ++q) C[3 * c + q] += e[q] * u[c];
-    }
-    if (k == 0) {
-      for (int c = 0; c < 3; ++c) e0[c] = e[c];
-    } else {
-      n[0] += previous[1] * e[2] - previous[2] * e[1];
-      n[1] += previous[2] * e[0] - previous[0] * e[2];
-      n[2] += previous[0] * e[1] - previous[1] * e[0];
-    }
-    if (k == r.strongest[i])
-      for (int c = 0; c < 3; ++c) strongest[c] = e[c];
-    for (int c = 0; c < 3; ++c) previous[c] = e[c];
+    const Lanes e = load_point(in + 3 * r.col[row + k]) - xi;
+    const double* u = r.weighted_rest_edge[row + k].data();
+    d += r.weight[row + k] * e;
+    for (int c = 0; c < 3; ++c) C[c] += e * u[c];  // column c of Σ e ūᵀ
+    if (k == 0) e0 = e;
+    else n += cross(previous, e);
+    previous = e;
   }
-  if (r.closed[i] && valence > 2) {
-    n[0] += previous[1] * e0[2] - previous[2] * e0[1];
-    n[1] += previous[2] * e0[0] - previous[0] * e0[2];
-    n[2] += previous[0] * e0[1] - previous[1] * e0[0];
-  }
-  Vector3d normal(n[0], n[1], n[2]);
-  const double length = normal.norm();
-  normal = length > 0 && std::isfinite(length) ? Vector3d(normal / length) : Vector3d::Zero();
+  if (r.closed[i] && valence > 2) n += cross(previous, e0);
+  const double x0 = xi[0], x1 = xi[1], x2 = xi[2];
+  for (int c = 0; c < 3; ++c)
+    for (int q = 0; q < 3; ++q) b.C[3 * c + q][l] = C[c][q];
   const Vector3d& rest_normal = r.rest_normal[i];
-  const Eigen::Matrix3d R =
-      first ? frame_guess(rest_normal, r.weighted_rest_edge[row + r.strongest[i]], normal,
-                          Vector3d(strongest[0], strongest[1], strongest[2]))
-            : rotation[i];
-  for (int e = 0; e < 9; ++e) b.C[e][l] = C[e], b.R[e][l] = R(e);
+  if (first) {
+    const double* xs = in + 3 * r.col[row + r.strongest[i]];
+    const Vector3d strongest(xs[0] - x0, xs[1] - x1, xs[2] - x2);
+    const Vector3d normal = ring_normal_of_sum(Vector3d(n[0], n[1], n[2]));
+    const Eigen::Matrix3d R =
+        frame_guess(rest_normal, r.weighted_rest_edge[row + r.strongest[i]], normal, strongest);
+    for (int e = 0; e < 9; ++e) b.R[e][l] = R(e);
+  } else {
+    for (int e = 0; e < 9; ++e) b.R[e][l] = rotation[i](e);
+  }
   for (int c = 0; c < 3; ++c) {
-    b.normal[c][l] = normal[c];
+    b.normal[c][l] = n[c];
     b.rest_normal[c][l] = rest_normal[c];
     b.delta[c][l] = d[c];
     b.rest_delta[c][l] = r.rest_delta[i][c];
   }
   b.x[0][l] = x0, b.x[1][l] = x1, b.x[2][l] = x2;
   b.lambda[l] = r.normal_weight[i];
-  b.ridge[l] = rest_normal.isZero(0.0) || normal.isZero(0.0) ? 1e-9 * r.normal_weight[i] : 0.0;
+  b.ridge[l] = rest_normal.isZero(0.0) ? 1e-9 * r.normal_weight[i] : 0.0;
 }
 
 }  // namespace
@@ -366,6 +397,7 @@ int fitting_sweep(const Relaxer::Region& r, const double* in, double* __restrict
   return steps;
 }
 
+SK_X86_64_V3_CLONES
 int refit_sweep(const Relaxer::Region& r, const double* in, double* __restrict out, int begin,
                 int end, double alpha, double step, bool first, Eigen::Matrix3d* rotation,
                 Vector3d* target) {
