@@ -124,6 +124,8 @@ struct FitLanes {
   double normal[3][kBlock], rest_normal[3][kBlock], delta[3][kBlock], rest_delta[3][kBlock];
   double x[3][kBlock], lambda[kBlock], ridge[kBlock], gain[kBlock];
   double target[3][kBlock], out[3][kBlock];
+  // First sweep: the strongest rest spoke (weighted) and the same spoke now, for the frame guess.
+  double rest_spoke[3][kBlock], spoke[3][kBlock];
   std::int64_t steps[kBlock], active[kBlock];  // Newton steps; lane still iterating (0 / −1)
 };
 
@@ -170,11 +172,56 @@ inline void normalise_normals(FitLanes& b) {
   }
 }
 
+// The unit tangent along `spoke` in the plane normal to the unit `normal` (zero lanes where the
+// spoke has no tangential part).
+inline void unit_tangent(const Lanes normal[3], const Lanes spoke[3], Lanes t[3], Mask& valid) {
+  const Lanes along = spoke[0] * normal[0] + spoke[1] * normal[1] + spoke[2] * normal[2];
+  for (int c = 0; c < 3; ++c) t[c] = spoke[c] - along * normal[c];
+  Lanes length;
+  const Lanes length2 = t[0] * t[0] + t[1] * t[1] + t[2] * t[2];
+  for (int k = 0; k < kWidth; ++k) length[k] = std::sqrt(length2[k]);
+  const Lanes one = {1.0, 1.0, 1.0, 1.0};
+  valid &= length > 0.0;
+  const Lanes divisor = valid ? length : one;
+  for (int c = 0; c < 3; ++c) t[c] /= divisor;
+}
+
+// The first sweep's starting rotations, lane-wise: the rotation taking the rest tangent frame
+// (normal, strongest spoke) to the current one; identity where either frame is degenerate.
+// Needs the normals normalised.
+inline void frame_guess_lanes(FitLanes& b) {
+  const Lanes zero = {0.0, 0.0, 0.0, 0.0}, one = {1.0, 1.0, 1.0, 1.0};
+  for (int l = 0; l < kBlock; l += kWidth) {
+    Lanes rest_n[3], n[3], rest_s[3], s[3];
+    for (int c = 0; c < 3; ++c) {
+      rest_n[c] = load(&b.rest_normal[c][l]), n[c] = load(&b.normal[c][l]);
+      rest_s[c] = load(&b.rest_spoke[c][l]), s[c] = load(&b.spoke[c][l]);
+    }
+    Mask valid = ((rest_n[0] != 0.0) | (rest_n[1] != 0.0) | (rest_n[2] != 0.0)) &
+                 ((n[0] != 0.0) | (n[1] != 0.0) | (n[2] != 0.0));
+    Lanes rest_t[3], t[3];
+    unit_tangent(rest_n, rest_s, rest_t, valid);
+    unit_tangent(n, s, t, valid);
+    const Lanes rest_b[3] = {rest_n[1] * rest_t[2] - rest_n[2] * rest_t[1],
+                             rest_n[2] * rest_t[0] - rest_n[0] * rest_t[2],
+                             rest_n[0] * rest_t[1] - rest_n[1] * rest_t[0]};
+    const Lanes bt[3] = {n[1] * t[2] - n[2] * t[1], n[2] * t[0] - n[0] * t[2],
+                         n[0] * t[1] - n[1] * t[0]};
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r) {
+        const Lanes R = t[r] * rest_t[c] + bt[r] * rest_b[c] + n[r] * rest_n[c];
+        store(&b.R[3 * c + r][l], valid ? R : r == c ? one : zero);
+      }
+  }
+}
+
 // Up to max_steps Newton steps per lane; a lane stops (R frozen) after a non-finite step or one
 // below kFitTolerance, exactly like the scalar loop. Then target = α R δ̄ and the update.
 SK_X86_64_V3_CLONES
-void fit_lanes(FitLanes& b, int lanes, double alpha, int max_steps) {
+void fit_lanes(FitLanes& b, int lanes, double alpha, bool first) {
   normalise_normals(b);
+  if (first) frame_guess_lanes(b);
+  const int max_steps = first ? kFirstFitSteps : kWarmFitSteps;
   double C[9][kBlock];
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r)
@@ -210,9 +257,10 @@ void fit_lanes(FitLanes& b, int lanes, double alpha, int max_steps) {
       const Lanes scale = max(max(abs(h00), abs(h11)), abs(h22));
       const Mask newton = (h00 > 0.0) & (minor2 > 0.0) & (det > 1e-12 * scale * scale * scale);
       const Lanes c11 = h00 * h22 - h02 * h02, c12 = h01 * h02 - h00 * h12, c22 = minor2;
-      const Lanes one = {1.0, 1.0, 1.0, 1.0}, zero = {0.0, 0.0, 0.0, 0.0};
-      const Lanes f = newton ? 2.0 / (newton ? det : one) : zero;
-      const Lanes g = newton ? zero : 2.0 / (abs(trace) + 1e-300);
+      const Lanes zero = {0.0, 0.0, 0.0, 0.0};
+      // One division: 2 / det for the Newton lanes, 2 / |tr| for the gradient fallback.
+      const Lanes quotient = 2.0 / (newton ? det : abs(trace) + 1e-300);
+      const Lanes f = newton ? quotient : zero, g = newton ? zero : quotient;
       const Lanes wx = f * (c00 * ax + c01 * ay + c02 * az) + g * ax;
       const Lanes wy = f * (c01 * ax + c11 * ay + c12 * az) + g * ay;
       const Lanes wz = f * (c02 * ax + c12 * ay + c22 * az) + g * az;
@@ -282,12 +330,10 @@ inline Lanes cross(const Lanes& a, const Lanes& b) {
     for (int q = 0; q < 3; ++q) b.C[3 * c + q][l] = C[c][q];
   const Vector3d& rest_normal = r.rest_normal[i];
   if (first) {
-    const double* xs = in + 3 * r.col[row + r.strongest[i]];
-    const Vector3d strongest(xs[0] - x0, xs[1] - x1, xs[2] - x2);
-    const Vector3d normal = ring_normal_of_sum(Vector3d(n[0], n[1], n[2]));
-    const Eigen::Matrix3d R =
-        frame_guess(rest_normal, r.weighted_rest_edge[row + r.strongest[i]], normal, strongest);
-    for (int e = 0; e < 9; ++e) b.R[e][l] = R(e);
+    const int strongest = row + r.strongest[i];
+    const Lanes spoke = load_point(in + 3 * r.col[strongest]) - xi;
+    for (int c = 0; c < 3; ++c)
+      b.spoke[c][l] = spoke[c], b.rest_spoke[c][l] = r.weighted_rest_edge[strongest][c];
   } else {
     for (int e = 0; e < 9; ++e) b.R[e][l] = rotation[i](e);
   }
@@ -304,27 +350,23 @@ inline Lanes cross(const Lanes& a, const Lanes& b) {
 
 }  // namespace
 
-// The sweeps between rotation refits: only δ_i and the update, one pass over the CSR.
+// The sweeps between rotation refits: only δ_i and the update, one pass over the CSR, each edge
+// a vector.
+SK_X86_64_V3_CLONES
 void plain_sweep(const Relaxer::Region& r, const double* in, double* __restrict out, int begin,
                  int end, const Vector3d* target, double step) {
   const int* row_start = r.row_start.data();
   const int* col = r.col.data();
   const double* weight = r.weight.data();
   const double* strength = r.strength.data();
+  const Lanes zero = {0.0, 0.0, 0.0, 0.0};
   for (int i = begin; i < end; ++i) {
-    const double x0 = in[3 * i], x1 = in[3 * i + 1], x2 = in[3 * i + 2];
-    double d0 = 0.0, d1 = 0.0, d2 = 0.0;
-    for (int e = row_start[i]; e < row_start[i + 1]; ++e) {
-      const double* xj = in + 3 * col[e];
-      const double w = weight[e];
-      d0 += w * (xj[0] - x0);
-      d1 += w * (xj[1] - x1);
-      d2 += w * (xj[2] - x2);
-    }
-    const double f = strength[i] * step;
-    out[3 * i] = x0 + f * (d0 - target[i].x());
-    out[3 * i + 1] = x1 + f * (d1 - target[i].y());
-    out[3 * i + 2] = x2 + f * (d2 - target[i].z());
+    const Lanes xi = load_point(in + 3 * i);
+    Lanes d = zero;
+    for (int e = row_start[i]; e < row_start[i + 1]; ++e)
+      d += weight[e] * (load_point(in + 3 * col[e]) - xi);
+    const Lanes moved = xi + strength[i] * step * (d - load_point(target[i].data()));
+    for (int c = 0; c < 3; ++c) out[3 * i + c] = moved[c];
   }
 }
 
@@ -409,7 +451,7 @@ int refit_sweep(const Relaxer::Region& r, const double* in, double* __restrict o
       gather_lane(r, in, block + l, l, first, rotation, b);
       b.gain[l] = r.strength[block + l] * step;
     }
-    fit_lanes(b, lanes, alpha, first ? kFirstFitSteps : kWarmFitSteps);
+    fit_lanes(b, lanes, alpha, first);
     for (int l = 0; l < lanes; ++l) {
       const int i = block + l;
       for (int e = 0; e < 9; ++e) rotation[i](e) = b.R[e][l];
