@@ -75,19 +75,35 @@ add_test(NAME blender_c_scene_bandage
 add_test(NAME blender_c_scene_relax
   COMMAND $<TARGET_FILE:sculptkit-cli> relax --rest ${SK_SCENE} --mesh ${SK_SCENE}
           -o ${SK_BLENDER_DIR}/scene_relaxed.glb --select ${SK_SCENE_SELECT} --sculpt Smile --free-border)
-# Transfer of the body's keys (checked in Blender below). Transferring every key too: the eyes'
-# mesh is shared and the transfer moves its two instances differently; one mesh holds one shape,
-# so the write keeps the first instance's edit and warns in one line naming the file (printed
-# only after the file is written).
+# Transfer of the body's keys (checked in Blender below).
 add_test(NAME blender_c_scene_transfer
   COMMAND $<TARGET_FILE:sculptkit-cli> transfer --source ${SK_SCENE} --target ${SK_SCENE_TARGET}
           -o ${SK_BLENDER_DIR}/scene_transferred.glb --only Smile,Puff)
-add_test(NAME blender_c_scene_transfer_shared
+# Every key: each part of the target is a similarity of the source's, so the rest-aligned
+# transfer is exact on every part, also on the eyes (a triangle mesh, which must not be read as
+# quads) and on the mirrored instance of their shared mesh; both instances then get the same
+# edit and the write has nothing to warn about.
+add_test(NAME blender_c_scene_transfer_all
   COMMAND $<TARGET_FILE:sculptkit-cli> transfer --source ${SK_SCENE} --target ${SK_SCENE_TARGET}
           -o ${SK_BLENDER_DIR}/scene_transferred_all.glb)
+set_tests_properties(blender_c_scene_transfer_all PROPERTIES
+  FIXTURES_REQUIRED blender_scene FIXTURES_SETUP blender_scene_all LABELS blender
+  FAIL_REGULAR_EXPRESSION "warning")
+add_test(NAME blender_c_scene_transfer_all_exact
+  COMMAND $<TARGET_FILE:sculptkit-cli> compare ${SK_BLENDER_DIR}/scene_transferred_all.glb
+          ${SK_SCENE_TARGET} --sculpt Blink)
+set_tests_properties(blender_c_scene_transfer_all_exact PROPERTIES
+  FIXTURES_REQUIRED blender_scene_all LABELS blender
+  PASS_REGULAR_EXPRESSION "max: [^\n]*\\(relative ([0-9.]+e-(0[7-9]|[1-9][0-9])|0\\.000e\\+00)\\)")
+# sp04 ignores each instance's orientation, so the eyes' two instances (one mirrored) get
+# different edits; one mesh holds one shape, so the write keeps the first instance's edit and
+# warns in one line naming the file (printed only after the file is written).
+add_test(NAME blender_c_scene_transfer_shared
+  COMMAND $<TARGET_FILE:sculptkit-cli> transfer --source ${SK_SCENE} --target ${SK_SCENE_TARGET}
+          -o ${SK_BLENDER_DIR}/scene_transferred_sp04.glb --method sp04)
 set_tests_properties(blender_c_scene_transfer_shared PROPERTIES
   FIXTURES_REQUIRED blender_scene LABELS blender
-  PASS_REGULAR_EXPRESSION "sculptkit-cli: warning: [^\n]*scene_transferred_all\.glb: mesh 'EyeMesh' is shared by 'EyeL' and 'EyeR', edited differently in 'Blink' [^\n]*; wrote the first instance's edit \('EyeL'\)")
+  PASS_REGULAR_EXPRESSION "sculptkit-cli: warning: [^\n]*scene_transferred_sp04\\.glb: mesh 'EyeMesh' is shared by 'EyeL' and 'EyeR', edited differently in 'Blink' [^\n]*; wrote the first instance's edit \\('EyeL'\\)")
 set_tests_properties(blender_c_scene_bandage blender_c_scene_relax blender_c_scene_transfer PROPERTIES
   FIXTURES_REQUIRED blender_scene FIXTURES_SETUP blender_scene_edited LABELS blender)
 

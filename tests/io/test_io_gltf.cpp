@@ -277,6 +277,21 @@ TEST(GltfQuads, PairsOnlyFlatConvexConsecutiveTriangles) {
   EXPECT_EQ(pair_consecutive_triangles({{0, 1, 2}, {0, 1, 3}}, x).size(), 2u);
 }
 
+TEST(GltfQuads, BentPairsMergeOnlyWhenWrittenAsAFanSplit) {
+  Positions x(4, 3);
+  x << 0, 0, 0,  1, 0, 0,  1, 1, 0,  0, 1, 0;
+  // Flat: any orientation of the shared diagonal 0–2 gives the quad.
+  EXPECT_EQ(pair_consecutive_triangles({{0, 1, 2}, {2, 3, 0}}, x).size(), 1u);
+  // Bent by 20° about the diagonal (vertex 3 lifted): the normals of (0,1,2) and (0,2,3) are
+  // (0,0,1) and (h,−h,1), at atan(h√2) = 20°.
+  x(3, 2) = std::tan(20.0 * M_PI / 180.0) / std::sqrt(2.0);
+  EXPECT_EQ(pair_consecutive_triangles({{0, 1, 2}, {0, 2, 3}}, x).size(), 1u);  // Blender's split
+  EXPECT_EQ(pair_consecutive_triangles({{2, 1, 0}, {3, 2, 0}}, x).size(), 1u);  // reversed
+  // The same two triangles written any other way are two triangles of a curved triangle mesh.
+  EXPECT_EQ(pair_consecutive_triangles({{0, 1, 2}, {2, 3, 0}}, x).size(), 2u);
+  EXPECT_EQ(pair_consecutive_triangles({{1, 2, 0}, {3, 0, 2}}, x).size(), 2u);
+}
+
 // ---- constructed files: interleaved strides, quantized attributes, sparse targets ----
 
 void put(std::vector<unsigned char>& data, const void* p, size_t n) {

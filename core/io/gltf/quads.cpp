@@ -6,6 +6,13 @@
 namespace sk {
 namespace {
 
+// How far the two halves of a recovered quad may bend (degrees). A quad an exporter split into a
+// fan may be as bent as coarse modelled quads are; any other pair of triangles sharing an edge
+// is merged only when flat, because curved triangle meshes (an ico-sphere eye) are full of such
+// pairs, and treating them as quads changes what every tool computes on them.
+constexpr double kMaxFanSplitBend = 40.0;
+constexpr double kMaxOtherPairBend = 1.0;
+
 bool distinct(const std::vector<int>& polygon) {
   std::vector<int> sorted = polygon;
   std::sort(sorted.begin(), sorted.end());
@@ -27,7 +34,16 @@ std::vector<int> merge_pair(const Triangle& t0, const Triangle& t1) {
   return {};
 }
 
-bool convex_and_flat(const std::vector<int>& quad, const Eigen::Ref<const Positions>& x) {
+// True when t0, t1 are a quad a,b,c,d split along its diagonal a–c the way DCC exporters write it:
+// (a,b,c),(a,c,d) (Blender's split), or the same with every triangle reversed, (c,b,a),(d,c,a).
+bool is_fan_split(const Triangle& t0, const Triangle& t1) {
+  return (t0[0] == t1[0] && t1[1] == t0[2]) || (t0[2] == t1[2] && t1[1] == t0[0]);
+}
+
+// A convex quad whose two halves, the triangles (x,s0,s1) and (y,s1,s0), bend by at most
+// `max_bend_degrees`.
+bool convex_and_flat(const std::vector<int>& quad, const Eigen::Ref<const Positions>& x,
+                     double max_bend_degrees) {
   Eigen::Vector3d corner_normals[4];
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int k = 0; k < 4; ++k) {
@@ -40,9 +56,9 @@ bool convex_and_flat(const std::vector<int>& quad, const Eigen::Ref<const Positi
   if (sum.norm() == 0.0) return false;
   for (const auto& n : corner_normals)
     if (n.dot(sum) <= 0.0) return false;  // reflex or degenerate corner
-  // The two triangles (x,s0,s1) and (y,s1,s0) are corners 0 and 2.
+  // The two triangles are corners 0 and 2.
   const double cosine = corner_normals[0].normalized().dot(corner_normals[2].normalized());
-  return cosine >= std::cos(40.0 * M_PI / 180.0);
+  return cosine >= std::cos(max_bend_degrees * M_PI / 180.0);
 }
 
 }  // namespace
@@ -75,7 +91,9 @@ std::vector<std::vector<int>> pair_consecutive_triangles(const std::vector<Trian
   while (i < triangles.size()) {
     if (i + 1 < triangles.size()) {
       std::vector<int> quad = merge_pair(triangles[i], triangles[i + 1]);
-      if (!quad.empty() && convex_and_flat(quad, positions)) {
+      const double max_bend = is_fan_split(triangles[i], triangles[i + 1]) ? kMaxFanSplitBend
+                                                                            : kMaxOtherPairBend;
+      if (!quad.empty() && convex_and_flat(quad, positions, max_bend)) {
         faces.push_back(std::move(quad));
         i += 2;
         continue;

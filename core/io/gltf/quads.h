@@ -13,9 +13,10 @@ using Triangle = std::array<int, 3>;
 // (a,b,c),(a,c,d),… form one polygon a,b,c,d,…. Broken chains and repeated vertices stay triangles.
 std::vector<std::vector<int>> decode_ngon_fans(const std::vector<Triangle>& triangles);
 
-// Without the extension: triangles 2k', 2k'+1 written consecutively become one quad only when they
-// share exactly one edge with opposite orientation and form a convex quad whose two halves bend by
-// less than 40°; the scan then continues after the pair, otherwise the triangle is kept.
+// Without the extension: two triangles written consecutively become one quad only when they share
+// exactly one edge with opposite orientation and form a convex quad whose two halves bend by at
+// most 40° if they are written as a fan split, (a,b,c),(a,c,d) or (c,b,a),(d,c,a), and at most 1°
+// otherwise; the scan then continues after the pair, otherwise the triangle is kept.
 // `positions` may be a Map over a growing vertex buffer: it is read, never copied.
 std::vector<std::vector<int>> pair_consecutive_triangles(const std::vector<Triangle>& triangles,
                                                          const Eigen::Ref<const Positions>& positions);
