@@ -1,5 +1,5 @@
-// The explicit Relax sweeps, with GCC/Clang vector types for the blocked rotation fits (and an
-// x86-64-v3 clone of them, core/base/cpu_clones.h).
+// The explicit Relax sweeps, with GCC/Clang vector types for the ring gathers and the blocked
+// rotation fits (and x86-64-v3 clones of them, core/base/cpu_clones.h).
 #include "core/tools/relax/relax_sweeps.h"
 
 #include <Eigen/Geometry>
@@ -19,21 +19,12 @@ namespace sk {
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 
-namespace {
-
-// The unit normal of a ring's summed edge cross products; zero when it has no direction.
-Vector3d ring_normal_of_sum(const Vector3d& sum) {
-  const double length = sum.norm();
-  return length > 0 && std::isfinite(length) ? Vector3d(sum / length) : Vector3d::Zero();
-}
-
-}  // namespace
-
 Vector3d ring_normal(const Vector3d* edges, int n, bool closed) {
   Vector3d normal = Vector3d::Zero();
   for (int k = 0; k + 1 < n; ++k) normal += edges[k].cross(edges[k + 1]);
   if (closed && n > 2) normal += edges[n - 1].cross(edges[0]);
-  return ring_normal_of_sum(normal);
+  const double length = normal.norm();
+  return length > 0 && std::isfinite(length) ? Vector3d(normal / length) : Vector3d::Zero();
 }
 
 namespace {
@@ -112,10 +103,10 @@ Eigen::Matrix3d frame_guess(const Vector3d& rest_normal, const Vector3d& rest_sp
   return frame * rest_frame.transpose();
 }
 
-// Refit sweeps without volume, in blocks of kBlock vertices: a scalar pass over each ring gathers
-// δ_i, C_i and the ring normal into structure-of-arrays lanes; the normal term, the Newton steps
-// (rotation_newton_step written lane-wise, branch-free, so it vectorises) and the update then run
-// over the lanes.
+// Refit sweeps without volume, in blocks of kBlock vertices: a pass over each ring (edges as
+// 3-vectors) gathers δ_i, C_i and the ring normal into structure-of-arrays lanes; the normals,
+// the first sweep's frame guess, the Newton steps (rotation_newton_step written lane-wise,
+// branch-free, so it vectorises) and the update then run over the lanes.
 constexpr int kBlock = 16;
 
 struct FitLanes {
@@ -299,11 +290,9 @@ void fit_lanes(FitLanes& b, int lanes, double alpha, bool first) {
 
 // x, y, z and a zero in one vector.
 inline Lanes load_point(const double* p) { return Lanes{p[0], p[1], p[2], 0.0}; }
-inline Lanes cross(const Lanes& a, const Lanes& b) {
-  const Mask yzx = {1, 2, 0, 3}, zxy = {2, 0, 1, 3};
-  return __builtin_shuffle(a, yzx) * __builtin_shuffle(b, zxy) -
-         __builtin_shuffle(a, zxy) * __builtin_shuffle(b, yzx);
-}
+inline Lanes yzx(const Lanes& v) { return __builtin_shufflevector(v, v, 1, 2, 0, 3); }
+inline Lanes zxy(const Lanes& v) { return __builtin_shufflevector(v, v, 2, 0, 1, 3); }
+inline Lanes cross(const Lanes& a, const Lanes& b) { return yzx(a) * zxy(b) - zxy(a) * yzx(b); }
 
 // Gathers lane l of the block from vertex i: one pass over the ring for δ_i, C_i and the
 // (unnormalised) ring normal, each edge a vector; R_i from the previous sweep, or in the first
