@@ -320,12 +320,9 @@ void DirichletSolver::solve_region(const Positions& current, Positions& out) {
   back_substitute(rhs, out);
 }
 
-// The three coordinates in one blocked pass over the factor, on the calling thread: fewer CPU
-// cycles than a per-column solve split over two threads, which matters while the UI draws.
 void DirichletSolver::back_substitute(const Eigen::MatrixXd& region_rhs, Positions& out) {
   const Region& r = *region_;
-  Eigen::MatrixXd solution = region_rhs;
-  r.cholesky.solve_in_place(solution, 1);
+  const Eigen::MatrixXd solution = r.cholesky.solve(region_rhs);
   for (int v : r.free) out.row(v) = solution.row(r.local[static_cast<size_t>(v)]);
 }
 
