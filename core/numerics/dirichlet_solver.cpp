@@ -362,6 +362,7 @@ void DirichletSolver::solve(std::span<const int> free, const Positions& current,
       if (!have_factor) s.added = static_cast<int>(free.size());
       refactor(free);
       s.update = DirichletUpdate::refactor;
+      s.adopted = false;  // an adopted region the stroke had outgrown too is not what it solves with
     }
   }
   s.factor_ms = ms_since(start);

@@ -250,21 +250,35 @@ TEST(DirichletSolver, RejectsBadCallsWithoutChangingState) {
 
 // A growing stroke with the background refactor on: a call that outgrows the region takes the
 // factor prepared meanwhile (waiting for it if needed) instead of refactoring, with exact answers.
-TEST(DirichletSolver, BackgroundRegionIsAdoptedWhenTheStrokeOutgrowsTheRegion) {
-  Grid g(70);
-  sk::DirichletSolver solver(g.A, kBackground);
+// How many calls the current region still serves before one is adopted depends on when the
+// background finishes, so the count is compared with the same stroke refactored in the foreground.
+struct StrokeCounts {
   int adopted = 0, refactors = 0;
+};
+
+StrokeCounts sliding_stroke(const Grid& g, const sk::DirichletOptions& options) {
+  sk::DirichletSolver solver(g.A, options);
+  StrokeCounts counts;
   for (int k = 0; k < 12; ++k) {
     // A disk sliding right and growing: each call adds a crescent of a few cells.
     const DirichletStats s = solve_and_check(g, solver, g.disk(35, 20 + 1.5 * k, 6 + 0.5 * k));
-    adopted += s.adopted;
-    refactors += s.update == DirichletUpdate::refactor;
+    counts.adopted += s.adopted;
+    counts.refactors += s.update == DirichletUpdate::refactor;
     if (s.adopted) {
       EXPECT_EQ(s.update, DirichletUpdate::update);
     }
   }
-  EXPECT_GT(adopted, 0);
-  EXPECT_EQ(refactors, 1);  // only the first call: every later region came from the background
+  return counts;
+}
+
+TEST(DirichletSolver, BackgroundRegionIsAdoptedWhenTheStrokeOutgrowsTheRegion) {
+  Grid g(70);
+  const StrokeCounts foreground = sliding_stroke(g, kForeground);
+  const StrokeCounts background = sliding_stroke(g, kBackground);
+  EXPECT_EQ(foreground.adopted, 0);
+  EXPECT_GT(foreground.refactors, 2);  // the stroke outgrows its region several times
+  EXPECT_GT(background.adopted, 0);
+  EXPECT_LT(background.refactors, foreground.refactors);
 }
 
 // A solver destroyed (or moved from) while its background refactor runs waits for it safely.
