@@ -327,17 +327,19 @@ void SparseCholesky::solve_in_place(Eigen::MatrixXd& B, int threads) const {
     for (int block = chunk_begin(blocks, t, team); block < chunk_begin(blocks, t + 1, team); ++block) {
       const int first = block * W;
       const int width = std::min<int>(W, static_cast<int>(B.cols()) - first);
-      std::fill(y.begin(), y.end(), 0.0);
-      for (int w = 0; w < width; ++w) {
-        const double* b = B.col(first + w).data();
-        for (int k = 0; k < n; ++k) y[static_cast<size_t>(k) * W + w] = b[perm[k]];
+      if (width < W) std::fill(y.begin(), y.end(), 0.0);
+      const double* b = B.col(first).data();
+      for (int k = 0; k < n; ++k) {
+        double* yr = y.data() + static_cast<size_t>(k) * W;
+        for (int w = 0; w < width; ++w) yr[w] = b[perm[k] + static_cast<std::ptrdiff_t>(w) * n];
       }
       if (W == 4) substitute_4(*L, y.data());
       else if (W == 8) substitute_8(*L, y.data());
       else substitute_16(*L, y.data());
-      for (int w = 0; w < width; ++w) {
-        double* b = B.col(first + w).data();
-        for (int k = 0; k < n; ++k) b[perm[k]] = y[static_cast<size_t>(k) * W + w];
+      double* x = B.col(first).data();
+      for (int k = 0; k < n; ++k) {
+        const double* yr = y.data() + static_cast<size_t>(k) * W;
+        for (int w = 0; w < width; ++w) x[perm[k] + static_cast<std::ptrdiff_t>(w) * n] = yr[w];
       }
     }
   });
