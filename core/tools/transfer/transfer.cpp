@@ -292,7 +292,8 @@ Eigen::Matrix3d face_transform(const TargetData& target, const SourceFrames& s, 
 // Face f's (H_f d + h_f Δνᵀ) R_fᵀ added to its vertices' rows of r; nothing where the sculpt
 // leaves the face exactly at rest (then ΔB = 0 exactly). N: the face size, or Eigen::Dynamic.
 // Each corner is read once: its displacement d_k and the sculpt's vector area (a fan of cross
-// products about corner 0, as face_vector_area()) come from the same loads.
+// products about corner 0, as face_vector_area()) come from the same loads. Always inlined, so
+// that assemble_rhs()'s x86-64-v3 clone covers it.
 template <int N>
 inline __attribute__((always_inline)) void add_face_rhs(const Topology& topo, const SourceFrames& s,
                                                         const Positions& source_rest,
