@@ -291,27 +291,22 @@ Eigen::Matrix3d face_transform(const TargetData& target, const SourceFrames& s, 
 
 // Face f's (H_f d + h_f Δνᵀ) R_fᵀ added to its vertices' rows of r; nothing where the sculpt
 // leaves the face exactly at rest (then ΔB = 0 exactly). N: the face size, or Eigen::Dynamic.
-// Each corner is read once: its displacement d_k and the sculpt's vector area (a fan of cross
-// products about corner 0, as face_vector_area()) come from the same loads. Always inlined, so
-// that assemble_rhs()'s x86-64-v3 clone covers it.
+// Always inlined, so that assemble_rhs()'s x86-64-v3 clone covers it.
 template <int N>
 inline __attribute__((always_inline)) void add_face_rhs(const Topology& topo, const SourceFrames& s,
                                                         const Positions& source_rest,
                                                         const Positions& sculpt, int f, Positions& r) {
   auto fv = topo.face(f);
   const int n = static_cast<int>(fv.size());
-  Eigen::Matrix<double, N, 3, Eigen::RowMajor> d(n, 3), p(n, 3);
+  Eigen::Matrix<double, N, 3, Eigen::RowMajor> d(n, 3);
   bool moved = false;
   for (int k = 0; k < n; ++k) {
-    p.row(k) = sculpt.row(fv[k]);
-    d.row(k) = p.row(k) - source_rest.row(fv[k]);
+    d.row(k) = sculpt.row(fv[k]) - source_rest.row(fv[k]);
     moved |= d.row(k) != Eigen::RowVector3d::Zero();
   }
   if (!moved) return;
-  Eigen::RowVector3d area = Eigen::RowVector3d::Zero();
-  for (int k = 1; k + 1 < n; ++k) area += (p.row(k) - p.row(0)).cross(p.row(k + 1) - p.row(0));
   const Eigen::RowVector3d normal_change =
-      scaled_normal(0.5 * area.transpose()).transpose() - s.rest_normal.col(f).transpose();
+      (scaled_normal(face_vector_area(topo, sculpt, f)) - s.rest_normal.col(f)).transpose();
   const double* op = s.op.data() + s.operator_start[f];
   const Eigen::Map<const Eigen::Matrix<double, N, N, Eigen::RowMajor>> H(op, n, n);
   const Eigen::Map<const Eigen::Matrix<double, N, 1>> h(op + n * n, n);
