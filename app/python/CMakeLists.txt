@@ -1,7 +1,9 @@
-# The Python module `sculptkit` (pybind11) for the system Python, the one Debian's Blender 3.4
-# embeds, so one build serves scripts and the Blender add-on. Output: build/python/sculptkit*.so
-# beside its type stub sculptkit.pyi. Installed (component "python") into
-# <prefix>/lib/python3.X/dist-packages, which Debian's python3 searches for prefix /usr/local.
+# The Python package `sculptkit` for the system Python, the one Debian's Blender 3.4 embeds, so one
+# build serves scripts and the Blender add-on. The pybind11 extension `sculptkit._core` is built
+# into build/python/sculptkit/ beside the package's pure-Python files (app/python/sculptkit/:
+# __init__.py re-exporting the extension, its stub __init__.pyi, submodules). Installed (component
+# "python") into <prefix>/lib/python3.X/dist-packages, which Debian's python3 searches for prefix
+# /usr/local.
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   # Not the first python3 on PATH (often a pyenv one): Blender embeds the system interpreter.
   set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python the sculptkit module is built for")
@@ -28,19 +30,34 @@ endif()
 # The module is a shared object, so the static core it links must be position independent.
 set_property(TARGET sculptkit_core PROPERTY POSITION_INDEPENDENT_CODE ON)
 
-set(SK_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "Where the sculptkit module is built")
+set(SK_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "The folder to put on PYTHONPATH")
+set(SK_PYTHON_PACKAGE_DIR ${SK_PYTHON_DIR}/sculptkit CACHE INTERNAL "Where the package is built")
 file(GLOB SK_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 pybind11_add_module(sculptkit_python ${SK_PYTHON_SOURCES})
 set_target_properties(sculptkit_python PROPERTIES
-  OUTPUT_NAME sculptkit
-  LIBRARY_OUTPUT_DIRECTORY ${SK_PYTHON_DIR})
+  OUTPUT_NAME _core
+  LIBRARY_OUTPUT_DIRECTORY ${SK_PYTHON_PACKAGE_DIR})
 target_link_libraries(sculptkit_python PRIVATE sculptkit_core)
-add_custom_command(TARGET sculptkit_python POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/sculptkit.pyi
-          ${SK_PYTHON_DIR}/sculptkit.pyi)
+
+file(GLOB SK_PYTHON_PACKAGE_FILES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/sculptkit/*.py ${CMAKE_CURRENT_SOURCE_DIR}/sculptkit/*.pyi
+  ${CMAKE_CURRENT_SOURCE_DIR}/sculptkit/py.typed)
+set(SK_PYTHON_PACKAGE_COPIES)
+foreach(file ${SK_PYTHON_PACKAGE_FILES})
+  get_filename_component(name ${file} NAME)
+  add_custom_command(OUTPUT ${SK_PYTHON_PACKAGE_DIR}/${name}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${file} ${SK_PYTHON_PACKAGE_DIR}/${name}
+    DEPENDS ${file})
+  list(APPEND SK_PYTHON_PACKAGE_COPIES ${SK_PYTHON_PACKAGE_DIR}/${name})
+endforeach()
+set(SK_PYTHON_PACKAGE_COPIES ${SK_PYTHON_PACKAGE_COPIES} CACHE INTERNAL "The package's copied files")
+add_custom_target(sculptkit_python_package ALL DEPENDS ${SK_PYTHON_PACKAGE_COPIES})
+add_dependencies(sculptkit_python sculptkit_python_package)
 
 set(SK_PYTHON_INSTALL_DIR
     lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages
     CACHE STRING "Install folder of the sculptkit module, relative to the prefix")
-install(TARGETS sculptkit_python LIBRARY DESTINATION ${SK_PYTHON_INSTALL_DIR} COMPONENT python)
-install(FILES sculptkit.pyi DESTINATION ${SK_PYTHON_INSTALL_DIR} COMPONENT python)
+install(TARGETS sculptkit_python LIBRARY DESTINATION ${SK_PYTHON_INSTALL_DIR}/sculptkit
+        COMPONENT python)
+install(FILES ${SK_PYTHON_PACKAGE_FILES} DESTINATION ${SK_PYTHON_INSTALL_DIR}/sculptkit
+        COMPONENT python)

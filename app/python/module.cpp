@@ -1,10 +1,11 @@
-// sculptkit: the core's IO, Sculpt Transfer, Bandage and Relax for Python (numpy in, numpy out).
+// sculptkit._core: the extension inside the sculptkit package, re-exported by sculptkit/__init__.py:
+// the core's IO, Sculpt Transfer, Bandage and Relax for Python (numpy in, numpy out).
 #include <pybind11/pybind11.h>
 
 #include "app/python/bindings.h"
 #include "core/base/error.h"
 
-PYBIND11_MODULE(sculptkit, m) {
+PYBIND11_MODULE(_core, m) {
   m.doc() =
       "Sculpt processing for character rigging (Pixar's Sculpt Transfer, Bandage and Relax).\n\n"
       "Positions are float64 numpy arrays of shape (n, 3), weights float64 arrays of shape (n,).\n"

@@ -9,7 +9,7 @@ import sculptkit
 
 
 def stub_tree():
-    path = os.path.join(os.path.dirname(sculptkit.__file__), "sculptkit.pyi")
+    path = os.path.join(os.path.dirname(sculptkit.__file__), "__init__.pyi")
     with open(path) as f:
         return ast.parse(f.read())
 

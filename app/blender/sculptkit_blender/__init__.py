@@ -22,7 +22,7 @@ class SculptkitPreferences(bpy.types.AddonPreferences):
 
     module_path: StringProperty(
         name="Module folder", subtype='DIR_PATH',
-        description="Folder holding sculptkit*.so, used when the add-on does not carry its own "
+        description="Folder holding the sculptkit package, used when the add-on does not carry its own "
                     "copy (e.g. a sculptkit build's build/python)")
 
     def draw(self, _context):

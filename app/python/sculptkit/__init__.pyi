@@ -1,4 +1,4 @@
-"""Type stub of the sculptkit module (app/python): Sculpt Transfer, Bandage and Relax for Python.
+"""Type stub of the sculptkit package (app/python/sculptkit): Sculpt Transfer, Bandage and Relax for Python.
 
 Positions are float64 numpy arrays of shape (n, 3), weights float64 arrays of shape (n,).
 Bad input raises sculptkit.Error with the one-line message of sculptkit-cli.
