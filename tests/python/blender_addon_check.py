@@ -94,8 +94,8 @@ bpy.ops.preferences.addon_enable(module="sculptkit_blender")
 import sculptkit_blender.engine as engine  # noqa: E402  (exists once installed)
 import sculptkit_blender.live as live  # noqa: E402
 sk = engine.sculptkit()
-check(os.path.dirname(sk.__file__) == os.path.dirname(engine.__file__),
-      f"the module is the add-on's own copy ({sk.__file__})")
+check(os.path.dirname(os.path.dirname(sk.__file__)) == os.path.dirname(engine.__file__),
+      f"the package is the add-on's own copy ({sk.__file__})")
 check(hasattr(bpy.types, "VIEW3D_PT_sculptkit"), "the Sculpt Processing panel is registered")
 
 arm = import_gltf(ARM)
