@@ -18,6 +18,8 @@ packages=(
   xvfb xauth xdotool x11-utils imagemagick blender python3-numpy assimp-testmodels
   # Python module (for the system python3, the one Blender embeds) and its tests
   pybind11-dev python3-dev python3-pytest
+  # USD: pip for Pixar's usd-core (below)
+  python3-pip
 )
 
 if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
@@ -29,11 +31,22 @@ done
 
 if [ "${#missing[@]}" -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages already installed"
-  exit 0
+else
+  echo "install-deps: installing ${#missing[@]} packages: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -q
+  $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
-echo "install-deps: installing ${#missing[@]} packages: ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -q
-$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+# Pixar's usd-core from PyPI (the one package Debian does not have) for the system python3: the
+# interpreter the sculptkit module, Blender 3.4 and the CLI's USD helper all run, so each sees pxr
+# without a path to wire. pip as root installs into /usr/local/lib/python3.11/dist-packages, apart
+# from apt's /usr/lib/python3/dist-packages; usd-core has no dependencies and --no-deps makes sure
+# no apt-managed package is replaced.
+usd_core_version=26.11
+if /usr/bin/python3 -c "import pxr.Usd, sys; sys.exit(pxr.Usd.GetVersion() != (0, 26, 11))" 2>/dev/null; then
+  echo "install-deps: usd-core $usd_core_version already installed"
+else
+  $SUDO /usr/bin/python3 -m pip install -q --break-system-packages --no-deps "usd-core==$usd_core_version"
+fi
 echo "install-deps: done"
