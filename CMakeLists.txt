@@ -58,6 +58,14 @@ target_link_libraries(sculptkit-cli PRIVATE sculptkit_core sculptkit_common)
 
 # ---- Python module `sculptkit` and the Blender add-on (need pybind11) ----
 add_subdirectory(app/python)
+# The USD helper process of core/io/usd_bridge.cpp: the Python with usd-core, and its script.
+set(SK_USD_PYTHON ${Python_EXECUTABLE})
+if(NOT SK_USD_PYTHON)
+  set(SK_USD_PYTHON python3)
+endif()
+set_property(SOURCE core/io/usd_bridge.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  SK_USD_PYTHON="${SK_USD_PYTHON}"
+  SK_USD_HELPER="${CMAKE_SOURCE_DIR}/app/python/sculptkit/usd_helper.py")
 add_subdirectory(app/blender)
 
 if(SK_BUILD_GUI)

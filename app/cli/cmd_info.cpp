@@ -7,17 +7,19 @@
 #include "app/cli/commands.h"
 #include "core/io/io.h"
 #include "core/io/gltf.h"
+#include "core/io/usd_bridge.h"
 
 namespace sk::cli {
 
 const char* const kInfoUsage =
     "usage: sculptkit-cli info FILE\n"
     "\n"
-    "Prints the mesh of FILE (.obj, .gltf, .glb): vertices (welded and as stored in the file),\n"
+    "Prints the mesh of FILE (.obj, .gltf, .glb, .usd*): vertices (welded and as stored in the file),\n"
     "faces (quads / triangles / n-gons), connected components, boundary loops, the world-space\n"
     "bounding box, every sculpt with its largest vertex displacement, load warnings, and the BLAS\n"
     "library the solvers use. For glTF also the scene's parts (node, mesh, vertices; a mesh\n"
-    "shown by several nodes is one part per node) and, per sculpt, the meshes that carry it.\n";
+    "shown by several nodes is one part per node) and, per sculpt, the meshes that carry it.\n"
+    "For USD the mesh prims (one part per instance) and the inbetween shapes kept untouched.\n";
 
 namespace {
 
@@ -25,6 +27,7 @@ std::string format_name(FileFormat format) {
   switch (format) {
     case FileFormat::obj: return "OBJ";
     case FileFormat::gltf: return "glTF";
+    case FileFormat::usd: return "USD";
     default: return "glTF binary";
   }
 }
@@ -60,6 +63,17 @@ void print_parts(const Document& doc, std::ostream& out) {
   }
 }
 
+// Every UsdGeomMesh (instance proxies included) and the inbetweens the tools leave untouched.
+void print_usd_parts(const Document& doc, std::ostream& out) {
+  const std::vector<UsdPartInfo> parts = usd_parts(doc);
+  if (parts.empty()) return;
+  out << "parts:           " << parts.size() << '\n';
+  for (const UsdPartInfo& part : parts)
+    out << "  " << part.prim << "  " << part.vertex_count << " vertices"
+        << (part.instanced ? " (instance)" : "") << '\n';
+  for (const std::string& note : usd_notes(doc)) out << "inbetween:       " << note << '\n';
+}
+
 }  // namespace
 
 int run_info(Args& args) {
@@ -83,6 +97,7 @@ int run_info(Args& args) {
   out << "bounding box:    diagonal " << number(bounding_box_diagonal(doc.rest)) << ", min "
       << triple(doc.rest.colwise().minCoeff()) << ", max " << triple(doc.rest.colwise().maxCoeff()) << '\n';
   print_parts(doc, out);
+  print_usd_parts(doc, out);
   out << "sculpts:         " << doc.sculpts.size() << '\n';
   for (size_t s = 0; s < doc.sculpts.size(); ++s) {
     const Sculpt& sculpt = doc.sculpts[s];

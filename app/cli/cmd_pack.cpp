@@ -5,12 +5,13 @@
 #include "app/cli/commands.h"
 #include "app/cli/shape_output.h"
 #include "core/io/io.h"
+#include "core/io/usd_bridge.h"
 
 namespace sk::cli {
 
 const char* const kPackUsage =
     "usage:\n"
-    "  sculptkit-cli pack --rest REST.obj --sculpt A.obj [--sculpt B.obj ...] -o OUT.glb|OUT.gltf\n"
+    "  sculptkit-cli pack --rest REST.obj --sculpt A.obj [--sculpt B.obj ...] -o OUT.glb|OUT.gltf|OUT.usd*\n"
     "\n"
     "Writes REST's mesh with one morph target per sculpt file, named after the file (A.obj → A),\n"
     "in the order given. Every sculpt must have REST's connectivity (same vertices and faces, as\n"
@@ -25,7 +26,8 @@ int run_pack(Args& args) {
   args.finish();
   if (sculpt_paths.empty()) throw UsageError("give at least one --sculpt FILE");
   const std::string ext = lower_extension(out_path);
-  if (ext != ".glb" && ext != ".gltf") throw UsageError("-o must name a .glb or .gltf file");
+  if (ext != ".glb" && ext != ".gltf" && !is_usd_path(out_path))
+    throw UsageError("-o must name a .glb, .gltf or USD (.usd/.usda/.usdc) file");
   std::vector<std::string> inputs = sculpt_paths;
   inputs.push_back(rest_path);
   refuse_to_overwrite(out_path, inputs);

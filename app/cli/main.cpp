@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/cli/commands.h"
+#include "app/cli/shape_output.h"
 #include "core/base/error.h"
 
 namespace sk::cli {
@@ -19,6 +20,7 @@ const Command kCommands[] = {
     {"relax", "rest-aware relaxation inside a selection", kRelaxUsage, run_relax},
     {"symmetry", "mirror map, flip, mirror, split into _L/_R, combine", kSymmetryUsage, run_symmetry},
     {"pack", "rest OBJ + sculpt OBJs as one glTF with morph targets", kPackUsage, run_pack},
+    {"convert", "glTF/OBJ <-> USD: morph targets <-> blend shapes", kConvertUsage, run_convert},
 };
 const int kNumCommands = sizeof(kCommands) / sizeof(kCommands[0]);
 
@@ -54,7 +56,9 @@ int main(int argc, char** argv) {
     print_overview(std::cerr);
     return 2;
   }
-  Args args(std::vector<std::string>(argv + 2, argv + argc));
+  std::vector<std::string> command_argv(argv + 2, argv + argc);
+  take_layer_option(command_argv);
+  Args args(std::move(command_argv));
   if (args.help_requested()) {
     std::cout << command->usage;
     return 0;

@@ -21,8 +21,29 @@ void refuse_to_overwrite(const std::string& out_path, const std::vector<std::str
     if (same_file(out_path, input)) throw Error(out_path, "refusing to overwrite the input " + input);
 }
 
+namespace {
+bool usd_layer_output = false;
+}  // namespace
+
+void take_layer_option(std::vector<std::string>& argv) {
+  std::vector<std::string> out;
+  for (const std::string& arg : argv) {
+    const bool joined = arg.rfind("--layer=", 0) == 0;
+    if (arg != "--layer" && !joined) {
+      out.push_back(arg);
+      continue;
+    }
+    usd_layer_output = true;
+    out.push_back("-o");
+    if (joined) out.push_back(arg.substr(8));
+  }
+  argv = std::move(out);
+}
+
 void save_and_warn(const Document& doc, const std::string& path, const SaveOptions& options) {
-  for (const std::string& warning : save_document(doc, path, options))
+  SaveOptions with_layer = options;
+  with_layer.usd_layer = options.usd_layer || usd_layer_output;
+  for (const std::string& warning : save_document(doc, path, with_layer))
     std::fprintf(stderr, "sculptkit-cli: warning: %s\n", warning.c_str());
 }
 

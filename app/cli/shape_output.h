@@ -21,6 +21,10 @@ void refuse_to_overwrite(const std::string& out_path, const std::vector<std::str
 // naming the file.
 void save_and_warn(const Document& doc, const std::string& path, const SaveOptions& options = {});
 
+// `--layer OUT` (any editing command): takes it out of argv as `-o OUT` and makes later USD
+// writes sparse override layers that sublayer the input (SaveOptions::usd_layer).
+void take_layer_option(std::vector<std::string>& argv);
+
 // .obj: writes only `shape`, in the document's own layout; .gltf/.glb: the whole document (whose
 // chosen shape the caller has already replaced).
 void write_edited_shape(const Document& doc, const Positions& shape, const std::string& out_path);

@@ -20,6 +20,7 @@ const char* format_name(FileFormat format) {
     case FileFormat::obj: return "obj";
     case FileFormat::gltf: return "gltf";
     case FileFormat::glb: return "glb";
+    case FileFormat::usd: return "usd";
   }
   return "?";
 }

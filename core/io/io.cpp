@@ -8,6 +8,7 @@
 #include "core/base/error.h"
 #include "core/io/gltf.h"
 #include "core/io/obj.h"
+#include "core/io/usd_bridge.h"
 
 namespace sk {
 
@@ -25,7 +26,8 @@ FileFormat format_from_extension(const std::string& path) {
   if (ext == ".obj") return FileFormat::obj;
   if (ext == ".gltf") return FileFormat::gltf;
   if (ext == ".glb") return FileFormat::glb;
-  throw Error(path, "unknown file type '" + ext + "' (expected .obj, .gltf or .glb)");
+  if (is_usd_path(path)) return FileFormat::usd;
+  throw Error(path, "unknown file type '" + ext + "' (expected .obj, .gltf, .glb or .usd*)");
 }
 
 void refuse_input_overwrite(const Document& doc, const std::string& path, bool allowed) {
@@ -50,6 +52,7 @@ std::string format_obj(const Document& doc, const Positions& positions) {
 Document load_document(const std::string& path) {
   const FileFormat format = format_from_extension(path);
   if (format == FileFormat::obj) return read_obj(path);
+  if (format == FileFormat::usd) return read_usd(path);
   return read_gltf(path);
 }
 
@@ -79,6 +82,10 @@ std::vector<std::string> save_document(const Document& doc, const std::string& p
   std::vector<std::string> warnings;
   if (format == FileFormat::obj) {
     write_file_atomic(path, format_obj(doc, doc.rest));
+    return warnings;
+  }
+  if (format == FileFormat::usd) {
+    write_usd(doc, path, options.usd_layer);
     return warnings;
   }
   write_file_atomic(path, format_gltf(doc, format == FileFormat::glb, options, path, warnings));

@@ -11,7 +11,7 @@ namespace sk {
 // The extension of `path`, lower-cased, with its dot (".glb"); "" when there is none.
 std::string lower_extension(const std::string& path);
 
-// Inputs: path ending in .obj, .gltf or .glb (case-insensitive). Output: document with welded
+// Inputs: path ending in .obj, .gltf, .glb or a USD extension (core/io/usd_bridge.h). Output: document with welded
 // vertices (glTF), quads recovered where unambiguous, morph targets as named full-position
 // sculpts. Non-fatal problems go to Document::warnings.
 Document load_document(const std::string& path);
@@ -26,6 +26,7 @@ struct SaveOptions {
   bool normal_deltas = false;      // glTF: also write NORMAL morph deltas
   bool sparse = false;             // glTF: sparse accessors for targets that move few vertices
   bool allow_overwrite_input = false;  // refuse to replace doc.path unless set
+  bool usd_layer = false;  // USD: write the edit as an override layer sublayering the input
 };
 
 // Writes the document to `path`; the format follows the extension (.obj writes the rest shape

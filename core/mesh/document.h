@@ -17,11 +17,12 @@ struct Sculpt {
   Positions positions;  // full shape, rows = rest.rows()
 };
 
-enum class FileFormat { obj, gltf, glb };
+enum class FileFormat { obj, gltf, glb, usd };
 
 // Opaque per-format state that lets a writer reproduce the input file (defined by the IO modules).
 struct ObjSource;
 struct GltfSource;
+struct UsdSource;
 
 struct Document {
   std::string path;  // the file it was loaded from ("" for generated documents)
@@ -32,6 +33,7 @@ struct Document {
   std::vector<std::string> warnings;  // non-fatal problems found while loading
   std::shared_ptr<const ObjSource> obj;
   std::shared_ptr<const GltfSource> gltf;
+  std::shared_ptr<const UsdSource> usd;
 
   int num_vertices() const { return static_cast<int>(rest.rows()); }
   // Index of the sculpt with this name, or -1.

@@ -73,7 +73,7 @@ def body_shapes(points):
 def write_character(directory, name="character.usda"):
     """The character stage: SkelRoot with a skinned body (three blend shapes, one sparse, one
     with an inbetween) under nested transforms, two instances of a prop, a variant set, a
-    referenced hat asset, time samples. Returns its path."""
+    referenced hat asset, time samples; mirror-symmetric about x = 0. Returns its path."""
     hat_path = os.path.join(directory, "hat.usda")
     write_hat(hat_path)
     path = os.path.join(directory, name)
@@ -135,7 +135,7 @@ def write_character(directory, name="character.usda"):
     stage.GetRootLayer().GetPrimAtPath("/PropAsset").specifier = Sdf.SpecifierClass
     for k in (1, 2):
         button = UsdGeom.Xform.Define(stage, f"/Character/Props/Button_{k}")
-        button.AddTranslateOp().Set(Gf.Vec3d(-1.5 * k, 0.5, 0.2))
+        button.AddTranslateOp().Set(Gf.Vec3d(1.5 if k == 1 else -1.5, 0.5, 0.2))
         button.GetPrim().GetReferences().AddInternalReference(proto.GetPath())
         button.GetPrim().SetInstanceable(True)
 

@@ -6,6 +6,7 @@ Pure Python on pxr and numpy (no sculptkit extension), so the C++ front ends can
 helper process (usd_helper.py) and scripts can import it as `sculptkit.usd_stage`.
 """
 import os
+import re
 
 import numpy as np
 from pxr import Gf, Sdf, Tf, Usd, UsdGeom, UsdSkel, Vt
@@ -47,22 +48,26 @@ def _value(attr):
 
 
 def open_stage(path):
-    """Opens the stage at `path`; UsdError for a missing/unreadable file or composition errors."""
+    """Opens the stage at `path`; UsdError for a missing/unreadable layer or composition errors."""
     if not os.path.isfile(path):
         raise UsdError(f"{path}: no such file")
     try:
+        Sdf.Layer.FindOrOpen(path)
         stage = Usd.Stage.Open(path, Usd.Stage.LoadAll)
     except Tf.ErrorException as e:
         raise UsdError(f"{path}: cannot open the stage: {_first_line(e)}") from None
     for error in stage.GetCompositionErrors():
-        site = getattr(error, "rootSite", None)
-        where = f"prim <{site.path}>" if site is not None else "stage"
-        raise UsdError(f"{path}: {where}: {_first_line(error.description)}")
+        raise UsdError(f"{path}: prim <{error.rootSite.path}>: {_first_line(str(error))}")
     return stage
 
 
 def _first_line(text):
+    """The message of a Tf error ("Error in 'f' at line N in file F : 'message'"), else the
+    last non-empty line."""
     lines = [line.strip() for line in str(text).splitlines() if line.strip()]
+    match = re.search(r" in file \S+ : '(.*?)'?$", " ".join(lines))
+    if match:
+        return match.group(1).strip()
     return lines[-1] if lines else "unknown error"
 
 
@@ -352,6 +357,14 @@ def write_edit(in_path, out_path, rest, sculpts):
             os.remove(temp)
 
 
+def _copy_stage_metadata(source, layer):
+    """Stage metadata (defaultPrim, time codes, upAxis, metersPerUnit, ...) is read from the root
+    layer only, so the override layer repeats the input's."""
+    for key in source.pseudoRoot.ListInfoKeys():
+        if key not in ("subLayers", "subLayerOffsets", "primChildren", "documentation"):
+            layer.pseudoRoot.SetInfo(key, source.pseudoRoot.GetInfo(key))
+
+
 def write_layer(in_path, out_path, rest, sculpts):
     """Writes the edits as a sparse override layer at out_path that sublayers in_path (atomic)."""
     _check_writable_extension(out_path)
@@ -362,9 +375,7 @@ def write_layer(in_path, out_path, rest, sculpts):
         layer = Sdf.Layer.CreateNew(temp)
         layer.subLayerPaths.append(os.path.relpath(os.path.abspath(in_path),
                                                    os.path.dirname(os.path.abspath(out_path))))
-        root = character.stage.GetRootLayer()
-        if root.HasDefaultPrim():
-            layer.defaultPrim = root.defaultPrim
+        _copy_stage_metadata(character.stage.GetRootLayer(), layer)
         stage = Usd.Stage.Open(layer)
         _apply_edits(character, stage, rest, sculpts)
         layer.Save()
@@ -381,7 +392,8 @@ def write_new(out_path, rest, sculpts, parts, counts, indices):
     temp = _temp_path(out_path)
     try:
         stage = Usd.Stage.CreateNew(temp)
-        UsdGeom.SetStageUpAxis(stage, UsdGeom.Tokens.y)
+        UsdGeom.SetStageUpAxis(stage, UsdGeom.Tokens.y)  # glTF: +Y up, metres
+        UsdGeom.SetStageMetersPerUnit(stage, 1.0)
         root = UsdSkel.Root.Define(stage, "/Root")
         stage.SetDefaultPrim(root.GetPrim())
         face_parts = _face_parts(parts, counts, indices)
