@@ -269,3 +269,25 @@ def test_usd_to_gltf_warns_about_dropped_inbetweens(character, tmp_path):
     done = run_cli("convert", character, out)
     assert "inbetween 'half'" in done.stderr and "dropped" in done.stderr
     assert sculptkit.load(out).sculpt_names == ["smile", "blink", "jaw", "hatFlop"]
+
+
+def test_edit_of_an_instance_overrides_that_instance_only(character, tmp_path):
+    doc = sculptkit.load(character)
+    press = doc.rest.copy()
+    press[169 + 9 + 4] += [0, 0, -0.05]  # the centre point of Button_2's instance
+    doc.set_sculpt("press", press)
+    out = str(tmp_path / "press.usda")
+    doc.save(out)
+    before, after = record(character), record(out)
+    changed = usd_scenes.differences(without_root_layer(before), without_root_layer(after))
+    assert changed and all(k.startswith("/Character/Props/Button_2") for k in changed), changed
+    stage = Usd.Stage.Open(out)
+    assert not stage.GetPrimAtPath("/Character/Props/Button_2").IsInstance()
+    assert stage.GetPrimAtPath("/Character/Props/Button_1").IsInstance()
+    layer = Sdf.Layer.FindOrOpen(out)
+    assert layer.GetPrimAtPath("/Character/Props/Button_2/Button/press").specifier == Sdf.SpecifierDef
+    prototype = layer.GetPrimAtPath("/PropAsset/Button")
+    assert set(prototype.properties.keys()) == set(
+        Sdf.Layer.FindOrOpen(character).GetPrimAtPath("/PropAsset/Button").properties.keys())
+    back = sculptkit.load(out)
+    np.testing.assert_allclose(back.sculpt("press"), press, rtol=0, atol=1e-7)
