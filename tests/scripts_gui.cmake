@@ -32,6 +32,15 @@ if(SK_BUILD_GUI)
       set_tests_properties(gui_blender_scene PROPERTIES LABELS gui TIMEOUT 180
                            RESOURCE_LOCK gui_window PASS_REGULAR_EXPRESSION "blender_scene: ok")
     endif()
+    # A USD character: open, bandage live, export (needs usd-core for the Python below).
+    if(SK_USD_PYTHON)
+      add_test(NAME gui_usd_bandage_export
+               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/usd_bandage_export.sh $<TARGET_FILE:sculptkit>
+                       $<TARGET_FILE:sculptkit-cli> ${CMAKE_SOURCE_DIR}/assets/sample_arm.glb ${SK_USD_PYTHON}
+                       ${CMAKE_CURRENT_BINARY_DIR}/gui_usd_bandage_export)
+      set_tests_properties(gui_usd_bandage_export PROPERTIES LABELS gui TIMEOUT 300
+                           RESOURCE_LOCK gui_window)
+    endif()
     add_test(NAME gui_kill_restore
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/kill_restore.sh
                      $<TARGET_FILE:sculptkit> $<TARGET_FILE:sculptkit-cli>
