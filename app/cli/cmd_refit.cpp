@@ -5,6 +5,7 @@
 #include "app/cli/shape_output.h"
 #include "core/base/error.h"
 #include "core/io/io.h"
+#include "core/io/usd_bridge.h"
 #include "core/tools/transfer/transfer.h"
 
 namespace sk::cli {
@@ -31,7 +32,8 @@ int run_refit(Args& args) {
   options.hold_static_vertices = !args.flag("--anchor-static");
   args.finish();
   const std::string ext = lower_extension(output);
-  if (ext != ".gltf" && ext != ".glb") throw UsageError("-o must name a .gltf or .glb file");
+  if (ext != ".gltf" && ext != ".glb" && !is_usd_path(output))
+    throw UsageError("-o must name a .gltf, .glb or USD file");
   refuse_to_overwrite(output, {document_path, new_rest_path});
 
   Document doc = load_document(document_path);

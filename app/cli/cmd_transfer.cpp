@@ -14,6 +14,7 @@
 #include "core/base/error.h"
 #include "core/geometry/shape_distance.h"
 #include "core/io/io.h"
+#include "core/io/usd_bridge.h"
 #include "core/mesh/selection.h"
 #include "app/cli/shape_output.h"
 #include "core/tools/transfer/transfer.h"
@@ -67,7 +68,7 @@ double seconds_since(Clock::time_point start) {
 
 bool has_gltf_extension(const std::string& path) {
   const std::string ext = lower_extension(path);
-  return ext == ".gltf" || ext == ".glb";
+  return ext == ".gltf" || ext == ".glb" || is_usd_path(path);  // documents with sculpts
 }
 
 // Every option of both routes, read up front so the route can follow from what was given.
@@ -318,7 +319,7 @@ int run_gltf_route(const TransferArgs& a) {
   std::vector<TargetJob> jobs;
   if (a.output) {
     if (!has_gltf_extension(*a.output))
-      throw UsageError("-o must name a .gltf or .glb file (use the OBJ route with --out-dir for OBJ)");
+      throw UsageError("-o must name a .gltf, .glb or USD file (use the OBJ route with --out-dir for OBJ)");
     jobs.push_back({a.targets[0], {*a.output}});
   } else {
     const std::string out_dir = need(a.out_dir, "-o or --out-dir");

@@ -189,7 +189,15 @@ Document document_from_payload(const std::string& path, PayloadReader& in) {
   for (uint32_t s = in.u32(); s > 0; --s) {
     Sculpt sculpt;
     sculpt.name = in.text();
-    sculpt.positions = in.positions();
+    sculpt.positions = doc.rest;
+    const std::vector<int> rows = in.ints();
+    const Positions moved = in.positions();
+    if (moved.rows() != static_cast<Eigen::Index>(rows.size()))
+      throw Error(path, "USD helper: sculpt rows do not match its positions");
+    for (size_t i = 0; i < rows.size(); ++i) {
+      if (rows[i] < 0 || rows[i] >= first) throw Error(path, "USD helper: sculpt row out of range");
+      sculpt.positions.row(rows[i]) = moved.row(static_cast<Eigen::Index>(i));
+    }
     doc.sculpts.push_back(std::move(sculpt));
   }
   for (uint32_t n = in.u32(); n > 0; --n) source->notes.push_back(in.text());

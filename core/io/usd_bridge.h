@@ -6,7 +6,7 @@
 // Payload layout (little endian; str = u32 byte count + UTF-8, array = u32 rows + raw rows):
 //   read  (helper → C++): "SKUSD001", u32 parts × {str prim path, u32 instanced, u32 points,
 //         i32 array face counts, i32 array face indices}, f64×3 array rest, u32 sculpts ×
-//         {str name, f64×3 array positions}, u32 notes × str
+//         {str name, i32 array moved rows, f64×3 array their positions}, u32 notes × str
 //   write (C++ → helper): "SKUSD001", str mode (edit|layer|new), str input, str output,
 //         f64×3 array rest, u32 sculpts × {str name, f64×3 array}, u32 parts × {str name,
 //         u32 first vertex, u32 vertex count}, i32 array face counts, i32 array face indices

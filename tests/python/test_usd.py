@@ -291,3 +291,24 @@ def test_edit_of_an_instance_overrides_that_instance_only(character, tmp_path):
         Sdf.Layer.FindOrOpen(character).GetPrimAtPath("/PropAsset/Button").properties.keys())
     back = sculptkit.load(out)
     np.testing.assert_allclose(back.sculpt("press"), press, rtol=0, atol=1e-7)
+
+
+def test_refit_writes_the_new_rest_and_offsets(character, tmp_path):
+    rest_obj, new_obj = str(tmp_path / "rest.obj"), str(tmp_path / "new_rest.obj")
+    run_cli("convert", character, rest_obj)
+    new_rest = sculptkit.load(rest_obj).rest.copy()
+    new_rest[:169, 0] *= 1.25  # a wider body; props and hat stay
+    doc = sculptkit.load(rest_obj)
+    doc.rest = new_rest
+    doc.save(new_obj)
+    out = str(tmp_path / "refit.usda")
+    run_cli("refit", "--document", character, "--new-rest", new_obj, "-o", out)
+    changed = changed_keys(record(character), out)
+    assert f"{BODY}.points" in changed
+    # The hat keeps its points; its shape is refitted too (to solver precision).
+    assert all(k.endswith((".offsets", ".pointIndices")) or k == f"{BODY}.points"
+               for k in changed), changed
+    back = sculptkit.load(out)
+    np.testing.assert_allclose(back.rest, new_rest, rtol=0, atol=1e-6)
+    np.testing.assert_allclose(back.sculpt("hatFlop"), sculptkit.load(character).sculpt("hatFlop"),
+                               rtol=0, atol=1e-6)

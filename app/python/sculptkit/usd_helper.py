@@ -60,7 +60,8 @@ class Reader:
 
 
 def write_character(character, out):
-    """Payload: magic, parts (path, instanced, counts, indices), rest, sculpts, notes."""
+    """Payload: magic, parts (path, instanced, counts, indices), rest, sculpts (name, moved
+    rows, their world positions), notes."""
     w = Writer(out)
     out.write(MAGIC)
     w.u32(len(character.parts))
@@ -73,8 +74,10 @@ def write_character(character, out):
     w.array(character.rest, "<f8")
     w.u32(len(character.names))
     for name in character.names:
+        rows, world = character.moved[name]
         w.text(name)
-        w.array(character.sculpts[name], "<f8")
+        w.array(rows, "<i4")
+        w.array(world, "<f8")
     notes = character.notes()
     w.u32(len(notes))
     for note in notes:

@@ -35,6 +35,8 @@ class Part:
         self.first = 0
 
     def to_world(self, local):
+        if np.array_equal(self.matrix, np.eye(4)):
+            return local.copy()
         return local @ self.matrix[:3, :3] + self.matrix[3, :3]
 
     def to_local(self, world):
@@ -146,23 +148,35 @@ class Character:
         first = 0
         for part in parts:
             part.first, first = first, first + len(part.points)
-        self.rest = np.concatenate([p.to_world(p.points.astype(np.float64)) for p in parts]) \
-            if parts else np.zeros((0, 3))
+        self.rest = np.concatenate([p.to_world(p.points.astype(np.float64)) for p in parts])
         self.names = []
         for part in parts:
             self.names += [s.name for s in part.shapes if s.name not in self.names]
-        self.sculpts = {name: self._sculpt(name) for name in self.names}
+        self.moved = {name: self._moved(name) for name in self.names}
 
-    def _sculpt(self, name):
+    def sculpt(self, name):
+        """The sculpt's full world positions: the rest, with the rows its offsets move."""
         positions = self.rest.copy()
+        rows, world = self.moved[name]
+        positions[rows] = world
+        return positions
+
+    def _moved(self, name):
+        """(rows, world positions of those rows) of a sculpt: the vertices its offsets move on
+        every mesh that has it (the others stay exactly at rest)."""
+        all_rows, all_world = [np.zeros(0, dtype=np.int64)], [np.zeros((0, 3))]
         for part in self.parts:
             for shape in part.shapes:
                 if shape.name == name:
-                    local = part.points.astype(np.float64)
-                    rows = slice(None) if shape.indices is None else shape.indices
-                    local[rows] += shape.offsets.astype(np.float64)
-                    positions[part.first:part.first + len(local)] = part.to_world(local)
-        return positions
+                    rows = shape.indices
+                    offsets = shape.offsets
+                    if rows is None:
+                        rows = np.nonzero(np.any(offsets != 0, axis=1))[0]
+                        offsets = offsets[rows]
+                    local = part.points[rows].astype(np.float64) + offsets.astype(np.float64)
+                    all_rows.append(part.first + rows)
+                    all_world.append(part.to_world(local))
+        return np.concatenate(all_rows), np.concatenate(all_world)
 
     def notes(self):
         """One line per inbetween: kept untouched, the tools edit the full-weight shape."""
@@ -286,7 +300,7 @@ def _apply_edits(character, stage, rest, sculpts):
         for shape in part.shapes:
             if shape.name not in sculpts:
                 continue
-            edit = _edit_offsets(shape, part, character.sculpts[shape.name][rows],
+            edit = _edit_offsets(shape, part, character.sculpt(shape.name)[rows],
                                  sculpts[shape.name][rows], old_rest, new_rest)
             if edit is not None:
                 prim = prim or _editable_prim(stage, part.prim.GetPath())
