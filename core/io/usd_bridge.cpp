@@ -93,8 +93,9 @@ std::string run_helper(const std::vector<std::string>& args, const std::string& 
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return text;
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
   if (const size_t cut = text.rfind('\n'); cut != std::string::npos) text = text.substr(cut + 1);
-  if (text.empty()) text = "the USD helper failed (is usd-core installed? scripts/install-deps.sh)";
-  throw Error("", text);
+  if (text.empty()) throw Error(where, "the USD helper failed (is usd-core installed? scripts/install-deps.sh)");
+  if (text.rfind(where + ": ", 0) == 0) throw Error(where, text.substr(where.size() + 2));
+  throw Error("", text);  // the line names another file (an input of a write)
 }
 
 class PayloadReader {

@@ -327,7 +327,7 @@ def _append_new_shapes(part, stage, prim, sculpts, rows, new_rest):
         binding.CreateBlendShapeTargetsRel().AddTarget(path, Usd.ListPositionBackOfAppendList)
 
 
-def _check_sizes(character, rest, sculpts, where):
+def _check_sizes(character, rest, where):
     if rest.shape != character.rest.shape:
         raise UsdError(f"{where}: the document has {len(rest)} vertices but "
                        f"{character.path} has {len(character.rest)}")
@@ -355,7 +355,7 @@ def write_edit(in_path, out_path, rest, sculpts):
     to the input's layers."""
     _check_writable_extension(out_path)
     character = read_character(in_path)
-    _check_sizes(character, rest, sculpts, out_path)
+    _check_sizes(character, rest, out_path)
     temp = _temp_path(out_path)
     try:
         if not character.stage.GetRootLayer().Export(temp):
@@ -383,7 +383,7 @@ def write_layer(in_path, out_path, rest, sculpts):
     """Writes the edits as a sparse override layer at out_path that sublayers in_path (atomic)."""
     _check_writable_extension(out_path)
     character = read_character(in_path)
-    _check_sizes(character, rest, sculpts, out_path)
+    _check_sizes(character, rest, out_path)
     temp = _temp_path(out_path)
     try:
         layer = Sdf.Layer.CreateNew(temp)
