@@ -247,14 +247,15 @@ def ict_dir():
 def test_ict_face_gltf_usd_gltf_bit_for_bit(tmp_path):
     ict = ict_dir()
     shapes = ["jawOpen", "eyeBlink_L", "mouthSmile_R", "browDown_R"]
-    glb = str(tmp_path / "face.glb")
-    run_cli("pack", "--rest", os.path.join(ict, "generic_neutral_mesh.obj"),
-            *[a for s in shapes for a in ("--sculpt", os.path.join(ict, s + ".obj"))], "-o", glb)
+    glb, packed = str(tmp_path / "face.glb"), str(tmp_path / "packed.usda")
+    sculpt_args = [a for s in shapes for a in ("--sculpt", os.path.join(ict, s + ".obj"))]
+    run_cli("pack", "--rest", os.path.join(ict, "generic_neutral_mesh.obj"), *sculpt_args, "-o", glb)
+    run_cli("pack", "--rest", os.path.join(ict, "generic_neutral_mesh.obj"), *sculpt_args, "-o", packed)
     usd, back = str(tmp_path / "face.usdc"), str(tmp_path / "face_back.glb")
     run_cli("convert", glb, usd)
     run_cli("convert", usd, back)
     a, b, c = sculptkit.load(glb), sculptkit.load(usd), sculptkit.load(back)
-    for doc in (b, c):
+    for doc in (b, c, sculptkit.load(packed)):
         assert doc.sculpt_names == shapes
         np.testing.assert_array_equal(doc.rest.astype(np.float32), a.rest.astype(np.float32))
         np.testing.assert_array_equal(doc.rest, a.rest)
@@ -311,3 +312,27 @@ def test_refit_writes_the_new_rest_and_offsets(character, tmp_path):
     back = sculptkit.load(out)
     np.testing.assert_allclose(back.rest, new_rest, rtol=0, atol=1e-6)
     assert back.sculpt_names == sculptkit.load(character).sculpt_names
+
+
+def test_python_tools_on_a_usd_document(character, tmp_path):
+    """Bandage, Relax and a transfer through the module, saved with Document.save: exactly the
+    three edited blend shapes change, and they equal the module's results (float32)."""
+    doc = sculptkit.load(character)
+    weights = (np.linalg.norm(doc.rest - [0, 1.75, 0.1], axis=1) <= 0.45).astype(float)
+    smile = sculptkit.Bandage(doc.topology, doc.rest).solve(doc.sculpt("smile"), weights)
+    jaw = sculptkit.Relax(doc.topology, doc.rest).relax(doc.sculpt("jaw"), weights)
+    wider = doc.rest.copy()
+    wider[:169, 0] *= 1.1
+    blink = sculptkit.TransferTarget(doc.topology, doc.rest).transfer(
+        wider, {"blink": doc.sculpt("blink") + (wider - doc.rest)})["blink"]
+    for name, shape in (("smile", smile), ("jaw", jaw), ("blink", blink)):
+        assert np.abs(shape - doc.sculpt(name)).max() > 1e-4, name
+        doc.set_sculpt(name, shape)
+    out = str(tmp_path / "tools.usdc")
+    doc.save(out)
+    changed = changed_keys(record(character), out)
+    assert {k for k in changed if not k.endswith(".pointIndices")} == \
+        {f"{BODY}/{n}.offsets" for n in ("smile", "jaw", "blink")}, changed
+    back = sculptkit.load(out)
+    for name, shape in (("smile", smile), ("jaw", jaw), ("blink", blink)):
+        np.testing.assert_allclose(back.sculpt(name), shape, rtol=0, atol=1e-6)

@@ -237,6 +237,17 @@ def _changed_rows(a, b):
     return np.any(a != b, axis=1)
 
 
+def _stored_offsets(part, sculpt, rest):
+    """float32 offsets of world rows `sculpt` over `rest` in the part's space, by the glTF
+    writer's rule (stored_delta in core/io/gltf_write.cpp): over a float rest the displacement
+    itself, so offsets read from a file go back bit for bit; over a double rest (from OBJ) the
+    step between the float sculpt and the float rest."""
+    sculpt, rest = part.to_local(sculpt), part.to_local(rest)
+    rest32 = rest.astype(np.float32).astype(np.float64)
+    step = sculpt.astype(np.float32).astype(np.float64) - rest32
+    return np.where(rest32 == rest, sculpt - rest, step).astype(np.float32)
+
+
 def _edit_offsets(shape, part, old_sculpt, new_sculpt, old_rest, new_rest):
     """New (offsets, indices) of an existing shape: unchanged vertices keep their float32 offset
     bit for bit; None when nothing changed."""
@@ -246,8 +257,7 @@ def _edit_offsets(shape, part, old_sculpt, new_sculpt, old_rest, new_rest):
     n = len(part.points)
     dense = np.zeros((n, 3), dtype=np.float32)
     dense[slice(None) if shape.indices is None else shape.indices] = shape.offsets
-    moved = (part.to_local(new_sculpt[changed]) - part.to_local(new_rest[changed]))
-    dense[changed] = moved.astype(np.float32)
+    dense[changed] = _stored_offsets(part, new_sculpt[changed], new_rest[changed])
     if shape.indices is None:
         return dense, None
     keep = np.zeros(n, dtype=bool)
@@ -264,7 +274,7 @@ def _new_offsets(part, sculpt, rest):
     if not changed.any():
         return None
     dense = np.zeros((len(part.points), 3), dtype=np.float32)
-    dense[changed] = (part.to_local(sculpt[changed]) - part.to_local(rest[changed])).astype(np.float32)
+    dense[changed] = _stored_offsets(part, sculpt[changed], rest[changed])
     rows = np.nonzero(changed)[0]
     if 16 * len(rows) < 12 * len(dense):
         return dense[rows], rows
