@@ -336,3 +336,17 @@ def test_python_tools_on_a_usd_document(character, tmp_path):
     back = sculptkit.load(out)
     for name, shape in (("smile", smile), ("jaw", jaw), ("blink", blink)):
         np.testing.assert_allclose(back.sculpt(name), shape, rtol=0, atol=1e-6)
+
+
+def test_usdz_package_reads_like_its_stage(character, tmp_path):
+    from pxr import UsdUtils
+    package = str(tmp_path / "character.usdz")
+    assert UsdUtils.CreateNewUsdzPackage(character, package)
+    doc, usdz = sculptkit.load(character), sculptkit.load(package)
+    assert usdz.sculpt_names == doc.sculpt_names
+    np.testing.assert_array_equal(usdz.rest, doc.rest)
+    for name in doc.sculpt_names:
+        np.testing.assert_array_equal(usdz.sculpt(name), doc.sculpt(name))
+    line = cli_error_line("bandage", "--mesh", package, "--sculpt", "smile", "--select",
+                          "sphere:0,1.75,0.1,0.45", "-o", str(tmp_path / "out.usdz"))
+    assert "writing .usdz is not supported" in line
