@@ -110,25 +110,31 @@ class PayloadReader {
     return v;
   }
   std::string text() {
-    std::string s(u32(), '\0');
+    std::string s(count(1), '\0');
     take(s.data(), s.size());
     return s;
   }
   std::vector<int> ints() {
-    std::vector<int> v(u32());
+    std::vector<int> v(count(sizeof(int)));
     take(v.data(), v.size() * sizeof(int));
     return v;
   }
   Positions positions() {
-    Positions p(u32(), 3);
+    Positions p(count(3 * sizeof(double)), 3);
     take(p.data(), static_cast<size_t>(p.size()) * sizeof(double));
     return p;
   }
 
  private:
+  // A row count, checked against what is left before anything is allocated for it.
+  Eigen::Index count(size_t row_bytes) {
+    const uint32_t n = u32();
+    if (n * row_bytes > bytes_.size() - at_) throw Error(where_, "truncated payload from the USD helper");
+    return static_cast<Eigen::Index>(n);
+  }
   void take(void* to, size_t n) {
-    if (at_ + n > bytes_.size()) throw Error(where_, "truncated payload from the USD helper");
-    std::memcpy(to, bytes_.data() + at_, n);
+    if (n > bytes_.size() - at_) throw Error(where_, "truncated payload from the USD helper");
+    if (n > 0) std::memcpy(to, bytes_.data() + at_, n);
     at_ += n;
   }
   std::string bytes_, where_;
@@ -148,11 +154,11 @@ class PayloadWriter {
   }
   void ints(const std::vector<int>& v) {
     u32(v.size());
-    bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(int));
+    if (!v.empty()) bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(int));
   }
   void positions(const Positions& p) {
     u32(static_cast<size_t>(p.rows()));
-    bytes_.append(reinterpret_cast<const char*>(p.data()), static_cast<size_t>(p.size()) * sizeof(double));
+    if (p.size() > 0) bytes_.append(reinterpret_cast<const char*>(p.data()), static_cast<size_t>(p.size()) * sizeof(double));
   }
   const std::string& bytes() const { return bytes_; }
 
