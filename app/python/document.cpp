@@ -81,7 +81,7 @@ void bind_document(py::module_& m) {
       .def_property_readonly("path", [](const DocumentHandle& d) { return d.doc.path; },
                              "The file it was loaded from.")
       .def_property_readonly("format", [](const DocumentHandle& d) { return format_name(d.doc.format); },
-                             "'obj', 'gltf' or 'glb'.")
+                             "'obj', 'gltf', 'glb' or 'usd'.")
       .def_property_readonly("num_vertices", [](const DocumentHandle& d) { return d.doc.num_vertices(); })
       .def_property_readonly("topology", [](const DocumentHandle& d) { return TopologyHandle{d.doc.topology}; },
                              "The shared sculptkit.Topology.")
@@ -117,7 +117,8 @@ void bind_document(py::module_& m) {
            },
            py::arg("path"), py::arg("normal_deltas") = false, py::arg("sparse") = false,
            "Writes the document; the format follows the extension (.obj: the rest shape in the "
-           "input's layout; .gltf/.glb: rest + sculpts as morph targets). Atomic (temporary file + "
+           "input's layout; .gltf/.glb: rest + sculpts as morph targets; .usd/.usda/.usdc: an edit of the "
+           "stage it was read from, or a new stage with blend shapes). Atomic (temporary file + "
            "rename), and refuses to overwrite the file it was loaded from, like sculptkit-cli. Returns "
            "the write's warnings (a glTF mesh shared by instances edited differently: the first "
            "instance's edit is written), one line each naming the file.")
@@ -127,8 +128,8 @@ void bind_document(py::module_& m) {
       });
 
   m.def("load", &load, py::arg("path"),
-        "Loads a .obj, .gltf or .glb file (glTF vertices welded, quads recovered, morph targets "
-        "as named full-position sculpts). Raises sculptkit.Error naming the file.");
+        "Loads a .obj, .gltf, .glb or USD (.usd/.usda/.usdc/.usdz) file (glTF vertices welded, quads "
+        "recovered, morph targets and UsdSkel blend shapes as named full-position sculpts). Raises sculptkit.Error naming the file.");
 }
 
 }  // namespace sk::python
