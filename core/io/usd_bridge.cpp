@@ -57,7 +57,8 @@ std::string env_or(const char* name, const char* fallback) {
 // Runs `python usd_helper.py args…` (SK_PYTHON / SK_USD_HELPER override the built-in paths) and
 // returns its stdout; throws sk::Error(where, helper's line) when it exits non-zero.
 std::string run_helper(const std::vector<std::string>& args, const std::string& where) {
-  std::vector<std::string> argv = {env_or("SK_PYTHON", SK_USD_PYTHON),
+  // -B: no __pycache__ beside the script (it runs from the source tree).
+  std::vector<std::string> argv = {env_or("SK_PYTHON", SK_USD_PYTHON), "-B",
                                    env_or("SK_USD_HELPER", SK_USD_HELPER)};
   argv.insert(argv.end(), args.begin(), args.end());
   std::vector<char*> cargv;

@@ -6,7 +6,7 @@ import shutil
 
 import numpy as np
 import pytest
-from pxr import Sdf, Usd, UsdGeom, UsdSkel
+from pxr import Sdf, Usd, UsdGeom, UsdSkel, UsdUtils, UsdValidation
 
 import sculptkit
 import usd_scenes
@@ -195,7 +195,6 @@ def test_python_save_round_trips_and_edits(character, tmp_path):
 def compliance(path):
     """usd-core 26 replaced UsdUtils.ComplianceChecker by the UsdValidation validators that
     `usdchecker` runs: every registered validator, the root layer's name left out."""
-    from pxr import UsdValidation
     validators = UsdValidation.ValidationRegistry().GetOrLoadAllValidators()
     errors = UsdValidation.ValidationContext(validators).Validate(Usd.Stage.Open(path))
     name = os.path.basename(path)
@@ -339,7 +338,6 @@ def test_python_tools_on_a_usd_document(character, tmp_path):
 
 
 def test_usdz_package_reads_like_its_stage(character, tmp_path):
-    from pxr import UsdUtils
     package = str(tmp_path / "character.usdz")
     assert UsdUtils.CreateNewUsdzPackage(character, package)
     doc, usdz = sculptkit.load(character), sculptkit.load(package)

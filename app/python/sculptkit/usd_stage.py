@@ -9,7 +9,7 @@ import os
 import re
 
 import numpy as np
-from pxr import Gf, Sdf, Tf, Usd, UsdGeom, UsdSkel, Vt
+from pxr import Gf, Sdf, Tf, Usd, UsdGeom, UsdSkel, UsdUtils, Vt
 
 USD_EXTENSIONS = (".usd", ".usda", ".usdc", ".usdz")
 
@@ -345,8 +345,6 @@ def _check_sizes(character, rest, where):
 
 def _reanchor(layer, old_dir, new_dir):
     """Rewrites the relative asset paths of a layer moved from old_dir to new_dir."""
-    from pxr import UsdUtils
-
     if os.path.abspath(old_dir) == os.path.abspath(new_dir):
         return
 
