@@ -348,3 +348,16 @@ def test_usdz_package_reads_like_its_stage(character, tmp_path):
     line = cli_error_line("bandage", "--mesh", package, "--sculpt", "smile", "--select",
                           "sphere:0,1.75,0.1,0.45", "-o", str(tmp_path / "out.usdz"))
     assert "writing .usdz is not supported" in line
+
+
+def test_without_default_prim_the_whole_stage_is_read(tmp_path):
+    path = str(tmp_path / "loose.usda")
+    stage = Usd.Stage.CreateNew(path)
+    points, faces = usd_scenes.grid(2, 1.0, 0.0)
+    for k, name in enumerate(("/A/Left", "/B/Right")):
+        UsdGeom.Xform.Define(stage, name.rsplit("/", 1)[0]).AddTranslateOp().Set((3.0 * k, 0, 0))
+        usd_scenes.define_mesh(stage, name, points, faces)
+    stage.GetRootLayer().Save()
+    doc = sculptkit.load(path)
+    assert doc.num_vertices == 18 and doc.sculpt_names == []
+    np.testing.assert_array_equal(doc.rest[9:] - doc.rest[:9], np.tile([3.0, 0, 0], (9, 1)))
