@@ -54,6 +54,9 @@ def open_stage(path):
     if not os.path.isfile(path):
         raise UsdError(f"{path}: no such file")
     try:
+        cached = Sdf.Layer.Find(path)
+        if cached:  # in a long-lived process: the file may have been written since
+            cached.Reload()
         Sdf.Layer.FindOrOpen(path)
         stage = Usd.Stage.Open(path, Usd.Stage.LoadAll)
     except Tf.ErrorException as e:
