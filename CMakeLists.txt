@@ -46,9 +46,10 @@ file(GLOB SK_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/ui/*.cpp)
 add_library(sculptkit_ui STATIC ${SK_UI_SOURCES})
 target_link_libraries(sculptkit_ui PUBLIC sculptkit_core)
 
-# ---- what both programs share (argument parsing) ----
+# ---- what both programs share (argument parsing; the transfer report, also for Python) ----
 file(GLOB SK_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/common/*.cpp)
 add_library(sculptkit_common STATIC ${SK_COMMON_SOURCES})
+target_link_libraries(sculptkit_common PUBLIC sculptkit_core)
 target_include_directories(sculptkit_common PUBLIC ${CMAKE_SOURCE_DIR})
 
 # ---- batch tool: links only the core ----

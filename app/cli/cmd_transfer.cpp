@@ -10,9 +10,8 @@
 #include <set>
 
 #include "app/cli/commands.h"
-#include "core/base/atomic_file.h"
+#include "app/common/transfer_report.h"
 #include "core/base/error.h"
-#include "core/geometry/shape_distance.h"
 #include "core/io/io.h"
 #include "core/mesh/selection.h"
 #include "app/cli/shape_output.h"
@@ -113,20 +112,6 @@ struct TargetJob {
   std::vector<std::string> outputs;
 };
 
-// One report row: a transferred shape measured against its target's rest.
-struct ReportRow {
-  std::string target, shape;
-  double max = 0, rms = 0;
-  int degenerate_target_faces = 0, degenerate_source_faces = 0, held_vertices = 0;
-  double factor_seconds = 0, seconds = 0;  // the target's factorization; this shape's share
-};
-
-struct BatchRecord {
-  std::vector<ReportRow> rows;
-  int targets = 0, failed = 0, skipped = 0, shapes = 0;
-  double seconds = 0;
-};
-
 // Progress on stderr: on a terminal one line rewritten in place (shapes done, rate, time left);
 // otherwise one plain line per finished target. Single-target runs print only the terminal line.
 class BatchProgress {
@@ -174,12 +159,14 @@ TransferResult transfer_onto(const Document& target, const Positions& source_res
                                            progress.for_target(static_cast<int>(sculpts.size())));
   const double seconds = seconds_since(solve_start);
   for (size_t i = 0; i < result.sculpts.size(); ++i) {
-    const ShapeDistance d = measure_shape_distance(result.sculpts[i], target.rest, ShapeAlignment::none);
-    int held = 0;
-    for (int v = 0; v < target.num_vertices(); ++v) held += result.sculpts[i].row(v) == target.rest.row(v);
-    record.rows.push_back({target.path, shape_names[i], d.max, d.rms, result.degenerate_target_faces,
-                           result.degenerate_source_faces, held, factor_seconds,
-                           seconds / double(result.sculpts.size())});
+    ReportRow row = measure_report_row(result.sculpts[i], target.rest);
+    row.target = target.path;
+    row.shape = shape_names[i];
+    row.degenerate_target_faces = result.degenerate_target_faces;
+    row.degenerate_source_faces = result.degenerate_source_faces;
+    row.factor_seconds = factor_seconds;
+    row.seconds = seconds / double(result.sculpts.size());
+    record.rows.push_back(std::move(row));
   }
   std::printf("transferred %zu sculpts (%s) onto %s: %d vertices, %d faces, %d parts\n",
               result.sculpts.size(), transfer_method_name(options.method), target.path.c_str(),
@@ -188,67 +175,6 @@ TransferResult transfer_onto(const Document& target, const Positions& source_res
               result.degenerate_target_faces, result.degenerate_source_faces);
   std::printf("time: factor %.3f s, transfer %.3f s\n", factor_seconds, seconds);
   return result;
-}
-
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
-}
-
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\', out += c;
-    else if (static_cast<unsigned char>(c) < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-      out += escaped;
-    } else out += c;
-  }
-  return out + "\"";
-}
-
-std::string summary_line(const BatchRecord& r) {
-  char line[256];
-  std::snprintf(line, sizeof line, "%d targets (%d failed, %d skipped), %d shapes, %.3f s", r.targets,
-                r.failed, r.skipped, r.shapes, r.seconds);
-  return line;
-}
-
-void write_report(const std::string& path, const BatchRecord& r) {
-  write_file_atomic(path, [&](std::ostream& out) {
-    char number[512];
-    if (lower_extension(path) == ".csv") {
-      out << "target,shape,max_displacement,rms_displacement,degenerate_target_faces,"
-             "degenerate_source_faces,held_vertices,factor_seconds,seconds\n";
-      for (const ReportRow& row : r.rows) {
-        std::snprintf(number, sizeof number, "%.9g,%.9g,%d,%d,%d,%.6f,%.6f", row.max, row.rms,
-                      row.degenerate_target_faces, row.degenerate_source_faces, row.held_vertices,
-                      row.factor_seconds, row.seconds);
-        out << csv_field(row.target) << ',' << csv_field(row.shape) << ',' << number << '\n';
-      }
-      out << "# summary: " << summary_line(r) << '\n';
-      return;
-    }
-    out << "{\n  \"rows\": [";
-    for (size_t i = 0; i < r.rows.size(); ++i) {
-      const ReportRow& row = r.rows[i];
-      std::snprintf(number, sizeof number,
-                    "\"max_displacement\": %.9g, \"rms_displacement\": %.9g, \"degenerate_target_faces\": %d, "
-                    "\"degenerate_source_faces\": %d, \"held_vertices\": %d, \"factor_seconds\": %.6f, "
-                    "\"seconds\": %.6f}",
-                    row.max, row.rms, row.degenerate_target_faces, row.degenerate_source_faces,
-                    row.held_vertices, row.factor_seconds, row.seconds);
-      out << (i ? ",\n    " : "\n    ") << "{\"target\": " << json_string(row.target)
-          << ", \"shape\": " << json_string(row.shape) << ", " << number;
-    }
-    std::snprintf(number, sizeof number,
-                  "\"targets\": %d, \"failed\": %d, \"skipped\": %d, \"shapes\": %d, \"seconds\": %.3f",
-                  r.targets, r.failed, r.skipped, r.shapes, r.seconds);
-    out << "\n  ],\n  \"summary\": {" << number << "}\n}\n";
-  });
 }
 
 // Runs `transfer_one` for every job: a job whose outputs all exist is skipped with

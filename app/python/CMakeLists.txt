@@ -27,8 +27,8 @@ if(NOT pybind11_FOUND)
   message(FATAL_ERROR "SK_BUILD_PYTHON needs pybind11 (Debian: pybind11-dev python3-dev)")
 endif()
 
-# The module is a shared object, so the static core it links must be position independent.
-set_property(TARGET sculptkit_core PROPERTY POSITION_INDEPENDENT_CODE ON)
+# The module is a shared object, so the static libraries it links must be position independent.
+set_property(TARGET sculptkit_core sculptkit_common PROPERTY POSITION_INDEPENDENT_CODE ON)
 
 set(SK_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "The folder to put on PYTHONPATH")
 set(SK_PYTHON_PACKAGE_DIR ${SK_PYTHON_DIR}/sculptkit CACHE INTERNAL "Where the package is built")
@@ -37,7 +37,7 @@ pybind11_add_module(sculptkit_python ${SK_PYTHON_SOURCES})
 set_target_properties(sculptkit_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${SK_PYTHON_PACKAGE_DIR})
-target_link_libraries(sculptkit_python PRIVATE sculptkit_core)
+target_link_libraries(sculptkit_python PRIVATE sculptkit_core sculptkit_common)
 
 file(GLOB SK_PYTHON_PACKAGE_FILES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/sculptkit/*.py ${CMAKE_CURRENT_SOURCE_DIR}/sculptkit/*.pyi
@@ -61,3 +61,4 @@ install(TARGETS sculptkit_python LIBRARY DESTINATION ${SK_PYTHON_INSTALL_DIR}/sc
         COMPONENT python)
 install(FILES ${SK_PYTHON_PACKAGE_FILES} DESTINATION ${SK_PYTHON_INSTALL_DIR}/sculptkit
         COMPONENT python)
+install(PROGRAMS ${CMAKE_CURRENT_SOURCE_DIR}/sculptkit-farm DESTINATION bin COMPONENT python)

@@ -22,5 +22,6 @@ void bind_document(py::module_& m);
 void bind_transfer(py::module_& m);
 void bind_bandage(py::module_& m);
 void bind_relax(py::module_& m);
+void bind_report(py::module_& m);
 
 }  // namespace sk::python

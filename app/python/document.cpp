@@ -2,10 +2,12 @@
 // read and written by core/io (atomic writes, never over the input file).
 #include <pybind11/stl.h>
 
+#include "app/common/transfer_report.h"
 #include "app/python/arrays.h"
 #include "app/python/bindings.h"
 #include "core/base/error.h"
 #include "core/io/io.h"
+#include "core/mesh/selection.h"
 
 namespace sk::python {
 
@@ -27,6 +29,11 @@ const char* format_name(FileFormat format) {
 DocumentHandle load(const std::string& path) {
   py::gil_scoped_release unlocked;
   return {load_document(path)};
+}
+
+DocumentHandle load_set(const std::string& rest_path, const std::vector<std::string>& sculpt_paths) {
+  py::gil_scoped_release unlocked;
+  return {load_sculpt_set(rest_path, sculpt_paths)};
 }
 
 py::dict sculpt_dict(const Document& doc) {
@@ -69,6 +76,28 @@ std::vector<std::string> save(const Document& doc, const std::string& path, bool
   options.sparse = sparse;
   py::gil_scoped_release unlocked;
   return save_document(doc, path, options);
+}
+
+void write_obj_shape(const Document& doc, const py::handle& shape, const std::string& path) {
+  const Positions positions = to_positions(shape, doc.rest.rows(), "positions");
+  py::gil_scoped_release unlocked;
+  sk::write_obj_shape(doc, positions, path);
+}
+
+py::dict report_row(const Document& doc, const py::handle& shape) {
+  const cli::ReportRow row = cli::measure_report_row(to_positions(shape, doc.rest.rows(), "shape"), doc.rest);
+  py::dict out;
+  out["max_displacement"] = row.max;
+  out["rms_displacement"] = row.rms;
+  out["held_vertices"] = row.held_vertices;
+  return out;
+}
+
+py::array_t<double> selection_weights(const Document& doc, const std::string& spec) {
+  const VertexWeights weights = parse_selection_spec(spec, doc.rest);
+  py::array_t<double> out(weights.size());
+  std::copy(weights.data(), weights.data() + weights.size(), out.mutable_data());
+  return out;
 }
 
 }  // namespace
@@ -120,6 +149,23 @@ void bind_document(py::module_& m) {
            "rename), and refuses to overwrite the file it was loaded from, like sculptkit-cli. Returns "
            "the write's warnings (a glTF mesh shared by instances edited differently: the first "
            "instance's edit is written), one line each naming the file.")
+      .def("write_obj_shape", [](const DocumentHandle& d, const py::handle& shape, const std::string& path) {
+             write_obj_shape(d.doc, shape, path);
+           },
+           py::arg("positions"), py::arg("path"),
+           "Writes one shape (n, 3) as an OBJ in the document's own layout (faces, UVs, groups), "
+           "atomically, as sculptkit-cli transfer writes each sculpt of the OBJ route.")
+      .def("report_row", [](const DocumentHandle& d, const py::handle& shape) { return report_row(d.doc, shape); },
+           py::arg("shape"),
+           "The transfer report's measures of a transferred shape (n, 3) against this rest: a dict "
+           "of max_displacement, rms_displacement and held_vertices (rows exactly at the rest), as "
+           "sculptkit-cli transfer --report computes them.")
+      .def("selection_weights", [](const DocumentHandle& d, const std::string& spec) {
+             return selection_weights(d.doc, spec);
+           },
+           py::arg("spec"),
+           "Weights (n,) of a selection spec as the CLI's --mask reads it against this rest: 'all', "
+           "'sphere:x,y,z,r' or 'file:PATH'.")
       .def("__repr__", [](const DocumentHandle& d) {
         return "<sculptkit.Document '" + d.doc.path + "': " + std::to_string(d.doc.num_vertices()) +
                " vertices, " + std::to_string(d.doc.sculpts.size()) + " sculpts>";
@@ -128,6 +174,10 @@ void bind_document(py::module_& m) {
   m.def("load", &load, py::arg("path"),
         "Loads a .obj, .gltf or .glb file (glTF vertices welded, quads recovered, morph targets "
         "as named full-position sculpts). Raises sculptkit.Error naming the file.");
+  m.def("load_sculpt_set", &load_set, py::arg("rest_path"), py::arg("sculpt_paths"),
+        "load_sculpt_set(rest_path, sculpt_paths) -> Document\n\nThe rest file with one sculpt per "
+        "sculpt file, named after its file (no extension), as sculptkit-cli transfer --source-rest/"
+        "--sculpt reads them; raises sculptkit.Error on other connectivity or a repeated name.");
 }
 
 }  // namespace sk::python

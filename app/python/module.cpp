@@ -19,4 +19,5 @@ PYBIND11_MODULE(_core, m) {
   sk::python::bind_transfer(m);
   sk::python::bind_bandage(m);
   sk::python::bind_relax(m);
+  sk::python::bind_report(m);
 }
