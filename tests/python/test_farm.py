@@ -257,3 +257,26 @@ def test_refit_pairs_match_the_cli(job, cluster):
     rows, counts = report_rows(str(root / "refit.csv"))
     assert [r["shape"] for r in rows] == sculptkit.load(SAMPLE_ARM).sculpt_names
     assert counts == "# summary: 2 targets (1 failed, 0 skipped), 4 shapes"
+
+
+def test_ctrl_c_leaves_only_complete_outputs_and_resume_finishes(job):
+    out = job["root"] / "interrupted"
+    args = [sys.executable, "-m", "sculptkit.farm", "transfer", "--workers", "2", *job["args"],
+            "--target-rest", job["identities"], "--out-dir", str(out), "--chunk", "1"]
+    # Ctrl-C on a terminal interrupts the whole foreground process group: client and workers.
+    run = subprocess.Popen(args, env=farm_env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                           start_new_session=True)
+    deadline = time.time() + TIMEOUT
+    while not (os.path.isdir(out) and files_under(out)):
+        assert time.time() < deadline and run.poll() is None, "no output appeared"
+        time.sleep(0.01)
+    os.killpg(run.pid, signal.SIGINT)
+    _, stderr = run.communicate(timeout=TIMEOUT)
+    assert run.returncode == 130, stderr
+    assert "cancelled" in stderr and "--skip-existing" in stderr
+    written = files_under(out)
+    assert 0 < len(written) < 4 * len(EXPRESSIONS)
+    for name in written:  # only complete outputs, no temporaries
+        assert filecmp.cmp(out / name, job["serial"] / name, shallow=False), name
+    run_farm(*args[3:], "--skip-existing")
+    assert_same_tree(out, job["serial"])

@@ -221,6 +221,7 @@ def refit_task(document_path: str, new_rest_path: str, output: str, method: str,
                    factor_seconds=factor_seconds, seconds=solve_seconds / len(sculpts))
         rows.append(row)
     write_start = time.perf_counter()
+    _create_folder_of(output)
     warnings = doc.save(output)
     return {"rows": rows, "worker": _worker_address(), "cached": False, "factored_here": True,
             "warnings": warnings,
@@ -305,21 +306,28 @@ def _check_outputs(units: Sequence[_Unit], inputs: Sequence[str]) -> None:
 
 class _Progress:
     """Shapes done / total, rate, time left and workers alive on stderr: one line rewritten in place
-    on a terminal, otherwise one plain line per finished target."""
+    on a terminal, otherwise one plain line per finished target. When the shapes per target are
+    not known up front (refit), the total and time left count targets."""
 
-    def __init__(self, client, total: int, enabled: bool, stream=None):
-        self.client, self.total, self.enabled = client, total, enabled
+    def __init__(self, client, units: Sequence[_Unit], enabled: bool, stream=None):
+        self.client, self.enabled = client, enabled
+        self.targets, self.total = len(units), sum(u.shapes for u in units)
         self.stream = stream or sys.stderr
         self.terminal = self.stream.isatty()
-        self.done, self.start = 0, time.perf_counter()
+        self.done = self.targets_done = 0
+        self.start = time.perf_counter()
 
     def _status(self) -> str:
         elapsed = time.perf_counter() - self.start
         rate = self.done / elapsed if elapsed > 0 else 0.0
-        left = (self.total - self.done) / rate if rate > 0 else 0.0
+        if self.total:
+            counts, fraction = f"{self.done}/{self.total} shapes", self.done / self.total
+        else:
+            counts = f"{self.targets_done}/{self.targets} targets, {self.done} shapes"
+            fraction = self.targets_done / self.targets
+        left = elapsed * (1 - fraction) / fraction if fraction > 0 else 0.0
         workers = len(self.client.scheduler_info().get("workers", {}))
-        return (f"{self.done}/{self.total} shapes, {rate:.1f} shapes/s, {left:.0f} s left, "
-                f"{workers} workers")
+        return f"{counts}, {rate:.1f} shapes/s, {left:.0f} s left, {workers} workers"
 
     def shapes(self, n: int) -> None:
         self.done += n
@@ -328,6 +336,7 @@ class _Progress:
             self.stream.flush()
 
     def finished(self, target: str, status: str) -> None:
+        self.targets_done += 1
         if not self.enabled:
             return
         if self.terminal:
@@ -348,7 +357,7 @@ def _run(client, units: List[_Unit], submit, skip_existing: bool, report_path: O
     start = time.perf_counter()
     report = Report()
     todo = [u for u in units if not (skip_existing and all(os.path.exists(p) for p in u.outputs))]
-    bar = _Progress(client, sum(u.shapes for u in units), progress)
+    bar = _Progress(client, units, progress)
     for unit in units:
         if unit not in todo:
             bar.shapes(unit.shapes)
@@ -560,19 +569,23 @@ class _client_or_local:
             self.cluster.close()
 
 
-def _dashboard_address() -> Optional[str]:
-    """":8787" when the dashboard can run (it needs bokeh, which Debian 12 does not package)."""
+def _has_dashboard() -> bool:
+    """Whether Dask's dashboard pages can run here (they need bokeh, which Debian 12 lacks)."""
     try:
         import bokeh  # noqa: F401
     except ImportError:
-        return None
-    return ":8787"
+        return False
+    return True
+
+
+def _dashboard_address() -> Optional[str]:
+    return ":8787" if _has_dashboard() else None
 
 
 def _announce(client) -> None:
     info = client.scheduler_info()
     sys.stderr.write(f"farm: scheduler {info.get('address', '?')}, {len(info.get('workers', {}))} workers\n")
-    if "dashboard" in info.get("services", {}):
+    if "dashboard" in info.get("services", {}) and _has_dashboard():
         sys.stderr.write(f"farm: dashboard {client.dashboard_link}\n")
 
 
