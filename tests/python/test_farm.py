@@ -146,10 +146,13 @@ def test_scheduler_and_two_workers_match_the_serial_cli(job, cluster):
     assert_same_tree(out, job["serial"])
     assert report_rows(str(job["root"] / "api.csv")) == report_rows(job["report"])
     assert report.summary["failed"] == 0 and len(report) == 4 * len(EXPRESSIONS)
-    # 4 chunks per target on 2 workers: both worked, and chunks reused the cached factorization.
-    assert {t["worker"] for t in report.tasks} == set(client.scheduler_info()["workers"])
-    cached = sum(t["cached"] for t in report.tasks)
-    assert cached >= len(report.tasks) - 4 - 2, report.tasks  # at most one miss per target, plus steals
+    # 4 chunks per target on 2 workers: both worked, and the chunks ran where their target was
+    # factored, reusing the cached factorization (Dask may move a few to an idle worker).
+    chunks = [t for t in report.tasks if t["kind"] == "chunk"]
+    assert len(chunks) == 4 * 4 and len(report.tasks) == 4 * 5
+    assert {t["worker"] for t in chunks} == set(client.scheduler_info()["workers"])
+    assert sum(t["cached"] for t in chunks) >= len(chunks) - 4, chunks
+    assert all(t["cached"] for t in chunks if t["factored_here"]), chunks
     # The source library is read once per worker, not once per task.
     reads = client.run(farm.worker_stats_task)
     assert all(stats["source_reads"] == 1 for stats in reads.values()), reads

@@ -51,6 +51,7 @@ class _Target:
     doc: object             # sculptkit.Document
     transfer: object        # sculptkit.TransferTarget
     factor_seconds: float
+    read_seconds: float     # reading the target file and checking its connectivity
 
 
 @dataclasses.dataclass(frozen=True)
@@ -90,11 +91,12 @@ def _source(job: _Job) -> _Source:
 
 
 def _load_target(job: _Job, path: str, source: _Source) -> _Target:
-    doc = sculptkit.load(path)
-    sculptkit.check_same_connectivity(source.topology, doc.topology, _source_name(job), path)
     start = time.perf_counter()
+    doc = sculptkit.load(path)
+    sculptkit.check_same_connectivity(source.topology, doc.topology, job.source[0], path)
+    factor_start = time.perf_counter()
     transfer = sculptkit.TransferTarget(doc.topology, doc.rest, path)
-    return _Target(doc, transfer, time.perf_counter() - start)
+    return _Target(doc, transfer, time.perf_counter() - factor_start, factor_start - start)
 
 
 def _target(job: _Job, path: str, source: _Source) -> Tuple[_Target, bool]:
@@ -107,10 +109,6 @@ def _target(job: _Job, path: str, source: _Source) -> Tuple[_Target, bool]:
     while len(_target_cache) > TARGETS_KEPT:
         _target_cache.popitem(last=False)
     return target, False
-
-
-def _source_name(job: _Job) -> str:
-    return job.source[0]
 
 
 def _worker_address() -> str:
@@ -151,9 +149,15 @@ def _create_folder_of(path: str) -> None:
 
 def prepare_task(job: _Job, path: str) -> dict:
     """Reads and factors one target into this worker's cache; a small token its chunks depend on."""
+    start = time.perf_counter()
     source = _source(job)
-    target, _ = _target(job, path, source)
-    return {"worker": _worker_address(), "factor_seconds": target.factor_seconds}
+    target, cached = _target(job, path, source)
+    task_seconds = time.perf_counter() - start
+    factor_seconds = 0.0 if cached else target.factor_seconds
+    return {"kind": "prepare", "rows": [], "worker": _worker_address(), "cached": cached,
+            "factor_seconds": target.factor_seconds,
+            "seconds": {"read": task_seconds - factor_seconds, "factor": factor_seconds, "solve": 0.0,
+                        "write": 0.0, "task": task_seconds}}
 
 
 def chunk_task(token: dict, job: _Job, path: str, indices: Sequence[int], outputs: Sequence[str]) -> dict:
@@ -162,6 +166,8 @@ def chunk_task(token: dict, job: _Job, path: str, indices: Sequence[int], output
     source = _source(job)
     read_seconds = time.perf_counter() - start
     target, cached = _target(job, path, source)
+    if not cached:
+        read_seconds += target.read_seconds
     shapes, rows, solve_seconds = _solve(job, target, source, indices)
     write_start = time.perf_counter()
     _create_folder_of(outputs[0])
@@ -169,7 +175,7 @@ def chunk_task(token: dict, job: _Job, path: str, indices: Sequence[int], output
         target.doc.write_obj_shape(shape, output)
     for row in rows:  # the factorization of the target, wherever it ran
         row["factor_seconds"] = token["factor_seconds"]
-    return {"rows": rows, "worker": _worker_address(), "cached": cached,
+    return {"kind": "chunk", "rows": rows, "worker": _worker_address(), "cached": cached,
             "factored_here": token["worker"] == _worker_address(),
             "seconds": {"read": read_seconds, "factor": 0.0 if cached else target.factor_seconds,
                         "solve": solve_seconds, "write": time.perf_counter() - write_start,
@@ -180,15 +186,15 @@ def document_task(job: _Job, path: str, output: str) -> dict:
     """glTF route: every chosen shape onto one target document, written as one file."""
     start = time.perf_counter()
     source = _source(job)
-    read_seconds = time.perf_counter() - start
     target = _load_target(job, path, source)
+    read_seconds = time.perf_counter() - start - target.factor_seconds
     shapes, rows, solve_seconds = _solve(job, target, source, range(len(source.names)))
     write_start = time.perf_counter()
     for name, shape in zip(source.names, shapes):
         target.doc.set_sculpt(name, shape)
     _create_folder_of(output)
     warnings = target.doc.save(output)
-    return {"rows": rows, "worker": _worker_address(), "cached": False, "factored_here": True,
+    return {"kind": "target", "rows": rows, "worker": _worker_address(), "cached": False, "factored_here": True,
             "warnings": warnings,
             "seconds": {"read": read_seconds, "factor": target.factor_seconds, "solve": solve_seconds,
                         "write": time.perf_counter() - write_start, "task": time.perf_counter() - start}}
@@ -223,7 +229,7 @@ def refit_task(document_path: str, new_rest_path: str, output: str, method: str,
     write_start = time.perf_counter()
     _create_folder_of(output)
     warnings = doc.save(output)
-    return {"rows": rows, "worker": _worker_address(), "cached": False, "factored_here": True,
+    return {"kind": "target", "rows": rows, "worker": _worker_address(), "cached": False, "factored_here": True,
             "warnings": warnings,
             "seconds": {"read": read_seconds, "factor": factor_seconds, "solve": solve_seconds,
                         "write": time.perf_counter() - write_start, "task": time.perf_counter() - start}}
@@ -254,8 +260,9 @@ class _Unit:
 class Report(list):
     """The report rows (dicts with the columns of sculptkit-cli transfer --report), in target and
     shape order. `summary`: targets, failed, skipped, shapes, seconds. `failures`: one message per
-    failed target. `tasks`: per finished task, the worker, whether the factor was cached there,
-    and seconds spent reading, factoring, solving and writing."""
+    failed target. `tasks`: per finished task, its kind ('prepare' or 'chunk' of the OBJ route,
+    'target' of the glTF route and refit), the worker, whether the target's factor was already
+    cached there, and the seconds spent reading, factoring, solving and writing."""
 
     def __init__(self):
         super().__init__()
@@ -493,7 +500,7 @@ def transfer_library(sources, targets: Sequence[str], out_dir: Optional[str], cl
                 return [c.submit(document_task, job, unit.path, unit.outputs[0], priority=priority,
                                  pure=False)]
             token = c.submit(prepare_task, job, unit.path, priority=priority, pure=False)
-            return [c.submit(chunk_task, token, job, unit.path, list(range(s, min(s + chunk, len(names)))),
+            return [token] + [c.submit(chunk_task, token, job, unit.path, list(range(s, min(s + chunk, len(names)))),
                              unit.outputs[s:s + chunk], priority=priority, pure=False)
                     for s in range(0, len(names), chunk)]
 
