@@ -208,8 +208,19 @@ def test_skip_existing_resumes(job, cluster):
     assert counts == "# summary: 4 targets (0 failed, 2 skipped), 22 shapes"
 
 
+def finish(run):
+    """Waits for a farm run started with Popen; kills it (and fails) when it takes too long."""
+    try:
+        return run.communicate(timeout=TIMEOUT)
+    except subprocess.TimeoutExpired:
+        run.kill()
+        _, stderr = run.communicate()
+        pytest.fail(f"the farm run did not finish in {TIMEOUT} s:\n{stderr}")
+
+
 def test_worker_sigkilled_mid_run(job, tmp_path):
     address, client, procs = start_cluster(str(tmp_path), 2)
+    farm_run = None
     try:
         out = job["root"] / "killed"
         farm_run = subprocess.Popen([sys.executable, "-m", "sculptkit.farm", "transfer", "--scheduler", address,
@@ -222,7 +233,7 @@ def test_worker_sigkilled_mid_run(job, tmp_path):
             time.sleep(0.01)
         procs[1].send_signal(signal.SIGKILL)
         written_at_kill = len(files_under(out))
-        stdout, stderr = farm_run.communicate(timeout=TIMEOUT)
+        _, stderr = finish(farm_run)
         assert farm_run.returncode == 0, stderr
         assert written_at_kill < 4 * len(EXPRESSIONS)  # the kill came mid-run
         assert procs[1].wait(timeout=10) == -signal.SIGKILL
@@ -230,6 +241,9 @@ def test_worker_sigkilled_mid_run(job, tmp_path):
         assert_same_tree(out, job["serial"])  # identical, and no stray temporaries
         assert report_rows(str(job["root"] / "killed.csv")) == report_rows(job["report"])
     finally:
+        if farm_run is not None and farm_run.poll() is None:
+            farm_run.kill()
+            farm_run.wait()
         stop_cluster(client, procs)
 
 
@@ -274,7 +288,7 @@ def test_ctrl_c_leaves_only_complete_outputs_and_resume_finishes(job):
         assert time.time() < deadline and run.poll() is None, "no output appeared"
         time.sleep(0.01)
     os.killpg(run.pid, signal.SIGINT)
-    _, stderr = run.communicate(timeout=TIMEOUT)
+    _, stderr = finish(run)
     assert run.returncode == 130, stderr
     assert "cancelled" in stderr and "--skip-existing" in stderr
     written = files_under(out)

@@ -14,6 +14,7 @@ so a killed worker leaves no torn file: its tasks are rerun elsewhere and rewrit
 """
 import argparse
 import collections
+import logging
 import dataclasses
 import os
 import sys
@@ -463,14 +464,15 @@ def transfer_library(sources, targets: Sequence[str], out_dir: Optional[str], cl
                      output: Optional[str] = None, only: Optional[Sequence[str]] = None,
                      method: str = "pixar", anchor_static: bool = False, mask: Optional[str] = None,
                      report: Optional[str] = None, skip_existing: bool = False,
-                     chunk: int = DEFAULT_CHUNK, progress: bool = False) -> Report:
+                     chunk: int = DEFAULT_CHUNK, workers: Optional[int] = None,
+                     progress: bool = False) -> Report:
     """Transfers a shape library onto many targets on a Dask cluster, as sculptkit-cli transfer.
 
     sources: a .gltf/.glb library (glTF route: DIR/<target file name>, or `output` for one target),
     or (source_rest.obj, [sculpt.obj, ...]) (OBJ route: DIR/<sculpt file name> for one target,
     DIR/<target name>/<sculpt file name> for several; target folders expand to their .obj files).
-    client: a dask.distributed.Client (None: a LocalCluster of one single-threaded worker per core
-    for this call). Returns the Report (a list of row dicts); failed targets are in its `failures`
+    client: a dask.distributed.Client (None: a LocalCluster of `workers` single-threaded worker
+    processes, default one per core, for this call); progress: the progress lines on stderr. Returns the Report (a list of row dicts); failed targets are in its `failures`
     and `summary`, not raised. Raises sculptkit.Error for a bad source or outputs, ValueError for
     inconsistent arguments.
     """
@@ -490,7 +492,7 @@ def transfer_library(sources, targets: Sequence[str], out_dir: Optional[str], cl
         units = _gltf_units(targets, out_dir, output)
         inputs = [job.source[0]] + list(targets)
     _check_outputs(units, inputs)
-    with _client_or_local(client) as c:
+    with _client_or_local(client, workers, progress) as c:
         names = c.submit(describe_source_task, job, pure=False).result()
         for unit in units:
             unit.shapes = len(names)
@@ -531,7 +533,8 @@ def read_pairs(path: str) -> List[Tuple[str, str]]:
 
 def refit_library(pairs: Sequence[Tuple[str, str]], out_dir: str, client=None, *, method: str = "pixar",
                   anchor_static: bool = False, report: Optional[str] = None,
-                  skip_existing: bool = False, progress: bool = False) -> Report:
+                  skip_existing: bool = False, workers: Optional[int] = None,
+                  progress: bool = False) -> Report:
     """sculptkit-cli refit of many (document, new rest) pairs, each written to DIR/<document file
     name>; rows and failures as for transfer_library (the row's target is the document)."""
     if report and os.path.splitext(report)[1].lower() not in (".csv", ".json"):
@@ -543,7 +546,7 @@ def refit_library(pairs: Sequence[Tuple[str, str]], out_dir: str, client=None, *
         units.append(_Unit(document, [os.path.join(out_dir, os.path.basename(document))], 0))
     _check_outputs(units, [p for pair in pairs for p in pair])
     rests = dict(pairs)
-    with _client_or_local(client) as c:
+    with _client_or_local(client, workers, progress) as c:
         def submit(unit: _Unit, priority: int):
             return [c.submit(refit_task, unit.path, rests[unit.path], unit.outputs[0], method,
                              not anchor_static, priority=priority, pure=False)]
@@ -563,8 +566,10 @@ class _client_or_local:
         if self.client is not None:
             return self.client
         from distributed import Client, LocalCluster
+        # Workers log failed tasks as warnings; the failures are reported here, one line each.
         self.cluster = LocalCluster(n_workers=self.workers or os.cpu_count() or 1, threads_per_worker=1,
-                                    processes=True, dashboard_address=_dashboard_address())
+                                    processes=True, dashboard_address=_dashboard_address(),
+                                    silence_logs=logging.ERROR)
         self.client = Client(self.cluster)
         if self.announce:
             _announce(self.client)
@@ -650,20 +655,17 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     parser = _parser()
     a = parser.parse_args(argv)
     common = dict(method=a.method, anchor_static=a.anchor_static, report=a.report,
-                  skip_existing=a.skip_existing, progress=True)
+                  skip_existing=a.skip_existing, workers=a.workers, progress=True)
+    client = None
     try:
-        client = None
         if a.scheduler:
             from distributed import Client
             client = Client(a.scheduler, timeout=30)
             _announce(client)
-        with _client_or_local(client, a.workers, announce=True) as c:
-            if a.verb == "transfer":
-                result = transfer_library(client=c, **_transfer_args(a), **common)
-            else:
-                result = refit_library(read_pairs(a.pairs), a.out_dir, client=c, **common)
-        if client is not None:
-            client.close()
+        if a.verb == "transfer":
+            result = transfer_library(client=client, **_transfer_args(a), **common)
+        else:
+            result = refit_library(read_pairs(a.pairs), a.out_dir, client=client, **common)
     except ValueError as e:
         parser.print_usage(sys.stderr)
         sys.stderr.write(f"{PROG}: error: {e}\n")
@@ -678,6 +680,9 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         sys.stderr.write(f"\n{PROG}: cancelled: only complete outputs were written; rerun with "
                          "--skip-existing to finish\n")
         return 130
+    finally:
+        if client is not None:
+            client.close()
     print(f"summary: {sculptkit.transfer_summary(result.summary)}")
     if result.summary["failed"]:
         sys.stderr.write(f"{PROG}: error: {result.summary['failed']} of {result.summary['targets']} "
