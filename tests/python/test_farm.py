@@ -233,10 +233,12 @@ def test_worker_sigkilled_mid_run(job, tmp_path):
             time.sleep(0.01)
         procs[1].send_signal(signal.SIGKILL)
         written_at_kill = len(files_under(out))
+        # Reaped at once, as a node's init or shell would: the atomic writer removes a dead
+        # writer's temporary, and a zombie still counts as running.
+        assert procs[1].wait(timeout=10) == -signal.SIGKILL
         _, stderr = finish(farm_run)
         assert farm_run.returncode == 0, stderr
         assert written_at_kill < 4 * len(EXPRESSIONS)  # the kill came mid-run
-        assert procs[1].wait(timeout=10) == -signal.SIGKILL
         assert len(client.scheduler_info()["workers"]) == 1
         assert_same_tree(out, job["serial"])  # identical, and no stray temporaries
         assert report_rows(str(job["root"] / "killed.csv")) == report_rows(job["report"])

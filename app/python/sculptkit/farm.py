@@ -6,8 +6,9 @@ core); with --scheduler tcp://HOST:8786 it submits to a running `dask scheduler`
 worker` processes see the same paths. Outputs, report and exit codes are those of sculptkit-cli.
 
 Tasks. OBJ route: per target one `prepare` task (read the target, factor it, keep the
-TransferTarget in the worker's cache) and one task per chunk of shapes that depends on it, so the
-scheduler runs the chunks where the factor is; each chunk writes its shapes' files. glTF route and
+TransferTarget in the worker's cache), then one task per chunk of shapes, asked to run on the
+worker holding the factor (any other may take it); each chunk writes its shapes' files. Chunks
+carry no Dask data dependency, so a dead worker's results never need fetching. glTF route and
 refit: one task per target, which writes the target's one file. Every worker reads the source
 library once, solves with one thread, and writes each output atomically (core/base/atomic_file),
 so a killed worker leaves no torn file: its tasks are rerun elsewhere and rewrite their outputs.
@@ -149,7 +150,7 @@ def _create_folder_of(path: str) -> None:
 
 
 def prepare_task(job: _Job, path: str) -> dict:
-    """Reads and factors one target into this worker's cache; a small token its chunks depend on."""
+    """Reads and factors one target into this worker's cache; says which worker holds it."""
     start = time.perf_counter()
     source = _source(job)
     target, cached = _target(job, path, source)
@@ -161,7 +162,7 @@ def prepare_task(job: _Job, path: str) -> dict:
                         "write": 0.0, "task": task_seconds}}
 
 
-def chunk_task(token: dict, job: _Job, path: str, indices: Sequence[int], outputs: Sequence[str]) -> dict:
+def chunk_task(prepared: dict, job: _Job, path: str, indices: Sequence[int], outputs: Sequence[str]) -> dict:
     """OBJ route: transfers shapes `indices` onto the target and writes them to `outputs`."""
     start = time.perf_counter()
     source = _source(job)
@@ -175,9 +176,9 @@ def chunk_task(token: dict, job: _Job, path: str, indices: Sequence[int], output
     for shape, output in zip(shapes, outputs):
         target.doc.write_obj_shape(shape, output)
     for row in rows:  # the factorization of the target, wherever it ran
-        row["factor_seconds"] = token["factor_seconds"]
+        row["factor_seconds"] = prepared["factor_seconds"]
     return {"kind": "chunk", "rows": rows, "worker": _worker_address(), "cached": cached,
-            "factored_here": token["worker"] == _worker_address(),
+            "factored_here": prepared["worker"] == _worker_address(),
             "seconds": {"read": read_seconds, "factor": 0.0 if cached else target.factor_seconds,
                         "solve": solve_seconds, "write": time.perf_counter() - write_start,
                         "task": time.perf_counter() - start}}
@@ -248,14 +249,13 @@ def worker_stats_task() -> dict:
 # ---------------------------------------------------------------- client side
 @dataclasses.dataclass
 class _Unit:
-    """One target of the run: its input, its outputs, and the tasks that write them."""
+    """One target of the run: its input, its outputs, and what its tasks returned."""
     path: str
     outputs: List[str]
     shapes: int
-    futures: list = dataclasses.field(default_factory=list)
-    rows: dict = dataclasses.field(default_factory=dict)  # chunk index -> rows
+    rows: dict = dataclasses.field(default_factory=dict)  # task index -> rows
     error: Optional[str] = None
-    done: int = 0
+    open: int = 0  # tasks submitted and not finished
 
 
 class Report(list):
@@ -357,10 +357,12 @@ def _unit_rows(unit: _Unit) -> list:
     return [row for c in sorted(unit.rows) for row in unit.rows[c]]
 
 
-def _run(client, units: List[_Unit], submit, skip_existing: bool, report_path: Optional[str],
+def _run(client, units: List[_Unit], submit, follow, skip_existing: bool, report_path: Optional[str],
          progress: bool) -> Report:
-    """Submits every unit's tasks (`submit(unit, priority)`), gathers rows as they finish, isolates
-    failed targets, writes the report. Ctrl-C cancels the remaining tasks and re-raises."""
+    """Submits every unit's tasks (`submit(unit, priority)`, then `follow(unit, result, priority)`
+    when one finishes), gathers rows as they finish, isolates failed targets, writes the report.
+    Results are released once read, so a worker dying later costs no recomputation. Ctrl-C cancels
+    the remaining tasks and re-raises."""
     from distributed import as_completed
     start = time.perf_counter()
     report = Report()
@@ -370,15 +372,21 @@ def _run(client, units: List[_Unit], submit, skip_existing: bool, report_path: O
         if unit not in todo:
             bar.shapes(unit.shapes)
             bar.finished(unit.path, "skipped (outputs exist)")
-    owner = {}
+    owner, pending = {}, as_completed()
+
+    def add(unit: _Unit, futures, priority: int) -> None:
+        for future in futures:
+            owner[future.key] = (unit, len(unit.rows) + unit.open, priority)
+            unit.open += 1
+            pending.add(future)
+
     for priority, unit in enumerate(todo):
-        for chunk, future in enumerate(submit(unit, -priority)):
-            unit.futures.append(future)
-            owner[future.key] = (unit, chunk)
-    pending = as_completed([f for u in todo for f in u.futures])
+        add(unit, submit(unit, -priority), -priority)
     try:
         for future in pending:
-            unit, chunk = owner[future.key]
+            unit, chunk, priority = owner.pop(future.key)
+            unit.open -= 1
+            shapes = 0
             if future.status == "finished":
                 result = future.result()
                 unit.rows[chunk] = result.pop("rows")
@@ -386,20 +394,17 @@ def _run(client, units: List[_Unit], submit, skip_existing: bool, report_path: O
                     sys.stderr.write(f"{PROG}: warning: {warning}\n")
                 report.tasks.append(result)
                 shapes = len(unit.rows[chunk])
-            else:
-                if unit.error is None:
-                    unit.error = _error_text(future)
-                shapes = 0
-            unit.done += 1
+                add(unit, follow(unit, result, priority), priority)
+            elif unit.error is None:
+                unit.error = _error_text(future)
+            future.release()
             bar.shapes(shapes)
-            if unit.done == len(unit.futures):
+            if unit.open == 0:
+                bar.finished(unit.path, "failed" if unit.error is not None else "done")
                 if unit.error is not None:
-                    bar.finished(unit.path, "failed")
                     sys.stderr.write(f"{PROG}: error: {unit.error}\n")
-                else:
-                    bar.finished(unit.path, "done")
     except KeyboardInterrupt:
-        client.cancel([f for u in todo for f in u.futures])
+        client.cancel(list(pending.futures))
         raise
     failed = [u for u in todo if u.error is not None]
     for unit in units:
@@ -498,15 +503,21 @@ def transfer_library(sources, targets: Sequence[str], out_dir: Optional[str], cl
             unit.shapes = len(names)
 
         def submit(unit: _Unit, priority: int):
-            if job.route == "gltf":
-                return [c.submit(document_task, job, unit.path, unit.outputs[0], priority=priority,
-                                 pure=False)]
-            token = c.submit(prepare_task, job, unit.path, priority=priority, pure=False)
-            return [token] + [c.submit(chunk_task, token, job, unit.path, list(range(s, min(s + chunk, len(names)))),
-                             unit.outputs[s:s + chunk], priority=priority, pure=False)
+            task = document_task if job.route == "gltf" else prepare_task
+            args = (unit.outputs[0],) if job.route == "gltf" else ()
+            return [c.submit(task, job, unit.path, *args, priority=priority, pure=False)]
+
+        def follow(unit: _Unit, result: dict, priority: int):
+            """After a target's prepare task: its chunks, asked to run on the worker holding the
+            factor (or any other, if that one is busy or gone)."""
+            if result["kind"] != "prepare":
+                return []
+            return [c.submit(chunk_task, result, job, unit.path, list(range(s, min(s + chunk, len(names)))),
+                             unit.outputs[s:s + chunk], priority=priority, workers=[result["worker"]],
+                             allow_other_workers=True, pure=False)
                     for s in range(0, len(names), chunk)]
 
-        return _run(c, units, submit, skip_existing, report, progress)
+        return _run(c, units, submit, follow, skip_existing, report, progress)
 
 
 def read_pairs(path: str) -> List[Tuple[str, str]]:
@@ -551,7 +562,7 @@ def refit_library(pairs: Sequence[Tuple[str, str]], out_dir: str, client=None, *
             return [c.submit(refit_task, unit.path, rests[unit.path], unit.outputs[0], method,
                              not anchor_static, priority=priority, pure=False)]
 
-        return _run(c, units, submit, skip_existing, report, progress)
+        return _run(c, units, submit, lambda *_: [], skip_existing, report, progress)
 
 
 class _client_or_local:
@@ -638,7 +649,8 @@ def _transfer_args(a) -> dict:
         if not a.target:
             raise ValueError("missing --target")
         only = [n for n in a.only.split(",") if n] if a.only else None
-        return dict(sources=a.source, targets=a.target, out_dir=a.out_dir, output=a.output, only=only)
+        return dict(sources=a.source, targets=a.target, out_dir=a.out_dir, output=a.output, only=only,
+                    mask=a.mask)
     if not a.source_rest:
         raise ValueError("give --source (glTF route) or --source-rest (OBJ route)")
     if a.target or a.output or a.only:
