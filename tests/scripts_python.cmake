@@ -39,6 +39,12 @@ add_test(NAME python_installed_import
 set_tests_properties(python_installed_import PROPERTIES LABELS python
   FIXTURES_REQUIRED python_installed
   ENVIRONMENT PYTHONPATH=${SK_PYTHON_PREFIX}/${SK_PYTHON_INSTALL_DIR})
+# The installed sculptkit-farm script runs from the installed package alone.
+add_test(NAME python_installed_farm
+  COMMAND ${SK_PYTHON_PREFIX}/bin/sculptkit-farm transfer --help)
+set_tests_properties(python_installed_farm PROPERTIES LABELS python
+  FIXTURES_REQUIRED python_installed PASS_REGULAR_EXPRESSION "--scheduler"
+  ENVIRONMENT PYTHONPATH=${SK_PYTHON_PREFIX}/${SK_PYTHON_INSTALL_DIR})
 
 if(NOT SK_BLENDER)
   message(STATUS "blender not found: the Blender add-on test is not registered")
