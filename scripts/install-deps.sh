@@ -20,6 +20,8 @@ packages=(
   pybind11-dev python3-dev python3-pytest
   # USD: pip for Pixar's usd-core (below)
   python3-pip
+  # sculptkit-farm: Dask distributed (dask scheduler / dask worker commands)
+  python3-distributed python3-dask
 )
 
 if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
