@@ -13,7 +13,8 @@ namespace sk::cli {
 const char* const kBandageUsage =
     "usage:\n"
     "  sculptkit-cli bandage --mesh IN -o OUT --select SPEC [--rest REST] [--sculpt NAME]\n"
-    "                        [--power 1|2|3] [--laplacian polygon|uniform] [--keep-volume]\n"
+    "                        [--parts LIST] [--power 1|2|3] [--laplacian polygon|uniform]\n"
+    "                        [--keep-volume]\n"
     "\n"
     "Replaces the selected vertices of a shape by the surface minimising the Laplacian energy\n"
     "of the whole mesh, with every unselected vertex fixed (C^(power-1) across the border).\n"
@@ -28,7 +29,8 @@ const char* const kBandageUsage =
     "  --power K         1 membrane, 2 thin plate (default), 3 minimal variation\n"
     "  --laplacian L     polygon (Bunge et al. 2020, default) or uniform (graph Laplacian)\n"
     "  --keep-volume     then inflate the fill smoothly until every closed part it touches has\n"
-    "                    its rest volume again (the plain fill shrinks limbs)\n";
+    "                    its rest volume again (the plain fill shrinks limbs)\n"
+    SK_CLI_PARTS_USAGE;
 
 namespace {
 
@@ -49,6 +51,7 @@ int run_bandage(Args& args) {
   const std::string spec = args.required("--select");
   const auto rest_path = args.value("--rest");
   const auto sculpt_name = args.value("--sculpt");
+  const auto parts_spec = args.value("--parts");
   const BandageOptions options = read_options(args);
   args.finish();
   refuse_to_overwrite(out_path, {mesh_path, rest_path.value_or(mesh_path)});
@@ -61,7 +64,8 @@ int run_bandage(Args& args) {
     rest = rest_doc.rest;
   }
   Positions& shape = chosen_shape(doc, sculpt_name, mesh_path);
-  const VertexWeights selection = parse_selection_spec(spec, shape);
+  const VertexWeights selection =
+      scoped_selection(doc, sculpt_name, parts_spec, parse_selection_spec(spec, shape), mesh_path);
 
   const auto start = std::chrono::steady_clock::now();
   BandageSolver solver(doc.topology, rest, options);

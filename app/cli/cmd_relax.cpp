@@ -14,7 +14,7 @@ const char* const kRelaxUsage =
     "usage:\n"
     "  sculptkit-cli relax --rest REST --mesh IN -o OUT --select SPEC [--iterations N]\n"
     "                      [--alpha A] [--step H] [--volume B] [--solver explicit|implicit]\n"
-    "                      [--sculpt NAME] [--free-border]\n"
+    "                      [--sculpt NAME] [--parts LIST] [--free-border]\n"
     "\n"
     "Relaxes the shape of IN inside the selection towards the detail and edge-span layout of\n"
     "REST (same connectivity). The shape is IN's base mesh, or its sculpt NAME with --sculpt.\n"
@@ -31,7 +31,8 @@ const char* const kRelaxUsage =
     "  --solver S        explicit: Jacobi sweeps, best against noise (default);\n"
     "                    implicit: converged local/global solve, best for slid edge loops and\n"
     "                    large deformations (ignores --iterations, --step, --volume)\n"
-    "  --free-border     let selected vertices next to unselected ones move too\n";
+    "  --free-border     let selected vertices next to unselected ones move too\n"
+    SK_CLI_PARTS_USAGE;
 
 namespace {
 
@@ -58,6 +59,7 @@ int run_relax(Args& args) {
   const std::string out_path = args.required("-o");
   const std::string spec = args.required("--select");
   const auto sculpt_name = args.value("--sculpt");
+  const auto parts_spec = args.value("--parts");
   const RelaxOptions options = read_options(args);
   args.finish();
   refuse_to_overwrite(out_path, {rest_path, mesh_path});
@@ -66,7 +68,8 @@ int run_relax(Args& args) {
   Document doc = load_document(mesh_path);
   check_same_connectivity(*doc.topology, mesh_path, *rest.topology, rest_path);
   Positions& shape = chosen_shape(doc, sculpt_name, mesh_path);
-  const VertexWeights selection = parse_selection_spec(spec, shape);
+  const VertexWeights selection =
+      scoped_selection(doc, sculpt_name, parts_spec, parse_selection_spec(spec, shape), mesh_path);
 
   const auto start = std::chrono::steady_clock::now();
   Relaxer relaxer(rest.topology, rest.rest);

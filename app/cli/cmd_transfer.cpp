@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "app/cli/commands.h"
@@ -197,19 +198,6 @@ std::string csv_field(const std::string& text) {
   return quoted + "\"";
 }
 
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\', out += c;
-    else if (static_cast<unsigned char>(c) < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-      out += escaped;
-    } else out += c;
-  }
-  return out + "\"";
-}
-
 std::string summary_line(const BatchRecord& r) {
   char line[256];
   std::snprintf(line, sizeof line, "%d targets (%d failed, %d skipped), %d shapes, %.3f s", r.targets,
@@ -217,37 +205,34 @@ std::string summary_line(const BatchRecord& r) {
   return line;
 }
 
+// The report as data: .csv is one header and one row per (target, shape), nothing else (the
+// summary is on stdout); .json holds the same rows and the summary.
 void write_report(const std::string& path, const BatchRecord& r) {
   write_file_atomic(path, [&](std::ostream& out) {
-    char number[512];
     if (lower_extension(path) == ".csv") {
       out << "target,shape,max_displacement,rms_displacement,degenerate_target_faces,"
              "degenerate_source_faces,held_vertices,factor_seconds,seconds\n";
+      char number[512];
       for (const ReportRow& row : r.rows) {
         std::snprintf(number, sizeof number, "%.9g,%.9g,%d,%d,%d,%.6f,%.6f", row.max, row.rms,
                       row.degenerate_target_faces, row.degenerate_source_faces, row.held_vertices,
                       row.factor_seconds, row.seconds);
         out << csv_field(row.target) << ',' << csv_field(row.shape) << ',' << number << '\n';
       }
-      out << "# summary: " << summary_line(r) << '\n';
       return;
     }
-    out << "{\n  \"rows\": [";
-    for (size_t i = 0; i < r.rows.size(); ++i) {
-      const ReportRow& row = r.rows[i];
-      std::snprintf(number, sizeof number,
-                    "\"max_displacement\": %.9g, \"rms_displacement\": %.9g, \"degenerate_target_faces\": %d, "
-                    "\"degenerate_source_faces\": %d, \"held_vertices\": %d, \"factor_seconds\": %.6f, "
-                    "\"seconds\": %.6f}",
-                    row.max, row.rms, row.degenerate_target_faces, row.degenerate_source_faces,
-                    row.held_vertices, row.factor_seconds, row.seconds);
-      out << (i ? ",\n    " : "\n    ") << "{\"target\": " << json_string(row.target)
-          << ", \"shape\": " << json_string(row.shape) << ", " << number;
-    }
-    std::snprintf(number, sizeof number,
-                  "\"targets\": %d, \"failed\": %d, \"skipped\": %d, \"shapes\": %d, \"seconds\": %.3f",
-                  r.targets, r.failed, r.skipped, r.shapes, r.seconds);
-    out << "\n  ],\n  \"summary\": {" << number << "}\n}\n";
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    for (const ReportRow& row : r.rows)
+      rows.push_back({{"target", row.target}, {"shape", row.shape}, {"max_displacement", row.max},
+                      {"rms_displacement", row.rms}, {"degenerate_target_faces", row.degenerate_target_faces},
+                      {"degenerate_source_faces", row.degenerate_source_faces},
+                      {"held_vertices", row.held_vertices}, {"factor_seconds", row.factor_seconds},
+                      {"seconds", row.seconds}});
+    const nlohmann::ordered_json report = {
+        {"rows", rows},
+        {"summary", {{"targets", r.targets}, {"failed", r.failed}, {"skipped", r.skipped},
+                     {"shapes", r.shapes}, {"seconds", r.seconds}}}};
+    out << report.dump(2) << '\n';
   });
 }
 

@@ -5,6 +5,7 @@
 #include "core/base/atomic_file.h"
 #include "core/base/error.h"
 #include "core/io/io.h"
+#include "core/io/document_parts.h"
 
 namespace sk::cli {
 
@@ -14,6 +15,20 @@ Positions& chosen_shape(Document& doc, const std::optional<std::string>& sculpt_
   const int index = doc.find_sculpt(*sculpt_name);
   if (index < 0) throw Error(path, "has no sculpt named '" + *sculpt_name + "'");
   return doc.sculpts[static_cast<size_t>(index)].positions;
+}
+
+VertexWeights scoped_selection(const Document& doc, const std::optional<std::string>& sculpt_name,
+                               const std::optional<std::string>& parts_spec, VertexWeights selection,
+                               const std::string& path) {
+  const std::vector<Part> parts = document_parts(doc);
+  const PartMask scope = parts_spec ? parse_parts_spec(parts, *parts_spec, path)
+                         : sculpt_name ? parts_carrying(parts, *sculpt_name)
+                                       : PartMask(parts.size(), true);
+  const IgnoredSelection ignored = restrict_selection(parts, scope, selection);
+  if (ignored.total() > 0)
+    std::printf("%s (%s)\n", ignored.describe(parts).c_str(),
+                parts_spec ? "not in --parts" : "their mesh has no such sculpt; --parts widens the scope");
+  return selection;
 }
 
 void refuse_to_overwrite(const std::string& out_path, const std::vector<std::string>& inputs) {

@@ -7,12 +7,28 @@
 
 #include "core/io/io.h"
 #include "core/mesh/document.h"
+#include "core/mesh/selection.h"
 
 namespace sk::cli {
 
 // The base mesh of `doc`, or its sculpt `sculpt_name`. Throws sk::Error(path, …) if there is none.
 Positions& chosen_shape(Document& doc, const std::optional<std::string>& sculpt_name,
                         const std::string& path);
+
+// Usage lines of --parts, shared by the tools that take it (a literal, to join their usage text).
+#define SK_CLI_PARTS_USAGE                                                                      \
+  "  --parts LIST      the parts the tool may change: node names and mesh:NAME meshes,\n"     \
+  "                    comma-separated, or all (default: the parts whose mesh carries the\n"  \
+  "                    sculpt; every part for the base mesh). A bare name is a node's; a mesh\n" \
+  "                    counts whole, since an edit of it reaches every instance. Only a mesh\n" \
+  "                    listed here that lacks the sculpt gets it as a new target\n"
+
+// The selection a tool applies: restricted to the parts whose mesh carries the edited sculpt (every
+// part for the base mesh), or to the parts `parts_spec` names (parse_parts_spec). Prints on stdout
+// how many selected vertices it left out and on which parts.
+VertexWeights scoped_selection(const Document& doc, const std::optional<std::string>& sculpt_name,
+                               const std::optional<std::string>& parts_spec, VertexWeights selection,
+                               const std::string& path);
 
 // Throws sk::Error(out_path, …) if out_path names one of the inputs.
 void refuse_to_overwrite(const std::string& out_path, const std::vector<std::string>& inputs);
