@@ -8,6 +8,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/shape_output.h"
 #include "core/base/error.h"
+#include "core/io/document_parts.h"
 #include "core/io/io.h"
 #include "core/tools/symmetry/symmetry_ops.h"
 
@@ -121,9 +122,27 @@ const Positions& sculpt_of(const Document& doc, const std::string& name, const s
   return doc.sculpts[static_cast<size_t>(index)].positions;
 }
 
-// Adds a sculpt, or replaces the one of that name; says which.
-void put_sculpt(Document& doc, const std::string& name, Positions positions) {
+// What a symmetry operation on `source` may change: the parts carrying it and their partners.
+struct Scope {
+  std::vector<Part> parts;
+  PartMask mask;
+};
+
+Scope symmetry_scope(const Document& doc, const std::string& source, const SymmetryMap& map) {
+  Scope scope{document_parts(doc), {}};
+  scope.mask = mirror_scope(scope.parts, parts_carrying(scope.parts, source), map);
+  std::string names;
+  for (size_t p = 0; p < scope.parts.size(); ++p)
+    if (scope.mask[p]) names += (names.empty() ? "" : ", ") + scope.parts[p].node;
+  std::printf("acts on %s\n", names.empty() ? "no part" : names.c_str());
+  return scope;
+}
+
+// Adds a sculpt, or replaces the one of that name, changing only the scope's parts; says which.
+void put_sculpt(Document& doc, const Scope& scope, const std::string& name, Positions positions) {
   const int index = doc.find_sculpt(name);
+  keep_outside(scope.parts, scope.mask, index < 0 ? doc.rest : doc.sculpts[static_cast<size_t>(index)].positions,
+               positions);
   std::printf("%s sculpt '%s'\n", index < 0 ? "added" : "replaced", name.c_str());
   if (index < 0)
     doc.sculpts.push_back({name, std::move(positions)});
@@ -174,17 +193,18 @@ std::string flip_name(const Request& r) {
 }
 
 // OBJ: writes the shape to OUT; glTF: adds or replaces sculpt `name` and writes the document.
-void emit(const Request& r, Document& doc, const std::string& name, Positions result) {
+void emit(const Request& r, Document& doc, const Scope& scope, const std::string& name, Positions result) {
   if (is_obj(r.mesh)) {
     write_obj_shape(doc, result, r.out);
   } else {
-    put_sculpt(doc, name, std::move(result));
+    put_sculpt(doc, scope, name, std::move(result));
     save_and_warn(doc, r.out);
   }
   std::printf("wrote %s\n", r.out.c_str());
 }
 
-void run_split(const Request& r, Document& doc, const SymmetryOps& ops, const SymmetryPlane& plane) {
+void run_split(const Request& r, Document& doc, const Scope& scope, const SymmetryOps& ops,
+               const SymmetryPlane& plane) {
   const double width = split_width(r, doc, plane);
   SplitSculpt halves = ops.split(sculpt_of(doc, r.sculpts[0], r.mesh), width);
   std::printf("split with a %g wide falloff", width);
@@ -199,8 +219,8 @@ void run_split(const Request& r, Document& doc, const SymmetryOps& ops, const Sy
     return;
   }
   const auto names = split_sculpt_names(r.sculpts[0]);
-  put_sculpt(doc, names[0], std::move(halves.left));
-  put_sculpt(doc, names[1], std::move(halves.right));
+  put_sculpt(doc, scope, names[0], std::move(halves.left));
+  put_sculpt(doc, scope, names[1], std::move(halves.right));
   save_and_warn(doc, r.out);
   std::printf("wrote %s\n", r.out.c_str());
 }
@@ -211,7 +231,9 @@ void run_combine(const Request& r, Document& doc) {
   // The default name: the first sculpt's (an OBJ shape's file stem) without its side, e.g.
   // smile_L → smile.
   const std::string first = is_obj(r.mesh) ? std::filesystem::path(r.sculpts[0]).stem().string() : r.sculpts[0];
-  emit(r, doc, r.as.value_or(combined_sculpt_name(first)), combine_sculpts(doc.rest, parts));
+  std::vector<Part> all = document_parts(doc);
+  const PartMask every(all.size(), true);
+  emit(r, doc, {std::move(all), every}, r.as.value_or(combined_sculpt_name(first)), combine_sculpts(doc.rest, parts));
 }
 
 }  // namespace
@@ -238,12 +260,13 @@ int run_symmetry(Args& args) {
   }
   const SymmetryOps ops(*doc.topology, doc.rest, map, r.map.plane, r.mesh);
   const Positions& sculpt = sculpt_of(doc, r.sculpts[0], r.mesh);
+  const Scope scope = symmetry_scope(doc, r.sculpts[0], map);
   if (r.action == "split")
-    run_split(r, doc, ops, r.map.plane);
+    run_split(r, doc, scope, ops, r.map.plane);
   else if (r.action == "flip")
-    emit(r, doc, is_obj(r.mesh) ? "" : flip_name(r), ops.flip(sculpt));
+    emit(r, doc, scope, is_obj(r.mesh) ? "" : flip_name(r), ops.flip(sculpt));
   else
-    emit(r, doc, r.sculpts[0], ops.mirror(sculpt, parse_mirror_side(r.keep.value_or("+"), "--keep")));
+    emit(r, doc, scope, r.sculpts[0], ops.mirror(sculpt, parse_mirror_side(r.keep.value_or("+"), "--keep")));
   return 0;
 }
 

@@ -67,6 +67,19 @@ std::vector<bool> vertex_mask(const std::vector<Part>& parts, const PartMask& ma
   return in;
 }
 
+std::vector<int> vertex_parts(const std::vector<Part>& parts, int num_vertices) {
+  std::vector<int> part(static_cast<size_t>(num_vertices), -1);
+  for (size_t p = 0; p < parts.size(); ++p)
+    std::fill_n(part.begin() + parts[p].first_vertex, parts[p].vertex_count, static_cast<int>(p));
+  return part;
+}
+
+void keep_outside(const std::vector<Part>& parts, const PartMask& mask, const Positions& base, Positions& shape) {
+  const std::vector<bool> in = vertex_mask(parts, mask, static_cast<int>(shape.rows()));
+  for (Eigen::Index v = 0; v < shape.rows(); ++v)
+    if (!in[static_cast<size_t>(v)]) shape.row(v) = base.row(v);
+}
+
 int IgnoredSelection::total() const {
   int n = 0;
   for (const auto& [part, count] : parts) n += count;

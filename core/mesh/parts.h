@@ -38,6 +38,12 @@ PartMask parse_parts_spec(const std::vector<Part>& parts, const std::string& spe
 // Per vertex: in a part of the mask (rows = `num_vertices`).
 std::vector<bool> vertex_mask(const std::vector<Part>& parts, const PartMask& mask, int num_vertices);
 
+// Per vertex: the index of the part showing it (rows = `num_vertices`; −1 for none).
+std::vector<int> vertex_parts(const std::vector<Part>& parts, int num_vertices);
+
+// Copies `base` onto `shape` on every vertex outside the mask's parts (both n×3).
+void keep_outside(const std::vector<Part>& parts, const PartMask& mask, const Positions& base, Positions& shape);
+
 // Selected vertices left out of a scope, per part that had some.
 struct IgnoredSelection {
   std::vector<std::pair<int, int>> parts;  // (part, selected vertices ignored on it)

@@ -4,8 +4,10 @@
 
 #include <filesystem>
 
+#include "core/io/document_parts.h"
 #include "core/io/io.h"
 #include "core/tools/symmetry/symmetry_ops.h"
+#include "tests/io/gltf/scene_fixture.h"
 #include "tests/support/test_support.h"
 #include "tests/tools/symmetry/symmetry_test_data.h"
 
@@ -215,6 +217,45 @@ TEST(CliSymmetry, BadUsageAndMissingSculpts) {
   r = test::run_cli("symmetry mirror --mesh " + quoted(in) + " --sculpt mouthSmile_L -o " + quoted(in));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(test::folder_listing(dir), (std::set<std::string>{"face.glb"}));
+}
+
+// A body cube centred on the plane x = 0 and two eye cubes (meshes of their own) mirrored across it.
+// The left eye's mesh carries blink_L; the body's carries a blink_R of its own, the right eye's none.
+std::string write_eyes_scene(const std::string& dir) {
+  test::SceneBuilder b;
+  std::vector<Eigen::Vector3f> body_blink(8, Eigen::Vector3f::Zero()), eye_blink(8, Eigen::Vector3f::Zero());
+  body_blink[0] = Eigen::Vector3f(0, 0, 0.1f);
+  eye_blink[7] = Eigen::Vector3f(0.05f, -0.25f, 0);
+  b.add_root(b.add_node("Body", b.add_cube_mesh("BodyMesh", {-0.5f, -0.5f, -0.5f}, {{"blink_R", body_blink}})));
+  b.add_root(b.add_node("EyeL", b.add_cube_mesh("EyeLMesh", {2, 0, 0}, {{"blink_L", eye_blink}})));
+  b.add_root(b.add_node("EyeR", b.add_cube_mesh("EyeRMesh", {-3, 0, 0})));
+  return b.write(dir + "/eyes.gltf");
+}
+
+TEST(CliSymmetry, FlipChangesOnlyTheSourcesPartsAndTheirPartners) {
+  const std::string dir = test::make_temp_dir("cli-symmetry-parts");
+  const std::string in = write_eyes_scene(dir), out = dir + "/flipped.gltf";
+  const auto r = test::run_cli("symmetry flip --mesh " + quoted(in) + " --sculpt blink_L --by position -o " + quoted(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("acts on EyeL, EyeR\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("replaced sculpt 'blink_R'"), std::string::npos) << r.out;
+  const Document before = load_document(in), after = load_document(out);
+  const std::vector<Part> parts = document_parts(after);
+  ASSERT_EQ(parts.size(), 3u);
+  const auto rows = [](const Positions& x, const Part& p) { return x.middleRows(p.first_vertex, p.vertex_count); };
+  const Positions& old_right = before.sculpts[static_cast<size_t>(before.find_sculpt("blink_R"))].positions;
+  const Positions& new_right = after.sculpts[static_cast<size_t>(after.find_sculpt("blink_R"))].positions;
+  const Positions& left = before.sculpts[static_cast<size_t>(before.find_sculpt("blink_L"))].positions;
+  // The body, which does not carry blink_L, keeps its own blink_R.
+  EXPECT_EQ(rows(new_right, parts[0]), rows(old_right, parts[0]));
+  EXPECT_GT((rows(old_right, parts[0]) - rows(before.rest, parts[0])).cwiseAbs().maxCoeff(), 0.05);
+  // The right eye gets the left eye's blink mirrored in x: same size, x displacement negated.
+  const Positions left_d = rows(left, parts[1]) - rows(before.rest, parts[1]);
+  const Positions right_d = rows(new_right, parts[2]) - rows(after.rest, parts[2]);
+  EXPECT_NEAR(right_d.colwise().sum()(0), -left_d.colwise().sum()(0), 1e-6);
+  EXPECT_NEAR(right_d.colwise().sum()(1), left_d.colwise().sum()(1), 1e-6);
+  EXPECT_NEAR(right_d.norm(), left_d.norm(), 1e-6);
+  EXPECT_EQ(rows(new_right, parts[1]), rows(after.rest, parts[1]));
 }
 
 }  // namespace

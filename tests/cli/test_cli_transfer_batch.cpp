@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "core/base/atomic_file.h"
@@ -82,7 +83,7 @@ TEST(CliTransferBatch, ReportRowsMatchCompare) {
   std::getline(report, line);
   EXPECT_EQ(line.rfind("target,shape,max_displacement,rms_displacement,", 0), 0u) << line;
   int rows = 0;
-  while (std::getline(report, line) && line.rfind("#", 0) != 0) {
+  while (std::getline(report, line)) {
     std::vector<std::string> field;
     std::stringstream cells(line);
     for (std::string cell; std::getline(cells, cell, ',');) field.push_back(cell);
@@ -98,8 +99,8 @@ TEST(CliTransferBatch, ReportRowsMatchCompare) {
     EXPECT_LT(held, 26719) << line;
     ++rows;
   }
-  EXPECT_EQ(rows, 4);
-  EXPECT_EQ(line.rfind("# summary: 2 targets (0 failed, 0 skipped), 4 shapes", 0), 0u) << line;
+  EXPECT_EQ(rows, 4);  // every line after the header is a row: the summary is on stdout only
+  EXPECT_NE(r.out.find("summary: 2 targets (0 failed, 0 skipped), 4 shapes"), std::string::npos) << r.out;
 }
 
 TEST(CliTransferBatch, ResumedBatchEqualsUninterruptedOne) {
@@ -141,9 +142,12 @@ TEST(CliTransferBatch, BadTargetInTheMiddleLeavesTheOthersComplete) {
       const std::string rel = std::string("/") + id + "/" + sculpt;
       EXPECT_EQ(read_file_bytes(dir + "/out" + rel), read_file_bytes(dir + "/good" + rel)) << rel;
     }
-  const std::string json = read_file_bytes(dir + "/report.json");
-  EXPECT_NE(json.find("\"summary\": {\"targets\": 3, \"failed\": 1, \"skipped\": 0, \"shapes\": 4"),
-            std::string::npos) << json;
+  const auto report = nlohmann::json::parse(read_file_bytes(dir + "/report.json"));
+  EXPECT_EQ(report["summary"]["targets"], 3);
+  EXPECT_EQ(report["summary"]["failed"], 1);
+  EXPECT_EQ(report["summary"]["skipped"], 0);
+  EXPECT_EQ(report["summary"]["shapes"], 4);
+  EXPECT_EQ(report["rows"].size(), 4u);
 }
 
 }  // namespace

@@ -204,6 +204,17 @@ SplitSculpt SymmetryOps::split(const Positions& sculpt, double width) const {
   return halves;
 }
 
+PartMask mirror_scope(const std::vector<Part>& parts, const PartMask& carrying, const SymmetryMap& map) {
+  const std::vector<int> part_of = vertex_parts(parts, map.num_vertices());
+  PartMask scope = carrying;
+  for (int v = 0; v < map.num_vertices(); ++v) {
+    const int p = part_of[static_cast<size_t>(v)], partner = map.vertex_partner[static_cast<size_t>(v)];
+    if (p >= 0 && carrying[static_cast<size_t>(p)] && partner >= 0 && part_of[static_cast<size_t>(partner)] >= 0)
+      scope[static_cast<size_t>(part_of[static_cast<size_t>(partner)])] = true;
+  }
+  return whole_meshes(parts, scope);
+}
+
 Positions combine_sculpts(const Positions& rest, const std::vector<const Positions*>& sculpts) {
   Positions out = rest;
   for (int v = 0; v < rest.rows(); ++v)

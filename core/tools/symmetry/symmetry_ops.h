@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/mesh/parts.h"
 #include "core/tools/symmetry/symmetry_map.h"
 
 namespace sk {
@@ -83,6 +84,10 @@ class SymmetryOps {
   std::vector<double> signed_distance_;
   std::vector<Eigen::Matrix3d> transforms_;
 };
+
+// The parts a symmetry operation on a sculpt may change: the `carrying` parts and the parts of
+// their vertices' partners, widened to whole meshes. Inputs: parts, a mask over them, the map.
+PartMask mirror_scope(const std::vector<Part>& parts, const PartMask& carrying, const SymmetryMap& map);
 
 // Sum of sculpts: rest plus every sculpt's displacement. Per coordinate, sculpts that leave it at
 // rest add nothing and the first one that moves it is taken as it is, so that a coordinate moved by
