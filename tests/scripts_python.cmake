@@ -27,6 +27,15 @@ foreach(file ${SK_PYTEST_FILES})
     ENVIRONMENT "${SK_PYTHON_ENV}")
 endforeach()
 
+# Document.parts on the character Blender exports (the blender_scene fixture of scripts_blender.cmake).
+if(TEST blender_c_scene_export)
+  add_test(NAME python_scene_parts
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/scene_parts_check.py
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_scene_parts PROPERTIES LABELS "python;blender" TIMEOUT 600
+    FIXTURES_REQUIRED blender_scene ENVIRONMENT "${SK_PYTHON_ENV};SK_SCENE=${SK_SCENE}")
+endif()
+
 # `cmake --install` of the python component into a scratch prefix, imported from there alone.
 set(SK_PYTHON_PREFIX ${CMAKE_BINARY_DIR}/python-install)
 add_test(NAME python_install

@@ -5,6 +5,7 @@
 #include "app/python/arrays.h"
 #include "app/python/bindings.h"
 #include "core/base/error.h"
+#include "core/io/document_parts.h"
 #include "core/io/io.h"
 
 namespace sk::python {
@@ -71,9 +72,25 @@ std::vector<std::string> save(const Document& doc, const std::string& path, bool
   return save_document(doc, path, options);
 }
 
+std::vector<int> part_vertices(const Part& part) {
+  std::vector<int> vertices(static_cast<size_t>(part.vertex_count));
+  for (int k = 0; k < part.vertex_count; ++k) vertices[static_cast<size_t>(k)] = part.first_vertex + k;
+  return vertices;
+}
+
 }  // namespace
 
 void bind_document(py::module_& m) {
+  py::class_<Part>(m, "Part", "One mesh node of the scene (an instance of a mesh) and its document vertices.")
+      .def_readonly("node", &Part::node, "Node name ('node N' when unnamed).")
+      .def_readonly("mesh", &Part::mesh, "Name of the mesh it shows; instances of one mesh share it.")
+      .def_property_readonly("vertices", [](const Part& p) { return copy_to_numpy(part_vertices(p)); },
+                             "Its document vertex indices, int32 (k,), ascending.")
+      .def_readonly("sculpts", &Part::sculpts, "The sculpts its mesh carries, in document order.")
+      .def("__repr__", [](const Part& p) {
+        return "<sculptkit.Part '" + p.node + "' (mesh '" + p.mesh + "'): " + std::to_string(p.vertex_count) +
+               " vertices>";
+      });
   py::class_<DocumentHandle>(m, "Document",
                              "One character: rest mesh, ordered named sculpts (full positions, not "
                              "deltas) and what is needed to write the file back the way it came in.")
@@ -99,6 +116,8 @@ void bind_document(py::module_& m) {
         for (const auto& s : d.doc.sculpts) names.push_back(s.name);
         return names;
       })
+      .def_property_readonly("parts", [](const DocumentHandle& d) { return document_parts(d.doc); },
+                             "The scene's parts (mesh nodes) in scene order; an OBJ is one part.")
       .def_property_readonly("warnings", [](const DocumentHandle& d) { return d.doc.warnings; },
                              "Non-fatal problems found while loading.")
       .def("sculpt", [](const DocumentHandle& d, const std::string& name) {

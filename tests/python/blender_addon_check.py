@@ -133,6 +133,22 @@ settings = bpy.context.scene.sculptkit
 check(np.array_equal(key_array(arm.data.shape_keys.key_blocks["elbow_bend_135"]), bent),
       "undo restores the bandaged key")
 
+# No group named: the active vertex group, named in the report line.
+settings.vertex_group = ""
+arm.vertex_groups.active_index = arm.vertex_groups["elbow"].index
+check(engine.selection_label(arm, settings) == " with the active vertex group 'elbow'",
+      f"the report names the active group: '{engine.selection_label(arm, settings)}'")
+check(bpy.ops.sculptkit.bandage() == {'FINISHED'}, "Bandage with the active group finished")
+check(np.array_equal(key_array(arm.data.shape_keys.key_blocks["elbow_bend_135"]), bandaged),
+      "Bandage with the active group equals Bandage with the group named")
+bpy.ops.ed.undo_push(message="Bandage with the active group")
+bpy.ops.ed.undo()
+arm = bpy.data.objects["arm"]
+settings = bpy.context.scene.sculptkit
+check(np.array_equal(key_array(arm.data.shape_keys.key_blocks["elbow_bend_135"]), bent),
+      "undo restores the key bandaged with the active group")
+settings.vertex_group = "elbow"
+
 # A failing solve (the selection covers the whole arm) reports and leaves the key bit for bit.
 set_group(arm, "everything", np.ones(len(arm.data.vertices)))
 settings.vertex_group = "everything"

@@ -34,7 +34,8 @@ class SculptkitSettings(bpy.types.PropertyGroup):
         name="Selection", default='GROUP',
         items=[('SELECTED', "Selected Vertices", "Selected vertices, weight 1 (edit mode)"),
                ('GROUP', "Vertex Group", "A vertex group as soft weights (weight paint mode)")])
-    vertex_group: StringProperty(name="Group", description="Vertex group holding the weights")
+    vertex_group: StringProperty(name="Group",
+                                 description="Vertex group holding the weights (none: the active group)")
     power: IntProperty(name="Power", default=2, min=1, max=3,
                        description="1 membrane, 2 thin plate, 3 minimal variation")
     laplacian: EnumProperty(

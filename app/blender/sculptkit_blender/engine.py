@@ -85,13 +85,21 @@ def selected_weights(mesh):
     return flags.astype(np.float64)
 
 
-def group_weights(obj, group_name):
-    """The vertex group's weights (0 for vertices outside it). Raises ValueError if missing."""
-    group = obj.vertex_groups.get(group_name)
-    if group is None:
+def chosen_group(obj, group_name):
+    """The vertex group named `group_name`, or with no name the object's active one (as Blender's
+    own operators take it). Raises ValueError if there is none."""
+    group = obj.vertex_groups.get(group_name) if group_name else obj.vertex_groups.active
+    if group is None and group_name:
         raise ValueError(f"{obj.name}: has no vertex group named '{group_name}'")
+    if group is None:
+        raise ValueError(f"{obj.name}: has no active vertex group: add one or name it in Group")
+    return group
+
+
+def group_weights(obj, group_name):
+    """The vertex group's weights (0 for vertices outside it); see chosen_group."""
     weights = np.zeros(len(obj.data.vertices), np.float64)
-    index = group.index
+    index = chosen_group(obj, group_name).index
     for vertex in obj.data.vertices:
         for element in vertex.groups:
             if element.group == index:
@@ -104,6 +112,14 @@ def selection_weights(obj, settings):
     if settings.selection == 'GROUP':
         return group_weights(obj, settings.vertex_group)
     return selected_weights(obj.data)
+
+
+def selection_label(obj, settings):
+    """How the report line names the weights: '' for the selection, else the vertex group used."""
+    if settings.selection != 'GROUP':
+        return ""
+    active = "" if settings.vertex_group else "active "
+    return f" with the {active}vertex group '{chosen_group(obj, settings.vertex_group).name}'"
 
 
 class Solvers:

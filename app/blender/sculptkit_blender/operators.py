@@ -32,6 +32,7 @@ def _run_shape_tool(operator, context, tool):
             key = tools.active_key(obj)
             shape = engine.key_positions(key)
             weights = engine.selection_weights(obj, settings)
+            label = engine.selection_label(obj, settings)
             if not weights.any():
                 raise ValueError("nothing selected: select vertices or paint the vertex group")
             result, note = tools.solve(sk, obj, settings, tool, shape, weights)
@@ -39,7 +40,7 @@ def _run_shape_tool(operator, context, tool):
             operator.report({'ERROR'}, str(error))
             return {'CANCELLED'}
         engine.set_key_positions(key, result)
-    operator.report({'INFO'}, f"{tool.title()} on '{key.name}': {note}")
+    operator.report({'INFO'}, f"{tool.title()} on '{key.name}'{label}: {note}")
     return {'FINISHED'}
 
 
