@@ -49,6 +49,12 @@ struct SymmetryMapOptions {
   bool operator==(const SymmetryMapOptions& o) const;
 };
 
+// A connected piece of the mesh that the map left (partly) unmatched.
+struct UnmatchedPiece {
+  int first_vertex = 0;  // its lowest vertex index
+  int vertices = 0, unmatched = 0;
+};
+
 struct SymmetryMap {
   SymmetryMatch match = SymmetryMatch::topology;  // how it was found
   std::vector<int> vertex_partner;  // per vertex: its mirror vertex, itself on the seam, −1 unmatched
@@ -56,6 +62,7 @@ struct SymmetryMap {
   int num_seam = 0;                 // vertices that map to themselves
   int num_unmatched = 0;            // vertices with partner −1
   std::vector<int> unmatched;       // their indices, ascending
+  std::vector<UnmatchedPiece> unmatched_pieces;  // the pieces they lie in, most unmatched first
 
   int num_vertices() const { return static_cast<int>(vertex_partner.size()); }
   double matched_fraction() const;
@@ -67,7 +74,8 @@ struct SymmetryMap {
 SymmetryMap compute_symmetry_map(const Topology& topology, const Positions& rest,
                                  const SymmetryMapOptions& options);
 
-// Throws sk::Error(where, …) stating the matched fraction when the map leaves a vertex unmatched.
+// Throws sk::Error(where, …) when the map leaves a vertex unmatched, stating the matched fraction,
+// the pieces that failed and what --seam-edge and --plane would change.
 void require_complete(const SymmetryMap& map, const std::string& where);
 
 // One document's map, computed on first use and reused while the mesh, rest and options stay

@@ -6,6 +6,7 @@
 
 #include "core/base/error.h"
 #include "core/tools/symmetry/symmetry_map.h"
+#include "core/tools/symmetry/symmetry_ops.h"
 #include "tests/tools/symmetry/symmetry_test_data.h"
 
 namespace sk {
@@ -219,7 +220,64 @@ TEST(SymmetryMap, NonSymmetricMeshReportsTheMatchedFraction) {
     EXPECT_EQ(e.where(), "face.obj");
     EXPECT_NE(e.problem().find("not mirror-symmetric by topology"), std::string::npos) << e.what();
     EXPECT_NE(e.problem().find("% of the vertices matched"), std::string::npos) << e.what();
+    // It names the failed pieces (the split cheek is in the face's piece) and the two options.
+    ASSERT_FALSE(map.unmatched_pieces.empty());
+    const UnmatchedPiece& worst = map.unmatched_pieces[0];
+    EXPECT_EQ(t.component()[worst.first_vertex], t.component()[map.unmatched[0]]);
+    EXPECT_NE(e.problem().find("the piece of vertex " + std::to_string(worst.first_vertex) + " (" +
+                               std::to_string(worst.unmatched) + " of " + std::to_string(worst.vertices) + ")"),
+              std::string::npos) << e.what();
+    EXPECT_NE(e.problem().find("--seam-edge V1,V2"), std::string::npos) << e.what();
+    EXPECT_NE(e.problem().find("--plane A,B,C,D"), std::string::npos) << e.what();
   }
+}
+
+// The ICT neutral leaning across the plane by a tenth of its height (x += 0.1 (y − y_min)), with
+// uniform noise of 0.5 mm (the face is in cm) on every coordinate.
+Positions leaning_noisy_rest(const Positions& neutral) {
+  Positions rest = neutral;
+  const double y_min = neutral.col(1).minCoeff();
+  rest.col(0) += 0.1 * (neutral.col(1).array() - y_min).matrix();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  for (int v = 0; v < rest.rows(); ++v)
+    for (int c = 0; c < 3; ++c) rest(v, c) += u(rng);
+  return rest;
+}
+
+TEST(SymmetryMap, LeaningNoisyRestMapsCompletelyAndFlipsBack) {
+  const Document doc = test::ict_document({"mouthSmile_L"});
+  const Positions rest = leaning_noisy_rest(doc.rest);
+  const double height = doc.rest.col(1).maxCoeff() - doc.rest.col(1).minCoeff();
+  EXPECT_NEAR((rest.col(0) - doc.rest.col(0)).maxCoeff(), 0.1 * height, 0.06);
+  SymmetryMapOptions by_position;
+  by_position.match = SymmetryMatch::position;
+  EXPECT_LT(compute_symmetry_map(*doc.topology, rest, by_position).matched_fraction(), 0.5);
+  const SymmetryMap map = compute_symmetry_map(*doc.topology, rest, {});
+  std::printf("leaning noisy rest: %.2f%% matched (%d of %d)\n", 100 * map.matched_fraction(),
+              map.num_vertices() - map.num_unmatched, map.num_vertices());
+  ASSERT_TRUE(map.complete()) << map.num_unmatched << " unmatched";
+  expect_involution_with_reversed_rings(*doc.topology, map);
+  // The upright neutral's partners, up to pieces that lie within the noise of one another (the
+  // eye's stacked layers): every partner sits where the upright partner sits, to 1 mm.
+  const SymmetryMap upright = compute_symmetry_map(*doc.topology, doc.rest, {});
+  int same = 0;
+  for (int v = 0; v < map.num_vertices(); ++v) {
+    same += map.vertex_partner[v] == upright.vertex_partner[v];
+    EXPECT_LE((doc.rest.row(map.vertex_partner[v]) - doc.rest.row(upright.vertex_partner[v])).norm(), 0.1)
+        << "vertex " << v;
+  }
+  std::printf("same partner as on the upright neutral: %d of %d\n", same, map.num_vertices());
+  // Flip a sculpt on the leaning rest twice: the sculpt again; once: its support on the partners.
+  const Positions sculpt = rest + (doc.sculpts[0].positions - doc.rest);
+  const SymmetryOps ops(*doc.topology, rest, map, {}, "leaning");
+  const Positions flipped = ops.flip(sculpt);
+  const double scale = (sculpt - rest).cwiseAbs().maxCoeff();
+  EXPECT_LE((ops.flip(flipped) - sculpt).cwiseAbs().maxCoeff(), 1e-9 * scale);
+  for (int v = 0; v < map.num_vertices(); ++v)
+    EXPECT_EQ((sculpt.row(v) - rest.row(v)).squaredNorm() > 0,
+              (flipped.row(map.vertex_partner[v]) - rest.row(map.vertex_partner[v])).squaredNorm() > 0)
+        << "vertex " << v;
 }
 
 TEST(SymmetryMap, CacheComputesOncePerRestAndOptions) {
