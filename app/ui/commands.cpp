@@ -46,6 +46,11 @@ std::vector<Command> make_table() {
       {C::symmetry, M::tools, "X symmetry", {{'X', 0}}, "Mirror every dab across the plane; vertices matched by mirrored rest position"},
       {C::brush_smaller, M::tools, "Smaller brush", {{key::left_bracket, 0}}, "Brush radius / 1.2", true},
       {C::brush_larger, M::tools, "Larger brush", {{key::right_bracket, 0}}, "Brush radius x 1.2"},
+
+      {C::hide_part, M::view, "Hide / show part", {{'H', kModCtrl}}, "Hide the part picked in the Parts panel, or show it again"},
+      {C::isolate_part, M::view, "Isolate part", {{key::slash, 0}}, "Show only the picked part; again to show every part"},
+      {C::lock_part, M::view, "Lock / unlock mesh", {{'L', kModCtrl}}, "Keep the picked part's mesh (every instance) out of painting, selection and tools"},
+      {C::show_all_parts, M::view, "Show all parts", {{'H', kCtrlShift}}, "Show every hidden part"},
   };
 }
 
@@ -111,6 +116,7 @@ std::string keysym(const KeyChord& chord) {
     case key::kp_7: return s + "KP_7";
     case key::left_bracket: return s + "bracketleft";
     case key::right_bracket: return s + "bracketright";
+    case key::slash: return s + "slash";
     default: return s + static_cast<char>(std::tolower(chord.key));
   }
 }

@@ -15,7 +15,7 @@ namespace sk::ui {
 namespace key {
 inline constexpr int enter = 257, escape = 256, right = 262, left = 263;
 inline constexpr int kp_1 = 321, kp_3 = 323, kp_7 = 327, kp_enter = 335;
-inline constexpr int left_bracket = '[', right_bracket = ']';
+inline constexpr int left_bracket = '[', right_bracket = ']', slash = '/';
 }  // namespace key
 inline constexpr int kModShift = 0x1, kModCtrl = 0x2;
 
@@ -33,6 +33,7 @@ enum class CommandId {
   select_connected,
   frame, view_front, view_side, view_top, wireframe, flat_shading, selection_overlay, heat_map,
   bandage, relax, apply_tool, cancel_tool, live_mode, symmetry, brush_smaller, brush_larger,
+  hide_part, isolate_part, lock_part, show_all_parts,
 };
 
 struct Command {

@@ -1,5 +1,7 @@
 #include "app/ui/document_session.h"
 
+#include "core/io/document_parts.h"
+
 #include <algorithm>
 #include <memory>
 
@@ -60,6 +62,37 @@ DocumentSession::DocumentSession(Document doc) : doc_(std::move(doc)) {
   selection_ = VertexWeights::Zero(doc_.num_vertices());
   active_ = doc_.sculpts.empty() ? -1 : 0;
   saved_state_ = history_.state_id();
+  parts_state_ = initial_parts_state(parts());
+}
+
+const std::vector<Part>& DocumentSession::parts() const {
+  if (parts_version_ != sculpts_version_) {
+    parts_ = document_parts(doc_);
+    parts_version_ = sculpts_version_;
+  }
+  return parts_;
+}
+
+void DocumentSession::set_parts_state(PartsState state) {
+  parts_state_ = std::move(state);
+  keep_selection_editable();
+}
+
+void DocumentSession::keep_selection_editable() {
+  const std::vector<Part>& all = parts();
+  PartMask shown_unlocked(all.size());
+  for (size_t p = 0; p < all.size(); ++p) shown_unlocked[p] = !parts_state_.hidden[p] && !parts_state_.locked[p];
+  if (restrict_selection(all, shown_unlocked, selection_).total() > 0) ++selection_version_;
+}
+
+std::string DocumentSession::active_name() const {
+  return active_ < 0 ? std::string() : doc_.sculpts[static_cast<size_t>(active_)].name;
+}
+
+VertexWeights DocumentSession::tool_selection() const {
+  VertexWeights weights = selection_;
+  restrict_selection(parts(), editable_parts(parts(), parts_state_, active_name()), weights);
+  return weights;
 }
 
 void DocumentSession::set_active_sculpt(int index) {
@@ -104,6 +137,7 @@ VertexWeights& DocumentSession::selection_for_stroke() {
 void DocumentSession::end_stroke(const std::string& label) {
   if (!in_stroke_) return;
   in_stroke_ = false;
+  keep_selection_editable();
   auto d = std::make_shared<WeightDiff>(diff_weights(stroke_start_, selection_));
   stroke_start_.resize(0);
   if (d->index.empty()) return;
@@ -132,7 +166,7 @@ std::string DocumentSession::set_sculpt_positions(int index, const Positions& po
   auto apply = [this, d, index](const Positions& rows) {
     Positions& p = doc_.sculpts[index].positions;
     for (std::size_t k = 0; k < d->row.size(); ++k) p.row(d->row[k]) = rows.row(static_cast<int>(k));
-    touch_shape();
+    touch_sculpts();
   };
   apply(d->after);
   history_.push({label, [apply, d] { apply(d->before); }, [apply, d] { apply(d->after); },
@@ -147,13 +181,13 @@ std::string DocumentSession::reset_sculpt_to_rest(int index) {
 
 void DocumentSession::insert_sculpt_at(int index, Sculpt sculpt) {
   doc_.sculpts.insert(doc_.sculpts.begin() + index, std::move(sculpt));
-  touch_shape();
+  touch_sculpts();
 }
 
 void DocumentSession::erase_sculpt_at(int index) {
   doc_.sculpts.erase(doc_.sculpts.begin() + index);
   if (active_ >= static_cast<int>(doc_.sculpts.size())) active_ = static_cast<int>(doc_.sculpts.size()) - 1;
-  touch_shape();
+  touch_sculpts();
 }
 
 std::string DocumentSession::add_sculpt(Sculpt sculpt, const std::string& label) {
@@ -227,7 +261,10 @@ std::string DocumentSession::rename_sculpt(int index, const std::string& name) {
   const std::string old_name = doc_.sculpts[index].name;
   if (name == old_name) return "";
   if (doc_.find_sculpt(name) >= 0) return "a sculpt named \"" + name + "\" already exists";
-  auto set = [this, index](const std::string& n) { doc_.sculpts[index].name = n; };
+  auto set = [this, index](const std::string& n) {
+    doc_.sculpts[index].name = n;
+    ++sculpts_version_;
+  };
   set(name);
   history_.push({"Rename " + old_name + " to " + name, [set, old_name] { set(old_name); },
                  [set, name] { set(name); }, name.size() + old_name.size()});
@@ -244,11 +281,13 @@ std::string DocumentSession::unique_name(const std::string& base) const {
 void DocumentSession::undo() {
   if (in_stroke_) end_stroke();
   history_.undo();
+  keep_selection_editable();
 }
 
 void DocumentSession::redo() {
   if (in_stroke_) end_stroke();
   history_.redo();
+  keep_selection_editable();
 }
 
 void DocumentSession::mark_saved(const std::string& path) {

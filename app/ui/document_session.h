@@ -8,6 +8,7 @@
 
 #include "core/mesh/document.h"
 #include "core/mesh/selection.h"
+#include "app/ui/parts_state.h"
 #include "app/ui/undo_stack.h"
 
 namespace sk::ui {
@@ -41,6 +42,18 @@ class DocumentSession {
   // Whole-selection edits (grow, shrink, invert, clear, select connected).
   void set_selection(VertexWeights weights, const std::string& label);
 
+  // The document's parts (core/io/document_parts.h), with the sculpts their meshes carry now.
+  const std::vector<Part>& parts() const;
+  // Hidden and locked parts (view state, not an edit: undo keeps it). The selection never holds a
+  // hidden or locked vertex: setting a state drops them, and so do every selection edit, the
+  // end of a stroke and undo/redo.
+  const PartsState& parts_state() const { return parts_state_; }
+  void set_parts_state(PartsState state);
+  // Zeroes the selection on hidden and locked parts (the brush calls it after each dab).
+  void keep_selection_editable();
+  // What the tools get: the selection on the parts editable_parts() allows for the active sculpt.
+  VertexWeights tool_selection() const;
+
   // Sculpt edits; each is one undo entry. Return "" on success, else a message (no change made).
   std::string set_sculpt_positions(int index, const Positions& positions, const std::string& label);
   std::string reset_sculpt_to_rest(int index);
@@ -69,8 +82,15 @@ class DocumentSession {
   void insert_sculpt_at(int index, Sculpt sculpt);
   void erase_sculpt_at(int index);
   void touch_shape() { ++shape_version_; }
+  // The sculpts' names or positions changed (so may the parts carrying them).
+  void touch_sculpts() { ++shape_version_, ++sculpts_version_; }
+
+  std::string active_name() const;
 
   Document doc_;
+  mutable std::vector<Part> parts_;
+  mutable std::uint64_t parts_version_ = 0;  // sculpts_version_ the parts were computed at
+  PartsState parts_state_;
   int active_ = -1;
   double preview_weight_ = 1.0;
   VertexWeights selection_;
@@ -78,7 +98,7 @@ class DocumentSession {
   bool in_stroke_ = false;
   UndoStack history_;
   std::uint64_t saved_state_ = 0;
-  std::uint64_t shape_version_ = 1, selection_version_ = 1;
+  std::uint64_t shape_version_ = 1, selection_version_ = 1, sculpts_version_ = 1;
 };
 
 }  // namespace sk::ui

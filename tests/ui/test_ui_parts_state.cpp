@@ -1,0 +1,99 @@
+// The parts panel's state on the scene fixture's character (BodyNode; EyeL and EyeR sharing mesh
+// Eye; HatNode): hide / isolate / lock, what stays selectable and what the tools get, and that
+// undo keeps the state.
+#include <gtest/gtest.h>
+
+#include "app/ui/document_session.h"
+#include "app/ui/parts_state.h"
+#include "core/io/io.h"
+#include "tests/io/gltf/scene_fixture.h"
+#include "tests/support/test_support.h"
+
+namespace sk {
+namespace {
+
+using ui::DocumentSession;
+using ui::PartsState;
+
+enum { kBody, kEyeL, kEyeR, kHat };
+
+Document character() {
+  const std::string dir = test::make_temp_dir("ui-parts");
+  return load_document(test::character_scene().write(dir + "/scene.gltf"));
+}
+
+// The selection's sum over one part's vertices.
+double selected_on(const DocumentSession& s, int part) {
+  const Part& p = s.parts()[static_cast<size_t>(part)];
+  return s.selection().segment(p.first_vertex, p.vertex_count).sum();
+}
+
+TEST(UiPartsState, HideIsolateAndLockFollowThePanelsRules) {
+  const DocumentSession s(character());
+  const std::vector<Part>& parts = s.parts();
+  ASSERT_EQ(parts.size(), 4u);
+  PartsState state = ui::initial_parts_state(parts);
+  state = ui::toggle_hidden(state, kHat);
+  EXPECT_EQ(state.hidden, (std::vector<bool>{false, false, false, true}));
+  state = ui::isolate(state, kBody);
+  EXPECT_EQ(state.hidden, (std::vector<bool>{false, true, true, true}));
+  EXPECT_EQ(ui::isolate(state, kBody).hidden, (std::vector<bool>(4, false)));  // again: show all
+  EXPECT_EQ(ui::show_all(state).hidden, (std::vector<bool>(4, false)));
+  // Locking one instance locks its mesh: both eyes.
+  state = ui::toggle_locked(parts, state, kEyeR);
+  EXPECT_EQ(state.locked, (std::vector<bool>{false, true, true, false}));
+  EXPECT_EQ(ui::toggle_locked(parts, state, kEyeL).locked, (std::vector<bool>(4, false)));
+}
+
+TEST(UiPartsState, GreyedPartsAndTheSculptListLine) {
+  const DocumentSession s(character());
+  EXPECT_EQ(ui::greyed_parts(s.parts(), "blink"), (PartMask{true, false, false, true}));
+  EXPECT_EQ(ui::greyed_parts(s.parts(), ""), (PartMask{false, false, false, false}));
+  EXPECT_EQ(ui::parts_carrying_text(s.parts(), "blink"), "EyeL, EyeR");
+  EXPECT_EQ(ui::parts_carrying_text(s.parts(), "smile"), "BodyNode");
+}
+
+TEST(UiPartsState, LockedAndHiddenPartsAreNeverSelected) {
+  DocumentSession s(character());
+  const int n = s.num_vertices();
+  s.set_selection(VertexWeights::Ones(n), "Select all");
+  PartsState state = ui::toggle_locked(s.parts(), s.parts_state(), kEyeL);
+  state = ui::toggle_hidden(state, kHat);
+  s.set_parts_state(state);
+  EXPECT_EQ(selected_on(s, kEyeL) + selected_on(s, kEyeR) + selected_on(s, kHat), 0.0);
+  EXPECT_EQ(selected_on(s, kBody), 8.0);
+  // Select all again, and a stroke across everything: the locked and hidden parts stay out.
+  s.set_selection(VertexWeights::Ones(n), "Select all");
+  EXPECT_EQ(selected_on(s, kEyeR) + selected_on(s, kHat), 0.0);
+  s.begin_stroke();
+  s.selection_for_stroke().setConstant(0.5);
+  s.end_stroke();
+  EXPECT_EQ(selected_on(s, kEyeL) + selected_on(s, kHat), 0.0);
+  EXPECT_EQ(selected_on(s, kBody), 4.0);
+  // Undo goes back through the strokes but keeps the state, and never selects a locked vertex.
+  s.undo();
+  s.undo();
+  s.undo();
+  EXPECT_EQ(s.parts_state(), state);
+  EXPECT_EQ(selected_on(s, kEyeL) + selected_on(s, kEyeR) + selected_on(s, kHat), 0.0);
+}
+
+TEST(UiPartsState, ToolsGetOnlyTheActiveSculptsEditableParts) {
+  DocumentSession s(character());
+  s.set_active_sculpt(s.document().find_sculpt("smile"));
+  s.set_selection(VertexWeights::Ones(s.num_vertices()), "Select all");
+  const VertexWeights tool = s.tool_selection();
+  const auto sum = [&](int part) {
+    const Part& p = s.parts()[static_cast<size_t>(part)];
+    return tool.segment(p.first_vertex, p.vertex_count).sum();
+  };
+  EXPECT_EQ(sum(kBody), 8.0);
+  EXPECT_EQ(sum(kEyeL) + sum(kEyeR) + sum(kHat), 0.0);  // their meshes have no "smile"
+  EXPECT_EQ(selected_on(s, kEyeL), 8.0);  // the selection itself is kept for other sculpts
+  s.set_active_sculpt(s.document().find_sculpt("blink"));
+  s.set_parts_state(ui::toggle_locked(s.parts(), s.parts_state(), kEyeL));
+  EXPECT_EQ(s.tool_selection().sum(), 0.0);  // blink's only mesh is locked
+}
+
+}  // namespace
+}  // namespace sk
