@@ -24,6 +24,7 @@ static_assert(ui::key::left == GLFW_KEY_LEFT && ui::key::right == GLFW_KEY_RIGHT
 static_assert(ui::key::kp_1 == GLFW_KEY_KP_1 && ui::key::kp_3 == GLFW_KEY_KP_3 && ui::key::kp_7 == GLFW_KEY_KP_7);
 static_assert(ui::key::kp_enter == GLFW_KEY_KP_ENTER);
 static_assert(ui::key::left_bracket == GLFW_KEY_LEFT_BRACKET && ui::key::right_bracket == GLFW_KEY_RIGHT_BRACKET);
+static_assert(ui::key::slash == GLFW_KEY_SLASH);
 static_assert('A' == GLFW_KEY_A && 'Z' == GLFW_KEY_Z && '1' == GLFW_KEY_1);
 static_assert(ui::kModShift == GLFW_MOD_SHIFT && ui::kModCtrl == GLFW_MOD_CONTROL);
 
@@ -345,8 +346,7 @@ void App::poll_workers() {
 }
 
 const Positions& App::shown_positions(Positions& scratch) const {
-  if (tool_.preview()) return *tool_.preview();
-  return session_->display_positions(scratch);
+  return session_->shown_positions(tool_.preview() ? &*tool_.preview() : nullptr, scratch);
 }
 
 App::FramebufferScale App::framebuffer_scale() const {
@@ -520,6 +520,7 @@ void App::paint_dab(double mx, double my, bool first) {
     const Positions& shape = shown_positions(scratch);
     apply_dab(session_->selection_for_stroke(), *session_->document().topology, shape, dab,
               brush_.mirror(session_->document().rest));
+    session_->keep_selection_editable();
   }
 }
 

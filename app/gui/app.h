@@ -124,6 +124,7 @@ class App {
   void draw_brush_section();
   void draw_tool_section(ui::ToolKind kind);
   void draw_sculpt_list();
+  void draw_parts_panel();
   void draw_status_bar();
   void draw_brush_cursor();
   void draw_dialogs();
@@ -167,6 +168,7 @@ class App {
   // display
   render::DrawOptions draw_;
   bool heat_map_ = false;
+  int picked_part_ = 0;  // the Parts panel's row the part commands act on
 
   // status
   std::string status_;

@@ -45,6 +45,16 @@ void App::bind_commands() {
   toggle(C::symmetry, brush_.symmetry);
   on(C::brush_smaller, [this] { brush_.smaller(); });
   on(C::brush_larger, [this] { brush_.larger(); });
+
+  const auto has_part = [this] { return picked_part_ < static_cast<int>(session_->parts().size()); };
+  auto part_command = [&](C id, auto change) {
+    on(id, [this, change] { session_->set_parts_state(change(session_->parts(), session_->parts_state(), picked_part_)); },
+       has_part);
+  };
+  part_command(C::hide_part, [](const auto&, ui::PartsState s, int p) { return ui::toggle_hidden(std::move(s), p); });
+  part_command(C::isolate_part, [](const auto&, ui::PartsState s, int p) { return ui::isolate(std::move(s), p); });
+  part_command(C::lock_part, [](const auto& parts, ui::PartsState s, int p) { return ui::toggle_locked(parts, std::move(s), p); });
+  part_command(C::show_all_parts, [](const auto&, ui::PartsState s, int) { return ui::show_all(std::move(s)); });
 }
 
 }  // namespace sk::gui

@@ -27,6 +27,7 @@ void App::set_document(Document doc, const std::string& note) {
   for (const std::string& w : doc.warnings) status("warning: " + w);
   session_ = std::make_unique<ui::DocumentSession>(std::move(doc));
   picker_.reset();
+  picked_part_ = 0;
   brush_.forget_mesh();
   symmetry_.reset();
   view_->sync = {};
@@ -155,13 +156,14 @@ void App::start_tool(ui::ToolKind kind) {
                " edits the active sculpt, never the rest shape");
     return;
   }
-  if (session_->selection().maxCoeff() <= 0) {
+  const VertexWeights selection = session_->tool_selection();
+  if (selection.maxCoeff() <= 0) {
     show_error("paint a selection first: " + std::string(ui::tool_name(kind)) +
-               " changes only the selected vertices");
+               " changes only the selected vertices on shown, unlocked parts carrying the sculpt");
     return;
   }
   if (tool_.kind() != kind) tool_.cancel();
-  tool_.request(kind, session_->active_positions(), session_->selection(), settings_);
+  tool_.request(kind, session_->active_positions(), selection, settings_);
   live_resolve_.requested(*session_);
   note_solve_request();
   status(std::string(ui::tool_name(kind)) + " solving…");

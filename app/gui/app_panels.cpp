@@ -126,7 +126,42 @@ void App::draw_tool_panel() {
   if (live_tool && !tool_.last_note().empty()) ImGui::TextDisabled("%s", tool_.last_note().c_str());
 
   draw_sculpt_list();
+  draw_parts_panel();
   ImGui::End();
+}
+
+// The outliner: every part with its mesh, vertex count and the sculpts its mesh carries; the
+// picked row is what Hide / Isolate / Lock act on. Parts without the active sculpt are greyed.
+void App::draw_parts_panel() {
+  if (!ImGui::CollapsingHeader("Parts", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  const std::vector<Part>& parts = session_->parts();
+  const ui::PartsState& state = session_->parts_state();
+  const int active = session_->active_sculpt();
+  const std::string sculpt = active < 0 ? "" : session_->document().sculpts[static_cast<size_t>(active)].name;
+  const PartMask greyed = ui::greyed_parts(parts, sculpt);
+  if (!sculpt.empty()) ImGui::TextWrapped("'%s' is on: %s", sculpt.c_str(), ui::parts_carrying_text(parts, sculpt).c_str());
+  ImGui::BeginChild("parts_list", ImVec2(0, 130), true);
+  for (int p = 0; p < static_cast<int>(parts.size()); ++p) {
+    const Part& part = parts[static_cast<size_t>(p)];
+    std::string sculpts;
+    for (const std::string& s : part.sculpts) sculpts += (sculpts.empty() ? "" : ", ") + s;
+    const std::string row = std::string(state.hidden[p] ? "[hidden] " : "") + (state.locked[p] ? "[locked] " : "") +
+                            part.node + "  (" + part.mesh + ", " + std::to_string(part.vertex_count) + " v)" +
+                            (sculpts.empty() ? "" : "  " + sculpts) + "##part" + std::to_string(p);
+    if (greyed[p]) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    if (ImGui::Selectable(row.c_str(), picked_part_ == p)) picked_part_ = p;
+    if (greyed[p]) ImGui::PopStyleColor();
+  }
+  ImGui::EndChild();
+  auto button = [this](const char* label, ui::CommandId id, bool same_line) {
+    if (same_line) ImGui::SameLine();
+    if (ImGui::Button(label)) commands_.run(id);
+    command_tooltip(id);
+  };
+  button("Hide", ui::CommandId::hide_part, false);
+  button("Isolate", ui::CommandId::isolate_part, true);
+  button("Lock", ui::CommandId::lock_part, true);
+  button("Show all", ui::CommandId::show_all_parts, true);
 }
 
 void App::draw_brush_section() {

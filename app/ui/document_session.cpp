@@ -74,8 +74,17 @@ const std::vector<Part>& DocumentSession::parts() const {
 }
 
 void DocumentSession::set_parts_state(PartsState state) {
+  if (state.hidden != parts_state_.hidden) touch_shape();
   parts_state_ = std::move(state);
   keep_selection_editable();
+}
+
+const Positions& DocumentSession::shown_positions(const Positions* preview, Positions& scratch) const {
+  const Positions& shape = preview ? *preview : display_positions(scratch);
+  if (!any_hidden(parts_state_)) return shape;
+  if (&shape != &scratch) scratch = shape;
+  collapse_hidden(parts(), parts_state_, scratch);
+  return scratch;
 }
 
 void DocumentSession::keep_selection_editable() {

@@ -30,6 +30,10 @@ class DocumentSession {
   // The same shape without a copy: active_positions(), or `scratch` filled with the blend when a
   // partial weight needs one.
   const Positions& display_positions(Positions& scratch) const;
+  // What the viewport draws and picks: `preview` (a tool's result) if given, else
+  // display_positions(), with the hidden parts collapsed (collapse_hidden); `scratch` holds the
+  // copy when one is needed.
+  const Positions& shown_positions(const Positions* preview, Positions& scratch) const;
   double preview_weight() const { return preview_weight_; }
   void set_preview_weight(double w);
 

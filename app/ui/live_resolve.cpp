@@ -14,7 +14,7 @@ bool LiveResolve::tick(const DocumentSession& session, LiveTool& tool, const Too
   const bool changed = selection.size() != solved_.size() || selection != solved_;
   requested(session);
   if (!live || !changed || selection.size() == 0 || selection.maxCoeff() <= 0) return false;
-  tool.request(tool.kind(), session.active_positions(), selection, settings);
+  tool.request(tool.kind(), session.active_positions(), session.tool_selection(), settings);
   return true;
 }
 

@@ -24,7 +24,7 @@ void sync_view(const DocumentSession& session, const Positions* preview,
   if (!new_shape && session.selection_version() == state.selection_version) return;
   if (new_shape) {  // (a new mesh is a new shape too)
     Positions scratch;
-    const Positions& shown = preview ? *preview : session.display_positions(scratch);
+    const Positions& shown = session.shown_positions(preview, scratch);
     if (new_mesh) view.set_mesh(*topology, shown);
     else view.update_positions(shown);
     if (heat) view.update_heat(displacement_heat(shown, session.document().rest));

@@ -34,6 +34,17 @@ PartsState toggle_locked(const std::vector<Part>& parts, PartsState state, int p
   return state;
 }
 
+bool any_hidden(const PartsState& state) {
+  return std::any_of(state.hidden.begin(), state.hidden.end(), [](bool b) { return b; });
+}
+
+void collapse_hidden(const std::vector<Part>& parts, const PartsState& state, Positions& shown) {
+  for (size_t p = 0; p < parts.size(); ++p)
+    if (state.hidden[p] && parts[p].vertex_count > 0)
+      shown.middleRows(parts[p].first_vertex, parts[p].vertex_count).rowwise() =
+          Eigen::RowVector3d(shown.row(parts[p].first_vertex));
+}
+
 PartMask editable_parts(const std::vector<Part>& parts, const PartsState& state, const std::string& sculpt) {
   PartMask scope = sculpt.empty() ? PartMask(parts.size(), true) : parts_carrying(parts, sculpt);
   if (std::none_of(scope.begin(), scope.end(), [](bool b) { return b; })) scope.assign(parts.size(), true);

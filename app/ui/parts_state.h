@@ -28,6 +28,11 @@ PartsState show_all(PartsState state);
 // Locks the part's mesh (every instance of it), or unlocks it when it is locked.
 PartsState toggle_locked(const std::vector<Part>& parts, PartsState state, int part);
 
+bool any_hidden(const PartsState& state);
+// Moves every vertex of a hidden part onto its part's first vertex, so its faces have no area:
+// nothing is drawn or picked there. `shown`: n×3 positions to draw.
+void collapse_hidden(const std::vector<Part>& parts, const PartsState& state, Positions& shown);
+
 // Inputs: parts, state, the active sculpt's name ("" for the rest). Output: per part, whether the
 // tools may change it: shown, unlocked, and its mesh carries the sculpt (every part when no part
 // carries it, as for a sculpt just made from the rest).

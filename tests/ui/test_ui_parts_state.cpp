@@ -95,5 +95,26 @@ TEST(UiPartsState, ToolsGetOnlyTheActiveSculptsEditableParts) {
   EXPECT_EQ(s.tool_selection().sum(), 0.0);  // blink's only mesh is locked
 }
 
+TEST(UiPartsState, HiddenPartsAreCollapsedInWhatTheViewportShows) {
+  DocumentSession s(character());
+  const std::uint64_t before = s.shape_version();
+  s.set_parts_state(ui::toggle_hidden(s.parts_state(), kHat));
+  EXPECT_GT(s.shape_version(), before);  // the view re-uploads and the picker refits
+  Positions scratch;
+  const Positions& shown = s.shown_positions(nullptr, scratch);
+  const Part& hat = s.parts()[kHat];
+  for (int v = hat.first_vertex; v < hat.first_vertex + hat.vertex_count; ++v)
+    EXPECT_EQ(shown.row(v), s.document().rest.row(hat.first_vertex));  // every face has no area
+  const Part& body = s.parts()[kBody];
+  EXPECT_EQ(shown.middleRows(body.first_vertex, body.vertex_count),
+            s.document().rest.middleRows(body.first_vertex, body.vertex_count));
+  // A tool's preview is collapsed the same way, and the document itself is untouched.
+  const Positions preview = s.document().rest * 2.0;
+  const Positions& shown_preview = s.shown_positions(&preview, scratch);
+  EXPECT_EQ(shown_preview.row(hat.first_vertex + 3), preview.row(hat.first_vertex));
+  EXPECT_EQ(shown_preview.row(body.first_vertex + 3), preview.row(body.first_vertex + 3));
+  EXPECT_NE(s.document().rest.row(hat.first_vertex + 3), s.document().rest.row(hat.first_vertex));
+}
+
 }  // namespace
 }  // namespace sk
