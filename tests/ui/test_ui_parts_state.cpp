@@ -101,13 +101,14 @@ TEST(UiPartsState, HiddenPartsAreCollapsedInWhatTheViewportShows) {
   s.set_parts_state(ui::toggle_hidden(s.parts_state(), kHat));
   EXPECT_GT(s.shape_version(), before);  // the view re-uploads and the picker refits
   Positions scratch;
+  const Positions display = s.display_positions();  // the active sculpt, smile
   const Positions& shown = s.shown_positions(nullptr, scratch);
   const Part& hat = s.parts()[kHat];
   for (int v = hat.first_vertex; v < hat.first_vertex + hat.vertex_count; ++v)
-    EXPECT_EQ(shown.row(v), s.document().rest.row(hat.first_vertex));  // every face has no area
+    EXPECT_EQ(shown.row(v), display.row(hat.first_vertex));  // every face has no area
   const Part& body = s.parts()[kBody];
   EXPECT_EQ(shown.middleRows(body.first_vertex, body.vertex_count),
-            s.document().rest.middleRows(body.first_vertex, body.vertex_count));
+            display.middleRows(body.first_vertex, body.vertex_count));
   // A tool's preview is collapsed the same way, and the document itself is untouched.
   const Positions preview = s.document().rest * 2.0;
   const Positions& shown_preview = s.shown_positions(&preview, scratch);
