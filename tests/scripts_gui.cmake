@@ -31,6 +31,13 @@ if(SK_BUILD_GUI)
                        ${SK_BLENDER} ${CMAKE_CURRENT_BINARY_DIR}/gui_blender_scene)
       set_tests_properties(gui_blender_scene PROPERTIES LABELS gui TIMEOUT 180
                            RESOURCE_LOCK gui_window PASS_REGULAR_EXPRESSION "blender_scene: ok")
+      # The Parts commands on that character: lock the eyes, hide the hat, isolate the body,
+      # paint across the eyes, Bandage, export; Blender finds the eyes and the hat unchanged.
+      add_test(NAME gui_parts_panel
+               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/parts_panel.sh $<TARGET_FILE:sculptkit>
+                       ${SK_BLENDER} ${CMAKE_CURRENT_BINARY_DIR}/gui_parts_panel)
+      set_tests_properties(gui_parts_panel PROPERTIES LABELS gui TIMEOUT 240
+                           RESOURCE_LOCK gui_window PASS_REGULAR_EXPRESSION "parts_panel: ok")
     endif()
     add_test(NAME gui_kill_restore
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/kill_restore.sh

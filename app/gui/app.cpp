@@ -439,6 +439,24 @@ std::string App::part_of_vertex(int v) const {
   return "";
 }
 
+void App::pick_part_under_cursor() {
+  if (!hover_hit_) return;
+  const std::vector<int> part_of = vertex_parts(session_->parts(), session_->num_vertices());
+  if (const int p = part_of[static_cast<size_t>(hover_hit_->vertex)]; p >= 0) picked_part_ = p;
+}
+
+void App::report_parts() {
+  const std::vector<Part>& parts = session_->parts();
+  const ui::PartsState& state = session_->parts_state();
+  std::string hidden, locked;
+  for (size_t p = 0; p < parts.size(); ++p) {
+    if (state.hidden[p]) hidden += (hidden.empty() ? "" : ", ") + parts[p].node;
+    if (state.locked[p]) locked += (locked.empty() ? "" : ", ") + parts[p].node;
+  }
+  status("parts: hidden " + (hidden.empty() ? std::string("none") : hidden) + "; locked " +
+         (locked.empty() ? std::string("none") : locked));
+}
+
 // In a scene, the status names the part the stroke started on and the selection's size.
 void App::report_stroke() {
   if (stroke_part_.empty()) return;

@@ -125,6 +125,10 @@ class App {
   void draw_tool_section(ui::ToolKind kind);
   void draw_sculpt_list();
   void draw_parts_panel();
+  // The part commands act on the part under the cursor (which becomes the panel's picked row),
+  // else on the picked row.
+  void pick_part_under_cursor();
+  void report_parts();  // status line: the hidden and the locked parts
   void draw_status_bar();
   void draw_brush_cursor();
   void draw_dialogs();

@@ -48,8 +48,11 @@ void App::bind_commands() {
 
   const auto has_part = [this] { return picked_part_ < static_cast<int>(session_->parts().size()); };
   auto part_command = [&](C id, auto change) {
-    on(id, [this, change] { session_->set_parts_state(change(session_->parts(), session_->parts_state(), picked_part_)); },
-       has_part);
+    on(id, [this, change] {
+         pick_part_under_cursor();
+         session_->set_parts_state(change(session_->parts(), session_->parts_state(), picked_part_));
+         report_parts();
+       }, has_part);
   };
   part_command(C::hide_part, [](const auto&, ui::PartsState s, int p) { return ui::toggle_hidden(std::move(s), p); });
   part_command(C::isolate_part, [](const auto&, ui::PartsState s, int p) { return ui::isolate(std::move(s), p); });

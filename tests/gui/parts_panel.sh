@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# The Parts commands on a Blender-made character (tests/blender/export_scene.py): with the
+# body's Puff active, lock the eyes, hide the hat and isolate the body through their shortcuts
+# (each acting on the part under the cursor), paint a stroke across the eyes, Bandage, Apply and
+# export; Blender then checks that the eyes and the hat are unchanged in the export.
+# Usage: parts_panel.sh SCULPTKIT BLENDER WORKDIR
+source "$(dirname "$0")/lib.sh"
+APP=$1
+BLENDER=$2
+WORK=$3
+start_session "$WORK"
+
+"$BLENDER" -b --factory-startup --python-exit-code 1 --python "$(dirname "$0")/../blender/export_scene.py" \
+  -- "$WORK/scene.glb" "$WORK/scene_target.glb" >"$WORK/blender.txt" 2>&1 ||
+  fail "Blender export failed: $(tail -5 "$WORK/blender.txt")"
+
+"$APP" "$WORK/scene.glb" --sculpt Puff --window 1280x800 >"$WORK/log.txt" 2>&1 &
+APP_PID=$!
+wait_for_log "$WORK/log.txt" "opened|vertices" 30 || fail "app did not start: $(cat "$WORK/log.txt")"
+settle 1.5
+xdotool mousemove 700 400
+xdotool key f
+settle
+line=$(grep "framed mesh box" "$WORK/log.txt" | tail -1)
+[ -n "$line" ] || fail "no framing reported: $(cat "$WORK/log.txt")"
+read -r -a box < <(echo "$line" | sed -E 's/.*min \(([^)]*)\) max \(([^)]*)\).*/\1 \2/; s/,//g')
+read -r vp_w vp_h vp_x vp_y < <(echo "$line" | sed -E 's/.*in viewport ([0-9.]+)x([0-9.]+)\+([0-9.]+)\+([0-9.]+).*/\1 \2 \3 \4/')
+
+# Screen point of a glTF-axes world point in the framed front view (the camera model of
+# blender_scene.sh: fov 0.7 rad, the box's circumscribed sphere with 5 % margin, looking down −z).
+screen_point() {
+  awk -v x="$1" -v y="$2" -v z="$3" -v w="$vp_w" -v h="$vp_h" -v ox="$vp_x" -v oy="$vp_y" \
+      -v x0="${box[0]}" -v y0="${box[1]}" -v z0="${box[2]}" -v x1="${box[3]}" -v y1="${box[4]}" -v z1="${box[5]}" 'BEGIN {
+    cx = (x0 + x1) / 2; cy = (y0 + y1) / 2; cz = (z0 + z1) / 2
+    r = sqrt((x1 - x0) ^ 2 + (y1 - y0) ^ 2 + (z1 - z0) ^ 2) / 2
+    half = 0.35; if (w < h) half = 0.35 * w / h
+    d = r / sin(half) * 1.05; t = sin(0.35) / cos(0.35)
+    depth = cz + d - z
+    nx = (x - cx) / (depth * t * w / h); ny = (y - cy) / (depth * t)
+    printf "%d %d\n", ox + (nx + 1) * w / 2, oy + (1 - ny) * h / 2 }'
+}
+# A part's screen point: its box centre, or for the eyes their front-most vertex.
+part_point() {
+  read -r -a p < <(awk -v n="$1" '$1 == "part" && $2 == n { print $4, $5, $6, $8, $9, $10 }' "$WORK/blender.txt")
+  case $1 in Eye*) screen_point "${p[3]}" "${p[4]}" "${p[5]}" ;; *) screen_point "${p[0]}" "${p[1]}" "${p[2]}" ;; esac
+}
+# Hovers the part and presses the keysym; waits for the parts status line to match.
+part_key() {
+  read -r sx sy < <(part_point "$1")
+  xdotool mousemove "$sx" "$sy"
+  settle 0.4
+  xdotool key "$2"
+  wait_for_log "$WORK/log.txt" "$3" 10 || fail "$2 on $1 at $sx,$sy: no '$3' in $(grep 'parts:' "$WORK/log.txt" | tail -1)"
+}
+shot "$WORK/0_start.png"
+part_key EyeL ctrl+l "parts: hidden none; locked EyeL, EyeR"
+part_key Hat ctrl+h "parts: hidden Hat; locked EyeL, EyeR"
+part_key Body slash "parts: hidden EyeL, EyeR, Hat; locked EyeL, EyeR"
+settle
+shot "$WORK/1_isolated.png"
+read -r hx hy < <(part_point Hat)
+hat_region="60x40+$((hx - 30))+$((hy - 20))"
+gone=$(region_changed_pixels "$WORK/0_start.png" "$WORK/1_isolated.png" "$hat_region")
+echo "pixels changed where the hat was: $gone"
+[ "$gone" -gt 300 ] || fail "hiding did not remove the hat from the view ($gone pixels changed)"
+
+# A stroke from the left eye's position to the right eye's, across the face.
+read -r lx ly < <(part_point EyeL)
+read -r rx ry < <(part_point EyeR)
+xdotool mousemove "$lx" "$ly"
+settle 0.3
+xdotool mousedown 1
+for k in $(seq 1 12); do
+  xdotool mousemove "$((lx + (rx - lx) * k / 12))" "$((ly + (ry - ly) * k / 12))"
+  sleep 0.05
+done
+xdotool mouseup 1
+settle
+shot "$WORK/2_painted.png"
+xdotool key b
+wait_for_log "$WORK/log.txt" "Bandage solved in [0-9.]+ ms" 60 || fail "no Bandage solve: $(tail -5 "$WORK/log.txt")"
+xdotool key Return
+wait_for_log "$WORK/log.txt" "Bandage applied to" 30 || fail "Apply not reported: $(tail -5 "$WORK/log.txt")"
+settle
+shot "$WORK/3_bandaged.png"
+export_to "$WORK/export.glb" "$WORK/log.txt"
+kill "$APP_PID"
+wait "$APP_PID" 2>/dev/null || true
+APP_PID=
+
+"$BLENDER" -b --factory-startup --python-exit-code 1 --python "$(dirname "$0")/parts_check.py" \
+  -- "$WORK/scene.glb" "$WORK/export.glb" >"$WORK/check.txt" 2>&1 || fail "Blender check: $(grep -E 'FAIL|Error' "$WORK/check.txt")"
+grep "Body Puff" "$WORK/check.txt"
+echo "parts_panel: ok"
