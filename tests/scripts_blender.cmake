@@ -137,3 +137,17 @@ add_test(NAME blender_d_pack_check
 set_tests_properties(blender_d_pack_check PROPERTIES
   FIXTURES_REQUIRED blender_packed LABELS blender TIMEOUT 300
   PASS_REGULAR_EXPRESSION "pack check passed" FAIL_REGULAR_EXPRESSION "FAIL:|Traceback")
+
+# (c) Bandage of the body's Puff with a sphere around the left eye's front: the eye's selected
+# vertices are ignored (named on stdout), and the eye mesh gets no Puff target.
+add_test(NAME blender_c_scene_bandage_scoped
+  COMMAND $<TARGET_FILE:sculptkit-cli> bandage --mesh ${SK_SCENE} -o ${SK_BLENDER_DIR}/scene_scoped.glb
+          --sculpt Puff --select sphere:0.62,1.68,0.52,0.3)
+set_tests_properties(blender_c_scene_bandage_scoped PROPERTIES
+  FIXTURES_REQUIRED blender_scene FIXTURES_SETUP blender_scene_scoped LABELS blender
+  PASS_REGULAR_EXPRESSION "ignored [0-9]+ selected vertices on EyeL \\([0-9]+\\) \\(their mesh has no such sculpt")
+add_test(NAME blender_c_scene_scoped_info
+  COMMAND $<TARGET_FILE:sculptkit-cli> info ${SK_BLENDER_DIR}/scene_scoped.glb)
+set_tests_properties(blender_c_scene_scoped_info PROPERTIES
+  FIXTURES_REQUIRED blender_scene_scoped LABELS blender
+  PASS_REGULAR_EXPRESSION "  Puff  max displacement [0-9.]+  on: BodyMesh\n  Blink  max displacement [0-9.]+  on: EyeMesh\n")
