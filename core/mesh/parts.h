@@ -3,6 +3,7 @@
 // reaches every instance of it.
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/mesh/selection.h"

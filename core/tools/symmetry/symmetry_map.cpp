@@ -400,10 +400,6 @@ constexpr size_t kCandidateParts = 8;
 // Seeds tried per candidate part: a few vertices spread over the part, each paired with the
 // nearest ring-compatible vertex to its mirror image in the candidate part.
 constexpr int kSeedsPerPart = 4;
-// Seeds tried when a part is its own candidate: the vertices nearest their own mirror image
-// (seam candidates), each mapped to itself in every ring alignment. These do not depend on the
-// mirror being accurate away from the seam, so a leaning rest still finds its seam.
-constexpr size_t kSelfSeeds = 16;
 // Seeds by topology: up to this many vertices of the rarest ring size (and boundary flag) in a
 // part, each tried against that many of the same kind in the candidate part (nearest to its
 // image first) in every ring alignment.
@@ -466,8 +462,8 @@ class PartMatcher {
     return candidates;
   }
 
-  // Growths of part p onto part q from a few seeds (and, onto itself, from its seam candidates),
-  // each undone after it is scored.
+  // Growths of part p onto part q from a few positional seeds and from p's rarest vertices, each
+  // undone after it is scored.
   std::vector<Trial> trials(int p, int q) {
     std::vector<Trial> out;
     // Seeds come from the mirror moved to take p's centroid onto q's, then refined to lay p onto
@@ -490,11 +486,6 @@ class PartMatcher {
       for (int vp : nearest_of_kind(q, v, kRareSeeds))
         for (int j = t_.is_boundary_vertex(v) ? k - 1 : 0; j < k; ++j) try_seed(v, vp, j, out);
     }
-    if (p == q)
-      for (int v : seam_candidates(p)) {
-        const int k = static_cast<int>(t_.ring(v).size());
-        for (int j = t_.is_boundary_vertex(v) ? k - 1 : 0; j < k; ++j) try_seed(v, v, j, out);
-      }
     return out;
   }
 
@@ -530,18 +521,6 @@ class PartMatcher {
       if (kind(u) == kind(v)) by_distance.push_back({(point(x_, u) - image).squaredNorm(), u});
     count = std::min(count, by_distance.size());
     std::partial_sort(by_distance.begin(), by_distance.begin() + static_cast<long>(count), by_distance.end());
-    std::vector<int> out;
-    for (size_t i = 0; i < count; ++i) out.push_back(by_distance[i].second);
-    return out;
-  }
-
-  // The vertices of part p nearest their own mirror image.
-  std::vector<int> seam_candidates(int p) const {
-    std::vector<std::pair<double, int>> by_distance;
-    for (int v : parts_.vertices[p])
-      if (!t_.ring(v).empty()) by_distance.push_back({(seed_mirror_.image(point(x_, v)) - point(x_, v)).squaredNorm(), v});
-    const size_t count = std::min(kSelfSeeds, by_distance.size());
-    std::partial_sort(by_distance.begin(), by_distance.begin() + count, by_distance.end());
     std::vector<int> out;
     for (size_t i = 0; i < count; ++i) out.push_back(by_distance[i].second);
     return out;
