@@ -29,7 +29,8 @@ ReportRow measure_report_row(const Positions& shape, const Positions& target_res
 // "T targets (F failed, S skipped), N shapes, X s".
 std::string summary_line(const BatchRecord& record);
 
-// Writes the report atomically: .csv (a header, the rows, a summary comment) or .json.
+// Writes the report atomically: .csv (a header and the rows, nothing else) or .json (the rows and
+// the summary, written with nlohmann-json).
 void write_report(const std::string& path, const BatchRecord& record);
 
 }  // namespace sk::cli

@@ -24,6 +24,7 @@ static_assert(ui::key::left == GLFW_KEY_LEFT && ui::key::right == GLFW_KEY_RIGHT
 static_assert(ui::key::kp_1 == GLFW_KEY_KP_1 && ui::key::kp_3 == GLFW_KEY_KP_3 && ui::key::kp_7 == GLFW_KEY_KP_7);
 static_assert(ui::key::kp_enter == GLFW_KEY_KP_ENTER);
 static_assert(ui::key::left_bracket == GLFW_KEY_LEFT_BRACKET && ui::key::right_bracket == GLFW_KEY_RIGHT_BRACKET);
+static_assert(ui::key::slash == GLFW_KEY_SLASH);
 static_assert('A' == GLFW_KEY_A && 'Z' == GLFW_KEY_Z && '1' == GLFW_KEY_1);
 static_assert(ui::kModShift == GLFW_MOD_SHIFT && ui::kModCtrl == GLFW_MOD_CONTROL);
 
@@ -345,8 +346,7 @@ void App::poll_workers() {
 }
 
 const Positions& App::shown_positions(Positions& scratch) const {
-  if (tool_.preview()) return *tool_.preview();
-  return session_->display_positions(scratch);
+  return session_->shown_positions(tool_.preview() ? &*tool_.preview() : nullptr, scratch);
 }
 
 App::FramebufferScale App::framebuffer_scale() const {
@@ -439,6 +439,24 @@ std::string App::part_of_vertex(int v) const {
   return "";
 }
 
+void App::pick_part_under_cursor() {
+  if (!hover_hit_) return;
+  const std::vector<int> part_of = vertex_parts(session_->parts(), session_->num_vertices());
+  if (const int p = part_of[static_cast<size_t>(hover_hit_->vertex)]; p >= 0) picked_part_ = p;
+}
+
+void App::report_parts() {
+  const std::vector<Part>& parts = session_->parts();
+  const ui::PartsState& state = session_->parts_state();
+  std::string hidden, locked;
+  for (size_t p = 0; p < parts.size(); ++p) {
+    if (state.hidden[p]) hidden += (hidden.empty() ? "" : ", ") + parts[p].node;
+    if (state.locked[p]) locked += (locked.empty() ? "" : ", ") + parts[p].node;
+  }
+  status("parts: hidden " + (hidden.empty() ? std::string("none") : hidden) + "; locked " +
+         (locked.empty() ? std::string("none") : locked));
+}
+
 // In a scene, the status names the part the stroke started on and the selection's size.
 void App::report_stroke() {
   if (stroke_part_.empty()) return;
@@ -520,6 +538,7 @@ void App::paint_dab(double mx, double my, bool first) {
     const Positions& shape = shown_positions(scratch);
     apply_dab(session_->selection_for_stroke(), *session_->document().topology, shape, dab,
               brush_.mirror(session_->document().rest));
+    session_->keep_selection_editable();
   }
 }
 
