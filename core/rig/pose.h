@@ -1,0 +1,44 @@
+// A pose of a skinned glTF document: an animation at a time, or the bind pose; its skinning
+// matrices, morph weights and the posed mesh (morph targets applied before skinning).
+#pragma once
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/mesh/document.h"
+#include "core/rig/animation.h"
+#include "core/rig/skin.h"
+
+namespace sk {
+
+// An animation and a time in seconds; an empty animation is the bind pose.
+struct PoseSpec {
+  std::string animation;
+  double time = 0;
+};
+
+// Inputs: "NAME@SECONDS" or "bind". Output: the spec. Throws sk::Error("--pose", …) otherwise.
+PoseSpec parse_pose_spec(const std::string& text);
+
+// "NAME@SECONDS" or "bind", as parse_pose_spec reads it back.
+std::string pose_label(const PoseSpec& spec);
+
+struct Pose {
+  PoseSpec spec;
+  ScenePose scene;                           // every node's transform and weights at that time
+  std::vector<Eigen::Matrix4d> skinning;     // per rig transform
+  std::vector<std::vector<double>> weights;  // per document sculpt and part: its morph weight
+};
+
+// Inputs: document read from glTF, its rig, the spec. Output: the pose. Throws sk::Error(doc.path,
+// …) for an animation the file does not have or a time outside its keys.
+Pose evaluate_pose(const Document& doc, const Rig& rig, const PoseSpec& spec);
+
+// The shape the pose skins: rest + Σ weight · (sculpt − rest), per part with that part's weights.
+Positions morphed_shape(const Document& doc, const Pose& pose);
+
+// The posed mesh: skin_positions(rig, pose.skinning, morphed_shape(doc, pose)).
+Positions posed_positions(const Document& doc, const Rig& rig, const Pose& pose);
+
+}  // namespace sk

@@ -1,0 +1,148 @@
+#include "core/rig/skin.h"
+
+#include <algorithm>
+#include <utility>
+
+#include "core/base/error.h"
+#include "core/io/gltf/accessor.h"
+#include "core/io/gltf/source.h"
+#include "core/numerics/parallel.h"
+
+namespace sk {
+namespace {
+
+using Influences = std::vector<std::vector<std::pair<int, double>>>;  // per vertex
+
+// First transform of each skin, adding its joints to the rig when first met.
+int add_skin(Rig& rig, const tinygltf::Model& model, int s, const std::string& path) {
+  const tinygltf::Skin& skin = model.skins[s];
+  const std::string where = path + ": skin " + std::to_string(s);
+  const int first = static_cast<int>(rig.transforms.size());
+  std::vector<double> inverse_bind;
+  if (skin.inverseBindMatrices >= 0) {
+    const AccessorValues m = read_accessor(model, skin.inverseBindMatrices, where);
+    if (m.count != static_cast<int>(skin.joints.size()) || m.values.size() != 16 * skin.joints.size())
+      throw Error(where, "inverse bind matrices are not one MAT4 per joint");
+    inverse_bind = m.values;
+  }
+  for (size_t j = 0; j < skin.joints.size(); ++j) {
+    const int node = skin.joints[j];
+    if (node < 0 || node >= static_cast<int>(model.nodes.size()))
+      throw Error(where, "joint " + std::to_string(j) + " is missing node " + std::to_string(node));
+    Rig::Transform t{node, Eigen::Matrix4d::Identity(), true};
+    if (!inverse_bind.empty())  // column-major, like every glTF matrix
+      t.offset = Eigen::Map<const Eigen::Matrix4d>(inverse_bind.data() + 16 * j);
+    rig.transforms.push_back(t);
+    rig.joint_nodes.push_back(node);
+  }
+  return first;
+}
+
+// The influence sets JOINTS_k/WEIGHTS_k of one primitive, k = 0, 1, … while both exist.
+void add_primitive_influences(const tinygltf::Model& model, const GltfPrimitiveLayout& layout, int first_joint,
+                              int joint_count, Influences& out, std::vector<char>& seen, const std::string& path) {
+  const tinygltf::Primitive& prim = model.meshes[layout.mesh].primitives[layout.primitive];
+  const std::string where = path + ": mesh " + std::to_string(layout.mesh) + " primitive " + std::to_string(layout.primitive);
+  const size_t count = layout.to_document.size();
+  std::vector<std::vector<std::pair<int, double>>> local(count);
+  for (int k = 0;; ++k) {
+    const auto joints = prim.attributes.find("JOINTS_" + std::to_string(k));
+    const auto weights = prim.attributes.find("WEIGHTS_" + std::to_string(k));
+    if (joints == prim.attributes.end() || weights == prim.attributes.end()) break;
+    const AccessorValues j = read_accessor(model, joints->second, where);
+    const AccessorValues w = read_accessor(model, weights->second, where);
+    if (j.count != static_cast<int>(count) || w.count != j.count || j.components != 4 || w.components != 4)
+      throw Error(where, "JOINTS_" + std::to_string(k) + "/WEIGHTS_" + std::to_string(k) +
+                             " are not one VEC4 per vertex");
+    for (size_t i = 0; i < count; ++i)
+      for (size_t c = 0; c < 4; ++c) {
+        const double weight = w.values[4 * i + c];
+        if (weight == 0) continue;
+        const double joint = j.values[4 * i + c];
+        if (!(joint >= 0 && joint < joint_count))
+          throw Error(where, "vertex " + std::to_string(i) + " names joint " + std::to_string(joint) +
+                                 " of a skin with " + std::to_string(joint_count));
+        local[i].push_back({first_joint + static_cast<int>(joint), weight});
+      }
+  }
+  for (size_t i = 0; i < count; ++i) {
+    const int v = layout.to_document[i];
+    if (v < 0 || seen[v]) continue;  // welded copies carry the same weights: the first one counts
+    seen[v] = 1;
+    out[v] = std::move(local[i]);
+  }
+}
+
+}  // namespace
+
+Rig read_rig(const Document& doc) {
+  if (!doc.gltf) throw Error(doc.path, "has no skin (not a glTF file)");
+  const GltfSource& source = *doc.gltf;
+  const tinygltf::Model& model = source.model;
+  Rig rig;
+  Influences influences(static_cast<size_t>(doc.num_vertices()));
+  std::vector<char> seen(influences.size(), 0);
+  std::vector<int> skin_first(model.skins.size(), -1);
+  bool skinned = false;
+  for (size_t p = 0; p < source.parts.size(); ++p) {
+    const GltfPart& part = source.parts[p];
+    const int s = part.node >= 0 ? model.nodes[part.node].skin : -1;
+    if (s >= static_cast<int>(model.skins.size()))
+      throw Error(doc.path, "node " + std::to_string(part.node) + " refers to missing skin " + std::to_string(s));
+    if (s < 0) {  // a rigid mesh instance: its node's current world over the one it was read with
+      rig.transforms.push_back({part.node, part.world.inverse(), false});
+      for (int v = part.first_vertex; v < part.first_vertex + part.vertex_count; ++v)
+        influences[v] = {{static_cast<int>(rig.transforms.size()) - 1, 1.0}};
+      continue;
+    }
+    skinned = true;
+    if (skin_first[s] < 0) skin_first[s] = add_skin(rig, model, s, doc.path);
+    for (const GltfPrimitiveLayout& layout : source.primitives)
+      if (layout.part == static_cast<int>(p))
+        add_primitive_influences(model, layout, skin_first[s], static_cast<int>(model.skins[s].joints.size()),
+                                 influences, seen, doc.path);
+  }
+  if (!skinned) throw Error(doc.path, "has no skinned mesh (no node with a skin shows a mesh)");
+  std::sort(rig.joint_nodes.begin(), rig.joint_nodes.end());
+  rig.joint_nodes.erase(std::unique(rig.joint_nodes.begin(), rig.joint_nodes.end()), rig.joint_nodes.end());
+  rig.first.push_back(0);
+  for (const auto& list : influences) {
+    for (const auto& [t, w] : list) {
+      rig.transform.push_back(t);
+      rig.weight.push_back(w);
+    }
+    rig.first.push_back(static_cast<int>(rig.transform.size()));
+  }
+  return rig;
+}
+
+std::vector<BlendedMatrix> blended_matrices(const Rig& rig, const std::vector<Eigen::Matrix4d>& skinning) {
+  const int n = static_cast<int>(rig.first.size()) - 1;
+  std::vector<BlendedMatrix> blended(static_cast<size_t>(n));
+  parallel_for(n, 0, 4096, [&](int begin, int end) {
+    for (int v = begin; v < end; ++v) {
+      Eigen::Matrix<double, 3, 4> m = Eigen::Matrix<double, 3, 4>::Zero();
+      for (int k = rig.first[v]; k < rig.first[v + 1]; ++k)
+        m += rig.weight[k] * skinning[rig.transform[k]].topRows<3>();
+      blended[v] = {m.leftCols<3>(), m.col(3)};
+    }
+  });
+  return blended;
+}
+
+Positions skin_positions(const Rig& rig, const std::vector<Eigen::Matrix4d>& skinning, const Positions& shape) {
+  const int n = static_cast<int>(shape.rows());
+  Positions posed(n, 3);
+  parallel_for(n, 0, 4096, [&](int begin, int end) {
+    for (int v = begin; v < end; ++v) {
+      const Eigen::Vector4d x(shape(v, 0), shape(v, 1), shape(v, 2), 1.0);
+      Eigen::Vector3d y = Eigen::Vector3d::Zero();
+      for (int k = rig.first[v]; k < rig.first[v + 1]; ++k)
+        y += rig.weight[k] * (skinning[rig.transform[k]].topRows<3>() * x);
+      posed.row(v) = y.transpose();
+    }
+  });
+  return posed;
+}
+
+}  // namespace sk

@@ -1,0 +1,44 @@
+// Linear blend skinning of a document read from glTF: its skins (joints, inverse bind matrices,
+// any number of JOINTS_n/WEIGHTS_n sets) mapped to the welded document vertices.
+#pragma once
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/mesh/document.h"
+
+namespace sk {
+
+// Per vertex, the blend that poses it: posed = Σ weight · skinning[transform] · [x; 1].
+struct Rig {
+  struct Transform {
+    int node = -1;                                          // −1: never moves (mesh at the origin)
+    Eigen::Matrix4d offset = Eigen::Matrix4d::Identity();  // inverse bind matrix (document → joint)
+    bool joint = false;                                     // a skin joint (else a rigid mesh node)
+  };
+  std::vector<Transform> transforms;
+  std::vector<int> first;  // per vertex, its influences [first[v], first[v + 1]); n + 1 entries
+  std::vector<int> transform;
+  std::vector<double> weight;
+  std::vector<int> joint_nodes;  // every joint node of the skins used, ascending
+};
+
+// A vertex's blended skinning matrix: posed = linear · x + shift.
+struct BlendedMatrix {
+  Eigen::Matrix3d linear;
+  Eigen::Vector3d shift;
+};
+
+// Inputs: document read from glTF. Output: its rig; the vertices of skinned mesh instances take
+// their skin's joints, the others follow their node rigidly. Throws sk::Error(doc.path, …) when
+// no mesh instance has a skin, or on malformed skins or weights.
+Rig read_rig(const Document& doc);
+
+// Inputs: rig, per rig transform its matrix (world(node) · offset; identity at the bind pose),
+// shape (n×3, document space). Output: the skinned positions (n×3). Parallel over vertices.
+Positions skin_positions(const Rig& rig, const std::vector<Eigen::Matrix4d>& skinning, const Positions& shape);
+
+// Same blend, as one matrix per vertex (what the corrective inversion needs).
+std::vector<BlendedMatrix> blended_matrices(const Rig& rig, const std::vector<Eigen::Matrix4d>& skinning);
+
+}  // namespace sk
