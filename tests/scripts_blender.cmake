@@ -3,6 +3,7 @@
 #  (b) sculptkit writes morph targets; Blender imports them and checks names and positions.
 #  (c) a character scene: world space, instances, per-mesh keys (see below).
 #  (d) an OBJ sculpt set packed to glTF: keys, UVs and material slots in Blender.
+#  (e) a corrective made in pose: a Blender-made skinned arm bandaged at its bent frame (below).
 # Three Blender-free steps and two Blender runs, ordered by fixtures.
 if(NOT SK_BLENDER)
   message(STATUS "blender not found: Blender round-trip tests are not registered")
@@ -137,3 +138,36 @@ add_test(NAME blender_d_pack_check
 set_tests_properties(blender_d_pack_check PROPERTIES
   FIXTURES_REQUIRED blender_packed LABELS blender TIMEOUT 300
   PASS_REGULAR_EXPRESSION "pack check passed" FAIL_REGULAR_EXPRESSION "FAIL:|Traceback")
+
+# (e) Blender builds a skinned arm with an elbow-bending action (tests/blender/export_skinned_arm.py);
+# sculptkit bandages the collapsed elbow at the action's 135° frame (1 s), once writing the fixed
+# posed mesh (OBJ) and once the corrective; `corrective` turns the OBJ into the same corrective.
+# Blender imports both outputs, poses them with the key at 1 and compares with the OBJ
+# (tests/blender/pose_check.py).
+set(SK_POSE_SELECT --pose Bend@1 --select sphere:2,0,0,0.6)
+add_test(NAME blender_e_arm_export
+  COMMAND ${SK_BLENDER_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/blender/export_skinned_arm.py -- ${SK_BLENDER_DIR}/arm.glb)
+set_tests_properties(blender_e_arm_export PROPERTIES
+  FIXTURES_REQUIRED blender_dir FIXTURES_SETUP blender_arm LABELS blender TIMEOUT 300)
+add_test(NAME blender_e_bandage_posed
+  COMMAND $<TARGET_FILE:sculptkit-cli> bandage --mesh ${SK_BLENDER_DIR}/arm.glb ${SK_POSE_SELECT}
+          -o ${SK_BLENDER_DIR}/arm_fixed_posed.obj)
+add_test(NAME blender_e_bandage_corrective
+  COMMAND $<TARGET_FILE:sculptkit-cli> bandage --mesh ${SK_BLENDER_DIR}/arm.glb ${SK_POSE_SELECT}
+          --as elbow_fix -o ${SK_BLENDER_DIR}/arm_bandaged.glb)
+set_tests_properties(blender_e_bandage_posed blender_e_bandage_corrective PROPERTIES
+  FIXTURES_REQUIRED blender_arm FIXTURES_SETUP blender_arm_fixed LABELS blender)
+add_test(NAME blender_e_corrective
+  COMMAND $<TARGET_FILE:sculptkit-cli> corrective --mesh ${SK_BLENDER_DIR}/arm.glb --pose Bend@1
+          --posed ${SK_BLENDER_DIR}/arm_fixed_posed.obj --as elbow_fix -o ${SK_BLENDER_DIR}/arm_corrective.glb)
+set_tests_properties(blender_e_corrective PROPERTIES
+  FIXTURES_REQUIRED blender_arm_fixed FIXTURES_SETUP blender_arm_corrective LABELS blender
+  PASS_REGULAR_EXPRESSION "0 near-singular")
+foreach(out arm_bandaged arm_corrective)
+  add_test(NAME blender_e_pose_check_${out}
+    COMMAND ${SK_BLENDER_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/blender/pose_check.py
+            -- ${SK_BLENDER_DIR}/arm.glb ${SK_BLENDER_DIR}/${out}.glb ${SK_BLENDER_DIR}/arm_fixed_posed.obj elbow_fix)
+  set_tests_properties(blender_e_pose_check_${out} PROPERTIES
+    FIXTURES_REQUIRED "blender_arm_fixed;blender_arm_corrective" LABELS blender TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "pose check ok" FAIL_REGULAR_EXPRESSION "FAIL:|Traceback")
+endforeach()

@@ -4,6 +4,7 @@
 
 #include "core/tools/bandage/bandage.h"
 #include "app/cli/commands.h"
+#include "app/cli/pose_edit.h"
 #include "app/cli/shape_output.h"
 #include "core/io/io.h"
 #include "core/mesh/selection.h"
@@ -13,6 +14,7 @@ namespace sk::cli {
 const char* const kBandageUsage =
     "usage:\n"
     "  sculptkit-cli bandage --mesh IN -o OUT --select SPEC [--rest REST] [--sculpt NAME]\n"
+    "                        [--pose NAME@T [--as NAME]]\n"
     "                        [--power 1|2|3] [--laplacian polygon|uniform] [--keep-volume]\n"
     "\n"
     "Replaces the selected vertices of a shape by the surface minimising the Laplacian energy\n"
@@ -28,7 +30,11 @@ const char* const kBandageUsage =
     "  --power K         1 membrane, 2 thin plate (default), 3 minimal variation\n"
     "  --laplacian L     polygon (Bunge et al. 2020, default) or uniform (graph Laplacian)\n"
     "  --keep-volume     then inflate the fill smoothly until every closed part it touches has\n"
-    "                    its rest volume again (the plain fill shrinks limbs)\n";
+    "                    its rest volume again (the plain fill shrinks limbs)\n"
+    "  --pose NAME@T     edit the skinned character posed by animation NAME at T seconds (or\n"
+    "                    bind); a .gltf/.glb OUT gets the edit as the rest-space corrective\n"
+    "                    --as NAME (a morph target appended to the skinned mesh), OUT.obj the\n"
+    "                    edited posed mesh\n";
 
 namespace {
 
@@ -49,6 +55,7 @@ int run_bandage(Args& args) {
   const std::string spec = args.required("--select");
   const auto rest_path = args.value("--rest");
   const auto sculpt_name = args.value("--sculpt");
+  PoseEdit pose(args);
   const BandageOptions options = read_options(args);
   args.finish();
   refuse_to_overwrite(out_path, {mesh_path, rest_path.value_or(mesh_path)});
@@ -60,7 +67,7 @@ int run_bandage(Args& args) {
     check_same_connectivity(*doc.topology, mesh_path, *rest_doc.topology, *rest_path);
     rest = rest_doc.rest;
   }
-  Positions& shape = chosen_shape(doc, sculpt_name, mesh_path);
+  Positions& shape = pose.shape(doc, sculpt_name, mesh_path);
   const VertexWeights selection = parse_selection_spec(spec, shape);
 
   const auto start = std::chrono::steady_clock::now();
@@ -70,6 +77,7 @@ int run_bandage(Args& args) {
   shape = solver.solve(shape, selection, &stats);
   if (!stats.message.empty()) std::fprintf(stderr, "sculptkit-cli: bandage: %s\n", stats.message.c_str());
 
+  pose.store(doc, out_path);
   write_edited_shape(doc, shape, out_path);
   using ms = std::chrono::duration<double, std::milli>;
   std::printf("bandaged %d vertices (power %d, %s Laplacian)\n", stats.free_vertices,

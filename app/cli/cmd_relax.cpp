@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "app/cli/commands.h"
+#include "app/cli/pose_edit.h"
 #include "app/cli/shape_output.h"
 #include "core/io/io.h"
 #include "core/tools/relax/relax.h"
@@ -15,6 +16,7 @@ const char* const kRelaxUsage =
     "  sculptkit-cli relax --rest REST --mesh IN -o OUT --select SPEC [--iterations N]\n"
     "                      [--alpha A] [--step H] [--volume B] [--solver explicit|implicit]\n"
     "                      [--sculpt NAME] [--free-border]\n"
+    "                      [--pose NAME@T [--as NAME]]\n"
     "\n"
     "Relaxes the shape of IN inside the selection towards the detail and edge-span layout of\n"
     "REST (same connectivity). The shape is IN's base mesh, or its sculpt NAME with --sculpt.\n"
@@ -31,7 +33,11 @@ const char* const kRelaxUsage =
     "  --solver S        explicit: Jacobi sweeps, best against noise (default);\n"
     "                    implicit: converged local/global solve, best for slid edge loops and\n"
     "                    large deformations (ignores --iterations, --step, --volume)\n"
-    "  --free-border     let selected vertices next to unselected ones move too\n";
+    "  --free-border     let selected vertices next to unselected ones move too\n"
+    "  --pose NAME@T     edit the skinned character posed by animation NAME at T seconds (or\n"
+    "                    bind); a .gltf/.glb OUT gets the edit as the rest-space corrective\n"
+    "                    --as NAME (a morph target appended to the skinned mesh), OUT.obj the\n"
+    "                    edited posed mesh\n";
 
 namespace {
 
@@ -58,6 +64,7 @@ int run_relax(Args& args) {
   const std::string out_path = args.required("-o");
   const std::string spec = args.required("--select");
   const auto sculpt_name = args.value("--sculpt");
+  PoseEdit pose(args);
   const RelaxOptions options = read_options(args);
   args.finish();
   refuse_to_overwrite(out_path, {rest_path, mesh_path});
@@ -65,7 +72,7 @@ int run_relax(Args& args) {
   const Document rest = load_document(rest_path);
   Document doc = load_document(mesh_path);
   check_same_connectivity(*doc.topology, mesh_path, *rest.topology, rest_path);
-  Positions& shape = chosen_shape(doc, sculpt_name, mesh_path);
+  Positions& shape = pose.shape(doc, sculpt_name, mesh_path);
   const VertexWeights selection = parse_selection_spec(spec, shape);
 
   const auto start = std::chrono::steady_clock::now();
@@ -75,6 +82,7 @@ int run_relax(Args& args) {
   relaxer.relax_in_place(shape, selection, options, &stats);
   const auto done = std::chrono::steady_clock::now();
 
+  pose.store(doc, out_path);
   write_edited_shape(doc, shape, out_path);
   using ms = std::chrono::duration<double, std::milli>;
   std::printf("relaxed %d vertices (%d border vertices pinned, %d selected) with the %s solver\n",

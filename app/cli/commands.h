@@ -27,6 +27,7 @@ int run_bandage(Args& args);
 int run_relax(Args& args);
 int run_symmetry(Args& args);
 int run_pack(Args& args);
+int run_corrective(Args& args);
 
 extern const char* const kInfoUsage;
 extern const char* const kMakeSampleUsage;
@@ -37,5 +38,6 @@ extern const char* const kBandageUsage;
 extern const char* const kRelaxUsage;
 extern const char* const kSymmetryUsage;
 extern const char* const kPackUsage;
+extern const char* const kCorrectiveUsage;
 
 }  // namespace sk::cli

@@ -19,6 +19,7 @@ const Command kCommands[] = {
     {"relax", "rest-aware relaxation inside a selection", kRelaxUsage, run_relax},
     {"symmetry", "mirror map, flip, mirror, split into _L/_R, combine", kSymmetryUsage, run_symmetry},
     {"pack", "rest OBJ + sculpt OBJs as one glTF with morph targets", kPackUsage, run_pack},
+    {"corrective", "a posed mesh sculpted elsewhere as a rest-space corrective", kCorrectiveUsage, run_corrective},
 };
 const int kNumCommands = sizeof(kCommands) / sizeof(kCommands[0]);
 

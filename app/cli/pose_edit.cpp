@@ -1,0 +1,41 @@
+#include "app/cli/pose_edit.h"
+
+#include <cstdio>
+
+#include "app/cli/shape_output.h"
+#include "core/io/io.h"
+
+namespace sk::cli {
+
+PoseEdit::PoseEdit(Args& args) : name_(args.value("--as")) {
+  if (const auto text = args.value("--pose")) spec_ = parse_pose_spec(*text);
+  if (name_ && !spec_) throw UsageError("--as needs --pose");
+}
+
+Positions& PoseEdit::shape(Document& doc, const std::optional<std::string>& sculpt_name, const std::string& path) {
+  if (!spec_) return chosen_shape(doc, sculpt_name, path);
+  if (sculpt_name) throw UsageError("--pose edits the posed character: it takes no --sculpt");
+  rig_ = read_rig(doc);
+  pose_ = evaluate_pose(doc, rig_, *spec_);
+  posed_ = posed_positions(doc, rig_, pose_);
+  return posed_;
+}
+
+void PoseEdit::store(Document& doc, const std::string& out_path) {
+  if (!spec_ || lower_extension(out_path) == ".obj") return;
+  if (!name_) throw UsageError("--pose with a .gltf/.glb output needs --as NAME (the corrective's name)");
+  CorrectiveStats stats;
+  const Positions sculpt = corrective_sculpt(doc, rig_, pose_, posed_, {}, &stats);
+  add_corrective(doc, *name_, sculpt, rig_, pose_);
+  print_corrective_report(*name_, *spec_, stats, bounding_box_diagonal(posed_));
+}
+
+void print_corrective_report(const std::string& name, const PoseSpec& pose, const CorrectiveStats& stats,
+                             double diagonal) {
+  std::printf("corrective '%s' at %s: %d vertices moved, %d near-singular (regularised least squares); "
+              "largest residual %.3g (%.3g of the bounding-box diagonal), %.3g where inverted\n",
+              name.c_str(), pose_label(pose).c_str(), stats.moved, stats.regularised, stats.max_residual,
+              diagonal > 0 ? stats.max_residual / diagonal : 0.0, stats.max_inverted_residual);
+}
+
+}  // namespace sk::cli
