@@ -92,8 +92,14 @@ Positions morphed_shape(const Document& doc, const Pose& pose) {
   return shape;
 }
 
+std::vector<BlendedMatrix> pose_blends(const Rig& rig, const Pose& pose) {
+  if (!pose.spec.animation.empty()) return blended_matrices(rig, pose.skinning);
+  return std::vector<BlendedMatrix>(rig.first.size() - 1, {Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero()});
+}
+
 Positions posed_positions(const Document& doc, const Rig& rig, const Pose& pose) {
-  return skin_positions(rig, pose.skinning, morphed_shape(doc, pose));
+  const Positions shape = morphed_shape(doc, pose);
+  return pose.spec.animation.empty() ? shape : skin_positions(rig, pose.skinning, shape);
 }
 
 }  // namespace sk

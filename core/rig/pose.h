@@ -38,7 +38,11 @@ Pose evaluate_pose(const Document& doc, const Rig& rig, const PoseSpec& spec);
 // The shape the pose skins: rest + Σ weight · (sculpt − rest), per part with that part's weights.
 Positions morphed_shape(const Document& doc, const Pose& pose);
 
-// The posed mesh: skin_positions(rig, pose.skinning, morphed_shape(doc, pose)).
+// Per vertex, the blend the pose skins it with; the identity at the bind pose (there the posed
+// mesh is the shape itself, whatever the rounding of the weights' sum).
+std::vector<BlendedMatrix> pose_blends(const Rig& rig, const Pose& pose);
+
+// The posed mesh: the morphed shape skinned by pose_blends (apply_blend per vertex).
 Positions posed_positions(const Document& doc, const Rig& rig, const Pose& pose);
 
 }  // namespace sk

@@ -116,16 +116,21 @@ Rig read_rig(const Document& doc) {
   return rig;
 }
 
+namespace {
+
+BlendedMatrix blend_at(const Rig& rig, const std::vector<Eigen::Matrix4d>& skinning, int v) {
+  Eigen::Matrix<double, 3, 4> m = Eigen::Matrix<double, 3, 4>::Zero();
+  for (int k = rig.first[v]; k < rig.first[v + 1]; ++k) m += rig.weight[k] * skinning[rig.transform[k]].topRows<3>();
+  return {m.leftCols<3>(), m.col(3)};
+}
+
+}  // namespace
+
 std::vector<BlendedMatrix> blended_matrices(const Rig& rig, const std::vector<Eigen::Matrix4d>& skinning) {
   const int n = static_cast<int>(rig.first.size()) - 1;
   std::vector<BlendedMatrix> blended(static_cast<size_t>(n));
   parallel_for(n, 0, 4096, [&](int begin, int end) {
-    for (int v = begin; v < end; ++v) {
-      Eigen::Matrix<double, 3, 4> m = Eigen::Matrix<double, 3, 4>::Zero();
-      for (int k = rig.first[v]; k < rig.first[v + 1]; ++k)
-        m += rig.weight[k] * skinning[rig.transform[k]].topRows<3>();
-      blended[v] = {m.leftCols<3>(), m.col(3)};
-    }
+    for (int v = begin; v < end; ++v) blended[v] = blend_at(rig, skinning, v);
   });
   return blended;
 }
@@ -134,13 +139,8 @@ Positions skin_positions(const Rig& rig, const std::vector<Eigen::Matrix4d>& ski
   const int n = static_cast<int>(shape.rows());
   Positions posed(n, 3);
   parallel_for(n, 0, 4096, [&](int begin, int end) {
-    for (int v = begin; v < end; ++v) {
-      const Eigen::Vector4d x(shape(v, 0), shape(v, 1), shape(v, 2), 1.0);
-      Eigen::Vector3d y = Eigen::Vector3d::Zero();
-      for (int k = rig.first[v]; k < rig.first[v + 1]; ++k)
-        y += rig.weight[k] * (skinning[rig.transform[k]].topRows<3>() * x);
-      posed.row(v) = y.transpose();
-    }
+    for (int v = begin; v < end; ++v)
+      posed.row(v) = apply_blend(blend_at(rig, skinning, v), shape.row(v).transpose()).transpose();
   });
   return posed;
 }

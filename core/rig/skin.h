@@ -29,13 +29,18 @@ struct BlendedMatrix {
   Eigen::Vector3d shift;
 };
 
+// The posed position of x under blend b; every posed position of the module is this expression,
+// so a vertex an edit leaves alone compares bit for bit.
+inline Eigen::Vector3d apply_blend(const BlendedMatrix& b, const Eigen::Vector3d& x) { return b.linear * x + b.shift; }
+
 // Inputs: document read from glTF. Output: its rig; the vertices of skinned mesh instances take
 // their skin's joints, the others follow their node rigidly. Throws sk::Error(doc.path, …) when
 // no mesh instance has a skin, or on malformed skins or weights.
 Rig read_rig(const Document& doc);
 
 // Inputs: rig, per rig transform its matrix (world(node) · offset; identity at the bind pose),
-// shape (n×3, document space). Output: the skinned positions (n×3). Parallel over vertices.
+// shape (n×3, document space). Output: the skinned positions (n×3), apply_blend of each vertex's
+// blended matrix. Parallel over vertices.
 Positions skin_positions(const Rig& rig, const std::vector<Eigen::Matrix4d>& skinning, const Positions& shape);
 
 // Same blend, as one matrix per vertex (what the corrective inversion needs).

@@ -47,8 +47,6 @@ void solve_regularised(const Topology& topology, const std::vector<BlendedMatrix
   for (int k = 0; k < m; ++k) delta.row(singular[k]) = x.middleRows(3 * k, 3).transpose();
 }
 
-Eigen::Vector3d apply(const BlendedMatrix& b, const Eigen::Vector3d& x) { return b.linear * x + b.shift; }
-
 }  // namespace
 
 Positions invert_skinning(const Topology& topology, const std::vector<BlendedMatrix>& blended,
@@ -59,9 +57,9 @@ Positions invert_skinning(const Topology& topology, const std::vector<BlendedMat
   Positions residual(n, 3);  // fixed − posed
   std::vector<int> moved;
   for (int v = 0; v < n; ++v) {
-    residual.row(v) = fixed.row(v) - apply(blended[v], base.row(v).transpose()).transpose();
-    const bool same = tolerance > 0 ? residual.row(v).norm() <= tolerance
-                                    : fixed.row(v) == apply(blended[v], base.row(v).transpose()).transpose();
+    const Eigen::RowVector3d posed = apply_blend(blended[v], base.row(v).transpose()).transpose();
+    residual.row(v) = fixed.row(v) - posed;
+    const bool same = tolerance > 0 ? residual.row(v).norm() <= tolerance : fixed.row(v) == posed;
     if (!same) moved.push_back(v);
   }
   std::vector<Eigen::JacobiSVD<Eigen::Matrix3d>> svd;
@@ -87,7 +85,7 @@ Positions invert_skinning(const Topology& topology, const std::vector<BlendedMat
   if (stats) {
     *stats = {static_cast<int>(moved.size()), static_cast<int>(singular.size()), 0, 0};
     for (int v : moved) {
-      const double r = (apply(blended[v], (base.row(v) + delta.row(v)).transpose()) - fixed.row(v).transpose()).norm();
+      const double r = (apply_blend(blended[v], (base.row(v) + delta.row(v)).transpose()) - fixed.row(v).transpose()).norm();
       stats->max_residual = std::max(stats->max_residual, r);
       if (!is_singular[v]) stats->max_inverted_residual = std::max(stats->max_inverted_residual, r);
     }
@@ -100,7 +98,7 @@ Positions corrective_sculpt(const Document& doc, const Rig& rig, const Pose& pos
   if (fixed.rows() != doc.rest.rows())
     throw Error(doc.path, "the posed mesh has " + std::to_string(fixed.rows()) + " vertices, the character " +
                               std::to_string(doc.rest.rows()));
-  return doc.rest + invert_skinning(*doc.topology, blended_matrices(rig, pose.skinning), morphed_shape(doc, pose),
+  return doc.rest + invert_skinning(*doc.topology, pose_blends(rig, pose), morphed_shape(doc, pose),
                                     fixed, options, stats);
 }
 

@@ -1,0 +1,85 @@
+// sculptkit-cli corrective and --pose/--as of bandage and relax: a bad pose or a character without
+// a skin is one error line, exit 1, nothing written; a relax in pose appends a corrective whose
+// skinning gives back the relaxed posed mesh; a posed OBJ from bandage gives the same corrective.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/io/io.h"
+#include "core/rig/pose.h"
+#include "core/rig/skin.h"
+#include "tests/support/skinned_tube.h"
+#include "tests/support/test_support.h"
+
+namespace sk {
+namespace {
+
+namespace fs = std::filesystem;
+using test::quoted;
+
+struct Fixture {
+  std::string dir, tube, plain;
+  Fixture(const std::string& name) : dir(test::make_temp_dir(name)) {
+    tube = test::write_skinned_tube(dir, "tube");
+    test::SkinnedTube no_skin;
+    no_skin.skinned = false;
+    plain = test::write_skinned_tube(dir, "plain", no_skin);
+  }
+};
+
+TEST(CliCorrective, BadPosesAndMissingSkinsAreOneLineAndWriteNothing) {
+  const Fixture f("cli_corrective_bad");
+  const std::string out = f.dir + "/out.glb";
+  const std::string select = " --select sphere:1,0,0,0.3 -o " + quoted(out);
+  const struct {
+    std::string arguments, fragment;
+  } cases[] = {
+      {"bandage --mesh " + quoted(f.tube) + " --pose Walk@0.5 --as fix" + select, "no animation named 'Walk'"},
+      {"bandage --mesh " + quoted(f.tube) + " --pose Bend@2 --as fix" + select, "outside animation 'Bend'"},
+      {"relax --rest " + quoted(f.tube) + " --mesh " + quoted(f.plain) + " --pose Bend@0.5 --as fix" + select,
+       "no skinned mesh"},
+      {"bandage --mesh " + quoted(f.tube) + " --pose Bend --as fix" + select, "not NAME@SECONDS"},
+      {"corrective --mesh " + quoted(f.plain) + " --pose Bend@1 --posed " + quoted(f.plain) + " --as fix -o " + quoted(out),
+       "no skinned mesh"},
+  };
+  for (const auto& c : cases) {
+    const test::CommandResult r = test::run_cli(c.arguments);
+    EXPECT_EQ(r.exit_code, 1) << c.arguments << '\n' << r.err;
+    EXPECT_EQ(test::count_lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(c.fragment), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << c.arguments;
+  }
+  EXPECT_EQ(test::run_cli("bandage --mesh " + quoted(f.tube) + " --pose Bend@1" + select).exit_code, 2);
+  EXPECT_EQ(test::run_cli("bandage --mesh " + quoted(f.tube) + " --as fix" + select).exit_code, 2);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(CliCorrective, RelaxInPoseStoresACorrectiveThatSkinsBackToTheRelaxedPose) {
+  const Fixture f("cli_corrective_relax");
+  const std::string args = "relax --rest " + quoted(f.tube) + " --mesh " + quoted(f.tube) +
+                           " --pose Bend@1 --select sphere:1,0,0,0.35 --iterations 10 -o ";
+  ASSERT_EQ(test::run_cli(args + quoted(f.dir + "/relaxed.obj")).exit_code, 0);
+  const test::CommandResult r = test::run_cli(args + quoted(f.dir + "/out.glb") + " --as elbow_relax");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("corrective 'elbow_relax' at Bend@1"), std::string::npos) << r.out;
+
+  const Document relaxed = load_document(f.dir + "/relaxed.obj");
+  const Document out = load_document(f.dir + "/out.glb");
+  const Rig rig = read_rig(out);
+  Pose pose = evaluate_pose(out, rig, {"Bend", 1});
+  pose.weights[out.find_sculpt("elbow_relax")][0] = 1;
+  const Positions posed = posed_positions(out, rig, pose);
+  EXPECT_LT((posed - relaxed.rest).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_GT((posed_positions(out, rig, evaluate_pose(out, rig, {"Bend", 1})) - relaxed.rest).cwiseAbs().maxCoeff(), 1e-3);
+
+  // The same fix through `corrective` from the posed OBJ.
+  const test::CommandResult c = test::run_cli("corrective --mesh " + quoted(f.tube) + " --pose Bend@1 --posed " +
+                                              quoted(f.dir + "/relaxed.obj") + " --as elbow_relax -o " +
+                                              quoted(f.dir + "/from_obj.glb"));
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  const Document from_obj = load_document(f.dir + "/from_obj.glb");
+  EXPECT_EQ(from_obj.sculpts.back().positions, out.sculpts.back().positions);
+}
+
+}  // namespace
+}  // namespace sk
