@@ -2,6 +2,7 @@
 #pragma once
 #include <pybind11/pybind11.h>
 
+#include "core/mesh/document.h"
 #include "core/mesh/mesh.h"
 
 namespace sk::python {
@@ -14,6 +15,11 @@ struct TopologyHandle {
   int num_vertices() const { return topology->num_vertices(); }
 };
 
+// sculptkit.Document: one loaded character (app/python/document.cpp; pose methods in pose.cpp).
+struct DocumentHandle {
+  Document doc;
+};
+
 // Faces as a list of lists of vertex indices.
 py::list face_list(const Topology& topology);
 
@@ -22,5 +28,7 @@ void bind_document(py::module_& m);
 void bind_transfer(py::module_& m);
 void bind_bandage(py::module_& m);
 void bind_relax(py::module_& m);
+// Adds the pose methods to sculptkit.Document (after bind_document).
+void bind_pose(py::module_& m);
 
 }  // namespace sk::python

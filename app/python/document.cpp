@@ -11,10 +11,6 @@ namespace sk::python {
 
 namespace {
 
-struct DocumentHandle {
-  Document doc;
-};
-
 const char* format_name(FileFormat format) {
   switch (format) {
     case FileFormat::obj: return "obj";

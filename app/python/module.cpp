@@ -15,6 +15,7 @@ PYBIND11_MODULE(sculptkit, m) {
   pybind11::register_exception<sk::Error>(m, "Error");
   sk::python::bind_topology(m);
   sk::python::bind_document(m);
+  sk::python::bind_pose(m);
   sk::python::bind_transfer(m);
   sk::python::bind_bandage(m);
   sk::python::bind_relax(m);

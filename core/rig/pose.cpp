@@ -50,6 +50,17 @@ std::string pose_label(const PoseSpec& spec) {
   return spec.animation + "@" + std::string(buffer, end);
 }
 
+std::vector<AnimationInfo> document_animations(const Document& doc) {
+  std::vector<AnimationInfo> out;
+  if (!doc.gltf) return out;
+  const tinygltf::Model& model = doc.gltf->model;
+  for (int a = 0; a < static_cast<int>(model.animations.size()); ++a) {
+    const auto [first, last] = animation_range(model, a, doc.path);
+    out.push_back({animation_name(model, a), first, last});
+  }
+  return out;
+}
+
 Pose evaluate_pose(const Document& doc, const Rig& rig, const PoseSpec& spec) {
   const tinygltf::Model& model = doc.gltf->model;
   Pose pose;

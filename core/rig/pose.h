@@ -24,6 +24,14 @@ PoseSpec parse_pose_spec(const std::string& text);
 // "NAME@SECONDS" or "bind", as parse_pose_spec reads it back.
 std::string pose_label(const PoseSpec& spec);
 
+struct AnimationInfo {
+  std::string name;
+  double first = 0, last = 0;  // key times, seconds
+};
+
+// The animations of a document read from glTF, in file order (none for other documents).
+std::vector<AnimationInfo> document_animations(const Document& doc);
+
 struct Pose {
   PoseSpec spec;
   ScenePose scene;                           // every node's transform and weights at that time

@@ -1,6 +1,7 @@
 #include "core/rig/skin.h"
 
 #include <algorithm>
+#include <array>
 #include <utility>
 
 #include "core/base/error.h"
@@ -118,10 +119,27 @@ Rig read_rig(const Document& doc) {
 
 namespace {
 
-BlendedMatrix blend_at(const Rig& rig, const std::vector<Eigen::Matrix4d>& skinning, int v) {
-  Eigen::Matrix<double, 3, 4> m = Eigen::Matrix<double, 3, 4>::Zero();
-  for (int k = rig.first[v]; k < rig.first[v + 1]; ++k) m += rig.weight[k] * skinning[rig.transform[k]].topRows<3>();
-  return {m.leftCols<3>(), m.col(3)};
+// The top three rows of each skinning matrix, row-major: the 12 numbers a blend accumulates.
+using Rows = std::vector<std::array<double, 12>>;
+
+Rows affine_rows(const std::vector<Eigen::Matrix4d>& skinning) {
+  Rows rows(skinning.size());
+  for (size_t t = 0; t < skinning.size(); ++t)
+    for (int i = 0; i < 12; ++i) rows[t][i] = skinning[t](i / 4, i % 4);
+  return rows;
+}
+
+BlendedMatrix blend_at(const Rig& rig, const Rows& rows, int v) {
+  std::array<double, 12> m{};
+  for (int k = rig.first[v]; k < rig.first[v + 1]; ++k) {
+    const double w = rig.weight[k];
+    const std::array<double, 12>& a = rows[rig.transform[k]];
+    for (int i = 0; i < 12; ++i) m[i] += w * a[i];
+  }
+  BlendedMatrix b;
+  b.linear << m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10];
+  b.shift << m[3], m[7], m[11];
+  return b;
 }
 
 }  // namespace
@@ -129,8 +147,9 @@ BlendedMatrix blend_at(const Rig& rig, const std::vector<Eigen::Matrix4d>& skinn
 std::vector<BlendedMatrix> blended_matrices(const Rig& rig, const std::vector<Eigen::Matrix4d>& skinning) {
   const int n = static_cast<int>(rig.first.size()) - 1;
   std::vector<BlendedMatrix> blended(static_cast<size_t>(n));
+  const Rows rows = affine_rows(skinning);
   parallel_for(n, 0, 4096, [&](int begin, int end) {
-    for (int v = begin; v < end; ++v) blended[v] = blend_at(rig, skinning, v);
+    for (int v = begin; v < end; ++v) blended[v] = blend_at(rig, rows, v);
   });
   return blended;
 }
@@ -138,9 +157,10 @@ std::vector<BlendedMatrix> blended_matrices(const Rig& rig, const std::vector<Ei
 Positions skin_positions(const Rig& rig, const std::vector<Eigen::Matrix4d>& skinning, const Positions& shape) {
   const int n = static_cast<int>(shape.rows());
   Positions posed(n, 3);
+  const Rows rows = affine_rows(skinning);
   parallel_for(n, 0, 4096, [&](int begin, int end) {
     for (int v = begin; v < end; ++v)
-      posed.row(v) = apply_blend(blend_at(rig, skinning, v), shape.row(v).transpose()).transpose();
+      posed.row(v) = apply_blend(blend_at(rig, rows, v), shape.row(v).transpose()).transpose();
   });
   return posed;
 }
