@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstring>
 #include <utility>
 
 #include "core/base/error.h"
@@ -14,18 +15,41 @@ namespace {
 
 using Influences = std::vector<std::vector<std::pair<int, double>>>;  // per vertex
 
+// The skin's inverse bind matrices (column-major floats, 16 per joint). read_accessor reads vertex
+// data only, so this one MAT4 accessor is bounds-checked here.
+std::vector<double> read_inverse_bind(const tinygltf::Model& model, int a, size_t joints, const std::string& where) {
+  const std::string what = "inverse bind matrices (accessor " + std::to_string(a) + ") ";
+  if (a >= static_cast<int>(model.accessors.size())) throw Error(where, what + "do not exist");
+  const tinygltf::Accessor& accessor = model.accessors[a];
+  if (accessor.type != TINYGLTF_TYPE_MAT4 || accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT ||
+      accessor.count != joints || accessor.sparse.isSparse)
+    throw Error(where, what + "are not one float MAT4 per joint");
+  const int v = accessor.bufferView;
+  if (v < 0 || v >= static_cast<int>(model.bufferViews.size())) throw Error(where, what + "have no buffer view");
+  const tinygltf::BufferView& view = model.bufferViews[v];
+  const size_t stride = view.byteStride ? view.byteStride : 64;
+  const size_t start = view.byteOffset + accessor.byteOffset, span = joints ? stride * (joints - 1) + 64 : 0;
+  if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size()) || stride < 64 ||
+      accessor.byteOffset + span > view.byteLength || start + span > model.buffers[view.buffer].data.size())
+    throw Error(where, what + "reach outside their buffer");
+  std::vector<double> values(16 * joints);
+  for (size_t j = 0; j < joints; ++j)
+    for (size_t k = 0; k < 16; ++k) {
+      float f;
+      std::memcpy(&f, model.buffers[view.buffer].data.data() + start + j * stride + 4 * k, 4);
+      values[16 * j + k] = f;
+    }
+  return values;
+}
+
 // First transform of each skin, adding its joints to the rig when first met.
 int add_skin(Rig& rig, const tinygltf::Model& model, int s, const std::string& path) {
   const tinygltf::Skin& skin = model.skins[s];
   const std::string where = path + ": skin " + std::to_string(s);
   const int first = static_cast<int>(rig.transforms.size());
   std::vector<double> inverse_bind;
-  if (skin.inverseBindMatrices >= 0) {
-    const AccessorValues m = read_accessor(model, skin.inverseBindMatrices, where);
-    if (m.count != static_cast<int>(skin.joints.size()) || m.values.size() != 16 * skin.joints.size())
-      throw Error(where, "inverse bind matrices are not one MAT4 per joint");
-    inverse_bind = m.values;
-  }
+  if (skin.inverseBindMatrices >= 0)
+    inverse_bind = read_inverse_bind(model, skin.inverseBindMatrices, skin.joints.size(), where);
   for (size_t j = 0; j < skin.joints.size(); ++j) {
     const int node = skin.joints[j];
     if (node < 0 || node >= static_cast<int>(model.nodes.size()))

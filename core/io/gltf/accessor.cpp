@@ -27,8 +27,7 @@ int component_count(int type) {
     case TINYGLTF_TYPE_VEC2: return 2;
     case TINYGLTF_TYPE_VEC3: return 3;
     case TINYGLTF_TYPE_VEC4: return 4;
-    case TINYGLTF_TYPE_MAT4: return 16;  // inverse bind matrices (4-byte columns: no padding)
-    default: return 0;  // other matrices are never data we read
+    default: return 0;  // matrices are never vertex data we read
   }
 }
 
