@@ -50,7 +50,7 @@ Positions morphed_shape(const Document& doc, const Pose& pose);
 // mesh is the shape itself, whatever the rounding of the weights' sum).
 std::vector<BlendedMatrix> pose_blends(const Rig& rig, const Pose& pose);
 
-// The posed mesh: the morphed shape skinned by pose_blends (apply_blend per vertex).
+// The posed mesh: the morphed shape skinned (skin_positions; the shape itself at the bind pose).
 Positions posed_positions(const Document& doc, const Rig& rig, const Pose& pose);
 
 }  // namespace sk

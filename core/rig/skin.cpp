@@ -183,8 +183,18 @@ Positions skin_positions(const Rig& rig, const std::vector<Eigen::Matrix4d>& ski
   Positions posed(n, 3);
   const Rows rows = affine_rows(skinning);
   parallel_for(n, 0, 4096, [&](int begin, int end) {
-    for (int v = begin; v < end; ++v)
-      posed.row(v) = apply_blend(blend_at(rig, rows, v), shape.row(v).transpose()).transpose();
+    for (int v = begin; v < end; ++v) {
+      const double x = shape(v, 0), y = shape(v, 1), z = shape(v, 2);
+      double p0 = 0, p1 = 0, p2 = 0;
+      for (int k = rig.first[v]; k < rig.first[v + 1]; ++k) {
+        const double w = rig.weight[k];
+        const double* a = rows[rig.transform[k]].data();
+        p0 += w * (a[0] * x + a[1] * y + a[2] * z + a[3]);
+        p1 += w * (a[4] * x + a[5] * y + a[6] * z + a[7]);
+        p2 += w * (a[8] * x + a[9] * y + a[10] * z + a[11]);
+      }
+      posed(v, 0) = p0, posed(v, 1) = p1, posed(v, 2) = p2;
+    }
   });
   return posed;
 }

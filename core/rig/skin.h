@@ -29,8 +29,7 @@ struct BlendedMatrix {
   Eigen::Vector3d shift;
 };
 
-// The posed position of x under blend b; every posed position of the module is this expression,
-// so a vertex an edit leaves alone compares bit for bit.
+// The posed position of x under blend b (equal to skin_positions up to rounding).
 inline Eigen::Vector3d apply_blend(const BlendedMatrix& b, const Eigen::Vector3d& x) { return b.linear * x + b.shift; }
 
 // Inputs: document read from glTF. Output: its rig; the vertices of skinned mesh instances take
@@ -39,11 +38,11 @@ inline Eigen::Vector3d apply_blend(const BlendedMatrix& b, const Eigen::Vector3d
 Rig read_rig(const Document& doc);
 
 // Inputs: rig, per rig transform its matrix (world(node) · offset; identity at the bind pose),
-// shape (n×3, document space). Output: the skinned positions (n×3), apply_blend of each vertex's
-// blended matrix. Parallel over vertices.
+// shape (n×3, document space). Output: the skinned positions (n×3), Σ weight · (matrix · [x; 1]).
+// Parallel over vertices.
 Positions skin_positions(const Rig& rig, const std::vector<Eigen::Matrix4d>& skinning, const Positions& shape);
 
-// Same blend, as one matrix per vertex (what the corrective inversion needs).
+// The same blend as one matrix per vertex (what the corrective inversion inverts).
 std::vector<BlendedMatrix> blended_matrices(const Rig& rig, const std::vector<Eigen::Matrix4d>& skinning);
 
 }  // namespace sk

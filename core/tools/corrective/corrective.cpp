@@ -50,16 +50,15 @@ void solve_regularised(const Topology& topology, const std::vector<BlendedMatrix
 }  // namespace
 
 Positions invert_skinning(const Topology& topology, const std::vector<BlendedMatrix>& blended,
-                          const Positions& base, const Positions& fixed, const CorrectiveOptions& options,
-                          CorrectiveStats* stats) {
+                          const Positions& base, const Positions& posed, const Positions& fixed,
+                          const CorrectiveOptions& options, CorrectiveStats* stats) {
   const int n = static_cast<int>(base.rows());
   const double tolerance = options.static_tolerance * bounding_box_diagonal(fixed);
   Positions residual(n, 3);  // fixed − posed
   std::vector<int> moved;
   for (int v = 0; v < n; ++v) {
-    const Eigen::RowVector3d posed = apply_blend(blended[v], base.row(v).transpose()).transpose();
-    residual.row(v) = fixed.row(v) - posed;
-    const bool same = tolerance > 0 ? residual.row(v).norm() <= tolerance : fixed.row(v) == posed;
+    residual.row(v) = fixed.row(v) - posed.row(v);
+    const bool same = tolerance > 0 ? residual.row(v).norm() <= tolerance : fixed.row(v) == posed.row(v);
     if (!same) moved.push_back(v);
   }
   std::vector<Eigen::JacobiSVD<Eigen::Matrix3d>> svd;
@@ -98,7 +97,8 @@ Positions corrective_sculpt(const Document& doc, const Rig& rig, const Pose& pos
   if (fixed.rows() != doc.rest.rows())
     throw Error(doc.path, "the posed mesh has " + std::to_string(fixed.rows()) + " vertices, the character " +
                               std::to_string(doc.rest.rows()));
-  return doc.rest + invert_skinning(*doc.topology, pose_blends(rig, pose), morphed_shape(doc, pose),
+  const Positions base = morphed_shape(doc, pose);
+  return doc.rest + invert_skinning(*doc.topology, pose_blends(rig, pose), base, posed_positions(doc, rig, pose),
                                     fixed, options, stats);
 }
 

@@ -17,7 +17,7 @@ struct CorrectiveOptions {
   // Weight of the edge term Σ |d_i − d_j|² of that least squares, in units of σ_ref².
   double smoothness = 1e-2;
   // A vertex within this fraction of the fixed mesh's bounding-box diagonal of its posed position
-  // counts as not moved by the fix (its delta is exactly zero); 0: only bit-identical vertices.
+  // counts as not moved by the fix (its delta is exactly zero); 0: only identical positions.
   double static_tolerance = 0;
 };
 
@@ -28,12 +28,13 @@ struct CorrectiveStats {
   double max_inverted_residual = 0;  // the same over the inverted (not regularised) vertices
 };
 
-// Inputs: topology, per vertex blended skinning matrix (n), base = rest + active shapes (n×3),
-// fixed posed positions (n×3). Output: deltas d (n×3) with blended·(base + d) = fixed where the
-// matrix is invertible, the regularised least squares elsewhere, exactly 0 on unmoved vertices.
+// Inputs: topology, per vertex blended skinning matrix (n), base = rest + active shapes (n×3), the
+// posed mesh the fix was made on (n×3: base skinned), fixed posed positions (n×3). Output: deltas
+// d (n×3) with posed + L·d = fixed (L: the blend's linear part) where L is invertible, the
+// regularised least squares elsewhere, exactly 0 where fixed equals posed.
 Positions invert_skinning(const Topology& topology, const std::vector<BlendedMatrix>& blended,
-                          const Positions& base, const Positions& fixed, const CorrectiveOptions& options = {},
-                          CorrectiveStats* stats = nullptr);
+                          const Positions& base, const Positions& posed, const Positions& fixed,
+                          const CorrectiveOptions& options = {}, CorrectiveStats* stats = nullptr);
 
 // Inputs: skinned glTF document, its rig, a pose, fixed posed positions (n×3). Output: the
 // corrective as a full sculpt (rest + d): what skinning adds back on top of the pose's shapes.

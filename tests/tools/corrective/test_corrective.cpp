@@ -17,8 +17,6 @@
 namespace sk {
 namespace {
 
-Eigen::Vector3d apply(const BlendedMatrix& b, const Eigen::Vector3d& x) { return b.linear * x + b.shift; }
-
 struct Blends {
   Mesh mesh = make_quad_grid(12, 12, 0.1);
   std::vector<BlendedMatrix> blended;
@@ -37,11 +35,9 @@ struct Blends {
       if (mesh.positions(v, 0) < 0.6) delta.row(v) = Eigen::RowVector3d(u(rng), u(rng), u(rng)) * 0.05;
     }
   }
-  Positions fixed(const Positions& d) const {
+  Positions posed(const Positions& d) const {
     Positions out(d.rows(), 3);
-    for (int v = 0; v < d.rows(); ++v)
-      out.row(v) = d.row(v).isZero(0) ? apply(blended[v], mesh.positions.row(v).transpose()).transpose()
-                                      : apply(blended[v], (mesh.positions.row(v) + d.row(v)).transpose()).transpose();
+    for (int v = 0; v < d.rows(); ++v) out.row(v) = apply_blend(blended[v], (mesh.positions.row(v) + d.row(v)).transpose()).transpose();
     return out;
   }
 };
@@ -49,7 +45,8 @@ struct Blends {
 TEST(Corrective, InvertsEveryInvertibleBlendAndLeavesUnmovedVerticesAtZero) {
   const Blends b;
   CorrectiveStats stats;
-  const Positions d = invert_skinning(*b.mesh.topology, b.blended, b.mesh.positions, b.fixed(b.delta), {}, &stats);
+  const Positions d = invert_skinning(*b.mesh.topology, b.blended, b.mesh.positions, b.posed(Positions::Zero(b.delta.rows(), 3)),
+                                      b.posed(b.delta), {}, &stats);
   EXPECT_EQ(stats.regularised, 0);
   EXPECT_EQ(stats.moved, (b.delta.rowwise().squaredNorm().array() > 0).count());
   EXPECT_LT((d - b.delta).cwiseAbs().maxCoeff(), 1e-12);
@@ -66,9 +63,10 @@ TEST(Corrective, ASingularBlendTakesTheSmoothLeastSquares) {
   ASSERT_FALSE(b.delta.row(v).isZero(0));
   // The candy wrapper: ½(I + R(180° about x)) keeps only the x axis.
   b.blended[v].linear = Eigen::Vector3d(1, 0, 0).asDiagonal();
-  const Positions fixed = b.fixed(b.delta);
+  const Positions fixed = b.posed(b.delta);
   CorrectiveStats stats;
-  const Positions d = invert_skinning(*b.mesh.topology, b.blended, b.mesh.positions, fixed, {}, &stats);
+  const Positions d = invert_skinning(*b.mesh.topology, b.blended, b.mesh.positions,
+                                      b.posed(Positions::Zero(b.delta.rows(), 3)), fixed, {}, &stats);
   EXPECT_EQ(stats.regularised, 1);
   EXPECT_LT(stats.max_inverted_residual, 1e-12);
   // Across x only the edge term acts: the delta is its neighbours' mean; along x it lies between
