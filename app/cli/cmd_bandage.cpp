@@ -14,7 +14,7 @@ namespace sk::cli {
 const char* const kBandageUsage =
     "usage:\n"
     "  sculptkit-cli bandage --mesh IN -o OUT --select SPEC [--rest REST] [--sculpt NAME]\n"
-    "                        [--pose NAME@T [--as NAME]]\n"
+    "                        [--pose NAME@T [--as NAME] [--shape-weight NAME=W ...]]\n"
     "                        [--power 1|2|3] [--laplacian polygon|uniform] [--keep-volume]\n"
     "\n"
     "Replaces the selected vertices of a shape by the surface minimising the Laplacian energy\n"
@@ -34,7 +34,8 @@ const char* const kBandageUsage =
     "  --pose NAME@T     edit the skinned character posed by animation NAME at T seconds (or\n"
     "                    bind); a .gltf/.glb OUT gets the edit as the rest-space corrective\n"
     "                    --as NAME (a morph target appended to the skinned mesh), OUT.obj the\n"
-    "                    edited posed mesh\n";
+    "                    edited posed mesh\n"
+    "  --shape-weight NAME=W  with --pose: morph weight of sculpt NAME instead of the file's\n";
 
 namespace {
 

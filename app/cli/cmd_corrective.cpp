@@ -13,6 +13,7 @@ namespace sk::cli {
 const char* const kCorrectiveUsage =
     "usage:\n"
     "  sculptkit-cli corrective --mesh CHAR.glb --pose NAME@T --posed FIXED.obj --as NAME -o OUT.glb\n"
+    "                           [--shape-weight NAME=W ...] [--static-tolerance E]\n"
     "\n"
     "Turns FIXED, the character posed by animation NAME at T seconds (or 'bind') and sculpted,\n"
     "into the rest-space corrective NAME: per vertex the delta d with skin(rest + active shapes\n"
@@ -22,6 +23,8 @@ const char* const kCorrectiveUsage =
     "with the corrective appended as a morph target of the skinned mesh, its pose in the mesh\n"
     "extras (sculptkit_corrective_poses).\n"
     "\n"
+    "  --shape-weight NAME=W  morph weight of sculpt NAME at the pose instead of the file's\n"
+    "                        (repeatable)\n"
     "  --static-tolerance E  a vertex within E x bounding-box diagonal of its posed position counts\n"
     "                        as unmoved (default 0: only identical positions)\n";
 
@@ -31,6 +34,7 @@ int run_corrective(Args& args) {
   const std::string posed_path = args.required("--posed");
   const std::string name = args.required("--as");
   const std::string out_path = args.required("-o");
+  const auto weights = read_shape_weights(args);
   CorrectiveOptions options;
   options.static_tolerance = args.number("--static-tolerance", 0);
   if (!(options.static_tolerance >= 0)) throw UsageError("--static-tolerance must be >= 0");
@@ -39,7 +43,7 @@ int run_corrective(Args& args) {
 
   Document doc = load_document(mesh_path);
   const Rig rig = read_rig(doc);
-  const Pose pose = evaluate_pose(doc, rig, spec);
+  const Pose pose = evaluate_pose_with_weights(doc, rig, spec, weights);
   const Document fixed = load_document(posed_path);
   check_same_connectivity(*doc.topology, mesh_path, *fixed.topology, posed_path);
   CorrectiveStats stats;

@@ -16,7 +16,7 @@ const char* const kRelaxUsage =
     "  sculptkit-cli relax --rest REST --mesh IN -o OUT --select SPEC [--iterations N]\n"
     "                      [--alpha A] [--step H] [--volume B] [--solver explicit|implicit]\n"
     "                      [--sculpt NAME] [--free-border]\n"
-    "                      [--pose NAME@T [--as NAME]]\n"
+    "                      [--pose NAME@T [--as NAME] [--shape-weight NAME=W ...]]\n"
     "\n"
     "Relaxes the shape of IN inside the selection towards the detail and edge-span layout of\n"
     "REST (same connectivity). The shape is IN's base mesh, or its sculpt NAME with --sculpt.\n"
@@ -37,7 +37,8 @@ const char* const kRelaxUsage =
     "  --pose NAME@T     edit the skinned character posed by animation NAME at T seconds (or\n"
     "                    bind); a .gltf/.glb OUT gets the edit as the rest-space corrective\n"
     "                    --as NAME (a morph target appended to the skinned mesh), OUT.obj the\n"
-    "                    edited posed mesh\n";
+    "                    edited posed mesh\n"
+    "  --shape-weight NAME=W  with --pose: morph weight of sculpt NAME instead of the file's\n";
 
 namespace {
 

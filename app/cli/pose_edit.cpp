@@ -1,22 +1,43 @@
 #include "app/cli/pose_edit.h"
 
 #include <cstdio>
+#include <cstdlib>
 
 #include "app/cli/shape_output.h"
 #include "core/io/io.h"
 
 namespace sk::cli {
 
-PoseEdit::PoseEdit(Args& args) : name_(args.value("--as")) {
+std::vector<std::pair<std::string, double>> read_shape_weights(Args& args) {
+  std::vector<std::pair<std::string, double>> weights;
+  for (const std::string& item : args.values("--shape-weight")) {
+    const size_t eq = item.rfind('=');
+    char* end = nullptr;
+    const double w = eq == std::string::npos ? 0 : std::strtod(item.c_str() + eq + 1, &end);
+    if (eq == std::string::npos || eq == 0 || end == item.c_str() + eq + 1 || *end != '\0')
+      throw UsageError("--shape-weight wants NAME=WEIGHT, got '" + item + "'");
+    weights.emplace_back(item.substr(0, eq), w);
+  }
+  return weights;
+}
+
+Pose evaluate_pose_with_weights(const Document& doc, const Rig& rig, const PoseSpec& spec,
+                                const std::vector<std::pair<std::string, double>>& weights) {
+  Pose pose = evaluate_pose(doc, rig, spec);
+  for (const auto& [name, w] : weights) set_shape_weight(doc, pose, name, w);
+  return pose;
+}
+
+PoseEdit::PoseEdit(Args& args) : name_(args.value("--as")), weights_(read_shape_weights(args)) {
   if (const auto text = args.value("--pose")) spec_ = parse_pose_spec(*text);
-  if (name_ && !spec_) throw UsageError("--as needs --pose");
+  if ((name_ || !weights_.empty()) && !spec_) throw UsageError("--as and --shape-weight need --pose");
 }
 
 Positions& PoseEdit::shape(Document& doc, const std::optional<std::string>& sculpt_name, const std::string& path) {
   if (!spec_) return chosen_shape(doc, sculpt_name, path);
   if (sculpt_name) throw UsageError("--pose edits the posed character: it takes no --sculpt");
   rig_ = read_rig(doc);
-  pose_ = evaluate_pose(doc, rig_, *spec_);
+  pose_ = evaluate_pose_with_weights(doc, rig_, *spec_, weights_);
   posed_ = posed_positions(doc, rig_, pose_);
   return posed_;
 }

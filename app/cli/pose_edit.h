@@ -3,6 +3,8 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "app/common/args.h"
 #include "core/mesh/document.h"
@@ -14,7 +16,7 @@ namespace sk::cli {
 
 class PoseEdit {
  public:
-  // Reads --pose and --as (call before args.finish()).
+  // Reads --pose, --as and --shape-weight (call before args.finish()).
   explicit PoseEdit(Args& args);
 
   // The shape to edit: chosen_shape(doc, sculpt_name, path) without --pose, else the document
@@ -29,10 +31,18 @@ class PoseEdit {
  private:
   std::optional<PoseSpec> spec_;
   std::optional<std::string> name_;
+  std::vector<std::pair<std::string, double>> weights_;
   Rig rig_;
   Pose pose_;
   Positions posed_;
 };
+
+// --shape-weight NAME=W (repeatable): morph weights given instead of the file's at the pose.
+std::vector<std::pair<std::string, double>> read_shape_weights(Args& args);
+
+// The pose `spec` of `doc` with those weights applied.
+Pose evaluate_pose_with_weights(const Document& doc, const Rig& rig, const PoseSpec& spec,
+                                const std::vector<std::pair<std::string, double>>& weights);
 
 // Prints the corrective report line of `stats` (stdout) for corrective `name` at `pose`.
 void print_corrective_report(const std::string& name, const PoseSpec& pose, const CorrectiveStats& stats,

@@ -1,5 +1,6 @@
 #include "core/rig/pose.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -87,6 +88,12 @@ Pose evaluate_pose(const Document& doc, const Rig& rig, const PoseSpec& spec) {
                                                         : Eigen::Matrix4d(world[t.node] * t.offset));
   pose.weights = part_weights(doc, pose.scene);
   return pose;
+}
+
+void set_shape_weight(const Document& doc, Pose& pose, const std::string& name, double weight) {
+  const int s = doc.find_sculpt(name);
+  if (s < 0) throw Error(doc.path, "has no sculpt named '" + name + "' to weight");
+  std::fill(pose.weights[s].begin(), pose.weights[s].end(), weight);
 }
 
 Positions morphed_shape(const Document& doc, const Pose& pose) {

@@ -43,6 +43,10 @@ struct Pose {
 // …) for an animation the file does not have or a time outside its keys.
 Pose evaluate_pose(const Document& doc, const Rig& rig, const PoseSpec& spec);
 
+// Sets the morph weight of sculpt `name` to `weight` on every part (a weight "as given" instead of
+// the file's at that time). Throws sk::Error(doc.path, …) if the document has no such sculpt.
+void set_shape_weight(const Document& doc, Pose& pose, const std::string& name, double weight);
+
 // The shape the pose skins: rest + Σ weight · (sculpt − rest), per part with that part's weights.
 Positions morphed_shape(const Document& doc, const Pose& pose);
 

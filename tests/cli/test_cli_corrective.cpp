@@ -81,5 +81,29 @@ TEST(CliCorrective, RelaxInPoseStoresACorrectiveThatSkinsBackToTheRelaxedPose) {
   EXPECT_EQ(from_obj.sculpts.back().positions, out.sculpts.back().positions);
 }
 
+TEST(CliCorrective, ShapeWeightsAsGivenAreTheShapesUnderTheFix) {
+  const Fixture f("cli_corrective_weights");
+  const Document doc = load_document(f.tube);
+  const Rig rig = read_rig(doc);
+  Pose pose = evaluate_pose(doc, rig, {"Bend", 1});
+  set_shape_weight(doc, pose, "Swell", 1.0);
+  Positions fixed = posed_positions(doc, rig, pose);
+  fixed.row(30) += Eigen::RowVector3d(0, 0, 0.02);
+  write_obj_shape(doc, fixed, f.dir + "/fixed.obj");
+  const std::string args = "corrective --mesh " + quoted(f.tube) + " --pose Bend@1 --posed " +
+                           quoted(f.dir + "/fixed.obj") + " --as fix -o ";
+  const test::CommandResult given = test::run_cli(args + quoted(f.dir + "/given.glb") + " --shape-weight Swell=1");
+  ASSERT_EQ(given.exit_code, 0) << given.err;
+  EXPECT_NE(given.out.find(": 1 vertices moved"), std::string::npos) << given.out;
+  // With the file's weight (0.25) the rest of the Swell becomes part of the fix.
+  const test::CommandResult file_weights = test::run_cli(args + quoted(f.dir + "/file.glb"));
+  ASSERT_EQ(file_weights.exit_code, 0) << file_weights.err;
+  EXPECT_EQ(file_weights.out.find(": 1 vertices moved"), std::string::npos) << file_weights.out;
+  const test::CommandResult unknown = test::run_cli(args + quoted(f.dir + "/unknown.glb") + " --shape-weight Smile=1");
+  EXPECT_EQ(unknown.exit_code, 1);
+  EXPECT_NE(unknown.err.find("has no sculpt named 'Smile'"), std::string::npos) << unknown.err;
+  EXPECT_FALSE(fs::exists(f.dir + "/unknown.glb"));
+}
+
 }  // namespace
 }  // namespace sk

@@ -96,6 +96,8 @@ def test_bad_poses_raise_one_line(tmp_path):
                            ("Bend", "not NAME@SECONDS")]:
         with pytest.raises(sculptkit.Error, match=fragment):
             doc.posed(pose)
+    with pytest.raises(sculptkit.Error, match="has no sculpt named 'Nope'"):
+        doc.posed("Bend@1", {"Nope": 1.0})
     with pytest.raises(sculptkit.Error, match="already has a sculpt"):
         doc.add_corrective("fix", "Bend@1", doc.posed("Bend@1"))
         doc.add_corrective("fix", "Bend@1", doc.posed("Bend@1"))
