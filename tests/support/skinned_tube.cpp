@@ -1,5 +1,6 @@
 #include "tests/support/skinned_tube.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>

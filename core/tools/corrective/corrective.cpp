@@ -67,12 +67,13 @@ Positions invert_skinning(const Topology& topology, const std::vector<BlendedMat
     svd.emplace_back(blended[v].linear, Eigen::ComputeFullU | Eigen::ComputeFullV);
     reference = std::max(reference, svd.back().singularValues()[0]);
   }
+  if (!(reference > 0)) reference = 1;  // every moved vertex has a zero blend: all regularised
   Positions delta = Positions::Zero(n, 3);
   std::vector<int> singular;
   std::vector<char> is_singular(static_cast<size_t>(n), 0);
   for (size_t k = 0; k < moved.size(); ++k) {
     const int v = moved[k];
-    if (!(svd[k].singularValues()[2] >= options.singular_ratio * reference)) {
+    if (!(svd[k].singularValues()[2] > options.singular_ratio * reference)) {
       singular.push_back(v);
       is_singular[v] = 1;
     } else {

@@ -82,6 +82,21 @@ TEST(Corrective, ASingularBlendTakesTheSmoothLeastSquares) {
   EXPECT_LE(d(v, 0), std::max(b.delta(v, 0), mean(0)) + 1e-12);
 }
 
+TEST(Corrective, ZeroWeightsTakeTheLeastSquaresToo) {
+  Blends b;
+  const int v = 3 * 13 + 4;
+  b.blended[v] = {Eigen::Matrix3d::Zero(), Eigen::Vector3d::Zero()};  // a vertex no joint weighs
+  Positions fixed = b.posed(b.delta);
+  fixed.row(v) += Eigen::RowVector3d(0.1, 0, 0);  // a fix skinning cannot reach there
+  CorrectiveStats stats;
+  const Positions d = invert_skinning(*b.mesh.topology, b.blended, b.mesh.positions,
+                                      b.posed(Positions::Zero(b.delta.rows(), 3)), fixed, {}, &stats);
+  EXPECT_EQ(stats.regularised, 1);
+  EXPECT_TRUE(d.allFinite());
+  EXPECT_NEAR(stats.max_residual, (fixed.row(v) - b.blended[v].shift.transpose()).norm(), 1e-12);
+  EXPECT_LT(stats.max_inverted_residual, 1e-12);
+}
+
 TEST(Corrective, AppendedAfterTheFileTargetsWithThePoseInTheExtras) {
   const std::string dir = test::make_temp_dir("corrective_store");
   Document doc = load_document(test::write_skinned_tube(dir, "tube"));
