@@ -24,7 +24,7 @@ struct PosedSphere {
     std::mt19937 rng(28);
     std::uniform_real_distribution<double> u(-1, 1);
     for (int j = 0; j < kJoints; ++j) {
-      rig.transforms.push_back({j, Eigen::Matrix4d::Identity(), true});
+      rig.transforms.push_back({j, Eigen::Matrix4d::Identity()});
       Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
       m.topLeftCorner<3, 3>() = Eigen::AngleAxisd(u(rng), Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
       m.topRightCorner<3, 1>() = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.1;

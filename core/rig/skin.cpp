@@ -54,7 +54,7 @@ int add_skin(Rig& rig, const tinygltf::Model& model, int s, const std::string& p
     const int node = skin.joints[j];
     if (node < 0 || node >= static_cast<int>(model.nodes.size()))
       throw Error(where, "joint " + std::to_string(j) + " is missing node " + std::to_string(node));
-    Rig::Transform t{node, Eigen::Matrix4d::Identity(), true};
+    Rig::Transform t{node, Eigen::Matrix4d::Identity()};
     if (!inverse_bind.empty())  // column-major, like every glTF matrix
       t.offset = Eigen::Map<const Eigen::Matrix4d>(inverse_bind.data() + 16 * j);
     rig.transforms.push_back(t);
@@ -115,7 +115,7 @@ Rig read_rig(const Document& doc) {
     if (s >= static_cast<int>(model.skins.size()))
       throw Error(doc.path, "node " + std::to_string(part.node) + " refers to missing skin " + std::to_string(s));
     if (s < 0) {  // a rigid mesh instance: its node's current world over the one it was read with
-      rig.transforms.push_back({part.node, part.world.inverse(), false});
+      rig.transforms.push_back({part.node, part.world.inverse()});
       for (int v = part.first_vertex; v < part.first_vertex + part.vertex_count; ++v)
         influences[v] = {{static_cast<int>(rig.transforms.size()) - 1, 1.0}};
       continue;

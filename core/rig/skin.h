@@ -12,9 +12,9 @@ namespace sk {
 // Per vertex, the blend that poses it: posed = Σ weight · skinning[transform] · [x; 1].
 struct Rig {
   struct Transform {
-    int node = -1;                                          // −1: never moves (mesh at the origin)
-    Eigen::Matrix4d offset = Eigen::Matrix4d::Identity();  // inverse bind matrix (document → joint)
-    bool joint = false;                                     // a skin joint (else a rigid mesh node)
+    int node = -1;  // a skin joint, or the node of a rigid mesh instance; −1: never moves
+    // Inverse bind matrix (document → joint), or the inverse of the rigid instance's read world.
+    Eigen::Matrix4d offset = Eigen::Matrix4d::Identity();
   };
   std::vector<Transform> transforms;
   std::vector<int> first;  // per vertex, its influences [first[v], first[v + 1]); n + 1 entries
