@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <memory>
 
+#include "core/base/error.h"
+#include "core/tools/corrective/corrective.h"
+
 namespace sk::ui {
 
 namespace {
@@ -197,6 +200,33 @@ std::string DocumentSession::add_sculpts(std::vector<Sculpt> sculpts, const std:
   std::size_t bytes = 0;
   for (const Sculpt& s : *added) bytes += shape_bytes(s.positions);
   history_.push({label, undo, redo, bytes});
+  return "";
+}
+
+std::string DocumentSession::add_corrective(const std::string& name, const Positions& sculpt, const Rig& rig,
+                                            const Pose& pose) {
+  const auto before = doc_.gltf;
+  try {
+    sk::add_corrective(doc_, name, sculpt, rig, pose);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  auto added = std::make_shared<Sculpt>(doc_.sculpts.back());
+  const auto after = doc_.gltf;
+  const int index = static_cast<int>(doc_.sculpts.size()) - 1;
+  auto redo = [this, added, after, index] {
+    doc_.gltf = after;
+    insert_sculpt_at(index, *added);
+    active_ = index;
+  };
+  auto undo = [this, before, index] {
+    doc_.gltf = before;
+    erase_sculpt_at(index);
+  };
+  doc_.gltf = before;
+  doc_.sculpts.pop_back();
+  redo();
+  history_.push({"Corrective " + name, undo, redo, shape_bytes(added->positions)});
   return "";
 }
 

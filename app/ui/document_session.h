@@ -8,6 +8,7 @@
 
 #include "core/mesh/document.h"
 #include "core/mesh/selection.h"
+#include "core/rig/pose.h"
 #include "app/ui/undo_stack.h"
 
 namespace sk::ui {
@@ -46,6 +47,9 @@ class DocumentSession {
   std::string reset_sculpt_to_rest(int index);
   std::string add_sculpt(Sculpt sculpt, const std::string& label = "Add sculpt");
   std::string add_sculpts(std::vector<Sculpt> sculpts, const std::string& label);
+  // A corrective made in `pose` (core/tools/corrective add_corrective: the sculpt appended, its pose
+  // in the glTF extras), made the active sculpt; undo restores the sculpts and the extras.
+  std::string add_corrective(const std::string& name, const Positions& sculpt, const Rig& rig, const Pose& pose);
   std::string copy_sculpt(int index);
   std::string delete_sculpt(int index);
   std::string rename_sculpt(int index, const std::string& name);

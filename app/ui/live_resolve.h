@@ -15,8 +15,10 @@ class LiveResolve {
   void requested(const DocumentSession& session);
   // Call once per frame. When a tool runs in live mode and the session's selection differs from
   // the one it last solved (version first, then the weights, so a dab that changed nothing costs
-  // no solve) and is not empty, queues one solve of the active shape. True when it queued one.
-  bool tick(const DocumentSession& session, LiveTool& tool, const ToolSettings& settings);
+  // no solve) and is not empty, queues one solve of `shape` (the active shape when null: the app
+  // passes the posed mesh in a pose). True when it queued one.
+  bool tick(const DocumentSession& session, LiveTool& tool, const ToolSettings& settings,
+            const Positions* shape = nullptr);
 
  private:
   std::uint64_t version_ = 0;
