@@ -201,7 +201,7 @@ double App::now_s() const {
 
 bool App::working() const {
   return tool_.busy() || tool_.precomputing() || request_pending_latency_ || transfer_.running() ||
-         painting_ || navigating_ || !options_.screenshot.empty();
+         painting_ || navigating_ || pose_.playing() || !options_.screenshot.empty();
 }
 
 int App::run() {
@@ -278,6 +278,7 @@ void App::frame() {
   vp_h_ = std::max(1.0, double(io.DisplaySize.y) - menu_h - kStatusHeight);
 
   poll_workers();
+  if (pose_.update(*session_)) ++preview_version_;
   if (!transfer_.previewing()) {
     camera_.width = vp_w_;
     camera_.height = vp_h_;
@@ -291,7 +292,7 @@ void App::frame() {
   handle_shortcuts();
   draw_ui();
   // One live solve per frame for whatever changed the selection (strokes, shortcuts, menus).
-  if (live_resolve_.tick(*session_, tool_, settings_)) note_solve_request();
+  if (live_resolve_.tick(*session_, tool_, settings_, pose_.posed())) note_solve_request();
   autosave_tick(false);
 
   ImGui::Render();
@@ -346,6 +347,7 @@ void App::poll_workers() {
 
 const Positions& App::shown_positions(Positions& scratch) const {
   if (tool_.preview()) return *tool_.preview();
+  if (pose_.posed()) return *pose_.posed();
   return session_->display_positions(scratch);
 }
 
@@ -371,7 +373,7 @@ void App::place_viewport(const FramebufferScale& fb, double x, double w, int tri
 void App::render_viewports() {
   const FramebufferScale fb = framebuffer_scale();
   place_viewport(fb, vp_x_, vp_w_, 0);
-  ui::sync_view(*session_, tool_.preview() ? &*tool_.preview() : nullptr, preview_version_, heat_map_,
+  ui::sync_view(*session_, tool_.preview() ? &*tool_.preview() : pose_.posed(), preview_version_, heat_map_,
                 view_->sync, *view_);
   const auto view = to_gl(camera_.view());
   const auto projection = to_gl(camera_.projection());

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/gui/file_popup.h"
+#include "app/gui/pose_panel.h"
 #include "app/gui/symmetry_panel.h"
 #include "app/gui/gl_mesh_view.h"
 #include "app/gui/transfer_window.h"
@@ -105,6 +106,7 @@ class App {
   void start_tool(ui::ToolKind kind);
   void note_solve_request();
   void apply_tool();
+  void apply_in_pose();
   void cancel_tool();
   void undo();
   void redo();
@@ -181,6 +183,7 @@ class App {
   bool prompt_popup_pending_ = false;
   FilePopup files_;
   SymmetryPanel symmetry_;
+  PosePanel pose_;
   bool quit_ = false;
 
   // autosave / recovery

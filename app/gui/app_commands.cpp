@@ -45,6 +45,7 @@ void App::bind_commands() {
   toggle(C::symmetry, brush_.symmetry);
   on(C::brush_smaller, [this] { brush_.smaller(); });
   on(C::brush_larger, [this] { brush_.larger(); });
+  on(C::play_pose, [this] { pose_.toggle_play(); }, [this, tool_running] { return pose_.can_play() && !tool_running(); });
 }
 
 }  // namespace sk::gui

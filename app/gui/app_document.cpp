@@ -29,6 +29,7 @@ void App::set_document(Document doc, const std::string& note) {
   picker_.reset();
   brush_.forget_mesh();
   symmetry_.reset();
+  pose_.reset(session_->document());
   view_->sync = {};
   ++preview_version_;
   camera_.set_preset(ui::ViewPreset::front);
@@ -150,7 +151,7 @@ void App::on_transfer_accepted(TransferWindow::Accepted accepted) {
 }
 
 void App::start_tool(ui::ToolKind kind) {
-  if (session_->active_sculpt() < 0) {
+  if (session_->active_sculpt() < 0 && !pose_.posed()) {
     show_error("choose a sculpt first: " + std::string(ui::tool_name(kind)) +
                " edits the active sculpt, never the rest shape");
     return;
@@ -161,7 +162,7 @@ void App::start_tool(ui::ToolKind kind) {
     return;
   }
   if (tool_.kind() != kind) tool_.cancel();
-  tool_.request(kind, session_->active_positions(), session_->selection(), settings_);
+  tool_.request(kind, pose_.posed() ? *pose_.posed() : session_->active_positions(), session_->selection(), settings_);
   live_resolve_.requested(*session_);
   note_solve_request();
   status(std::string(ui::tool_name(kind)) + " solving…");
@@ -181,6 +182,7 @@ void App::apply_tool() {
     tool_.cancel();
     return;
   }
+  if (pose_.posed()) return apply_in_pose();
   const std::string label = std::string(ui::tool_name(tool_.kind()));
   const std::string m = session_->set_sculpt_positions(session_->active_sculpt(), *tool_.preview(), label);
   tool_.cancel();
@@ -190,6 +192,20 @@ void App::apply_tool() {
     return;
   }
   status(label + " applied to " + session_->document().sculpts[session_->active_sculpt()].name);
+  autosave_tick(true);
+}
+
+// In pose, the tool's result becomes a rest-space corrective appended to the document.
+void App::apply_in_pose() {
+  std::string report;
+  const std::string m = pose_.apply(*session_, *tool_.preview(), report);
+  tool_.cancel();
+  ++preview_version_;
+  if (!m.empty()) {
+    show_error(m);
+    return;
+  }
+  status(report);
   autosave_tick(true);
 }
 

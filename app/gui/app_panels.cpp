@@ -30,6 +30,8 @@ void command_tooltip(ui::CommandId id) {
 void App::draw_ui() {
   draw_menu_bar();
   draw_tool_panel();
+  pose_.draw(*session_, ImGui::GetIO().DisplaySize.x, ImGui::GetFrameHeight(), tool_.kind() != ui::ToolKind::none,
+             [this] { cancel_tool(); });
   draw_status_bar();
   draw_brush_cursor();
   draw_dialogs();

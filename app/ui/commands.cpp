@@ -46,6 +46,7 @@ std::vector<Command> make_table() {
       {C::symmetry, M::tools, "X symmetry", {{'X', 0}}, "Mirror every dab across the plane; vertices matched by mirrored rest position"},
       {C::brush_smaller, M::tools, "Smaller brush", {{key::left_bracket, 0}}, "Brush radius / 1.2", true},
       {C::brush_larger, M::tools, "Larger brush", {{key::right_bracket, 0}}, "Brush radius x 1.2"},
+      {C::play_pose, M::tools, "Play / pause pose", {{'P', 0}}, "Play the chosen animation of a skinned character (Pose window)", true},
   };
 }
 

@@ -32,7 +32,7 @@ enum class CommandId {
   undo, redo, select_all, clear_selection, invert_selection, grow_selection, shrink_selection,
   select_connected,
   frame, view_front, view_side, view_top, wireframe, flat_shading, selection_overlay, heat_map,
-  bandage, relax, apply_tool, cancel_tool, live_mode, symmetry, brush_smaller, brush_larger,
+  bandage, relax, apply_tool, cancel_tool, live_mode, symmetry, brush_smaller, brush_larger, play_pose,
 };
 
 struct Command {
