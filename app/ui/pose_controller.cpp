@@ -46,10 +46,15 @@ PoseSpec PoseController::spec() const {
 const Positions& PoseController::positions(const DocumentSession& session) {
   const PoseSpec now = spec();
   const bool same = pose_ && pose_->spec.animation == now.animation && pose_->spec.time == now.time &&
-                    pose_shape_version_ == session.shape_version();
+                    pose_shape_version_ == session.shape_version() && pose_active_ == session.active_sculpt() &&
+                    pose_weight_ == session.preview_weight();
   if (!same) {
-    pose_ = evaluate_pose(session.document(), rig_, now);
-    positions_ = posed_positions(session.document(), rig_, *pose_);
+    const Document& doc = session.document();
+    pose_ = evaluate_pose(doc, rig_, now);
+    pose_active_ = session.active_sculpt();
+    pose_weight_ = session.preview_weight();
+    if (pose_active_ >= 0) set_shape_weight(doc, *pose_, doc.sculpts[pose_active_].name, pose_weight_);
+    positions_ = posed_positions(doc, rig_, *pose_);
     pose_shape_version_ = session.shape_version();
     ++version_;
   }

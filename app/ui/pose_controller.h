@@ -38,8 +38,9 @@ class PoseController {
   // True when an animation is chosen: the viewport shows positions() and Apply makes a corrective.
   bool posed() const { return animation_ >= 0; }
   PoseSpec spec() const;
-  // The session's document at spec(), morph targets at their weights there, skinned; computed
-  // again only when the pose or the session's shapes changed.
+  // The session's document at spec(), morph targets at their weights there except the session's
+  // active sculpt, at its preview weight (as in rest, so an applied corrective shows), skinned;
+  // computed again only when the pose, the shapes, the active sculpt or its weight changed.
   const Positions& positions(const DocumentSession& session);
   // Changes each time positions() computes a new mesh.
   std::uint64_t version() const { return version_; }
@@ -61,6 +62,8 @@ class PoseController {
   // positions() cache: the pose and session shape version it was computed for
   std::optional<Pose> pose_;
   std::uint64_t pose_shape_version_ = 0;
+  int pose_active_ = -1;
+  double pose_weight_ = 0;
   Positions positions_;
   std::uint64_t version_ = 0;
 };

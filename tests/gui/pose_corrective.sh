@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # A corrective made in pose, in the real window under Xvfb: Blender makes the skinned arm with its
 # elbow-bending action (tests/blender/export_skinned_arm.py); in the Pose window the action is
-# picked and the time slider dragged to its end (the 135° frame, 1 s); the collapsed elbow is
+# picked and the time slider dragged to its end (the 135° frame, 1 s), "(rest)" made active; the collapsed elbow is
 # painted in the top view and the selection grown, Bandage solves live on the posed mesh, Enter stores the result as the
-# corrective "corrective_Bend_1", Ctrl+E exports. The export must hold it after "Bulge"; skinned
+# corrective "corrective_Bend_1" (then active: the viewport keeps showing the fix), Ctrl+E exports. The export must hold it after "Bulge"; skinned
 # at Bend@1 with it at 1 (sculptkit's Python module) the elbow moves and the upper arm does not;
 # Blender, with the frame at 1 s and the key at 1, evaluates that same mesh (tests/blender/pose_check.py).
 # Usage: pose_corrective.sh SCULPTKIT SCULPTKIT_CLI BLENDER PYTHON PYTHON_MODULE_DIR WORKDIR
@@ -47,6 +47,9 @@ bent=$(region_changed_pixels "$WORK/0_bind.png" "$WORK/1_bent.png" "$VIEW")
 echo "viewport pixels changed by the pose: $bent"
 [ "$bent" -gt 20000 ] || fail "picking Bend at its end did not pose the arm ($bent pixels changed)"
 
+# "(rest)" in the Sculpts list: no sculpt overrides the file's morph weights at the pose.
+xdotool mousemove 37 541 click 1
+settle 0.5
 # The collapsed elbow of the bent arm, framed in the top view (see 1_bent.png).
 ELBOW=260x200+830+420
 UPPER=150x100+560+490
@@ -79,6 +82,10 @@ wait_for_log "$WORK/log.txt" "corrective 'corrective_Bend_1' at Bend@1: [1-9][0-
   fail "Apply as corrective not reported: $(cat "$WORK/log.txt")"
 settle
 shot "$WORK/4_applied.png"
+# The corrective is now the active sculpt at weight 1: the posed arm shows the fix, not the collapse.
+kept=$(region_changed_pixels "$WORK/3_bandaged.png" "$WORK/4_applied.png" "$ELBOW")
+echo "elbow pixels changed by Apply: $kept"
+[ "$kept" -lt 100 ] || fail "after Apply the posed elbow no longer shows the fix ($kept pixels changed)"
 
 export_to "$WORK/export.glb" "$WORK/log.txt"
 "$CLI" info "$WORK/export.glb" >"$WORK/info.txt" 2>&1 || fail "sculptkit-cli info failed: $(cat "$WORK/info.txt")"

@@ -1,5 +1,6 @@
 // PoseController: the pose control's state (animation, clamped time, play wrapping at the end),
-// the posed mesh against the tube's rotation written out by hand, and Apply as a corrective that,
+// the posed mesh against the tube's rotation written out by hand (the active sculpt at its preview
+// weight on top of the file's weights), and Apply as a corrective that,
 // skinned at that pose, gives the fixed mesh back, as one undo entry that also undoes the extras.
 #include <gtest/gtest.h>
 
@@ -23,6 +24,7 @@ struct Fixture {
   explicit Fixture(const char* name, test::SkinnedTube t = {})
       : tube(t), session(load_document(test::write_skinned_tube(test::make_temp_dir(name), "tube", t))) {
     pose.set_document(session.document());
+    session.set_active_sculpt(-1);  // every morph weight as the file has it at the pose
   }
 };
 
@@ -113,6 +115,10 @@ TEST(UiPose, ApplyStoresACorrectiveThatSkinsBackToTheFixAndUndoes) {
   EXPECT_EQ(f.session.active_sculpt(), static_cast<int>(sculpts_before));
   EXPECT_EQ(f.pose.default_name(f.session), "corrective_Bend_1_2");
   EXPECT_NE(f.pose.apply(f.session, fixed, name), "");  // the name is taken now
+  // Active at weight 1, the new corrective shows: the viewport's posed mesh is the fix.
+  EXPECT_LT((f.pose.positions(f.session) - fixed).cwiseAbs().maxCoeff(), 1e-9);
+  f.session.set_preview_weight(0);
+  EXPECT_GT((f.pose.positions(f.session) - fixed).cwiseAbs().maxCoeff(), 1e-3);
 
   // Skinned at that pose with the corrective at 1, the character is the fix.
   const Rig rig = read_rig(doc);
