@@ -162,6 +162,7 @@ void App::start_tool(ui::ToolKind kind) {
     return;
   }
   if (tool_.kind() != kind) tool_.cancel();
+  if (pose_.playing()) pose_.toggle_play();  // the tool edits the pose it started on
   tool_.request(kind, pose_.posed() ? *pose_.posed() : session_->active_positions(), session_->selection(), settings_);
   live_resolve_.requested(*session_);
   note_solve_request();
