@@ -32,16 +32,6 @@ if(SK_BUILD_GUI)
       set_tests_properties(gui_blender_scene PROPERTIES LABELS gui TIMEOUT 180
                            RESOURCE_LOCK gui_window PASS_REGULAR_EXPRESSION "blender_scene: ok")
     endif()
-    if(SK_BLENDER AND SK_BUILD_PYTHON AND NOT SK_SANITIZE)
-      # Pose window: Blender's skinned arm bent to 135°, the elbow bandaged live in pose, Apply as a
-      # corrective, exported; Blender evaluates the export at that frame with the key at 1.
-      add_test(NAME gui_pose_corrective
-               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/pose_corrective.sh $<TARGET_FILE:sculptkit>
-                       $<TARGET_FILE:sculptkit-cli> ${SK_BLENDER} ${Python_EXECUTABLE} ${SK_PYTHON_DIR}
-                       ${CMAKE_CURRENT_BINARY_DIR}/gui_pose_corrective)
-      set_tests_properties(gui_pose_corrective PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK gui_window
-                           PASS_REGULAR_EXPRESSION "pose_corrective: ok")
-    endif()
     add_test(NAME gui_kill_restore
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/kill_restore.sh
                      $<TARGET_FILE:sculptkit> $<TARGET_FILE:sculptkit-cli>
@@ -78,6 +68,16 @@ if(SK_BUILD_GUI)
                      ${SK_ICT_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gui_live_106k)
     set_tests_properties(gui_live_106k PROPERTIES LABELS gui TIMEOUT 300
                          RESOURCE_LOCK gui_window)
+    if(SK_BLENDER AND SK_BUILD_PYTHON AND NOT SK_SANITIZE)
+      # Pose window: Blender's skinned arm bent to 135°, the elbow bandaged live in pose, Apply as a
+      # corrective, exported; Blender evaluates the export at that frame with the key at 1.
+      add_test(NAME gui_pose_corrective
+               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/pose_corrective.sh $<TARGET_FILE:sculptkit>
+                       $<TARGET_FILE:sculptkit-cli> ${SK_BLENDER} ${Python_EXECUTABLE} ${SK_PYTHON_DIR}
+                       ${CMAKE_CURRENT_BINARY_DIR}/gui_pose_corrective)
+      set_tests_properties(gui_pose_corrective PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK gui_window
+                           PASS_REGULAR_EXPRESSION "pose_corrective: ok")
+    endif()
   else()
     message(STATUS "GUI tests disabled: need Xvfb, xdotool and ImageMagick")
   endif()
