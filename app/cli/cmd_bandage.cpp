@@ -4,6 +4,7 @@
 
 #include "core/tools/bandage/bandage.h"
 #include "app/cli/commands.h"
+#include "app/cli/pose_edit.h"
 #include "app/cli/shape_output.h"
 #include "core/io/io.h"
 #include "core/mesh/selection.h"
@@ -13,8 +14,8 @@ namespace sk::cli {
 const char* const kBandageUsage =
     "usage:\n"
     "  sculptkit-cli bandage --mesh IN -o OUT --select SPEC [--rest REST] [--sculpt NAME]\n"
-    "                        [--parts LIST] [--power 1|2|3] [--laplacian polygon|uniform]\n"
-    "                        [--keep-volume]\n"
+    "                        [--parts LIST] [--pose NAME@T [--as NAME] [--shape-weight NAME=W ...]]\n"
+    "                        [--power 1|2|3] [--laplacian polygon|uniform] [--keep-volume]\n"
     "\n"
     "Replaces the selected vertices of a shape by the surface minimising the Laplacian energy\n"
     "of the whole mesh, with every unselected vertex fixed (C^(power-1) across the border).\n"
@@ -30,7 +31,7 @@ const char* const kBandageUsage =
     "  --laplacian L     polygon (Bunge et al. 2020, default) or uniform (graph Laplacian)\n"
     "  --keep-volume     then inflate the fill smoothly until every closed part it touches has\n"
     "                    its rest volume again (the plain fill shrinks limbs)\n"
-    SK_CLI_PARTS_USAGE;
+    SK_CLI_PARTS_USAGE SK_CLI_POSE_USAGE;
 
 namespace {
 
@@ -52,6 +53,7 @@ int run_bandage(Args& args) {
   const auto rest_path = args.value("--rest");
   const auto sculpt_name = args.value("--sculpt");
   const auto parts_spec = args.value("--parts");
+  PoseEdit pose(args);
   const BandageOptions options = read_options(args);
   args.finish();
   refuse_to_overwrite(out_path, {mesh_path, rest_path.value_or(mesh_path)});
@@ -63,7 +65,7 @@ int run_bandage(Args& args) {
     check_same_connectivity(*doc.topology, mesh_path, *rest_doc.topology, *rest_path);
     rest = rest_doc.rest;
   }
-  Positions& shape = chosen_shape(doc, sculpt_name, mesh_path);
+  Positions& shape = pose.shape(doc, sculpt_name, mesh_path);
   const VertexWeights selection =
       scoped_selection(doc, sculpt_name, parts_spec, parse_selection_spec(spec, shape), mesh_path);
 
@@ -74,6 +76,7 @@ int run_bandage(Args& args) {
   shape = solver.solve(shape, selection, &stats);
   if (!stats.message.empty()) std::fprintf(stderr, "sculptkit-cli: bandage: %s\n", stats.message.c_str());
 
+  pose.store(doc, out_path);
   write_edited_shape(doc, shape, out_path);
   using ms = std::chrono::duration<double, std::milli>;
   std::printf("bandaged %d vertices (power %d, %s Laplacian)\n", stats.free_vertices,

@@ -21,6 +21,7 @@ const Command kCommands[] = {
     {"symmetry", "mirror map, flip, mirror, split into _L/_R, combine", kSymmetryUsage, run_symmetry},
     {"pack", "rest OBJ + sculpt OBJs as one glTF with morph targets", kPackUsage, run_pack},
     {"convert", "glTF/OBJ <-> USD: morph targets <-> blend shapes", kConvertUsage, run_convert},
+    {"corrective", "a posed mesh sculpted elsewhere as a rest-space corrective", kCorrectiveUsage, run_corrective},
 };
 const int kNumCommands = sizeof(kCommands) / sizeof(kCommands[0]);
 

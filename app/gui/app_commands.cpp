@@ -58,6 +58,7 @@ void App::bind_commands() {
   part_command(C::isolate_part, [](const auto&, ui::PartsState s, int p) { return ui::isolate(std::move(s), p); });
   part_command(C::lock_part, [](const auto& parts, ui::PartsState s, int p) { return ui::toggle_locked(parts, std::move(s), p); });
   part_command(C::show_all_parts, [](const auto&, ui::PartsState s, int) { return ui::show_all(std::move(s)); });
+  on(C::play_pose, [this] { pose_.toggle_play(); }, [this, tool_running] { return pose_.can_play() && !tool_running(); });
 }
 
 }  // namespace sk::gui

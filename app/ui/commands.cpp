@@ -51,6 +51,7 @@ std::vector<Command> make_table() {
       {C::isolate_part, M::view, "Isolate part", {{key::slash, 0}}, "Show only the picked part; again to show every part"},
       {C::lock_part, M::view, "Lock / unlock mesh", {{'L', kModCtrl}}, "Keep the picked part's mesh (every instance) out of painting, selection and tools"},
       {C::show_all_parts, M::view, "Show all parts", {{'H', kCtrlShift}}, "Show every hidden part"},
+      {C::play_pose, M::tools, "Play / pause pose", {{'P', 0}}, "Play the chosen animation of a skinned character (Pose window)", true},
   };
 }
 

@@ -33,7 +33,7 @@ enum class CommandId {
   select_connected,
   frame, view_front, view_side, view_top, wireframe, flat_shading, selection_overlay, heat_map,
   bandage, relax, apply_tool, cancel_tool, live_mode, symmetry, brush_smaller, brush_larger,
-  hide_part, isolate_part, lock_part, show_all_parts,
+  hide_part, isolate_part, lock_part, show_all_parts, play_pose,
 };
 
 struct Command {
