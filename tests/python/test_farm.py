@@ -48,23 +48,31 @@ def run_farm(*args, expect=0):
 
 
 def report_rows(path):
-    """Rows of a CSV or JSON transfer report, timing columns dropped, and the summary's counts."""
+    """Rows of a CSV or JSON transfer report, timing columns dropped, and the JSON summary's counts
+    (a CSV report holds only the rows: its summary is on stdout, see stdout_counts)."""
     if path.endswith(".json"):
         with open(path) as f:
             data = json.load(f)
         rows = [{k: str(v) for k, v in r.items()} for r in data["rows"]]
         counts = {k: v for k, v in data["summary"].items() if k != "seconds"}
     else:
-        with open(path) as f:
-            lines = f.read().splitlines()
-        summary = [line for line in lines if line.startswith("# summary: ")]
-        rows = list(csv.DictReader(line for line in lines if not line.startswith("#")))
-        counts = summary[0].rsplit(",", 1)[0] if summary else None
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+        counts = None
     return [{k: v for k, v in r.items() if k not in TIMING} for r in rows], counts
 
 
+def stdout_counts(done):
+    """The counts of the summary line a run printed ("4 targets (…), 22 shapes"), without seconds."""
+    lines = [line for line in done.stdout.splitlines() if line.startswith("summary: ")]
+    assert len(lines) == 1, done.stdout
+    return lines[0][len("summary: "):].rsplit(",", 1)[0]
+
+
 def numeric(rows):
-    return [{k: (v if k in ("target", "shape") else float(v)) for k, v in r.items()} for r in rows]
+    """Rows with numbers as floats at the CSV's precision (9 significant digits)."""
+    return [{k: (v if k in ("target", "shape") else float(f"{float(v):.9g}")) for k, v in r.items()}
+            for r in rows]
 
 
 def files_under(folder):
@@ -187,7 +195,7 @@ def test_bad_target_is_isolated_with_exit_1(job, cluster):
     assert "identity001_broken.obj" in errors[0] and errors[1].endswith("1 of 5 targets failed")
     assert_same_tree(job["root"] / "bad_farm", job["root"] / "bad_serial")
     assert report_rows(str(job["root"] / "bad_farm.csv")) == report_rows(str(job["root"] / "bad_serial.csv"))
-    assert "5 targets (1 failed, 0 skipped)" in report_rows(str(job["root"] / "bad_farm.csv"))[1]
+    assert stdout_counts(done).startswith("5 targets (1 failed, 0 skipped)")
 
 
 def test_skip_existing_resumes(job, cluster):
@@ -198,14 +206,14 @@ def test_skip_existing_resumes(job, cluster):
     os.remove(out / "identity003" / "jawOpen.obj")  # an interrupted target is redone
     kept = out / "identity000" / "jawOpen.obj"
     os.utime(kept, (1e9, 1e9))
-    run_farm("transfer", "--scheduler", address, *job["args"], "--target-rest", job["identities"],
-             "--out-dir", out, "--report", job["root"] / "resume.csv", "--skip-existing")
+    done = run_farm("transfer", "--scheduler", address, *job["args"], "--target-rest", job["identities"],
+                    "--out-dir", out, "--report", job["root"] / "resume.csv", "--skip-existing")
     assert_same_tree(out, job["serial"])
     assert os.stat(kept).st_mtime == 1e9  # a skipped target is left untouched
-    rows, counts = report_rows(str(job["root"] / "resume.csv"))
+    rows, _ = report_rows(str(job["root"] / "resume.csv"))
     serial_rows, _ = report_rows(job["report"])
     assert rows == [r for r in serial_rows if "identity001" in r["target"] or "identity003" in r["target"]]
-    assert counts == "# summary: 4 targets (0 failed, 2 skipped), 22 shapes"
+    assert stdout_counts(done) == "4 targets (0 failed, 2 skipped), 22 shapes"
 
 
 def finish(run):
@@ -273,9 +281,9 @@ def test_refit_pairs_match_the_cli(job, cluster):
     assert done.stderr.splitlines()[-1] == "sculptkit-farm: error: 1 of 2 targets failed"
     assert filecmp.cmp(root / "out" / "sample_arm.glb", root / "serial.glb", shallow=False)
     assert files_under(root / "out") == ["sample_arm.glb"]
-    rows, counts = report_rows(str(root / "refit.csv"))
+    rows, _ = report_rows(str(root / "refit.csv"))
     assert [r["shape"] for r in rows] == sculptkit.load(SAMPLE_ARM).sculpt_names
-    assert counts == "# summary: 2 targets (1 failed, 0 skipped), 4 shapes"
+    assert stdout_counts(done) == "2 targets (1 failed, 0 skipped), 4 shapes"
 
 
 def test_ctrl_c_leaves_only_complete_outputs_and_resume_finishes(job):
