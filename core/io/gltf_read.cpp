@@ -14,6 +14,7 @@
 #include "core/base/atomic_file.h"
 #include "core/base/error.h"
 #include "core/io/gltf/accessor.h"
+#include "core/io/gltf/json_keep.h"
 #include "core/io/gltf/quads.h"
 #include "core/io/gltf/scene.h"
 #include "core/io/gltf/weld.h"
@@ -140,25 +141,40 @@ int json_nesting_depth(std::string_view json) {
   return deepest;
 }
 
-// Refuses inputs tinygltf cannot parse safely: empty files and JSON nested too deeply.
-void check_parsable(const std::string& path, bool binary) {
+// Required extensions whose data sculptkit reads, or keeps as it is without reading it.
+bool readable_extension(const std::string& name) {
+  return name == "KHR_mesh_quantization" || name == "KHR_texture_transform" || name == "KHR_texture_basisu" ||
+         name == "EXT_texture_webp" || name == "KHR_lights_punctual" || name == "FB_ngon_encoding" ||
+         name.rfind("KHR_materials_", 0) == 0;
+}
+
+// Refuses a file that requires an extension sculptkit cannot read, naming it.
+void check_required_extensions(const std::string& path, const std::string& json_text) {
+  const auto json = nlohmann::json::parse(json_text, nullptr, /*allow_exceptions=*/false);
+  if (!json.is_object() || !json.contains("extensionsRequired") || !json["extensionsRequired"].is_array()) return;
+  for (const auto& name : json["extensionsRequired"])
+    if (name.is_string() && !readable_extension(name.get<std::string>()))
+      throw Error(path, "requires the glTF extension " + name.get<std::string>() + ", which sculptkit cannot read");
+}
+
+// Refuses inputs tinygltf cannot parse safely (empty files, JSON nested too deeply) and files
+// requiring an extension sculptkit cannot read. Output: the file's JSON.
+std::string checked_json(const std::string& path) {
   const std::string bytes = read_file_bytes(path);
   if (bytes.empty()) throw Error(path, "file is empty");
-  std::string_view json = bytes;
-  if (binary && bytes.size() >= 20) {  // GLB: the JSON chunk follows the 12-byte header
-    uint32_t length = 0;
-    std::memcpy(&length, bytes.data() + 12, 4);
-    json = json.substr(20, length);
-  }
+  const std::string json = split_gltf(bytes, path).json;
   constexpr int kMaxDepth = 256;
   if (json_nesting_depth(json) > kMaxDepth)
     throw Error(path, "JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
+  check_required_extensions(path, json);
+  return json;
 }
 
-tinygltf::Model read_model(const std::string& path, std::vector<std::string>& warnings) {
+// Inputs: path. Outputs: the parsed model, the file's JSON (`json`), tinygltf's warnings.
+tinygltf::Model read_model(const std::string& path, std::string& json, std::vector<std::string>& warnings) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw Error(path, "cannot open file");
-  check_parsable(path, model_is_binary(path));
+  json = checked_json(path);
   FolderGuard guard{fs::weakly_canonical(fs::absolute(path).parent_path(), ec), {}};
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks({guarded_exists, unexpanded, guarded_read, refuse_write, &guard});
@@ -581,7 +597,7 @@ Document read_gltf(const std::string& path) {
   Document doc;
   doc.path = path;
   auto source = std::make_shared<GltfSource>();
-  source->model = read_model(path, doc.warnings);
+  source->model = read_model(path, source->json, doc.warnings);
   source->folder = fs::absolute(path).parent_path().string();
   const tinygltf::Model& model = source->model;
   source->target_names.resize(model.meshes.size());

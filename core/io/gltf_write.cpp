@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -12,6 +13,7 @@
 #include "core/base/error.h"
 #include "core/io/gltf/accessor.h"
 #include "core/io/gltf/compact.h"
+#include "core/io/gltf/json_keep.h"
 #include "core/io/gltf/quads.h"
 #include "core/io/obj.h"
 #include "core/io/gltf.h"
@@ -21,7 +23,34 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Appends tightly packed views and accessors to one buffer of the model.
+// Bounds of VEC3 values (zeros when empty), as min/max of an accessor.
+void set_vec3_bounds(tinygltf::Accessor& accessor, const std::vector<float>& xyz) {
+  accessor.minValues.assign(3, 0.0);
+  accessor.maxValues.assign(3, 0.0);
+  for (int c = 0; c < 3; ++c) {
+    accessor.minValues[c] = accessor.maxValues[c] = xyz.empty() ? 0.0 : xyz[c];
+    for (size_t i = c; i < xyz.size(); i += 3) {
+      accessor.minValues[c] = std::min<double>(accessor.minValues[c], xyz[i]);
+      accessor.maxValues[c] = std::max<double>(accessor.maxValues[c], xyz[i]);
+    }
+  }
+}
+
+// Vertices a VEC3 target moves.
+std::vector<uint32_t> moved_vertices(const std::vector<float>& xyz) {
+  std::vector<uint32_t> moved;
+  for (size_t i = 0; 3 * i < xyz.size(); ++i)
+    if (xyz[3 * i] != 0.0f || xyz[3 * i + 1] != 0.0f || xyz[3 * i + 2] != 0.0f) moved.push_back(static_cast<uint32_t>(i));
+  return moved;
+}
+
+bool sparse_is_smaller(const std::vector<uint32_t>& moved, size_t count) { return moved.size() * 16 < count * 12 / 2; }
+
+// How a VEC3 accessor stores its values.
+enum class Form { dense, sparse_if_smaller, sparse };
+
+// Adds views and accessors to one buffer of the model, and writes over accessors: views that a
+// replaced accessor alone used are reused before new ones are appended.
 class BufferBuilder {
  public:
   BufferBuilder(tinygltf::Model& model, int buffer) : model_(model), buffer_(buffer) {}
@@ -36,32 +65,84 @@ class BufferBuilder {
     view.target = target;
     const auto* p = static_cast<const unsigned char*>(data);
     out.insert(out.end(), p, p + bytes);
+    if (!free_views_.empty()) {
+      const int index = free_views_.back();
+      free_views_.pop_back();
+      model_.bufferViews[index] = view;
+      return index;
+    }
     model_.bufferViews.push_back(view);
     return static_cast<int>(model_.bufferViews.size()) - 1;
   }
 
   // VEC3 float accessor with min/max; sparse when asked and when it saves space.
   int add_vec3(const std::vector<float>& xyz, const std::string& name, bool try_sparse) {
+    return push(vec3(xyz, name, try_sparse ? Form::sparse_if_smaller : Form::dense));
+  }
+
+  // Float attribute of `components` per vertex (SCALAR or VEC2), no min/max.
+  int add_floats(const std::vector<float>& values, int components, const std::string& name) {
+    return push(floats(values, components, name));
+  }
+
+  int add_indices(const std::vector<uint32_t>& indices) {
+    tinygltf::Accessor accessor;
+    accessor.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+    accessor.type = TINYGLTF_TYPE_SCALAR;
+    accessor.count = indices.size();
+    accessor.bufferView = add_view(indices.data(), indices.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    return push(accessor);
+  }
+
+  // VEC3 values where reference `ref` points (−1: none yet). An accessor only `ref` uses is
+  // written over in its own bytes when it is dense float of that count (stride, interleaving and
+  // neighbours kept), else replaced at its index (sparse stays sparse); a shared one, or none,
+  // gives a new accessor named `name`. `try_sparse`: the user's sparse save option.
+  void set_vec3(int& ref, const std::vector<float>& xyz, const std::string& name, bool try_sparse) {
+    if (!only_use(ref)) {
+      ref = add_vec3(xyz, name, try_sparse);
+      return;
+    }
+    const tinygltf::Accessor& old = model_.accessors[ref];
+    const bool to_sparse = try_sparse && sparse_is_smaller(moved_vertices(xyz), xyz.size() / 3);
+    if (!old.sparse.isSparse && !to_sparse && overwrite_vec3(ref, xyz)) return;
+    const Form form = old.sparse.isSparse ? Form::sparse : try_sparse ? Form::sparse_if_smaller : Form::dense;
+    const std::string kept_name = old.name;
+    release_views(ref);
+    model_.accessors[ref] = vec3(xyz, kept_name, form);
+  }
+
+  // SCALAR float values where reference `ref` points: replaced at its index when only `ref` uses
+  // the accessor, else a new accessor.
+  void set_floats(int& ref, const std::vector<float>& values) {
+    if (!only_use(ref)) {
+      ref = add_floats(values, 1, "");
+      return;
+    }
+    const std::string kept_name = model_.accessors[ref].name;
+    release_views(ref);
+    model_.accessors[ref] = floats(values, 1, kept_name);
+  }
+
+ private:
+  int push(const tinygltf::Accessor& accessor) {
+    model_.accessors.push_back(accessor);
+    return static_cast<int>(model_.accessors.size()) - 1;
+  }
+
+  bool only_use(int ref) const {
+    return ref >= 0 && ref < static_cast<int>(model_.accessors.size()) && accessor_uses(model_)[ref] == 1;
+  }
+
+  tinygltf::Accessor vec3(const std::vector<float>& xyz, const std::string& name, Form form) {
     tinygltf::Accessor accessor;
     accessor.name = name;
     accessor.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
     accessor.type = TINYGLTF_TYPE_VEC3;
     accessor.count = xyz.size() / 3;
-    accessor.minValues.assign(3, 0.0);
-    accessor.maxValues.assign(3, 0.0);
-    for (int c = 0; c < 3; ++c) {
-      accessor.minValues[c] = accessor.maxValues[c] = xyz.empty() ? 0.0 : xyz[c];
-      for (size_t i = c; i < xyz.size(); i += 3) {
-        accessor.minValues[c] = std::min<double>(accessor.minValues[c], xyz[i]);
-        accessor.maxValues[c] = std::max<double>(accessor.maxValues[c], xyz[i]);
-      }
-    }
-    std::vector<uint32_t> moved;
-    if (try_sparse)
-      for (size_t i = 0; i < accessor.count; ++i)
-        if (xyz[3 * i] != 0.0f || xyz[3 * i + 1] != 0.0f || xyz[3 * i + 2] != 0.0f)
-          moved.push_back(static_cast<uint32_t>(i));
-    if (try_sparse && moved.size() * 16 < accessor.count * 12 / 2) {
+    set_vec3_bounds(accessor, xyz);
+    std::vector<uint32_t> moved = form == Form::dense ? std::vector<uint32_t>{} : moved_vertices(xyz);
+    if (form == Form::sparse || (form == Form::sparse_if_smaller && sparse_is_smaller(moved, accessor.count))) {
       if (moved.empty()) moved.push_back(0);  // sparse needs at least one entry
       std::vector<float> values;
       for (uint32_t i : moved) values.insert(values.end(), &xyz[3 * i], &xyz[3 * i] + 3);
@@ -75,35 +156,51 @@ class BufferBuilder {
     } else {
       accessor.bufferView = add_view(xyz.data(), xyz.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER);
     }
-    model_.accessors.push_back(accessor);
-    return static_cast<int>(model_.accessors.size()) - 1;
+    return accessor;
   }
 
-  // Float attribute of `components` per vertex (SCALAR or VEC2), no min/max.
-  int add_floats(const std::vector<float>& values, int components, const std::string& name) {
+  tinygltf::Accessor floats(const std::vector<float>& values, int components, const std::string& name) {
     tinygltf::Accessor accessor;
     accessor.name = name;
     accessor.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
     accessor.type = components == 1 ? TINYGLTF_TYPE_SCALAR : TINYGLTF_TYPE_VEC2;
     accessor.count = values.size() / static_cast<size_t>(components);
     accessor.bufferView = add_view(values.data(), values.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER);
-    model_.accessors.push_back(accessor);
-    return static_cast<int>(model_.accessors.size()) - 1;
+    return accessor;
   }
 
-  int add_indices(const std::vector<uint32_t>& indices) {
-    tinygltf::Accessor accessor;
-    accessor.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-    accessor.type = TINYGLTF_TYPE_SCALAR;
-    accessor.count = indices.size();
-    accessor.bufferView = add_view(indices.data(), indices.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-    model_.accessors.push_back(accessor);
-    return static_cast<int>(model_.accessors.size()) - 1;
+  // Writes the values into a dense float VEC3 accessor's own bytes; false when it is not one.
+  bool overwrite_vec3(int ref, const std::vector<float>& xyz) {
+    tinygltf::Accessor& accessor = model_.accessors[ref];
+    if (accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || accessor.type != TINYGLTF_TYPE_VEC3 ||
+        accessor.normalized || accessor.count != xyz.size() / 3 || accessor.bufferView < 0 ||
+        accessor.bufferView >= static_cast<int>(model_.bufferViews.size()))
+      return false;
+    const tinygltf::BufferView& view = model_.bufferViews[accessor.bufferView];
+    if (view.buffer < 0 || view.buffer >= static_cast<int>(model_.buffers.size())) return false;
+    auto& data = model_.buffers[view.buffer].data;
+    const size_t stride = view.byteStride > 0 ? view.byteStride : 12;
+    const size_t start = view.byteOffset + accessor.byteOffset;
+    if (accessor.count > 0 && (accessor.byteOffset + (accessor.count - 1) * stride + 12 > view.byteLength ||
+                               view.byteOffset + view.byteLength > data.size()))
+      return false;
+    for (size_t i = 0; i < accessor.count; ++i) std::memcpy(&data[start + i * stride], &xyz[3 * i], 12);
+    if (!accessor.minValues.empty() || !accessor.maxValues.empty()) set_vec3_bounds(accessor, xyz);
+    return true;
   }
 
- private:
+  // The views only accessor `ref` uses become free for the next views added.
+  void release_views(int ref) {
+    const tinygltf::Accessor& accessor = model_.accessors[ref];
+    const std::vector<int> uses = view_uses(model_);
+    for (int view : {accessor.bufferView, accessor.sparse.isSparse ? accessor.sparse.indices.bufferView : -1,
+                     accessor.sparse.isSparse ? accessor.sparse.values.bufferView : -1})
+      if (view >= 0 && view < static_cast<int>(uses.size()) && uses[view] == 1) free_views_.push_back(view);
+  }
+
   tinygltf::Model& model_;
   int buffer_;
+  std::vector<int> free_views_;  // views no accessor uses any more
 };
 
 // Per-vertex rows of a document matrix, in a primitive's file layout (fallback for unused rows).
@@ -364,23 +461,6 @@ tinygltf::Model fresh_scene(const Document& doc, const SaveOptions& options) {
   return model;
 }
 
-// Morph-weight animations of a mesh whose target list changed no longer fit: drop them.
-void drop_weight_channels(tinygltf::Model& model, int mesh) {
-  for (auto& animation : model.animations) {
-    auto& channels = animation.channels;
-    channels.erase(std::remove_if(channels.begin(), channels.end(),
-                                  [&](const tinygltf::AnimationChannel& c) {
-                                    return c.target_path == "weights" && c.target_node >= 0 &&
-                                           c.target_node < static_cast<int>(model.nodes.size()) &&
-                                           model.nodes[c.target_node].mesh == mesh;
-                                  }),
-                   channels.end());
-  }
-  model.animations.erase(std::remove_if(model.animations.begin(), model.animations.end(),
-                                        [](const tinygltf::Animation& a) { return a.channels.empty(); }),
-                         model.animations.end());
-}
-
 void rebase_image_uris(tinygltf::Model& model, const std::string& from_folder, const std::string& to_path) {
   const fs::path to_folder = fs::absolute(to_path).parent_path();
   for (auto& image : model.images) {
@@ -391,16 +471,16 @@ void rebase_image_uris(tinygltf::Model& model, const std::string& from_folder, c
   }
 }
 
-void add_zero_targets(BufferBuilder& builder, const tinygltf::Model& model, tinygltf::Primitive& prim,
-                      const std::vector<std::string>& names) {
-  prim.targets.clear();
+// A zero target for a primitive the document skipped (points, lines): sparse, one zero entry.
+std::map<std::string, int> zero_target(BufferBuilder& builder, const tinygltf::Model& model,
+                                       const tinygltf::Primitive& prim, const std::string& name) {
   auto position = prim.attributes.find("POSITION");
   if (position == prim.attributes.end() || position->second < 0 ||
       position->second >= static_cast<int>(model.accessors.size()) ||
       model.accessors[position->second].count > static_cast<size_t>(kMaxAccessorCount))
-    return;
+    return {};
   const std::vector<float> zeros(3 * model.accessors[position->second].count, 0.0f);
-  for (const std::string& name : names) prim.targets.push_back({{"POSITION", builder.add_vec3(zeros, name, true)}});
+  return {{"POSITION", builder.add_vec3(zeros, name, true)}};
 }
 
 // ---- from world space back to each mesh: one shape per mesh, whatever its instance count ----
@@ -471,12 +551,30 @@ std::string conflict_warning(const GltfSource& source, int mesh, const InstanceC
          "), the other instances follow it";
 }
 
-// What one mesh gets written: its rest and, per document sculpt it carries, the delta.
+// What one mesh gets written: its rest and, per target, the document sculpt and its delta.
 struct MeshWrite {
   MeshShape rest;
-  std::vector<int> sculpts;        // document sculpt indices, document order
+  std::vector<int> sculpts;        // document sculpt indices: the file's targets first, in its order
   std::vector<MeshShape> deltas;   // parallel to `sculpts`
+  std::vector<int> from;           // parallel to `sculpts`: the target's index in the file, −1 if new
 };
+
+// Never reorder: the targets the mesh had keep their index, new ones follow in document order.
+void file_order(MeshWrite& write) {
+  std::vector<size_t> order(write.sculpts.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  const auto key = [&](size_t k) {
+    return write.from[k] >= 0 ? std::pair{0, write.from[k]} : std::pair{1, write.sculpts[k]};
+  };
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return key(a) < key(b); });
+  MeshWrite sorted{write.rest, {}, {}, {}};
+  for (size_t k : order) {
+    sorted.sculpts.push_back(write.sculpts[k]);
+    sorted.deltas.push_back(std::move(write.deltas[k]));
+    sorted.from.push_back(write.from[k]);
+  }
+  write = std::move(sorted);
+}
 
 Positions part_rows(const Positions& x, const GltfPart& part) {
   return x.middleRows(part.first_vertex, part.vertex_count);
@@ -506,6 +604,7 @@ MeshWrite mesh_write(const Document& doc, int mesh, const std::vector<int>& part
     if (!carried && !delta.changed) continue;  // a sculpt that leaves this mesh alone
     out.sculpts.push_back(static_cast<int>(s));
     out.deltas.push_back(std::move(delta));
+    out.from.push_back(carried ? static_cast<int>(it - had.begin()) : -1);
   }
   if (!conflict.shapes.empty()) warnings.push_back(conflict_warning(source, mesh, conflict, path));
   return out;
@@ -540,12 +639,6 @@ Positions normal_delta(const WorldNormals& normals, int sculpt, const GltfPart& 
          normals_to_mesh(part_rows(normals.rest, part), part.world);
 }
 
-std::vector<float> as_floats(const Positions& x) {
-  std::vector<float> out(static_cast<size_t>(x.size()));
-  for (Eigen::Index i = 0; i < x.size(); ++i) out[static_cast<size_t>(i)] = static_cast<float>(x.data()[i]);
-  return out;
-}
-
 // Per welded vertex values of one instance, in a primitive's file layout.
 std::vector<float> welded_in_layout(const Positions& welded, const GltfPrimitiveLayout& layout,
                                     int first_vertex, const Positions* fallback) {
@@ -555,63 +648,130 @@ std::vector<float> welded_in_layout(const Positions& welded, const GltfPrimitive
   return in_layout(welded, to_welded, fallback);
 }
 
-// Target weights by name: the kept targets keep their weight, new ones start at 0.
-std::vector<double> remapped_weights(const std::vector<double>& weights, const std::vector<std::string>& had,
-                                     const std::vector<std::string>& names) {
+bool keep_image_uri(const std::string*, const std::string*, const tinygltf::Image*, bool,
+                    std::string*, void*) {
+  return false;  // images were never decoded: tinygltf keeps their URI or buffer view
+}
+
+// Per written target, the value the file had for its source target (0 for a new one). Weights
+// the file did not give stay absent, unless the mesh had no targets at all.
+std::vector<double> remapped(const std::vector<double>& values, const std::vector<int>& from, size_t had) {
+  if (values.empty() && had > 0) return values;
   std::vector<double> out;
-  for (const std::string& name : names) {
-    const auto it = std::find(had.begin(), had.end(), name);
-    const size_t k = static_cast<size_t>(it - had.begin());
-    out.push_back(it != had.end() && weights.size() == had.size() ? weights[k] : 0.0);
-  }
+  for (int k : from) out.push_back(k >= 0 && k < static_cast<int>(values.size()) ? values[k] : 0.0);
   return out;
 }
 
-void write_mesh(tinygltf::Model& model, BufferBuilder& builder, const Document& doc, int m,
-                const MeshWrite& write, const WorldNormals* normals, const SaveOptions& options) {
-  const GltfSource& source = *doc.gltf;
-  const GltfPart& rest_part = source.parts[write.rest.part];
-  std::vector<Positions> deltas;
-  for (const MeshShape& delta : write.deltas) deltas.push_back(written_delta(delta, write.rest));
-  std::vector<std::string> names;
-  for (int s : write.sculpts) names.push_back(doc.sculpts[s].name);
-  for (const GltfPrimitiveLayout& layout : source.primitives) {
-    if (layout.part != write.rest.part) continue;  // one instance's layout stands for all
-    tinygltf::Primitive& prim = model.meshes[m].primitives[layout.primitive];
-    prim.attributes["POSITION"] =
-        write.rest.changed
-            ? builder.add_vec3(welded_in_layout(write.rest.values, layout, rest_part.first_vertex, &layout.file_positions), "", false)
-            : builder.add_vec3(as_floats(layout.file_positions), "", false);
-    prim.targets.clear();
-    const bool with_normals = normals && prim.attributes.count("NORMAL");
-    for (size_t k = 0; k < write.sculpts.size(); ++k) {
-      std::map<std::string, int> target;
-      target["POSITION"] = builder.add_vec3(welded_in_layout(deltas[k], layout, rest_part.first_vertex, nullptr),
-                                            names[k], options.sparse);
-      if (with_normals) {
-        const GltfPart& from = source.parts[write.deltas[k].part];
-        target["NORMAL"] = builder.add_vec3(
-            welded_in_layout(normal_delta(*normals, write.sculpts[k], from), layout, rest_part.first_vertex, nullptr),
-            names[k] + "_normal", options.sparse);
-      }
-      prim.targets.push_back(std::move(target));
+bool same_targets(const std::vector<int>& from, size_t had) {
+  if (from.size() != had) return false;
+  for (size_t k = 0; k < from.size(); ++k)
+    if (from[k] != static_cast<int>(k)) return false;
+  return true;
+}
+
+// Every `weights` channel of a node showing mesh `m` follows the mesh's new target list: each
+// block of `had` values (one per keyframe; three per keyframe for CUBICSPLINE: in-tangent,
+// value, out-tangent) becomes one value per written target, 0 for a new one.
+void remap_weight_channels(tinygltf::Model& model, BufferBuilder& builder, int m, const std::vector<int>& from,
+                           size_t had, const std::string& where) {
+  if (had == 0) return;
+  for (auto& animation : model.animations) {
+    std::set<int> done;
+    for (const auto& channel : animation.channels) {
+      const bool on_mesh = channel.target_path == "weights" && channel.target_node >= 0 &&
+                           channel.target_node < static_cast<int>(model.nodes.size()) &&
+                           model.nodes[channel.target_node].mesh == m;
+      if (!on_mesh || channel.sampler < 0 || channel.sampler >= static_cast<int>(animation.samplers.size()) ||
+          !done.insert(channel.sampler).second)
+        continue;
+      int& output = animation.samplers[channel.sampler].output;
+      const AccessorValues old = read_accessor(model, output, where);
+      if (old.values.size() % had != 0) continue;  // not one value per target: left as it is
+      std::vector<float> values;
+      for (size_t block = 0; block < old.values.size() / had; ++block)
+        for (int k : from) values.push_back(k >= 0 ? static_cast<float>(old.values[block * had + k]) : 0.0f);
+      builder.set_floats(output, values);
     }
   }
-  tinygltf::Mesh& mesh = model.meshes[m];
-  // glTF needs the same targets on every primitive of a mesh: the point and line primitives the
-  // document skipped get zero targets (sparse, one zero entry each).
-  for (auto& prim : mesh.primitives)
-    if (prim.targets.size() != names.size()) add_zero_targets(builder, model, prim, names);
-  const std::vector<std::string>& had = source.target_names[m];
-  mesh.weights = remapped_weights(mesh.weights, had, names);
-  for (auto& node : model.nodes)
-    if (node.mesh == m && !node.weights.empty()) node.weights = remapped_weights(node.weights, had, names);
+}
+
+void set_target_names(tinygltf::Mesh& mesh, const std::vector<std::string>& names) {
+  if (names.empty() && !mesh.extras.Has("targetNames")) return;  // nothing added that was not there
   tinygltf::Value::Object extras;
   if (mesh.extras.IsObject()) extras = mesh.extras.Get<tinygltf::Value::Object>();
   tinygltf::Value::Array listed(names.begin(), names.end());
   extras["targetNames"] = tinygltf::Value(listed);
   mesh.extras = tinygltf::Value(extras);
-  if (had != names) drop_weight_channels(model, m);
+}
+
+// The accessor slot of attribute `name` in a target, −1 when the target has none yet.
+int& slot(std::map<std::string, int>& target, const std::string& name) {
+  return target.try_emplace(name, -1).first->second;
+}
+
+// One mesh written back: an unedited shape keeps its accessor (and its encoding), an edited one
+// is written over it, a new target is appended; every target keeps its index.
+void write_mesh(tinygltf::Model& model, BufferBuilder& builder, const Document& doc, int m,
+                const MeshWrite& write, const WorldNormals* normals, const SaveOptions& options,
+                const std::string& path) {
+  const GltfSource& source = *doc.gltf;
+  const GltfPart& rest_part = source.parts[write.rest.part];
+  const tinygltf::Mesh& before = source.model.meshes[m];
+  tinygltf::Mesh& mesh = model.meshes[m];
+  std::vector<std::string> names;
+  for (int s : write.sculpts) names.push_back(doc.sculpts[s].name);
+  const auto kept_target = [&](size_t p, size_t k) {
+    const auto& had = before.primitives[p].targets;
+    const int from = write.from[k];
+    return from >= 0 && from < static_cast<int>(had.size()) ? had[from] : std::map<std::string, int>{};
+  };
+  std::vector<char> written(mesh.primitives.size(), 0);
+  for (const GltfPrimitiveLayout& layout : source.primitives) {
+    if (layout.part != write.rest.part) continue;  // one instance's layout stands for all
+    written[layout.primitive] = 1;
+    tinygltf::Primitive& prim = mesh.primitives[layout.primitive];
+    if (write.rest.changed)
+      builder.set_vec3(prim.attributes["POSITION"],
+                       welded_in_layout(write.rest.values, layout, rest_part.first_vertex, &layout.file_positions), "",
+                       false);
+    const bool with_normals = normals && prim.attributes.count("NORMAL");
+    std::vector<std::map<std::string, int>> targets;
+    for (size_t k = 0; k < write.sculpts.size(); ++k) {
+      std::map<std::string, int> target = kept_target(layout.primitive, k);
+      if (write.from[k] < 0 || write.deltas[k].changed) {
+        const Positions delta = written_delta(write.deltas[k], write.rest);
+        builder.set_vec3(slot(target, "POSITION"), welded_in_layout(delta, layout, rest_part.first_vertex, nullptr),
+                         names[k], options.sparse);
+        if (with_normals) {
+          const GltfPart& from = source.parts[write.deltas[k].part];
+          builder.set_vec3(slot(target, "NORMAL"),
+                           welded_in_layout(normal_delta(*normals, write.sculpts[k], from), layout,
+                                            rest_part.first_vertex, nullptr),
+                           names[k] + "_normal", options.sparse);
+        }
+      }
+      targets.push_back(std::move(target));
+    }
+    prim.targets = std::move(targets);
+  }
+  // glTF needs the same targets on every primitive of a mesh: the point and line primitives the
+  // document skipped keep theirs and get zero targets for new ones.
+  for (size_t p = 0; p < mesh.primitives.size(); ++p) {
+    if (written[p]) continue;
+    std::vector<std::map<std::string, int>> targets;
+    for (size_t k = 0; k < write.sculpts.size(); ++k)
+      if (auto kept = kept_target(p, k); !kept.empty()) targets.push_back(std::move(kept));
+      else targets.push_back(zero_target(builder, model, mesh.primitives[p], names[k]));
+    mesh.primitives[p].targets = std::move(targets);
+  }
+  const size_t had = source.target_names[m].size();
+  if (same_targets(write.from, had)) return;
+  mesh.weights = remapped(before.weights, write.from, had);
+  for (size_t n = 0; n < model.nodes.size(); ++n)
+    if (model.nodes[n].mesh == m && !model.nodes[n].weights.empty())
+      model.nodes[n].weights = remapped(source.model.nodes[n].weights, write.from, had);
+  set_target_names(mesh, names);
+  remap_weight_channels(model, builder, m, write.from, had, path);
 }
 
 // Instances of each mesh, in part order.
@@ -631,11 +791,17 @@ void keep_every_sculpt(const Document& doc, std::map<int, MeshWrite>& writes) {
     for (const auto& [m, write] : writes)
       carried = carried || std::count(write.sculpts.begin(), write.sculpts.end(), static_cast<int>(s));
     if (carried) continue;
-    const auto at = std::lower_bound(first.sculpts.begin(), first.sculpts.end(), static_cast<int>(s));
-    const auto k = at - first.sculpts.begin();
-    first.deltas.insert(first.deltas.begin() + k, {Positions::Zero(first.rest.values.rows(), 3), false, first.rest.part});
-    first.sculpts.insert(at, static_cast<int>(s));
+    first.sculpts.push_back(static_cast<int>(s));
+    first.deltas.push_back({Positions::Zero(first.rest.values.rows(), 3), false, first.rest.part});
+    first.from.push_back(-1);
   }
+}
+
+// Every primitive gets its mode written (glTF's default, TRIANGLES, when it had none).
+void with_modes(tinygltf::Model& model) {
+  for (auto& mesh : model.meshes)
+    for (auto& prim : mesh.primitives)
+      if (prim.mode < 0) prim.mode = TINYGLTF_MODE_TRIANGLES;
 }
 
 tinygltf::Model edited_scene(const Document& doc, const SaveOptions& options, const std::string& path,
@@ -649,19 +815,40 @@ tinygltf::Model edited_scene(const Document& doc, const SaveOptions& options, co
   if (model.buffers.empty()) model.buffers.emplace_back();
   BufferBuilder builder(model, 0);
   const WorldNormals normals = options.normal_deltas ? world_normals(doc) : WorldNormals{};
-  for (const auto& [m, write] : writes)
-    write_mesh(model, builder, doc, m, write, options.normal_deltas ? &normals : nullptr, options);
-  for (auto& mesh : model.meshes)
-    for (auto& prim : mesh.primitives)
-      if (prim.mode < 0) prim.mode = TINYGLTF_MODE_TRIANGLES;
+  for (auto& [m, write] : writes) {
+    file_order(write);
+    write_mesh(model, builder, doc, m, write, options.normal_deltas ? &normals : nullptr, options, path);
+  }
+  with_modes(model);
   rebase_image_uris(model, source.folder, path);
-  drop_unused_data(model);  // the replaced POSITION and target data
+  drop_replaced_data(source.model, model);  // the replaced POSITION, target and animation data
   return model;
 }
 
-bool keep_image_uri(const std::string*, const std::string*, const tinygltf::Image*, bool,
-                    std::string*, void*) {
-  return false;  // images were never decoded: tinygltf keeps their URI or buffer view
+// tinygltf's serialisation of a model (.glb or .gltf bytes).
+std::string serialise(const tinygltf::Model& model, bool binary, const std::string& path) {
+  tinygltf::TinyGLTF writer;
+  writer.SetImageWriter(keep_image_uri, nullptr);
+  std::ostringstream out;
+  if (!writer.WriteGltfSceneToStream(&model, out, /*prettyPrint=*/!binary, binary))
+    throw Error(path, "could not serialise the glTF scene");
+  return out.str();
+}
+
+// The written scene's JSON with everything the write did not change as the input file had it.
+std::string kept_json(const GltfSource& source, const GltfChunks& written, bool binary, const std::string& path) {
+  tinygltf::Model before = source.model;
+  for (auto& buffer : before.buffers) buffer.data.clear();  // buffers are always the written ones
+  with_modes(before);
+  const auto parse = [&](const std::string& text) {
+    auto json = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+    if (json.is_discarded()) throw Error(path, "could not serialise the glTF scene");
+    return json;
+  };
+  const auto input = nlohmann::json::parse(source.json, nullptr, false);
+  if (input.is_discarded()) return written.json;
+  const auto out = keep_input_json(input, parse(split_gltf(serialise(before, binary, path), path).json), parse(written.json));
+  return binary ? out.dump() : out.dump(2);
 }
 
 }  // namespace
@@ -676,13 +863,10 @@ std::string format_gltf(const Document& doc, bool binary, const SaveOptions& opt
       if (part.first_vertex + part.vertex_count > doc.num_vertices()) return false;
     return true;
   }();
-  const tinygltf::Model model = keep_scene ? edited_scene(doc, options, path, warnings) : fresh_scene(doc, options);
-  tinygltf::TinyGLTF writer;
-  writer.SetImageWriter(keep_image_uri, nullptr);
-  std::ostringstream out;
-  if (!writer.WriteGltfSceneToStream(&model, out, /*prettyPrint=*/!binary, binary))
-    throw Error(path, "could not serialise the glTF scene");
-  return out.str();
+  if (!keep_scene) return serialise(fresh_scene(doc, options), binary, path);
+  const GltfChunks written = split_gltf(serialise(edited_scene(doc, options, path, warnings), binary, path), path);
+  const std::string json = kept_json(*doc.gltf, written, binary, path);
+  return binary ? join_glb(json, written.binary) : json;
 }
 
 }  // namespace sk

@@ -8,6 +8,7 @@
 
 #include "core/base/atomic_file.h"
 #include "core/base/error.h"
+#include "core/io/gltf/accessor.h"
 #include "core/io/gltf/quads.h"
 #include "core/io/gltf/weld.h"
 #include "core/io/io.h"
@@ -104,11 +105,17 @@ TEST(GltfWrite, KeepsAnimationWhenTargetsMatchAndDropsUnusedData) {
   EXPECT_EQ(std::count(used.begin(), used.end(), 0), 0);
   EXPECT_LT(max_difference(same.sculpts[0].positions, doc.sculpts[0].positions), 1e-7);
 
-  doc.sculpts.pop_back();  // one target fewer: the two-target weight animation must go
+  doc.sculpts.pop_back();  // one target fewer: the weight animation keeps the other target's values
   save_document(doc, dir + "/fewer.gltf");
   Document fewer = load_document(dir + "/fewer.gltf");
   EXPECT_EQ(fewer.sculpts.size(), 1u);
-  EXPECT_TRUE(fewer.gltf->model.animations.empty());
+  ASSERT_EQ(fewer.gltf->model.animations.size(), 1u);
+  const auto& input = doc.gltf->model;
+  const auto& kept = fewer.gltf->model.animations[0].samplers[0];
+  const AccessorValues before = read_accessor(input, input.animations[0].samplers[0].output, "in");
+  const AccessorValues after = read_accessor(fewer.gltf->model, kept.output, "out");
+  ASSERT_EQ(after.values.size() * 2, before.values.size());
+  for (size_t k = 0; k < after.values.size(); ++k) EXPECT_EQ(after.values[k], before.values[2 * k]);
 }
 
 TEST(GltfWrite, SkinnedSceneKeepsSkinNodesAndJoints) {

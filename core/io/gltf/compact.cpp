@@ -1,7 +1,7 @@
 #include "core/io/gltf/compact.h"
 
+#include <algorithm>
 #include <string>
-#include <vector>
 
 namespace sk {
 namespace {
@@ -13,8 +13,8 @@ bool harmless_extension(const std::string& name) {
          name == "FB_ngon_encoding" || name == "KHR_xmp_json_ld";
 }
 
-template <typename F>
-void for_each_accessor_ref(tinygltf::Model& model, F&& visit) {
+template <typename Model, typename F>
+void for_each_accessor_ref(Model& model, F&& visit) {
   for (auto& mesh : model.meshes)
     for (auto& prim : mesh.primitives) {
       for (auto& [name, index] : prim.attributes) visit(index);
@@ -31,8 +31,8 @@ void for_each_accessor_ref(tinygltf::Model& model, F&& visit) {
     }
 }
 
-template <typename F>
-void for_each_view_ref(tinygltf::Model& model, F&& visit) {
+template <typename Model, typename F>
+void for_each_view_ref(Model& model, F&& visit) {
   for (auto& accessor : model.accessors) {
     if (accessor.bufferView >= 0) visit(accessor.bufferView);
     if (accessor.sparse.isSparse) {
@@ -42,6 +42,17 @@ void for_each_view_ref(tinygltf::Model& model, F&& visit) {
   }
   for (auto& image : model.images)
     if (image.bufferView >= 0) visit(image.bufferView);
+}
+
+bool valid(int index, size_t size) { return index >= 0 && static_cast<size_t>(index) < size; }
+
+template <typename Model, typename F>
+std::vector<int> count_uses(Model& model, size_t size, F&& for_each) {
+  std::vector<int> uses(size, 0);
+  for_each(model, [&](const int& i) {
+    if (valid(i, size)) ++uses[i];
+  });
+  return uses;
 }
 
 // Keeps the elements with keep[i], returns old index → new index (−1 when dropped).
@@ -58,51 +69,85 @@ std::vector<int> keep_only(std::vector<T>& items, const std::vector<char>& keep)
   return renumber;
 }
 
-bool valid(int index, size_t size) { return index >= 0 && static_cast<size_t>(index) < size; }
+// Elements the input used and the write no longer does.
+std::vector<char> still_needed(const std::vector<int>& before, const std::vector<int>& after) {
+  std::vector<char> keep(after.size(), 1);
+  for (size_t i = 0; i < after.size(); ++i) keep[i] = !(i < before.size() && before[i] > 0 && after[i] == 0);
+  return keep;
+}
 
-}  // namespace
-
-bool drop_unused_data(tinygltf::Model& model) {
-  for (const auto& name : model.extensionsUsed)
-    if (!harmless_extension(name)) return false;
+bool dangling_references(const tinygltf::Model& model) {
   bool dangling = false;
-  for_each_accessor_ref(model, [&](int& i) { dangling |= !valid(i, model.accessors.size()); });
-  for_each_view_ref(model, [&](int& i) { dangling |= !valid(i, model.bufferViews.size()); });
+  for_each_accessor_ref(model, [&](const int& i) { dangling |= !valid(i, model.accessors.size()); });
+  for_each_view_ref(model, [&](const int& i) { dangling |= !valid(i, model.bufferViews.size()); });
   for (const auto& view : model.bufferViews)
     dangling |= !valid(view.buffer, model.buffers.size()) ||
                 view.byteOffset > model.buffers[view.buffer].data.size() ||
                 view.byteLength > model.buffers[view.buffer].data.size() - view.byteOffset;
-  if (dangling) return false;
+  return dangling;
+}
 
-  std::vector<char> used(model.accessors.size(), 0);
-  for_each_accessor_ref(model, [&](int& i) { used[i] = 1; });
-  const auto accessor_map = keep_only(model.accessors, used);
+void drop_replaced_objects(const tinygltf::Model& before, tinygltf::Model& model) {
+  for (const auto& name : model.extensionsUsed)
+    if (!harmless_extension(name)) return;
+  const auto accessor_map = keep_only(
+      model.accessors, still_needed(accessor_uses(before), accessor_uses(model)));
   for_each_accessor_ref(model, [&](int& i) { i = accessor_map[i]; });
-
-  std::vector<char> view_used(model.bufferViews.size(), 0);
-  for_each_view_ref(model, [&](int& i) { view_used[i] = 1; });
-  const auto view_map = keep_only(model.bufferViews, view_used);
+  const auto view_map = keep_only(model.bufferViews, still_needed(view_uses(before), view_uses(model)));
   for_each_view_ref(model, [&](int& i) { i = view_map[i]; });
+}
 
-  // Pack each buffer: its live views in order, each at a 4-byte boundary.
-  std::vector<std::vector<unsigned char>> packed(model.buffers.size());
-  for (auto& view : model.bufferViews) {
-    auto& out = packed[view.buffer];
-    const auto& in = model.buffers[view.buffer].data;
-    out.resize((out.size() + 3) / 4 * 4, 0);
-    const size_t offset = out.size();
-    out.insert(out.end(), in.begin() + static_cast<std::ptrdiff_t>(view.byteOffset),
-               in.begin() + static_cast<std::ptrdiff_t>(view.byteOffset + view.byteLength));
-    view.byteOffset = offset;
-  }
+// Each buffer's bytes that views cover, in order; a view keeps its offset modulo 4.
+void pack_buffers(tinygltf::Model& model) {
+  std::vector<std::vector<size_t>> views_of(model.buffers.size());
+  for (size_t v = 0; v < model.bufferViews.size(); ++v) views_of[model.bufferViews[v].buffer].push_back(v);
   std::vector<char> buffer_used(model.buffers.size(), 0);
   for (size_t b = 0; b < model.buffers.size(); ++b) {
-    model.buffers[b].data = std::move(packed[b]);
-    buffer_used[b] = !model.buffers[b].data.empty();
+    auto& views = views_of[b];
+    std::sort(views.begin(), views.end(), [&](size_t x, size_t y) {
+      return model.bufferViews[x].byteOffset < model.bufferViews[y].byteOffset;
+    });
+    const auto& in = model.buffers[b].data;
+    std::vector<unsigned char> out;
+    size_t run_start = 0, run_end = 0, run_new = 0;  // the current run of overlapping views
+    for (size_t v : views) {
+      auto& view = model.bufferViews[v];
+      if (out.empty() || view.byteOffset >= run_end) {
+        run_start = view.byteOffset;
+        run_new = (out.size() + 3) / 4 * 4 + run_start % 4;
+        out.resize(run_new, 0);
+        run_end = run_start;
+      }
+      const size_t end = view.byteOffset + view.byteLength;
+      if (end > run_end) {
+        out.insert(out.end(), in.begin() + static_cast<std::ptrdiff_t>(run_end), in.begin() + static_cast<std::ptrdiff_t>(end));
+        run_end = end;
+      }
+      view.byteOffset = run_new + (view.byteOffset - run_start);
+    }
+    model.buffers[b].data = std::move(out);
+    buffer_used[b] = !views.empty();
   }
   const auto buffer_map = keep_only(model.buffers, buffer_used);
   for (auto& view : model.bufferViews) view.buffer = buffer_map[view.buffer];
-  return true;
+}
+
+}  // namespace
+
+std::vector<int> accessor_uses(const tinygltf::Model& model) {
+  return count_uses(model, model.accessors.size(), [](auto& m, auto&& f) { for_each_accessor_ref(m, f); });
+}
+
+std::vector<int> view_uses(const tinygltf::Model& model) {
+  return count_uses(model, model.bufferViews.size(), [](auto& m, auto&& f) { for_each_view_ref(m, f); });
+}
+
+void drop_replaced_data(const tinygltf::Model& before, tinygltf::Model& model) {
+  if (dangling_references(model)) return;
+  drop_replaced_objects(before, model);
+  for (const auto& view : model.bufferViews)
+    if (!view.extensions.empty()) return;
+  pack_buffers(model);
 }
 
 }  // namespace sk

@@ -35,6 +35,7 @@ struct GltfMeshShapes {
 
 struct GltfSource {
   tinygltf::Model model;
+  std::string json;                          // the input file's JSON, as it was
   std::string folder;                        // input folder, for relative image URIs
   std::vector<GltfPrimitiveLayout> primitives;  // per part, per triangle primitive
   std::vector<GltfPart> parts;                  // scene order (depth first)

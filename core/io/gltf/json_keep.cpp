@@ -1,0 +1,85 @@
+#include "core/io/gltf/json_keep.h"
+
+#include <cstdint>
+#include <cstring>
+
+#include "core/base/error.h"
+
+namespace sk {
+namespace {
+
+using nlohmann::json;
+
+json keep(const json& input, const json& before, const json& after) {
+  if (before == after) return input;
+  if (input.is_object() && before.is_object() && after.is_object()) {
+    json out = json::object();
+    for (const auto& [key, value] : after.items()) {
+      const bool was_serialised = before.contains(key), was_there = input.contains(key);
+      if (was_serialised && was_there) out[key] = keep(input[key], before[key], value);
+      else if (!was_serialised || before[key] != value) out[key] = value;  // new, or changed from a default
+    }
+    for (const auto& [key, value] : input.items())
+      if (!before.contains(key) && !after.contains(key)) out[key] = value;  // unknown to the serialiser
+    return out;
+  }
+  if (input.is_array() && before.is_array() && after.is_array()) {
+    json out = json::array();
+    for (size_t i = 0; i < after.size(); ++i)
+      out.push_back(i < before.size() && i < input.size() ? keep(input[i], before[i], after[i]) : after[i]);
+    return out;
+  }
+  return after;
+}
+
+uint32_t read_u32(const std::string& bytes, size_t at) {
+  uint32_t v = 0;
+  std::memcpy(&v, bytes.data() + at, 4);
+  return v;
+}
+
+void append_u32(std::string& out, uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); }
+
+}  // namespace
+
+nlohmann::json keep_input_json(const json& input, const json& before, const json& after) {
+  json out = keep(input, before, after);
+  if (after.contains("buffers")) out["buffers"] = after["buffers"];
+  return out;
+}
+
+GltfChunks split_gltf(const std::string& bytes, const std::string& where) {
+  if (bytes.size() < 4 || bytes.compare(0, 4, "glTF") != 0) return {bytes, {}};
+  if (bytes.size() < 20) throw Error(where, "GLB header truncated");
+  const size_t json_length = read_u32(bytes, 12);
+  if (json_length > bytes.size() - 20) throw Error(where, "GLB JSON chunk truncated");
+  GltfChunks chunks{bytes.substr(20, json_length), {}};
+  const size_t bin = 20 + json_length;
+  if (bytes.size() >= bin + 8) {
+    const size_t length = read_u32(bytes, bin);
+    if (length > bytes.size() - bin - 8) throw Error(where, "GLB binary chunk truncated");
+    chunks.binary = bytes.substr(bin + 8, length);
+  }
+  return chunks;
+}
+
+std::string join_glb(const std::string& json_text, const std::string& binary) {
+  std::string json_chunk = json_text, bin_chunk = binary;
+  json_chunk.resize((json_chunk.size() + 3) / 4 * 4, ' ');
+  bin_chunk.resize((bin_chunk.size() + 3) / 4 * 4, '\0');
+  const size_t total = 12 + 8 + json_chunk.size() + (bin_chunk.empty() ? 0 : 8 + bin_chunk.size());
+  std::string out = "glTF";
+  append_u32(out, 2);
+  append_u32(out, static_cast<uint32_t>(total));
+  append_u32(out, static_cast<uint32_t>(json_chunk.size()));
+  append_u32(out, 0x4E4F534Au);  // "JSON"
+  out += json_chunk;
+  if (!bin_chunk.empty()) {
+    append_u32(out, static_cast<uint32_t>(bin_chunk.size()));
+    append_u32(out, 0x004E4942u);  // "BIN\0"
+    out += bin_chunk;
+  }
+  return out;
+}
+
+}  // namespace sk

@@ -1,0 +1,27 @@
+// Writing a glTF's JSON as the input had it: only what the write changed is new, so defaults
+// the serialiser fills in (`zfar: 0`, empty extras) and members it does not know stay as they were.
+#pragma once
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace sk {
+
+// Inputs: the input file's JSON; the serialisations (same serialiser) of the model as read
+// (`before`) and as written (`after`). Output: `after`, where every value that serialises the
+// same before and after is the input's own (a member the input did not have stays absent, one
+// the serialiser does not know is kept). Buffers are always `after`'s (the write embeds them).
+nlohmann::json keep_input_json(const nlohmann::json& input, const nlohmann::json& before,
+                               const nlohmann::json& after);
+
+// The JSON and binary chunks of GLB bytes (binary empty when there is none); the JSON of .gltf
+// bytes. Throws sk::Error(where, …) on a truncated GLB.
+struct GltfChunks {
+  std::string json, binary;
+};
+GltfChunks split_gltf(const std::string& bytes, const std::string& where);
+
+// GLB bytes of a JSON chunk and an optional binary chunk, each padded to 4 bytes.
+std::string join_glb(const std::string& json, const std::string& binary);
+
+}  // namespace sk
