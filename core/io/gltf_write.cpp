@@ -82,7 +82,7 @@ class BufferBuilder {
 
   // Float attribute of `components` per vertex (SCALAR or VEC2), no min/max.
   int add_floats(const std::vector<float>& values, int components, const std::string& name) {
-    return push(floats(values, components, name));
+    return push(floats(values, components, name, TINYGLTF_TARGET_ARRAY_BUFFER));
   }
 
   int add_indices(const std::vector<uint32_t>& indices) {
@@ -112,16 +112,16 @@ class BufferBuilder {
     model_.accessors[ref] = vec3(xyz, kept_name, form);
   }
 
-  // SCALAR float values where reference `ref` points: replaced at its index when only `ref` uses
-  // the accessor, else a new accessor.
-  void set_floats(int& ref, const std::vector<float>& values) {
+  // SCALAR float animation values where reference `ref` points: replaced at its index when only
+  // `ref` uses the accessor, else a new accessor.
+  void set_animation_floats(int& ref, const std::vector<float>& values) {
     if (!only_use(ref)) {
-      ref = add_floats(values, 1, "");
+      ref = push(floats(values, 1, "", 0));
       return;
     }
     const std::string kept_name = model_.accessors[ref].name;
     release_views(ref);
-    model_.accessors[ref] = floats(values, 1, kept_name);
+    model_.accessors[ref] = floats(values, 1, kept_name, 0);
   }
 
  private:
@@ -159,13 +159,13 @@ class BufferBuilder {
     return accessor;
   }
 
-  tinygltf::Accessor floats(const std::vector<float>& values, int components, const std::string& name) {
+  tinygltf::Accessor floats(const std::vector<float>& values, int components, const std::string& name, int target) {
     tinygltf::Accessor accessor;
     accessor.name = name;
     accessor.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
     accessor.type = components == 1 ? TINYGLTF_TYPE_SCALAR : TINYGLTF_TYPE_VEC2;
     accessor.count = values.size() / static_cast<size_t>(components);
-    accessor.bufferView = add_view(values.data(), values.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER);
+    accessor.bufferView = add_view(values.data(), values.size() * 4, target);
     return accessor;
   }
 
@@ -690,18 +690,35 @@ void remap_weight_channels(tinygltf::Model& model, BufferBuilder& builder, int m
       std::vector<float> values;
       for (size_t block = 0; block < old.values.size() / had; ++block)
         for (int k : from) values.push_back(k >= 0 ? static_cast<float>(old.values[block * had + k]) : 0.0f);
-      builder.set_floats(output, values);
+      builder.set_animation_floats(output, values);
     }
   }
 }
 
-void set_target_names(tinygltf::Mesh& mesh, const std::vector<std::string>& names) {
-  if (names.empty() && !mesh.extras.Has("targetNames")) return;  // nothing added that was not there
+// extras.targetNames when the mesh had them or had no targets, or when the names of the first
+// primitive's target POSITION accessors (the readers' fallback) would not give the written names.
+void set_target_names(const tinygltf::Model& model, tinygltf::Mesh& mesh, const std::vector<std::string>& names,
+                      size_t had) {
+  bool named_by_accessors = had > 0 && !mesh.primitives.empty() && mesh.primitives[0].targets.size() == names.size();
+  for (size_t k = 0; named_by_accessors && k < names.size(); ++k) {
+    const auto it = mesh.primitives[0].targets[k].find("POSITION");
+    named_by_accessors = it != mesh.primitives[0].targets[k].end() && it->second >= 0 &&
+                         it->second < static_cast<int>(model.accessors.size()) &&
+                         model.accessors[it->second].name == names[k];
+  }
+  if (named_by_accessors && !mesh.extras.Has("targetNames")) return;  // nothing added that was not there
   tinygltf::Value::Object extras;
   if (mesh.extras.IsObject()) extras = mesh.extras.Get<tinygltf::Value::Object>();
   tinygltf::Value::Array listed(names.begin(), names.end());
   extras["targetNames"] = tinygltf::Value(listed);
   mesh.extras = tinygltf::Value(extras);
+}
+
+// Whether a target's POSITION accessor is sparse (the user's sparse option rewrites dense ones).
+bool sparse_target(const tinygltf::Model& model, const std::map<std::string, int>& target) {
+  const auto it = target.find("POSITION");
+  return it != target.end() && it->second >= 0 && it->second < static_cast<int>(model.accessors.size()) &&
+         model.accessors[it->second].sparse.isSparse;
 }
 
 // The accessor slot of attribute `name` in a target, −1 when the target has none yet.
@@ -738,7 +755,7 @@ void write_mesh(tinygltf::Model& model, BufferBuilder& builder, const Document& 
     std::vector<std::map<std::string, int>> targets;
     for (size_t k = 0; k < write.sculpts.size(); ++k) {
       std::map<std::string, int> target = kept_target(layout.primitive, k);
-      if (write.from[k] < 0 || write.deltas[k].changed) {
+      if (write.from[k] < 0 || write.deltas[k].changed || (options.sparse && !sparse_target(model, target))) {
         const Positions delta = written_delta(write.deltas[k], write.rest);
         builder.set_vec3(slot(target, "POSITION"), welded_in_layout(delta, layout, rest_part.first_vertex, nullptr),
                          names[k], options.sparse);
@@ -770,7 +787,7 @@ void write_mesh(tinygltf::Model& model, BufferBuilder& builder, const Document& 
   for (size_t n = 0; n < model.nodes.size(); ++n)
     if (model.nodes[n].mesh == m && !model.nodes[n].weights.empty())
       model.nodes[n].weights = remapped(source.model.nodes[n].weights, write.from, had);
-  set_target_names(mesh, names);
+  set_target_names(model, mesh, names, had);
   remap_weight_channels(model, builder, m, write.from, had, path);
 }
 

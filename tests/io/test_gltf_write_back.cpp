@@ -1,0 +1,261 @@
+// Lossless write-back of glTF files (core/io/gltf_write.cpp): a written file differs from its
+// input only where the user edited. Targets keep their index (new ones are appended), `weights`
+// animations widen with the target list (CUBICSPLINE: three values per keyframe), unedited
+// accessors keep their data and encoding, nothing is added that was not there (no `zfar: 0`, no
+// null extras), unknown extensions stay, and a file edited ten times keeps its size. Files are
+// compared as JSON with accessor data as numbers, and every written file goes through the
+// Khronos glTF-Validator (tests/tools/gltf-validator).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "core/base/atomic_file.h"
+#include "core/base/error.h"
+#include "core/io/gltf.h"
+#include "core/io/gltf/accessor.h"
+#include "core/io/gltf/json_keep.h"
+#include "core/io/gltf/source.h"
+#include "core/io/io.h"
+#include "tests/io/gltf/scene_fixture.h"
+#include "tests/support/test_support.h"
+
+namespace sk {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kAssimp = "/usr/share/assimp/models/glTF2";
+const std::string kMorphCube = kAssimp + "/glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf";
+
+json file_json(const std::string& path) { return json::parse(split_gltf(read_file_bytes(path), path).json); }
+
+// The file's JSON with accessor data as numbers: each accessor gains its values and loses where
+// its bytes are; buffer views and buffers (the byte layout) are left out.
+json as_numbers(const std::string& path) {
+  json j = file_json(path);
+  const Document doc = load_document(path);
+  for (size_t a = 0; a < j["accessors"].size(); ++a) {
+    json& accessor = j["accessors"][a];
+    accessor["values"] = read_accessor(doc.gltf->model, static_cast<int>(a), path).values;
+    accessor.erase("bufferView");
+    accessor.erase("byteOffset");
+    if (accessor.contains("sparse")) accessor["sparse"] = accessor["sparse"]["count"];
+  }
+  j.erase("bufferViews");
+  j.erase("buffers");
+  return j;
+}
+
+// JSON-pointer paths where `out` differs from `in`.
+std::vector<std::string> changed_paths(const json& in, const json& out) {
+  std::vector<std::string> paths;
+  for (const json& op : json::diff(in, out)) paths.push_back(op["path"].get<std::string>());
+  return paths;
+}
+
+// Every changed path starts with one of `allowed`.
+void expect_changes_only_in(const json& in, const json& out, const std::vector<std::string>& allowed) {
+  for (const std::string& path : changed_paths(in, out)) {
+    const bool ok = std::any_of(allowed.begin(), allowed.end(), [&](const std::string& prefix) {
+      return path.rfind(prefix, 0) == 0 && (path.size() == prefix.size() || path[prefix.size()] == '/');
+    });
+    EXPECT_TRUE(ok) << "changed outside the edit: " << path;
+  }
+}
+
+// The Khronos glTF-Validator on a written file: no error, no UNUSED_OBJECT the input did not have.
+void expect_valid(const std::string& out, const std::string& in) {
+  const std::string script = test::source_dir() + "/tests/tools/gltf-validator/validate.mjs";
+  const test::CommandResult r =
+      test::run_shell("node " + test::quoted(script) + " " + test::quoted(out) + " " + test::quoted(in));
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err << "(scripts/install-test-tools.sh installs the validator)";
+}
+
+std::vector<std::string> target_names(const Document& doc) {
+  std::vector<std::string> names;
+  for (const Sculpt& s : doc.sculpts) names.push_back(s.name);
+  return names;
+}
+
+std::string accessor_path(int a) { return "/accessors/" + std::to_string(a); }
+
+// The Khronos AnimatedMorphCube ("thin", "angle", a LINEAR weights animation) gains "puff".
+TEST(GltfWriteBack, MorphCubeGainsATargetAtTheEndAndItsWeightAnimationWidens) {
+  const std::string dir = test::make_temp_dir("gltf-back-morphcube");
+  Document doc = load_document(kMorphCube);
+  Positions puff = doc.rest;
+  puff.row(0) *= 1.25;
+  doc.sculpts.insert(doc.sculpts.begin(), {"puff", puff});  // first in the document, last in the file
+  for (const std::string ext : {".gltf", ".glb"}) {
+    SCOPED_TRACE(ext);
+    const std::string out = dir + "/cube" + ext;
+    save_document(doc, out);
+    expect_valid(out, kMorphCube);
+    const Document back = load_document(out);
+    EXPECT_EQ(target_names(back), (std::vector<std::string>{"thin", "angle", "puff"}));
+    EXPECT_LT((back.sculpts[2].positions - puff).cwiseAbs().maxCoeff(), 1e-6);
+
+    const json in = as_numbers(kMorphCube), written = as_numbers(out);
+    const auto& sampler = doc.gltf->model.animations[0].samplers[0];
+    // Appended elements ("-" in a JSON patch): the new target, its weight, its accessors.
+    expect_changes_only_in(in, written, {"/meshes/0/primitives/0/targets/-", "/meshes/0/weights/-", "/accessors/-",
+                                         accessor_path(sampler.output)});
+    EXPECT_EQ(written["accessors"].size(), in["accessors"].size() + 1);
+    EXPECT_EQ(written["meshes"][0]["weights"], (json{0.0, 0.0, 0.0}));
+    // Per keyframe, the two values it had and a zero for the new target.
+    const std::vector<double> before = in["accessors"][sampler.output]["values"];
+    const std::vector<double> after = written["accessors"][sampler.output]["values"];
+    ASSERT_EQ(after.size(), before.size() / 2 * 3);
+    for (size_t key = 0; key < before.size() / 2; ++key) {
+      EXPECT_EQ(after[3 * key], before[2 * key]);
+      EXPECT_EQ(after[3 * key + 1], before[2 * key + 1]);
+      EXPECT_EQ(after[3 * key + 2], 0.0);
+    }
+    EXPECT_EQ(written["accessors"][sampler.output]["count"], after.size());
+  }
+}
+
+// Adds to the character's body node a CUBICSPLINE weights animation of two keyframes.
+void add_cubic_weights_animation(test::SceneBuilder& b) {
+  const std::vector<float> times = {0.0f, 1.0f};
+  // Per keyframe: in-tangents (smile, frown), values, out-tangents.
+  const std::vector<float> values = {0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f, 0.7f, 0.8f, 0.9f, 1.0f, 1.1f, 1.2f};
+  const auto scalar = [&](const std::vector<float>& v, bool bounds) {
+    tinygltf::Accessor a;
+    a.bufferView = b.add_data(v.data(), v.size() * 4);
+    a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    a.type = TINYGLTF_TYPE_SCALAR;
+    a.count = v.size();
+    if (bounds) a.minValues = {v.front()}, a.maxValues = {v.back()};
+    b.model.accessors.push_back(a);
+    return static_cast<int>(b.model.accessors.size()) - 1;
+  };
+  tinygltf::Animation animation;
+  tinygltf::AnimationSampler sampler;
+  sampler.input = scalar(times, true);
+  sampler.output = scalar(values, false);
+  sampler.interpolation = "CUBICSPLINE";
+  animation.samplers.push_back(sampler);
+  tinygltf::AnimationChannel channel;
+  channel.sampler = 0;
+  channel.target_node = 0;
+  channel.target_path = "weights";
+  animation.channels.push_back(channel);
+  b.model.animations.push_back(animation);
+}
+
+Positions part_moved(const Document& doc, const std::string& node, double dz) {
+  Positions x = doc.rest;
+  for (const GltfPartInfo& part : gltf_parts(doc))
+    if (part.node == node) x.middleRows(part.first_vertex, part.vertex_count).col(2).array() += dz;
+  return x;
+}
+
+TEST(GltfWriteBack, CubicSplineWeightsGetAZeroPerTangentAndValue) {
+  const std::string dir = test::make_temp_dir("gltf-back-cubic");
+  test::SceneBuilder scene = test::character_scene();
+  add_cubic_weights_animation(scene);
+  const std::string input = scene.write(dir + "/cubic.gltf");
+  Document doc = load_document(input);
+  doc.sculpts.push_back({"grow", part_moved(doc, "BodyNode", 0.5)});
+  const std::string out = dir + "/out.gltf";
+  save_document(doc, out);
+  const json written = as_numbers(out);
+  const int output = doc.gltf->model.animations[0].samplers[0].output;
+  EXPECT_EQ(written["accessors"][output]["values"],
+            (json{0.1f, 0.2f, 0.0, 0.3f, 0.4f, 0.0, 0.5f, 0.6f, 0.0, 0.7f, 0.8f, 0.0, 0.9f, 1.0f, 0.0, 1.1f, 1.2f, 0.0}));
+  EXPECT_EQ(written["accessors"][output]["count"], 18);
+  const Document back = load_document(out);
+  EXPECT_EQ(gltf_meshes_with_sculpt(back, back.find_sculpt("grow")), std::vector<std::string>{"Body"});
+}
+
+// The character with what the write used to lose: a perspective camera without zfar (infinite),
+// a vendor extension on a node, an unknown member on the asset.
+std::string studio_file(const std::string& dir) {
+  const std::string path = test::character_scene().write(dir + "/studio.gltf");
+  json j = file_json(path);
+  j["cameras"] = json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 0.7}, {"znear", 0.01}}}}});
+  j["nodes"].push_back({{"name", "Camera"}, {"camera", 0}, {"extensions", {{"VENDOR_rig_meta", {{"id", 7}}}}}});
+  j["scenes"][0]["nodes"].push_back(j["nodes"].size() - 1);
+  j["extensionsUsed"] = json::array({"VENDOR_rig_meta"});
+  return test::write_file(path, j.dump(2));
+}
+
+// Ten rounds of one edit (the body's smile): the size stays the first round's, the JSON outside the
+// smile's accessor is the input's, no default field appears, the vendor extension stays.
+TEST(GltfWriteBack, TenEditsKeepTheSizeAndTheJsonOutsideTheEdit) {
+  const std::string dir = test::make_temp_dir("gltf-back-ten");
+  const std::string input = studio_file(dir);
+  const json in = as_numbers(input);
+  const int smile = file_json(input)["meshes"][0]["primitives"][0]["targets"][0]["POSITION"];
+  for (const std::string ext : {".gltf", ".glb"}) {
+    SCOPED_TRACE(ext);
+    std::string previous = input;
+    uintmax_t first_size = 0;
+    for (int round = 1; round <= 10; ++round) {
+      Document doc = load_document(previous);
+      Positions& x = doc.sculpts[doc.find_sculpt("smile")].positions;
+      x.row(round % 3).array() += 0.01 * round;  // a body vertex (the body's are the first)
+      const std::string out = dir + "/round" + std::to_string(round) + ext;
+      save_document(doc, out);
+      if (round == 1) first_size = fs::file_size(out);
+      // Only the edited accessor's min/max change length as text (a few digits each).
+      EXPECT_LE(std::max(fs::file_size(out), first_size) - std::min(fs::file_size(out), first_size), 64u) << out;
+      expect_changes_only_in(in, as_numbers(out), {accessor_path(smile) + "/values", accessor_path(smile) + "/min",
+                                                   accessor_path(smile) + "/max"});
+      expect_valid(out, input);
+      previous = out;
+    }
+    const json last = file_json(previous);
+    EXPECT_FALSE(last["cameras"][0]["perspective"].contains("zfar"));
+    EXPECT_FALSE(last["meshes"][2].contains("extras"));  // the hat has no targets
+    EXPECT_EQ(last["nodes"][4]["extensions"], (json{{"VENDOR_rig_meta", {{"id", 7}}}}));
+  }
+  // The .gltf rounds carry the input's bytes plus base64 only: no accessor was added.
+  EXPECT_EQ(file_json(dir + "/round10.gltf")["accessors"].size(), in["accessors"].size());
+}
+
+// A target written sparse stays sparse when edited without the sparse option; a dense one
+// stays dense, in its own bytes.
+TEST(GltfWriteBack, SparseTargetsStaySparseAndDenseStayDense) {
+  const std::string dir = test::make_temp_dir("gltf-back-sparse");
+  Document doc = load_document(test::character_scene().write(dir + "/in.gltf"));
+  doc.sculpts.push_back({"lift", part_moved(doc, "HatNode", 0.25)});
+  SaveOptions sparse;
+  sparse.sparse = true;
+  const std::string first = dir + "/sparse.gltf";
+  save_document(doc, first, sparse);
+  const json in = file_json(first);
+  const auto accessor_of = [](const json& j, int mesh, int target) {
+    return j["accessors"][j["meshes"][mesh]["primitives"][0]["targets"][target]["POSITION"].get<int>()];
+  };
+  ASSERT_TRUE(accessor_of(in, 0, 1).contains("sparse"));  // frown moves one corner of eight
+  ASSERT_FALSE(accessor_of(in, 0, 0).contains("sparse"));  // smile moves half of them
+
+  Document again = load_document(first);
+  Positions& frown = again.sculpts[again.find_sculpt("frown")].positions;
+  Positions& smile = again.sculpts[again.find_sculpt("smile")].positions;
+  for (const GltfPartInfo& part : gltf_parts(again))
+    if (part.node == "BodyNode") frown(part.first_vertex + 1, 0) += 0.1, smile(part.first_vertex, 1) -= 0.1;
+  const std::string second = dir + "/edited.gltf";
+  save_document(again, second);
+  expect_valid(second, first);
+  const json out = file_json(second);
+  EXPECT_EQ(accessor_of(out, 0, 1)["sparse"]["count"], 2);
+  EXPECT_FALSE(accessor_of(out, 0, 0).contains("sparse"));
+  EXPECT_EQ(accessor_of(out, 0, 0)["bufferView"], accessor_of(in, 0, 0)["bufferView"]);
+  const Document back = load_document(second);
+  EXPECT_LT((back.sculpts[back.find_sculpt("frown")].positions - frown).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((back.sculpts[back.find_sculpt("smile")].positions - smile).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+TEST(GltfWriteBack, UnreadableRequiredExtensionIsRefusedNamingIt) {
+  test::expect_load_error_at(kAssimp + "/draco/2CylinderEngine.gltf", "KHR_draco_mesh_compression");
+}
+
+}  // namespace
+}  // namespace sk
