@@ -18,6 +18,8 @@ packages=(
   xvfb xauth xdotool x11-utils imagemagick blender python3-numpy assimp-testmodels
   # Python module (for the system python3, the one Blender embeds) and its tests
   pybind11-dev python3-dev python3-pytest
+  # the glTF-Validator in the tests runs on node (its npm packages: scripts/install-test-tools.sh)
+  nodejs
 )
 
 if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi

@@ -10,6 +10,7 @@ jobs=$(nproc)
 export CCACHE_BASEDIR="$PWD"
 
 bash scripts/install-deps.sh
+bash scripts/install-test-tools.sh  # the glTF-Validator the glTF write tests run
 
 echo "== Release build"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DSK_WERROR=ON
