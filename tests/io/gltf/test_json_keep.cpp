@@ -1,0 +1,47 @@
+// Keeping the input's JSON outside a write's changes (core/io/gltf/json_keep.h), and GLB chunks.
+#include <gtest/gtest.h>
+
+#include "core/base/error.h"
+#include "core/io/gltf/json_keep.h"
+
+namespace sk {
+namespace {
+
+using nlohmann::json;
+
+TEST(JsonKeep, UnchangedValuesAreTheInputsAndDefaultsStayAbsent) {
+  // The serialiser adds zfar 0 and drops the unknown "studio" member; the write changes yfov.
+  const json input = {{"cameras", {{{"perspective", {{"yfov", 0.7}, {"znear", 0.1}}}, {"studio", 3}}}}};
+  const json before = {{"cameras", {{{"perspective", {{"yfov", 0.7}, {"znear", 0.1}, {"zfar", 0.0}}}}}}};
+  json after = before;
+  EXPECT_EQ(keep_input_json(input, before, after), input);
+  after["cameras"][0]["perspective"]["yfov"] = 0.9;
+  const json expected = {{"cameras", {{{"perspective", {{"yfov", 0.9}, {"znear", 0.1}}}, {"studio", 3}}}}};
+  EXPECT_EQ(keep_input_json(input, before, after), expected);
+  // A default the write changes to something else is written.
+  after["cameras"][0]["perspective"]["zfar"] = 100.0;
+  EXPECT_EQ(keep_input_json(input, before, after)["cameras"][0]["perspective"]["zfar"], 100.0);
+}
+
+TEST(JsonKeep, AppendedElementsAndBuffersAreTheWrittenOnes) {
+  const json input = {{"accessors", {{{"count", 3}}}}, {"buffers", {{{"uri", "a.bin"}, {"byteLength", 8}}}}};
+  const json before = {{"accessors", {{{"count", 3}, {"normalized", false}}}}, {"buffers", {{{"byteLength", 8}}}}};
+  const json after = {{"accessors", {{{"count", 3}, {"normalized", false}}, {{"count", 5}}}},
+                      {"buffers", {{{"byteLength", 8}}}}};
+  const json kept = keep_input_json(input, before, after);
+  EXPECT_EQ(kept["accessors"], (json{{{"count", 3}}, {{"count", 5}}}));
+  EXPECT_EQ(kept["buffers"], after["buffers"]);  // the write embeds every buffer
+}
+
+TEST(JsonKeep, GlbChunksSplitAndJoin) {
+  const std::string glb = join_glb("{\"asset\":{}}", std::string("\x01\x02\x03", 3));
+  EXPECT_EQ(glb.size() % 4, 0u);
+  const GltfChunks chunks = split_gltf(glb, "x.glb");
+  EXPECT_EQ(json::parse(chunks.json), json::parse("{\"asset\":{}}"));
+  EXPECT_EQ(chunks.binary, std::string("\x01\x02\x03\x00", 4));
+  EXPECT_EQ(split_gltf("{\"asset\":{}}", "x.gltf").json, "{\"asset\":{}}");
+  EXPECT_THROW(split_gltf(glb.substr(0, 24), "x.glb"), Error);
+}
+
+}  // namespace
+}  // namespace sk
