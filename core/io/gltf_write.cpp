@@ -580,15 +580,22 @@ Positions part_rows(const Positions& x, const GltfPart& part) {
   return x.middleRows(part.first_vertex, part.vertex_count);
 }
 
-MeshWrite mesh_write(const Document& doc, int mesh, const std::vector<int>& parts, const std::string& path,
-                     std::vector<std::string>& warnings) {
+// Instances of each mesh, in part order.
+std::map<int, std::vector<int>> parts_by_mesh(const GltfSource& source) {
+  std::map<int, std::vector<int>> parts;
+  for (size_t p = 0; p < source.parts.size(); ++p) parts[source.parts[p].mesh].push_back(static_cast<int>(p));
+  return parts;
+}
+
+// Inputs: source mesh, the instances (parts) written to it. Output: what it gets written, and in
+// `conflict` the shapes the instances disagree on.
+MeshWrite mesh_write(const Document& doc, int mesh, const std::vector<int>& parts, InstanceConflict& conflict) {
   const GltfSource& source = *doc.gltf;
   const GltfMeshShapes& original = source.mesh_shapes[mesh];
   const std::vector<std::string>& had = source.target_names[mesh];
   MeshWrite out;
   std::vector<Positions> candidates;
   for (int p : parts) candidates.push_back(points_to_mesh(part_rows(doc.rest, source.parts[p]), source.parts[p].world));
-  InstanceConflict conflict;
   out.rest = choose_instance_shape(candidates, parts, original.rest, "basis", conflict);
   for (size_t s = 0; s < doc.sculpts.size(); ++s) {
     const auto it = std::find(had.begin(), had.end(), doc.sculpts[s].name);
@@ -606,8 +613,66 @@ MeshWrite mesh_write(const Document& doc, int mesh, const std::vector<int>& part
     out.deltas.push_back(std::move(delta));
     out.from.push_back(carried ? static_cast<int>(it - had.begin()) : -1);
   }
-  if (!conflict.shapes.empty()) warnings.push_back(conflict_warning(source, mesh, conflict, path));
   return out;
+}
+
+std::string conflict_refusal(const GltfSource& source, int mesh, const InstanceConflict& conflict) {
+  return "mesh '" + source.model.meshes[mesh].name + "' is shared by " + node_label(source, conflict.winner) + " and " +
+         node_label(source, conflict.other) + ", which the selection edits differently in '" + conflict.shapes[0] +
+         "'; --instances split writes " + node_label(source, conflict.other) + " as its own mesh";
+}
+
+// One mesh of the written file: the source mesh it comes from, its index in the written model
+// (a new one for an instance split off), what it gets written.
+struct PlannedMesh {
+  int source_mesh = -1, model_mesh = -1;
+  MeshWrite write;
+};
+
+// Every source mesh once, its instances' edits reconciled by options.instances: `first` writes
+// the first instance's edit with one warning, `refuse` throws naming mesh, nodes and shape,
+// `split` gives each instance edited differently from the first a mesh of its own.
+std::vector<PlannedMesh> plan_meshes(const Document& doc, const SaveOptions& options, const std::string& path,
+                                     std::vector<std::string>& warnings) {
+  const GltfSource& source = *doc.gltf;
+  std::vector<PlannedMesh> planned;
+  std::vector<std::pair<int, int>> split_off;  // (source mesh, part)
+  for (const auto& [m, all_parts] : parts_by_mesh(source)) {
+    std::vector<int> parts = all_parts;
+    for (;;) {
+      InstanceConflict conflict;
+      MeshWrite write = mesh_write(doc, m, parts, conflict);
+      if (!conflict.shapes.empty() && options.instances == GltfInstances::refuse)
+        throw Error(path, conflict_refusal(source, m, conflict));
+      if (!conflict.shapes.empty() && options.instances == GltfInstances::split) {
+        parts.erase(std::find(parts.begin(), parts.end(), conflict.other));
+        split_off.emplace_back(m, conflict.other);
+        continue;
+      }
+      if (!conflict.shapes.empty()) warnings.push_back(conflict_warning(source, m, conflict, path));
+      planned.push_back({m, m, std::move(write)});
+      break;
+    }
+  }
+  int next = static_cast<int>(source.model.meshes.size());
+  for (const auto& [m, part] : split_off) {
+    InstanceConflict none;
+    planned.push_back({m, next++, mesh_write(doc, m, {part}, none)});
+  }
+  return planned;
+}
+
+// The meshes split off get a copy of their source mesh (sharing its accessors until written)
+// named after their node, and their node shows it.
+void add_split_meshes(tinygltf::Model& model, const GltfSource& source, const std::vector<PlannedMesh>& planned) {
+  for (const PlannedMesh& p : planned) {
+    if (p.model_mesh == p.source_mesh) continue;
+    tinygltf::Mesh mesh = source.model.meshes[p.source_mesh];
+    const int node = source.parts[p.write.rest.part].node;
+    mesh.name += "." + (model.nodes[node].name.empty() ? std::to_string(node) : model.nodes[node].name);
+    model.meshes.push_back(std::move(mesh));
+    model.nodes[node].mesh = p.model_mesh;
+  }
 }
 
 Positions written_delta(const MeshShape& delta, const MeshShape& rest) {
@@ -728,13 +793,13 @@ int& slot(std::map<std::string, int>& target, const std::string& name) {
 
 // One mesh written back: an unedited shape keeps its accessor (and its encoding), an edited one
 // is written over it, a new target is appended; every target keeps its index.
-void write_mesh(tinygltf::Model& model, BufferBuilder& builder, const Document& doc, int m,
+void write_mesh(tinygltf::Model& model, BufferBuilder& builder, const Document& doc, int m, int out_mesh,
                 const MeshWrite& write, const WorldNormals* normals, const SaveOptions& options,
                 const std::string& path) {
   const GltfSource& source = *doc.gltf;
   const GltfPart& rest_part = source.parts[write.rest.part];
   const tinygltf::Mesh& before = source.model.meshes[m];
-  tinygltf::Mesh& mesh = model.meshes[m];
+  tinygltf::Mesh& mesh = model.meshes[out_mesh];
   std::vector<std::string> names;
   for (int s : write.sculpts) names.push_back(doc.sculpts[s].name);
   const auto kept_target = [&](size_t p, size_t k) {
@@ -785,28 +850,23 @@ void write_mesh(tinygltf::Model& model, BufferBuilder& builder, const Document& 
   if (same_targets(write.from, had)) return;
   mesh.weights = remapped(before.weights, write.from, had);
   for (size_t n = 0; n < model.nodes.size(); ++n)
-    if (model.nodes[n].mesh == m && !model.nodes[n].weights.empty())
+    if (model.nodes[n].mesh == out_mesh && !model.nodes[n].weights.empty())
       model.nodes[n].weights = remapped(source.model.nodes[n].weights, write.from, had);
   set_target_names(model, mesh, names, had);
-  remap_weight_channels(model, builder, m, write.from, had, path);
-}
-
-// Instances of each mesh, in part order.
-std::map<int, std::vector<int>> parts_by_mesh(const GltfSource& source) {
-  std::map<int, std::vector<int>> parts;
-  for (size_t p = 0; p < source.parts.size(); ++p) parts[source.parts[p].mesh].push_back(static_cast<int>(p));
-  return parts;
+  remap_weight_channels(model, builder, out_mesh, write.from, had, path);
 }
 
 // A sculpt no mesh carries (created in sculptkit and still zero) would vanish from the file:
 // it goes on the first mesh of the scene, so its name survives.
-void keep_every_sculpt(const Document& doc, std::map<int, MeshWrite>& writes) {
-  if (writes.empty()) return;
-  MeshWrite& first = writes.at(doc.gltf->parts[0].mesh);
+void keep_every_sculpt(const Document& doc, std::vector<PlannedMesh>& planned) {
+  const auto first_mesh = std::find_if(planned.begin(), planned.end(),
+                                       [&](const PlannedMesh& p) { return p.model_mesh == doc.gltf->parts[0].mesh; });
+  if (first_mesh == planned.end()) return;
+  MeshWrite& first = first_mesh->write;
   for (size_t s = 0; s < doc.sculpts.size(); ++s) {
     bool carried = false;
-    for (const auto& [m, write] : writes)
-      carried = carried || std::count(write.sculpts.begin(), write.sculpts.end(), static_cast<int>(s));
+    for (const PlannedMesh& p : planned)
+      carried = carried || std::count(p.write.sculpts.begin(), p.write.sculpts.end(), static_cast<int>(s));
     if (carried) continue;
     first.sculpts.push_back(static_cast<int>(s));
     first.deltas.push_back({Positions::Zero(first.rest.values.rows(), 3), false, first.rest.part});
@@ -824,17 +884,20 @@ void with_modes(tinygltf::Model& model) {
 tinygltf::Model edited_scene(const Document& doc, const SaveOptions& options, const std::string& path,
                              std::vector<std::string>& warnings) {
   const GltfSource& source = *doc.gltf;
-  std::map<int, MeshWrite> writes;
-  for (const auto& [m, parts] : parts_by_mesh(source)) writes.emplace(m, mesh_write(doc, m, parts, path, warnings));
-  keep_every_sculpt(doc, writes);
+  std::vector<PlannedMesh> planned = plan_meshes(doc, options, path, warnings);
+  keep_every_sculpt(doc, planned);
   tinygltf::Model model = source.model;
+  add_split_meshes(model, source, planned);
   for (auto& buffer : model.buffers) buffer.uri.clear();  // every buffer is embedded
   if (model.buffers.empty()) model.buffers.emplace_back();
   BufferBuilder builder(model, 0);
   const WorldNormals normals = options.normal_deltas ? world_normals(doc) : WorldNormals{};
-  for (auto& [m, write] : writes) {
-    file_order(write);
-    write_mesh(model, builder, doc, m, write, options.normal_deltas ? &normals : nullptr, options, path);
+  // Split-off meshes first: they take new accessors, and the mesh they share data with keeps its own.
+  for (auto it = planned.rbegin(); it != planned.rend(); ++it) {
+    PlannedMesh& p = *it;
+    file_order(p.write);
+    write_mesh(model, builder, doc, p.source_mesh, p.model_mesh, p.write, options.normal_deltas ? &normals : nullptr,
+               options, path);
   }
   with_modes(model);
   rebase_image_uris(model, source.folder, path);

@@ -22,8 +22,16 @@ Document load_document(const std::string& path);
 // connectivity differs from the rest, or whose name repeats another's.
 Document load_sculpt_set(const std::string& rest_path, const std::vector<std::string>& sculpt_paths);
 
+// glTF: what a write does with a shared mesh whose instances the document edits differently.
+enum class GltfInstances {
+  first,   // the first edited instance in scene order is written, with one warning (tools)
+  refuse,  // sk::Error naming the mesh, the nodes and the shape (a painted selection)
+  split,   // each instance edited differently from the first becomes a mesh of its own
+};
+
 struct SaveOptions {
   bool normal_deltas = false;      // glTF: also write NORMAL morph deltas
+  GltfInstances instances = GltfInstances::first;
   bool sparse = false;             // glTF: sparse accessors for targets that move few vertices
   bool allow_overwrite_input = false;  // refuse to replace doc.path unless set
 };

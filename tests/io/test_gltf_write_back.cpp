@@ -253,6 +253,57 @@ TEST(GltfWriteBack, SparseTargetsStaySparseAndDenseStayDense) {
   EXPECT_LT((back.sculpts[back.find_sculpt("smile")].positions - smile).cwiseAbs().maxCoeff(), 1e-6);
 }
 
+// Both eyes of the character (one mesh "Eye", nodes EyeL and EyeR) blink differently.
+Document eyes_blinking_differently(const std::string& input) {
+  Document doc = load_document(input);
+  Positions& blink = doc.sculpts[doc.find_sculpt("blink")].positions;
+  for (const GltfPartInfo& part : gltf_parts(doc)) {
+    if (part.node == "EyeL") blink.middleRows(part.first_vertex, part.vertex_count).col(1).array() += 0.02;
+    if (part.node == "EyeR") blink.middleRows(part.first_vertex, part.vertex_count).col(0).array() += 0.01;
+  }
+  return doc;
+}
+
+TEST(GltfWriteBack, InstancesEditedDifferentlyAreRefusedNamingMeshNodesAndShape) {
+  const std::string dir = test::make_temp_dir("gltf-back-refuse");
+  const Document doc = eyes_blinking_differently(test::character_scene().write(dir + "/in.gltf"));
+  SaveOptions refuse;
+  refuse.instances = GltfInstances::refuse;
+  const std::string out = dir + "/out.glb";
+  try {
+    save_document(doc, out, refuse);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where(), out);
+    const std::string line = e.problem();
+    for (const char* name : {"mesh 'Eye'", "'EyeL'", "'EyeR'", "'blink'", "--instances split"})
+      EXPECT_NE(line.find(name), std::string::npos) << line;
+    EXPECT_EQ(line.find('\n'), std::string::npos);
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(GltfWriteBack, SplitInstancesGetAMeshOfTheirOwnAndKeepTheirEdits) {
+  const std::string dir = test::make_temp_dir("gltf-back-split");
+  const std::string input = test::character_scene().write(dir + "/in.gltf");
+  const Document doc = eyes_blinking_differently(input);
+  SaveOptions split;
+  split.instances = GltfInstances::split;
+  const std::string out = dir + "/out.gltf";
+  EXPECT_TRUE(save_document(doc, out, split).empty());
+  expect_valid(out, input);
+  const Document back = load_document(out);
+  const int blink = doc.find_sculpt("blink");
+  EXPECT_LT((back.sculpts[back.find_sculpt("blink")].positions - doc.sculpts[blink].positions).cwiseAbs().maxCoeff(), 1e-6);
+  const json in = as_numbers(input), written = as_numbers(out);
+  ASSERT_EQ(written["meshes"].size(), in["meshes"].size() + 1);
+  EXPECT_EQ(written["meshes"].back()["name"], "Eye.EyeR");
+  EXPECT_EQ(written["nodes"][2]["mesh"], in["meshes"].size());  // EyeR shows the new mesh
+  EXPECT_EQ(written["nodes"][1]["mesh"], 1);                     // EyeL keeps "Eye"
+  const int eye_blink = in["meshes"][1]["primitives"][0]["targets"][0]["POSITION"];
+  expect_changes_only_in(in, written, {"/meshes/-", "/nodes/2/mesh", "/accessors/-", accessor_path(eye_blink)});
+}
+
 TEST(GltfWriteBack, UnreadableRequiredExtensionIsRefusedNamingIt) {
   test::expect_load_error_at(kAssimp + "/draco/2CylinderEngine.gltf", "KHR_draco_mesh_compression");
 }
