@@ -28,7 +28,9 @@ const char* const kBandageUsage =
     "  --power K         1 membrane, 2 thin plate (default), 3 minimal variation\n"
     "  --laplacian L     polygon (Bunge et al. 2020, default) or uniform (graph Laplacian)\n"
     "  --keep-volume     then inflate the fill smoothly until every closed part it touches has\n"
-    "                    its rest volume again (the plain fill shrinks limbs)\n";
+    "                    its rest volume again (the plain fill shrinks limbs)\n"
+    "  --instances split a glTF mesh shared by nodes the selection edits differently: each such\n"
+    "                    node's edit becomes its own mesh (without it the write is refused)\n";
 
 namespace {
 
@@ -50,6 +52,7 @@ int run_bandage(Args& args) {
   const auto rest_path = args.value("--rest");
   const auto sculpt_name = args.value("--sculpt");
   const BandageOptions options = read_options(args);
+  const SaveOptions save = painted_selection_options(args, spec);
   args.finish();
   refuse_to_overwrite(out_path, {mesh_path, rest_path.value_or(mesh_path)});
 
@@ -70,7 +73,7 @@ int run_bandage(Args& args) {
   shape = solver.solve(shape, selection, &stats);
   if (!stats.message.empty()) std::fprintf(stderr, "sculptkit-cli: bandage: %s\n", stats.message.c_str());
 
-  write_edited_shape(doc, shape, out_path);
+  write_edited_shape(doc, shape, out_path, save);
   using ms = std::chrono::duration<double, std::milli>;
   std::printf("bandaged %d vertices (power %d, %s Laplacian)\n", stats.free_vertices,
               options.power, laplacian_kind_name(options.laplacian));

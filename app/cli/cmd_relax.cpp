@@ -31,7 +31,9 @@ const char* const kRelaxUsage =
     "  --solver S        explicit: Jacobi sweeps, best against noise (default);\n"
     "                    implicit: converged local/global solve, best for slid edge loops and\n"
     "                    large deformations (ignores --iterations, --step, --volume)\n"
-    "  --free-border     let selected vertices next to unselected ones move too\n";
+    "  --free-border     let selected vertices next to unselected ones move too\n"
+    "  --instances split a glTF mesh shared by nodes the selection edits differently: each such\n"
+    "                    node's edit becomes its own mesh (without it the write is refused)\n";
 
 namespace {
 
@@ -59,6 +61,7 @@ int run_relax(Args& args) {
   const std::string spec = args.required("--select");
   const auto sculpt_name = args.value("--sculpt");
   const RelaxOptions options = read_options(args);
+  const SaveOptions save = painted_selection_options(args, spec);
   args.finish();
   refuse_to_overwrite(out_path, {rest_path, mesh_path});
 
@@ -75,7 +78,7 @@ int run_relax(Args& args) {
   relaxer.relax_in_place(shape, selection, options, &stats);
   const auto done = std::chrono::steady_clock::now();
 
-  write_edited_shape(doc, shape, out_path);
+  write_edited_shape(doc, shape, out_path, save);
   using ms = std::chrono::duration<double, std::milli>;
   std::printf("relaxed %d vertices (%d border vertices pinned, %d selected) with the %s solver\n",
               stats.moving_vertices, stats.pinned_border_vertices,

@@ -26,11 +26,20 @@ void save_and_warn(const Document& doc, const std::string& path, const SaveOptio
     std::fprintf(stderr, "sculptkit-cli: warning: %s\n", warning.c_str());
 }
 
-void write_edited_shape(const Document& doc, const Positions& shape, const std::string& out_path) {
+void write_edited_shape(const Document& doc, const Positions& shape, const std::string& out_path,
+                        const SaveOptions& options) {
   if (lower_extension(out_path) == ".obj")
     write_obj_shape(doc, shape, out_path);
   else
-    save_and_warn(doc, out_path);
+    save_and_warn(doc, out_path, options);
+}
+
+SaveOptions painted_selection_options(Args& args, const std::string& spec) {
+  SaveOptions options;
+  const auto instances = args.value("--instances");
+  if (instances && *instances != "split") throw UsageError("--instances takes 'split'");
+  options.instances = instances ? GltfInstances::split : spec == "all" ? GltfInstances::first : GltfInstances::refuse;
+  return options;
 }
 
 }  // namespace sk::cli

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "app/common/args.h"
 #include "core/io/io.h"
 #include "core/mesh/document.h"
 
@@ -23,6 +24,12 @@ void save_and_warn(const Document& doc, const std::string& path, const SaveOptio
 
 // .obj: writes only `shape`, in the document's own layout; .gltf/.glb: the whole document (whose
 // chosen shape the caller has already replaced).
-void write_edited_shape(const Document& doc, const Positions& shape, const std::string& out_path);
+void write_edited_shape(const Document& doc, const Positions& shape, const std::string& out_path,
+                        const SaveOptions& options = {});
+
+// Save options of an edit through selection `spec` (`--instances split` read from args): when it
+// is painted (not "all"), a glTF mesh shared by instances the edit moves differently is refused,
+// or with split each such instance is written as its own mesh; "all" writes the first instance's.
+SaveOptions painted_selection_options(Args& args, const std::string& spec);
 
 }  // namespace sk::cli

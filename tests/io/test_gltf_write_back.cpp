@@ -304,6 +304,34 @@ TEST(GltfWriteBack, SplitInstancesGetAMeshOfTheirOwnAndKeepTheirEdits) {
   expect_changes_only_in(in, written, {"/meshes/-", "/nodes/2/mesh", "/accessors/-", accessor_path(eye_blink)});
 }
 
+// The CLI: a painted selection (bandage) that edits the two eyes differently is refused in one
+// line unless --instances split; `--select all` takes the first instance with one warning.
+TEST(GltfWriteBack, CliPaintedSelectionOnTwoInstancesIsRefusedUnlessSplit) {
+  const std::string dir = test::make_temp_dir("gltf-back-cli-instances");
+  const std::string input = test::character_scene().write(dir + "/in.gltf");
+  const Document doc = load_document(input);
+  std::string selection;
+  for (const GltfPartInfo& part : gltf_parts(doc)) {
+    if (part.node == "EyeL") selection += std::to_string(part.first_vertex + 7) + "\n";
+    if (part.node == "EyeR") selection += std::to_string(part.first_vertex + 6) + "\n";
+  }
+  const std::string select = "file:" + test::write_file(dir + "/eyes.txt", selection);
+  const std::string base = "bandage --mesh " + test::quoted(input) + " --select " + test::quoted(select) + " -o ";
+  const std::string refused = dir + "/refused.glb";
+  const test::CommandResult r = test::run_cli(base + test::quoted(refused));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(test::count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("mesh 'Eye' is shared by 'EyeL' and 'EyeR'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'basis'"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(refused));
+
+  const std::string split = dir + "/split.glb";
+  const test::CommandResult s = test::run_cli(base + test::quoted(split) + " --instances split");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  expect_valid(split, input);
+  EXPECT_EQ(file_json(split)["meshes"].size(), file_json(input)["meshes"].size() + 1);
+}
+
 TEST(GltfWriteBack, UnreadableRequiredExtensionIsRefusedNamingIt) {
   test::expect_load_error_at(kAssimp + "/draco/2CylinderEngine.gltf", "KHR_draco_mesh_compression");
 }
