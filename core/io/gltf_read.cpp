@@ -14,6 +14,7 @@
 #include "core/base/atomic_file.h"
 #include "core/base/error.h"
 #include "core/io/gltf/accessor.h"
+#include "core/io/gltf/draco.h"
 #include "core/io/gltf/json_keep.h"
 #include "core/io/gltf/quads.h"
 #include "core/io/gltf/scene.h"
@@ -143,7 +144,7 @@ int json_nesting_depth(std::string_view json) {
 
 // Required extensions whose data sculptkit reads, or keeps as it is without reading it.
 bool readable_extension(const std::string& name) {
-  return name == "KHR_mesh_quantization" || name == "KHR_texture_transform" || name == "KHR_texture_basisu" ||
+  return name == "KHR_mesh_quantization" || name == kDracoExtension || name == "KHR_texture_transform" || name == "KHR_texture_basisu" ||
          name == "EXT_texture_webp" || name == "KHR_lights_punctual" || name == "FB_ngon_encoding" ||
          name.rfind("KHR_materials_", 0) == 0;
 }
@@ -170,6 +171,34 @@ std::string checked_json(const std::string& path) {
   return json;
 }
 
+// tinygltf refuses index accessors without a buffer view, as Draco primitives have them: the JSON
+// with each such accessor pointed at its primitive's compressed stream (decode_draco fills it in
+// after loading); empty when the file has no Draco primitive.
+std::string with_draco_index_views(const std::string& json_text) {
+  auto json = nlohmann::json::parse(json_text, nullptr, /*allow_exceptions=*/false);
+  if (!json.is_object() || !json.contains("meshes") || !json["meshes"].is_array() || !json.contains("accessors") ||
+      !json["accessors"].is_array())
+    return {};
+  // The member `key` of `j` when both are what they should be, else null.
+  const auto member = [](const nlohmann::json& j, const char* key) {
+    return j.is_object() && j.contains(key) ? j[key] : nlohmann::json();
+  };
+  bool patched = false;
+  for (const auto& mesh : json["meshes"])
+    for (const auto& prim : member(mesh, "primitives")) {
+      const auto draco = member(member(prim, "extensions"), kDracoExtension);
+      const auto indices = member(prim, "indices");
+      if (!draco.is_object() || !draco.contains("bufferView") || !indices.is_number_unsigned() ||
+          indices.get<size_t>() >= json["accessors"].size())
+        continue;
+      auto& accessor = json["accessors"][indices.get<size_t>()];
+      if (!accessor.is_object() || accessor.contains("bufferView")) continue;
+      accessor["bufferView"] = draco["bufferView"];
+      patched = true;
+    }
+  return patched ? json.dump() : std::string();
+}
+
 // Inputs: path. Outputs: the parsed model, the file's JSON (`json`), tinygltf's warnings.
 tinygltf::Model read_model(const std::string& path, std::string& json, std::vector<std::string>& warnings) {
   std::error_code ec;
@@ -182,9 +211,20 @@ tinygltf::Model read_model(const std::string& path, std::string& json, std::vect
   tinygltf::Model model;
   std::string err, warn;
   bool ok = false;
+  const std::string draco_json = with_draco_index_views(json);
   try {
-    ok = model_is_binary(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
-                               : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+    if (!draco_json.empty()) {  // the patched JSON, with the file's binary chunk
+      const std::string bytes = model_is_binary(path) ? join_glb(draco_json, split_gltf(read_file_bytes(path), path).binary)
+                                                      : draco_json;
+      const std::string folder = fs::absolute(path).parent_path().string();
+      const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+      ok = model_is_binary(path)
+               ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, static_cast<unsigned>(bytes.size()), folder)
+               : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), folder);
+    } else {
+      ok = model_is_binary(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
+                                 : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+    }
   } catch (const std::exception& e) {  // tinygltf's own bounds checks throw std::out_of_range
     throw Error(path, std::string("not a valid glTF file (") + e.what() + ")");
   }
@@ -591,6 +631,17 @@ std::vector<MeshInstance> instances_to_read(const tinygltf::Model& model, const 
   return instances;
 }
 
+// Compressed primitives decoded into plain accessors; the model as read is kept (without its
+// buffers) so that a write can tell what the decoding changed.
+void decode_compressed(GltfSource& source, const std::string& path) {
+  const auto& used = source.model.extensionsUsed;
+  if (std::find(used.begin(), used.end(), kDracoExtension) == used.end()) return;
+  tinygltf::Model as_read = source.model;
+  for (auto& buffer : as_read.buffers) buffer.data.clear();
+  source.compressed = std::move(as_read);
+  source.compressed_views = decode_draco(source.model, path);
+}
+
 }  // namespace
 
 Document read_gltf(const std::string& path) {
@@ -598,6 +649,7 @@ Document read_gltf(const std::string& path) {
   doc.path = path;
   auto source = std::make_shared<GltfSource>();
   source->model = read_model(path, source->json, doc.warnings);
+  decode_compressed(*source, path);
   source->folder = fs::absolute(path).parent_path().string();
   const tinygltf::Model& model = source->model;
   source->target_names.resize(model.meshes.size());

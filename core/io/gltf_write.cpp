@@ -901,7 +901,7 @@ tinygltf::Model edited_scene(const Document& doc, const SaveOptions& options, co
   }
   with_modes(model);
   rebase_image_uris(model, source.folder, path);
-  drop_replaced_data(source.model, model);  // the replaced POSITION, target and animation data
+  drop_replaced_data(source.model, model, source.compressed_views);  // what the write replaced
   return model;
 }
 
@@ -917,7 +917,7 @@ std::string serialise(const tinygltf::Model& model, bool binary, const std::stri
 
 // The written scene's JSON with everything the write did not change as the input file had it.
 std::string kept_json(const GltfSource& source, const GltfChunks& written, bool binary, const std::string& path) {
-  tinygltf::Model before = source.model;
+  tinygltf::Model before = source.compressed ? *source.compressed : source.model;  // as tinygltf read the file
   for (auto& buffer : before.buffers) buffer.data.clear();  // buffers are always the written ones
   with_modes(before);
   const auto parse = [&](const std::string& text) {

@@ -333,7 +333,45 @@ TEST(GltfWriteBack, CliPaintedSelectionOnTwoInstancesIsRefusedUnlessSplit) {
 }
 
 TEST(GltfWriteBack, UnreadableRequiredExtensionIsRefusedNamingIt) {
-  test::expect_load_error_at(kAssimp + "/draco/2CylinderEngine.gltf", "KHR_draco_mesh_compression");
+  const std::string dir = test::make_temp_dir("gltf-back-required");
+  const std::string path = test::character_scene().write(dir + "/in.gltf");
+  json j = file_json(path);
+  j["extensionsUsed"] = j["extensionsRequired"] = json::array({"EXT_meshopt_compression"});
+  test::expect_load_error_at(test::write_file(path, j.dump()), "EXT_meshopt_compression");
+}
+
+// The Khronos 2CylinderEngine in its Draco form reads as its uncompressed GLB (within Draco's
+// quantization) and is written back uncompressed: no Draco extension left, validator clean.
+TEST(GltfWriteBack, DracoInputIsDecodedAndWrittenBackUncompressed) {
+  const std::string input = kAssimp + "/draco/2CylinderEngine.gltf";
+  Document doc = load_document(input);
+  const Document plain = load_document(kAssimp + "/2CylinderEngine-glTF-Binary/2CylinderEngine.glb");
+  ASSERT_EQ(gltf_parts(doc).size(), gltf_parts(plain).size());
+  const double diagonal = (plain.rest.colwise().maxCoeff() - plain.rest.colwise().minCoeff()).norm();
+  EXPECT_LT((doc.rest.colwise().maxCoeff() - plain.rest.colwise().maxCoeff()).cwiseAbs().maxCoeff(), 1e-3 * diagonal);
+  EXPECT_LT((doc.rest.colwise().minCoeff() - plain.rest.colwise().minCoeff()).cwiseAbs().maxCoeff(), 1e-3 * diagonal);
+  EXPECT_EQ(doc.topology->num_faces() > 0, true);
+
+  const GltfPartInfo first = gltf_parts(doc)[0];
+  Positions lift = doc.rest;
+  lift.middleRows(first.first_vertex, first.vertex_count).col(2).array() += 1.0;
+  doc.sculpts.push_back({"lift", lift});
+  const std::string dir = test::make_temp_dir("gltf-back-draco");
+  const std::string out = dir + "/engine.glb";
+  save_document(doc, out);
+  expect_valid(out, input);
+  const json written = file_json(out);
+  EXPECT_FALSE(written.contains("extensionsRequired"));
+  EXPECT_FALSE(written.contains("extensionsUsed"));
+  for (const json& mesh : written["meshes"])
+    for (const json& prim : mesh["primitives"]) EXPECT_FALSE(prim.contains("extensions"));
+  const Document back = load_document(out);
+  EXPECT_LT((back.rest - doc.rest).cwiseAbs().maxCoeff(), 1e-9 * diagonal);
+  const Positions lifted = back.sculpts[back.find_sculpt("lift")].positions;  // other instances of its mesh follow
+  EXPECT_LT((lifted.middleRows(first.first_vertex, first.vertex_count) -
+             lift.middleRows(first.first_vertex, first.vertex_count)).cwiseAbs().maxCoeff(), 1e-6 * diagonal);
+  // The compressed streams left with the compression: the file holds the decoded data only.
+  EXPECT_LT(fs::file_size(out), 2 * fs::file_size(kAssimp + "/2CylinderEngine-glTF-Binary/2CylinderEngine.glb"));
 }
 
 }  // namespace

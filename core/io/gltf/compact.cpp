@@ -87,13 +87,17 @@ bool dangling_references(const tinygltf::Model& model) {
   return dangling;
 }
 
-void drop_replaced_objects(const tinygltf::Model& before, tinygltf::Model& model) {
+void drop_replaced_objects(const tinygltf::Model& before, tinygltf::Model& model, const std::vector<int>& released) {
   for (const auto& name : model.extensionsUsed)
     if (!harmless_extension(name)) return;
   const auto accessor_map = keep_only(
       model.accessors, still_needed(accessor_uses(before), accessor_uses(model)));
   for_each_accessor_ref(model, [&](int& i) { i = accessor_map[i]; });
-  const auto view_map = keep_only(model.bufferViews, still_needed(view_uses(before), view_uses(model)));
+  std::vector<char> keep_views = still_needed(view_uses(before), view_uses(model));
+  const std::vector<int> uses = view_uses(model);
+  for (int v : released)
+    if (valid(v, keep_views.size()) && uses[v] == 0) keep_views[v] = 0;
+  const auto view_map = keep_only(model.bufferViews, keep_views);
   for_each_view_ref(model, [&](int& i) { i = view_map[i]; });
 }
 
@@ -142,9 +146,9 @@ std::vector<int> view_uses(const tinygltf::Model& model) {
   return count_uses(model, model.bufferViews.size(), [](auto& m, auto&& f) { for_each_view_ref(m, f); });
 }
 
-void drop_replaced_data(const tinygltf::Model& before, tinygltf::Model& model) {
+void drop_replaced_data(const tinygltf::Model& before, tinygltf::Model& model, const std::vector<int>& released) {
   if (dangling_references(model)) return;
-  drop_replaced_objects(before, model);
+  drop_replaced_objects(before, model, released);
   for (const auto& view : model.bufferViews)
     if (!view.extensions.empty()) return;
   pack_buffers(model);

@@ -1,6 +1,7 @@
 // What a glTF document keeps of its input file, so that a write reproduces the scene: the parsed
 // model and how each primitive's vertices map to the welded document vertices. Internal to core/io.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,10 @@ struct GltfMeshShapes {
 struct GltfSource {
   tinygltf::Model model;
   std::string json;                          // the input file's JSON, as it was
+  // The model as tinygltf read it (buffers left out) when compressed primitives were decoded
+  // into `model`, and the views that held the compressed streams.
+  std::optional<tinygltf::Model> compressed;
+  std::vector<int> compressed_views;
   std::string folder;                        // input folder, for relative image URIs
   std::vector<GltfPrimitiveLayout> primitives;  // per part, per triangle primitive
   std::vector<GltfPart> parts;                  // scene order (depth first)

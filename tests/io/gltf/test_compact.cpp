@@ -40,7 +40,7 @@ TEST(GltfCompact, ReplacedDataLeavesAndTheRestKeepsItsBytes) {
   tinygltf::Model model = before;
   model.meshes[0].primitives[0].attributes.erase("A1");  // the write replaced accessor 1
   EXPECT_EQ(accessor_uses(model), (std::vector<int>{1, 0, 1, 1}));
-  drop_replaced_data(before, model);
+  drop_replaced_data(before, model, {});
   ASSERT_EQ(model.accessors.size(), 3u);
   ASSERT_EQ(model.bufferViews.size(), 3u);
   EXPECT_EQ(model.meshes[0].primitives[0].attributes.at("A3"), 2);
@@ -58,12 +58,26 @@ TEST(GltfCompact, UnknownExtensionKeepsIndicesButBytesArePacked) {
   tinygltf::Model model = before;
   model.meshes[0].primitives[0].attributes.erase("A1");
   model.bufferViews[1].byteLength = 4;  // a view an extension still uses, now shorter
-  drop_replaced_data(before, model);
+  drop_replaced_data(before, model, {});
   EXPECT_EQ(model.accessors.size(), 4u);
   EXPECT_EQ(model.bufferViews.size(), 4u);
   EXPECT_EQ(model.buffers[0].data.size(), 28u);
   EXPECT_EQ(model.bufferViews[2].byteOffset, 12u);
   EXPECT_EQ(model.buffers[0].data[model.bufferViews[2].byteOffset], 16);
+}
+
+TEST(GltfCompact, ReleasedViewsLeave) {
+  tinygltf::Model before = four_views();
+  before.meshes[0].primitives[0].attributes.erase("A2");  // view 2: a decoded compressed stream
+  before.accessors.erase(before.accessors.begin() + 2);
+  before.accessors[2].bufferView = 3;
+  before.meshes[0].primitives[0].attributes["A3"] = 2;
+  tinygltf::Model model = before;
+  drop_replaced_data(before, model, {2});
+  ASSERT_EQ(model.bufferViews.size(), 3u);
+  EXPECT_EQ(model.accessors[2].bufferView, 2);
+  EXPECT_EQ(model.buffers[0].data.size(), 24u);
+  EXPECT_EQ(model.buffers[0].data[model.bufferViews[2].byteOffset], 24);
 }
 
 }  // namespace
