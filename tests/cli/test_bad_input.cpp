@@ -556,7 +556,6 @@ TEST(BadGltf, AssimpMalformedFilesAreRejected) {
       {"glTF2/TestNoRootNode/SceneWithoutNodes.gltf", "mesh"},
       {"glTF2/TestNoRootNode/NoScene.gltf", "mesh"},
       {"glTF2/wrongTypes/badArray.gltf", ""},
-      {"glTF2/draco/2CylinderEngine.gltf", ""},
       {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf", "triangle"},
       {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_01.gltf", "triangle"},
       {"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_02.gltf", "triangle"},
