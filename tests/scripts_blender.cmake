@@ -137,3 +137,23 @@ add_test(NAME blender_d_pack_check
 set_tests_properties(blender_d_pack_check PROPERTIES
   FIXTURES_REQUIRED blender_packed LABELS blender TIMEOUT 300
   PASS_REGULAR_EXPRESSION "pack check passed" FAIL_REGULAR_EXPRESSION "FAIL:|Traceback")
+
+# (e) Lossless write-back (issue 22): sculptkit writes back the AnimatedMorphCube, a skinned file
+# and Blender's character scene with targets added and edited; Blender imports each output and
+# finds the input's shape keys in their order, vertex groups, UV layers and actions.
+set(SK_ASSIMP_GLTF /usr/share/assimp/models/glTF2)
+add_test(NAME blender_e_writeback_write
+  COMMAND test_gltf_write_back --gtest_filter=Blender.WriteBackFilesForImport)
+set_tests_properties(blender_e_writeback_write PROPERTIES
+  FIXTURES_REQUIRED "blender_dir;blender_scene" FIXTURES_SETUP blender_writeback LABELS blender
+  ENVIRONMENT "SK_BLENDER_OUT=${SK_BLENDER_DIR};SK_BLENDER_SCENE=${SK_SCENE}"
+  PASS_REGULAR_EXPRESSION "\\[  PASSED  \\] 1 test\\.")
+add_test(NAME blender_e_writeback_check
+  COMMAND ${SK_BLENDER_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/blender/writeback_check.py --
+          ${SK_ASSIMP_GLTF}/glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf
+          ${SK_BLENDER_DIR}/writeback_cube.glb
+          ${SK_ASSIMP_GLTF}/simple_skin/simple_skin.gltf ${SK_BLENDER_DIR}/writeback_skin.glb
+          ${SK_SCENE} ${SK_BLENDER_DIR}/writeback_scene.glb)
+set_tests_properties(blender_e_writeback_check PROPERTIES
+  FIXTURES_REQUIRED blender_writeback LABELS blender TIMEOUT 300
+  FAIL_REGULAR_EXPRESSION "FAIL:|Traceback|Error:")

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -372,6 +373,37 @@ TEST(GltfWriteBack, DracoInputIsDecodedAndWrittenBackUncompressed) {
              lift.middleRows(first.first_vertex, first.vertex_count)).cwiseAbs().maxCoeff(), 1e-6 * diagonal);
   // The compressed streams left with the compression: the file holds the decoded data only.
   EXPECT_LT(fs::file_size(out), 2 * fs::file_size(kAssimp + "/2CylinderEngine-glTF-Binary/2CylinderEngine.glb"));
+}
+
+// Writes the write-back files Blender checks (tests/blender/writeback_check.py): the
+// AnimatedMorphCube with a target added (weights action), the skinned simple_skin with a target
+// (vertex groups, TRS action), and Blender's own character scene (SK_BLENDER_SCENE: linked
+// duplicates, per-object keys, UVs) with the body's first key edited and a key added.
+TEST(Blender, WriteBackFilesForImport) {
+  const char* dir = std::getenv("SK_BLENDER_OUT");
+  const char* scene = std::getenv("SK_BLENDER_SCENE");
+  if (!dir || !scene) GTEST_SKIP() << "writes files for the Blender write-back check; run ctest -L blender";
+  Document cube = load_document(kMorphCube);
+  Positions puff = cube.rest;
+  puff.row(0) *= 1.25;
+  cube.sculpts.push_back({"puff", puff});
+  save_document(cube, std::string(dir) + "/writeback_cube.glb");
+
+  Document skin = load_document(kAssimp + "/simple_skin/simple_skin.gltf");
+  skin.sculpts.push_back({"bulge", skin.rest * 1.1});
+  save_document(skin, std::string(dir) + "/writeback_skin.glb");
+
+  Document character = load_document(scene);
+  const GltfPartInfo body = gltf_parts(character)[0];
+  Positions& first = character.sculpts[0].positions;
+  first.middleRows(body.first_vertex, body.vertex_count).col(1).array() += 0.01;
+  Positions grow = character.rest;
+  grow.middleRows(body.first_vertex, body.vertex_count) *= 1.05;
+  character.sculpts.insert(character.sculpts.begin(), {"Grow", grow});
+  save_document(character, std::string(dir) + "/writeback_scene.glb");
+  for (const std::string name : {"cube", "skin", "scene"})
+    expect_valid(std::string(dir) + "/writeback_" + name + ".glb",
+                 name == "cube" ? kMorphCube : name == "skin" ? kAssimp + "/simple_skin/simple_skin.gltf" : scene);
 }
 
 }  // namespace
