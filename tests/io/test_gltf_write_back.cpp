@@ -375,6 +375,43 @@ TEST(GltfWriteBack, DracoInputIsDecodedAndWrittenBackUncompressed) {
   EXPECT_LT(fs::file_size(out), 2 * fs::file_size(kAssimp + "/2CylinderEngine-glTF-Binary/2CylinderEngine.glb"));
 }
 
+// A file quantized by glTF-Transform (KHR_mesh_quantization): the edited target is written as
+// float at its own index, every other accessor keeps its quantized encoding and values.
+TEST(GltfWriteBack, QuantizedFileKeepsItsEncodingOutsideTheEdit) {
+  const std::string dir = test::make_temp_dir("gltf-back-quantized");
+  const std::string plain = test::character_scene().write(dir + "/in.gltf");
+  const std::string input = dir + "/quantized.glb";
+  const std::string tool = test::source_dir() + "/tests/tools/gltf-validator/node_modules/.bin/gltf-transform";
+  const test::CommandResult made = test::run_shell(test::quoted(tool) + " quantize " + test::quoted(plain) + " " +
+                                                   test::quoted(input));
+  ASSERT_EQ(made.exit_code, 0) << made.out << made.err;
+  const json in = as_numbers(input);
+  ASSERT_NE(in["extensionsRequired"], json());
+  Document doc = load_document(input);
+  const int smile_target = doc.find_sculpt("smile");
+  for (const GltfPartInfo& part : gltf_parts(doc))
+    if (part.mesh == "Body") doc.sculpts[smile_target].positions.row(part.first_vertex).array() += 0.05;
+  const std::string out = dir + "/out.glb";
+  save_document(doc, out);
+  expect_valid(out, input);
+  const json written = as_numbers(out);
+  const json raw = file_json(input);
+  const int body = [&] {
+    for (size_t m = 0; m < raw["meshes"].size(); ++m)
+      if (raw["meshes"][m]["name"] == "Body") return static_cast<int>(m);
+    return -1;
+  }();
+  ASSERT_GE(body, 0);
+  const int smile = raw["meshes"][body]["primitives"][0]["targets"][0]["POSITION"];
+  expect_changes_only_in(in, written, {accessor_path(smile)});
+  EXPECT_EQ(written["accessors"][smile]["componentType"], TINYGLTF_COMPONENT_TYPE_FLOAT);
+  const int rest = raw["meshes"][body]["primitives"][0]["attributes"]["POSITION"];
+  EXPECT_NE(written["accessors"][rest]["componentType"], TINYGLTF_COMPONENT_TYPE_FLOAT);  // still quantized
+  const Document back = load_document(out);
+  EXPECT_LT((back.sculpts[back.find_sculpt("smile")].positions - doc.sculpts[smile_target].positions)
+                .cwiseAbs().maxCoeff(), 1e-5);
+}
+
 // Writes the write-back files Blender checks (tests/blender/writeback_check.py): the
 // AnimatedMorphCube with a target added (weights action), the skinned simple_skin with a target
 // (vertex groups, TRS action), and Blender's own character scene (SK_BLENDER_SCENE: linked
