@@ -375,6 +375,44 @@ TEST(GltfWriteBack, DracoInputIsDecodedAndWrittenBackUncompressed) {
   EXPECT_LT(fs::file_size(out), 2 * fs::file_size(kAssimp + "/2CylinderEngine-glTF-Binary/2CylinderEngine.glb"));
 }
 
+// The body of the character with two UV sets and vertex colours: they come back as they were
+// when a target is edited and one is added.
+TEST(GltfWriteBack, TwoUvSetsAndVertexColoursStay) {
+  const std::string dir = test::make_temp_dir("gltf-back-uvs");
+  test::SceneBuilder scene = test::character_scene();
+  const auto add = [&](const std::vector<float>& values, int type) {
+    tinygltf::Accessor a;
+    a.bufferView = scene.add_data(values.data(), values.size() * 4);
+    a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    a.type = type;
+    a.count = values.size() / tinygltf::GetNumComponentsInType(type);
+    scene.model.accessors.push_back(a);
+    return static_cast<int>(scene.model.accessors.size()) - 1;
+  };
+  std::vector<float> uv0, uv1, colour;
+  for (int v = 0; v < 8; ++v) {
+    uv0.insert(uv0.end(), {0.125f * v, 1.0f - 0.125f * v});
+    uv1.insert(uv1.end(), {0.5f, 0.0625f * v});
+    colour.insert(colour.end(), {1.0f, 0.125f * v, 0.0f, 1.0f});
+  }
+  auto& body = scene.model.meshes[0].primitives[0].attributes;
+  body["TEXCOORD_0"] = add(uv0, TINYGLTF_TYPE_VEC2);
+  body["TEXCOORD_1"] = add(uv1, TINYGLTF_TYPE_VEC2);
+  body["COLOR_0"] = add(colour, TINYGLTF_TYPE_VEC4);
+  const std::string input = scene.write(dir + "/uvs.gltf");
+  Document doc = load_document(input);
+  doc.sculpts[doc.find_sculpt("smile")].positions.row(1).array() += 0.02;  // a body vertex
+  doc.sculpts.push_back({"grow", part_moved(doc, "BodyNode", 0.1)});
+  const std::string out = dir + "/out.glb";
+  save_document(doc, out);
+  expect_valid(out, input);
+  const json in = as_numbers(input), written = as_numbers(out);
+  const int smile = file_json(input)["meshes"][0]["primitives"][0]["targets"][0]["POSITION"];
+  expect_changes_only_in(in, written, {accessor_path(smile), "/accessors/-", "/meshes/0/primitives/0/targets/-",
+                                       "/meshes/0/weights/-", "/meshes/0/extras/targetNames/-"});
+  EXPECT_EQ(written["meshes"][0]["primitives"][0]["attributes"], in["meshes"][0]["primitives"][0]["attributes"]);
+}
+
 // A file quantized by glTF-Transform (KHR_mesh_quantization): the edited target is written as
 // float at its own index, every other accessor keeps its quantized encoding and values.
 TEST(GltfWriteBack, QuantizedFileKeepsItsEncodingOutsideTheEdit) {
