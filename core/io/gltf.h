@@ -14,14 +14,14 @@ Document read_gltf(const std::string& path);
 
 // Inputs: document (world space), binary (.glb) or text (.gltf, buffers embedded), options;
 // `path` for messages and relative image URIs. Output: the file's bytes. Documents read from glTF
-// keep their scene (materials, textures, skins, nodes, animations, extras) and vertex layout; the
-// edits go back to each mesh's space, a mesh carries the targets it had plus the sculpts that
-// move it, and a shared mesh takes the edited instance (instances edited differently: the first
-// in scene order wins, with one line in `warnings` per mesh naming the file). Documents read from
-// OBJ with UVs, normals or material groups keep them (one primitive per group). Others
-// become a one-mesh scene in FB_ngon_encoding fan order. Every POSITION accessor gets min/max,
-// every primitive mode 4, the mesh extras.targetNames and accessor names; kept targets keep their
-// weights, new ones get 0.
+// are written back losslessly: the file's JSON outside the edit is the input's, unedited
+// accessors keep their data and encoding, edited ones are written over theirs, a mesh keeps its
+// targets in their order and new ones are appended (weights and `weights` animations follow),
+// replaced data leaves the buffers, Draco input is written uncompressed. A shared mesh takes the
+// edited instance; instances edited differently follow options.instances (first: one line in
+// `warnings` per mesh naming the file). Documents read from OBJ with UVs, normals or material
+// groups keep them (one primitive per group). Others become a one-mesh scene in FB_ngon_encoding
+// fan order.
 std::string format_gltf(const Document& doc, bool binary, const SaveOptions& options,
                         const std::string& path, std::vector<std::string>& warnings);
 

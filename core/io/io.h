@@ -40,7 +40,8 @@ struct SaveOptions {
 // with the input's side lines preserved; .gltf/.glb write rest + sculpts as morph targets and keep
 // the rest of the input scene). Throws sk::Error when path is the input file and
 // allow_overwrite_input is false. Returns the write's warnings, one line each naming `path` (a
-// glTF mesh shared by instances edited differently: the first instance's edit is written).
+// glTF mesh shared by instances edited differently, with GltfInstances::first: the first
+// instance's edit is written).
 std::vector<std::string> save_document(const Document& doc, const std::string& path,
                                        const SaveOptions& options = {});
 
