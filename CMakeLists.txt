@@ -40,8 +40,9 @@ file(GLOB_RECURSE SK_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.c
 add_library(sculptkit_core STATIC ${SK_CORE_SOURCES})
 target_include_directories(sculptkit_core PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(draco REQUIRED)  # KHR_draco_mesh_compression input (Debian: libdraco-dev)
+find_package(meshoptimizer REQUIRED)  # EXT_meshopt_compression input (Debian: libmeshoptimizer-dev)
 target_link_libraries(sculptkit_core PUBLIC sk::eigen sk::openmesh sk::tinygltf sk::cholmod Threads::Threads ${CMAKE_DL_LIBS})
-target_link_libraries(sculptkit_core PRIVATE draco::draco)
+target_link_libraries(sculptkit_core PRIVATE draco::draco meshoptimizer::meshoptimizer)
 
 # ---- UI logic without a window (document, tools, undo, dialogs): testable headless ----
 file(GLOB SK_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/ui/*.cpp)

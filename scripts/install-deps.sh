@@ -7,7 +7,7 @@ packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev
   # core libraries
-  libeigen3-dev libopenmesh-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libdraco-dev
+  libeigen3-dev libopenmesh-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libdraco-dev libmeshoptimizer-dev
   libsuitesparse-dev libopenblas0-pthread libopenblas-pthread-dev
   # app
   libglfw3-dev libimgui-dev libglm-dev libgl-dev libgl1-mesa-dri libegl-mesa0

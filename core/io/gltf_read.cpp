@@ -16,6 +16,7 @@
 #include "core/io/gltf/accessor.h"
 #include "core/io/gltf/draco.h"
 #include "core/io/gltf/json_keep.h"
+#include "core/io/gltf/meshopt.h"
 #include "core/io/gltf/quads.h"
 #include "core/io/gltf/scene.h"
 #include "core/io/gltf/weld.h"
@@ -144,7 +145,8 @@ int json_nesting_depth(std::string_view json) {
 
 // Required extensions whose data sculptkit reads, or keeps as it is without reading it.
 bool readable_extension(const std::string& name) {
-  return name == "KHR_mesh_quantization" || name == kDracoExtension || name == "KHR_texture_transform" || name == "KHR_texture_basisu" ||
+  return name == "KHR_mesh_quantization" || name == kDracoExtension || name == kMeshoptExtension ||
+         name == "KHR_texture_transform" || name == "KHR_texture_basisu" ||
          name == "EXT_texture_webp" || name == "KHR_lights_punctual" || name == "FB_ngon_encoding" ||
          name.rfind("KHR_materials_", 0) == 0;
 }
@@ -171,14 +173,13 @@ std::string checked_json(const std::string& path) {
   return json;
 }
 
-// tinygltf refuses index accessors without a buffer view, as Draco primitives have them: the JSON
-// with each such accessor pointed at its primitive's compressed stream (decode_draco fills it in
-// after loading); empty when the file has no Draco primitive.
-std::string with_draco_index_views(const std::string& json_text) {
-  auto json = nlohmann::json::parse(json_text, nullptr, /*allow_exceptions=*/false);
-  if (!json.is_object() || !json.contains("meshes") || !json["meshes"].is_array() || !json.contains("accessors") ||
+// tinygltf refuses index accessors without a buffer view, as Draco primitives have them: each such
+// accessor pointed at its primitive's compressed stream (decode_draco fills it in after loading);
+// true when one was.
+bool point_draco_indices_at_streams(nlohmann::json& json) {
+  if (!json.contains("meshes") || !json["meshes"].is_array() || !json.contains("accessors") ||
       !json["accessors"].is_array())
-    return {};
+    return false;
   // The member `key` of `j` when both are what they should be, else null.
   const auto member = [](const nlohmann::json& j, const char* key) {
     return j.is_object() && j.contains(key) ? j[key] : nlohmann::json();
@@ -196,7 +197,17 @@ std::string with_draco_index_views(const std::string& json_text) {
       accessor["bufferView"] = draco["bufferView"];
       patched = true;
     }
-  return patched ? json.dump() : std::string();
+  return patched;
+}
+
+// The JSON as tinygltf can load it when the file has compressed data (Draco index accessors,
+// meshopt fallback buffers); empty when it needs no change.
+std::string loadable_json(const std::string& json_text) {
+  auto json = nlohmann::json::parse(json_text, nullptr, /*allow_exceptions=*/false);
+  if (!json.is_object()) return {};
+  const bool draco = point_draco_indices_at_streams(json);
+  const bool meshopt = stand_in_fallback_buffers(json);
+  return draco || meshopt ? json.dump() : std::string();
 }
 
 // Inputs: path. Outputs: the parsed model, the file's JSON (`json`), tinygltf's warnings.
@@ -211,11 +222,11 @@ tinygltf::Model read_model(const std::string& path, std::string& json, std::vect
   tinygltf::Model model;
   std::string err, warn;
   bool ok = false;
-  const std::string draco_json = with_draco_index_views(json);
+  const std::string patched = loadable_json(json);
   try {
-    if (!draco_json.empty()) {  // the patched JSON, with the file's binary chunk
-      const std::string bytes = model_is_binary(path) ? join_glb(draco_json, split_gltf(read_file_bytes(path), path).binary)
-                                                      : draco_json;
+    if (!patched.empty()) {  // the patched JSON, with the file's binary chunk
+      const std::string bytes = model_is_binary(path) ? join_glb(patched, split_gltf(read_file_bytes(path), path).binary)
+                                                      : patched;
       const std::string folder = fs::absolute(path).parent_path().string();
       const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
       ok = model_is_binary(path)
@@ -635,11 +646,14 @@ std::vector<MeshInstance> instances_to_read(const tinygltf::Model& model, const 
 // buffers) so that a write can tell what the decoding changed.
 void decode_compressed(GltfSource& source, const std::string& path) {
   const auto& used = source.model.extensionsUsed;
-  if (std::find(used.begin(), used.end(), kDracoExtension) == used.end()) return;
+  const auto uses = [&](const char* name) { return std::find(used.begin(), used.end(), name) != used.end(); };
+  const bool draco = uses(kDracoExtension), meshopt = uses(kMeshoptExtension);
+  if (!draco && !meshopt) return;
   tinygltf::Model as_read = source.model;
   for (auto& buffer : as_read.buffers) buffer.data.clear();
   source.compressed = std::move(as_read);
-  source.compressed_views = decode_draco(source.model, path);
+  if (meshopt) decode_meshopt(source.model, path);  // first: Draco streams may lie in meshopt buffers
+  if (draco) source.compressed_views = decode_draco(source.model, path);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "core/io/gltf/accessor.h"
 #include "core/io/gltf/compact.h"
 #include "core/io/gltf/json_keep.h"
+#include "core/io/gltf/meshopt.h"
 #include "core/io/gltf/quads.h"
 #include "core/io/obj.h"
 #include "core/io/gltf.h"
@@ -925,8 +926,9 @@ std::string kept_json(const GltfSource& source, const GltfChunks& written, bool 
     if (json.is_discarded()) throw Error(path, "could not serialise the glTF scene");
     return json;
   };
-  const auto input = nlohmann::json::parse(source.json, nullptr, false);
+  auto input = nlohmann::json::parse(source.json, nullptr, false);
   if (input.is_discarded()) return written.json;
+  forget_view_compression(input);  // the written views hold the decoded data
   const auto out = keep_input_json(input, parse(split_gltf(serialise(before, binary, path), path).json), parse(written.json));
   return binary ? out.dump() : out.dump(2);
 }

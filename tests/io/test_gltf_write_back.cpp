@@ -337,8 +337,8 @@ TEST(GltfWriteBack, UnreadableRequiredExtensionIsRefusedNamingIt) {
   const std::string dir = test::make_temp_dir("gltf-back-required");
   const std::string path = test::character_scene().write(dir + "/in.gltf");
   json j = file_json(path);
-  j["extensionsUsed"] = j["extensionsRequired"] = json::array({"EXT_meshopt_compression"});
-  test::expect_load_error_at(test::write_file(path, j.dump()), "EXT_meshopt_compression");
+  j["extensionsUsed"] = j["extensionsRequired"] = json::array({"KHR_accessor_float64"});
+  test::expect_load_error_at(test::write_file(path, j.dump()), "KHR_accessor_float64");
 }
 
 // The Khronos 2CylinderEngine in its Draco form reads as its uncompressed GLB (within Draco's
@@ -373,6 +373,111 @@ TEST(GltfWriteBack, DracoInputIsDecodedAndWrittenBackUncompressed) {
              lift.middleRows(first.first_vertex, first.vertex_count)).cwiseAbs().maxCoeff(), 1e-6 * diagonal);
   // The compressed streams left with the compression: the file holds the decoded data only.
   EXPECT_LT(fs::file_size(out), 2 * fs::file_size(kAssimp + "/2CylinderEngine-glTF-Binary/2CylinderEngine.glb"));
+}
+
+// glTF-Transform's tool (tests/tools/gltf-validator) run on `in`, writing `out`.
+void gltf_transform(const std::string& command, const std::string& in, const std::string& out) {
+  const std::string tool = test::source_dir() + "/tests/tools/gltf-validator/node_modules/.bin/gltf-transform";
+  const test::CommandResult made =
+      test::run_shell(test::quoted(tool) + " " + command + " " + test::quoted(in) + " " + test::quoted(out));
+  ASSERT_EQ(made.exit_code, 0) << made.out << made.err;
+}
+
+// The AnimatedMorphCube compressed by glTF-Transform (EXT_meshopt_compression: geometry, targets
+// and the weights animation, quantized first) reads as the original within that quantization and
+// is written back uncompressed: the extension leaves the file, the JSON outside the edited target
+// and the extension lists stays as the compressed file had it, validator clean.
+TEST(GltfWriteBack, MeshoptInputIsDecodedAndWrittenBackUncompressed) {
+  const std::string dir = test::make_temp_dir("gltf-back-meshopt");
+  const std::string input = dir + "/cube.glb";
+  gltf_transform("meshopt", kMorphCube, input);
+  const json raw = file_json(input);
+  ASSERT_NE(raw["extensionsRequired"], json());
+  ASSERT_NE(std::find(raw["extensionsRequired"].begin(), raw["extensionsRequired"].end(), "EXT_meshopt_compression"),
+            raw["extensionsRequired"].end());
+  Document doc = load_document(input);
+  const Document plain = load_document(kMorphCube);
+  ASSERT_EQ(doc.rest.rows(), plain.rest.rows());
+  ASSERT_EQ(doc.sculpts.size(), plain.sculpts.size());  // the tool drops accessor names, so not the target names
+  // The tool reorders vertices: each decoded vertex (rest and every target position) lies within
+  // the quantization (14-bit positions over the mesh's box, its default; targets no coarser) of
+  // an original one.
+  const double step = (plain.rest.colwise().maxCoeff() - plain.rest.colwise().minCoeff()).maxCoeff() / (1 << 13);
+  const auto stacked = [](const Document& d) {
+    Eigen::MatrixXd all(d.rest.rows(), 3 * (1 + d.sculpts.size()));
+    all.leftCols(3) = d.rest;
+    for (size_t t = 0; t < d.sculpts.size(); ++t) all.middleCols(3 * (t + 1), 3) = d.sculpts[t].positions;
+    return all;
+  };
+  const Eigen::MatrixXd decoded = stacked(doc), original = stacked(plain);
+  for (Eigen::Index v = 0; v < decoded.rows(); ++v) {
+    double nearest = INFINITY;
+    for (Eigen::Index w = 0; w < original.rows(); ++w)
+      nearest = std::min(nearest, (decoded.row(v) - original.row(w)).cwiseAbs().maxCoeff());
+    EXPECT_LT(nearest, 2 * step) << "vertex " << v;
+  }
+  EXPECT_EQ(doc.topology->num_faces(), plain.topology->num_faces());
+
+  doc.sculpts[0].positions.row(0).array() += 0.1;
+  const std::string out = dir + "/out.glb";
+  save_document(doc, out);
+  expect_valid(out, kMorphCube);
+  const json written_raw = file_json(out);
+  EXPECT_FALSE(written_raw.dump().find("EXT_meshopt_compression") != std::string::npos);
+  const json in = as_numbers(input), written = as_numbers(out);
+  const int edited = raw["meshes"][0]["primitives"][0]["targets"][0]["POSITION"];
+  expect_changes_only_in(in, written, {accessor_path(edited), "/extensionsUsed", "/extensionsRequired"});
+  EXPECT_EQ(written["animations"], in["animations"]);
+  const Document back = load_document(out);
+  EXPECT_LT((back.rest - doc.rest).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((back.sculpts[0].positions - doc.sculpts[0].positions).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+// The skinned simple_skin compressed by glTF-Transform: its rotation track (QUATERNION filter)
+// reads as the original within the filter's precision, and the file is written back uncompressed.
+TEST(GltfWriteBack, MeshoptRotationTrackIsDecoded) {
+  const std::string dir = test::make_temp_dir("gltf-back-meshopt-skin");
+  const std::string plain_path = kAssimp + "/simple_skin/simple_skin.gltf";
+  const std::string input = dir + "/skin.glb";
+  gltf_transform("meshopt", plain_path, input);
+  Document doc = load_document(input);
+  const Document plain = load_document(plain_path);
+  const auto rotations = [](const Document& d, const std::string& where) {
+    return read_accessor(d.gltf->model, d.gltf->model.animations.at(0).samplers.at(0).output, where);
+  };
+  const AccessorValues decoded = rotations(doc, input), original = rotations(plain, plain_path);
+  ASSERT_EQ(decoded.count, original.count);
+  ASSERT_EQ(decoded.components, 4);
+  for (int k = 0; k < decoded.count; ++k) {
+    double same = 0, flipped = 0;  // q and -q are the same rotation
+    for (int c = 0; c < 4; ++c) {
+      same = std::max(same, std::abs(decoded.values[4 * k + c] - original.values[4 * k + c]));
+      flipped = std::max(flipped, std::abs(decoded.values[4 * k + c] + original.values[4 * k + c]));
+    }
+    EXPECT_LT(std::min(same, flipped), 1e-3) << "keyframe " << k;
+  }
+  doc.sculpts.push_back({"bulge", doc.rest * 1.1});
+  const std::string out = dir + "/out.glb";
+  save_document(doc, out);
+  expect_valid(out, plain_path);
+  EXPECT_EQ(file_json(out).dump().find("EXT_meshopt_compression"), std::string::npos);
+  const AccessorValues back = rotations(load_document(out), out);
+  EXPECT_EQ(back.values, decoded.values);
+}
+
+// A compressed view whose stream is cut short is refused in one line naming the view.
+TEST(GltfWriteBack, TruncatedMeshoptStreamIsRefused) {
+  const std::string dir = test::make_temp_dir("gltf-back-meshopt-bad");
+  const std::string input = dir + "/cube.glb";
+  gltf_transform("meshopt", kMorphCube, input);
+  const GltfChunks chunks = split_gltf(read_file_bytes(input), input);
+  json j = json::parse(chunks.json);
+  size_t view = 0;
+  while (view < j["bufferViews"].size() && !j["bufferViews"][view].contains("extensions")) ++view;
+  ASSERT_LT(view, j["bufferViews"].size());
+  j["bufferViews"][view]["extensions"]["EXT_meshopt_compression"]["byteLength"] = 4;
+  test::expect_load_error_at(test::write_file(dir + "/bad.glb", join_glb(j.dump(), chunks.binary)),
+                             "buffer view " + std::to_string(view) + ": EXT_meshopt_compression data does not decode");
 }
 
 // The body of the character with two UV sets and vertex colours: they come back as they were
@@ -419,10 +524,7 @@ TEST(GltfWriteBack, QuantizedFileKeepsItsEncodingOutsideTheEdit) {
   const std::string dir = test::make_temp_dir("gltf-back-quantized");
   const std::string plain = test::character_scene().write(dir + "/in.gltf");
   const std::string input = dir + "/quantized.glb";
-  const std::string tool = test::source_dir() + "/tests/tools/gltf-validator/node_modules/.bin/gltf-transform";
-  const test::CommandResult made = test::run_shell(test::quoted(tool) + " quantize " + test::quoted(plain) + " " +
-                                                   test::quoted(input));
-  ASSERT_EQ(made.exit_code, 0) << made.out << made.err;
+  gltf_transform("quantize", plain, input);
   const json in = as_numbers(input);
   ASSERT_NE(in["extensionsRequired"], json());
   Document doc = load_document(input);
