@@ -17,7 +17,7 @@ Document read_gltf(const std::string& path);
 // are written back losslessly: the file's JSON outside the edit is the input's, unedited
 // accessors keep their data and encoding, edited ones are written over theirs, a mesh keeps its
 // targets in their order and new ones are appended (weights and `weights` animations follow),
-// replaced data leaves the buffers, Draco and meshopt input is written uncompressed. A shared mesh takes the
+// replaced data leaves the buffers, Draco input is written uncompressed. A shared mesh takes the
 // edited instance; instances edited differently follow options.instances (first: one line in
 // `warnings` per mesh naming the file). Documents read from OBJ with UVs, normals or material
 // groups keep them (one primitive per group). Others become a one-mesh scene in FB_ngon_encoding

@@ -37,11 +37,14 @@ Compressed described(const tinygltf::Value& v, const std::string& path, const st
 }
 
 // Applies the view's filter in place on decoded ATTRIBUTES data.
-void unfilter(std::vector<unsigned char>& bytes, const Compressed& c, const std::string& path, const std::string& what) {
+void unfilter(std::vector<unsigned char>& bytes, const Compressed& c, const std::string& path,
+              const std::string& what) {
   if (c.filter == "NONE") return;
-  if (c.filter == "OCTAHEDRAL" && (c.stride == 4 || c.stride == 8)) return meshopt_decodeFilterOct(bytes.data(), c.count, c.stride);
+  if (c.filter == "OCTAHEDRAL" && (c.stride == 4 || c.stride == 8))
+    return meshopt_decodeFilterOct(bytes.data(), c.count, c.stride);
   if (c.filter == "QUATERNION" && c.stride == 8) return meshopt_decodeFilterQuat(bytes.data(), c.count, c.stride);
-  if (c.filter == "EXPONENTIAL" && c.stride % 4 == 0) return meshopt_decodeFilterExp(bytes.data(), c.count, c.stride);
+  if (c.filter == "EXPONENTIAL" && c.stride % 4 == 0)
+    return meshopt_decodeFilterExp(bytes.data(), c.count, c.stride);
   throw Error(path, what + "has filter " + c.filter + " with byteStride " + std::to_string(c.stride));
 }
 
@@ -106,7 +109,8 @@ void decode_meshopt(tinygltf::Model& model, const std::string& path) {
     const std::string what = "buffer view " + std::to_string(v) + ": " + kMeshoptExtension + " data ";
     const std::vector<unsigned char> bytes =
         decoded(model, described(view.extensions.at(kMeshoptExtension), path, what), path, what);
-    if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size()) || bytes.size() > view.byteLength)
+    if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size()) ||
+        bytes.size() > view.byteLength)
       throw Error(path, what + "does not fit its buffer view");
     auto& data = model.buffers[view.buffer].data;
     data.resize(std::max(data.size(), (view.byteOffset + view.byteLength + 3) / 4 * 4), 0);
