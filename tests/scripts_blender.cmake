@@ -157,3 +157,17 @@ add_test(NAME blender_e_writeback_check
 set_tests_properties(blender_e_writeback_check PROPERTIES
   FIXTURES_REQUIRED blender_writeback LABELS blender TIMEOUT 300
   FAIL_REGULAR_EXPRESSION "FAIL:|Traceback|Error:")
+
+# (f) A skinned character made by Blender (armature, vertex groups, shape keys, a bone-rotation
+# action and a shape-key action): sculptkit's write-back after an edit, compared as JSON with
+# accessor data as numbers, changes only the edited targets; validator clean.
+add_test(NAME blender_f_rigged_export
+  COMMAND ${SK_BLENDER_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/blender/export_rigged.py -- ${SK_BLENDER_DIR}/rigged.glb)
+set_tests_properties(blender_f_rigged_export PROPERTIES
+  FIXTURES_REQUIRED blender_dir FIXTURES_SETUP blender_rigged LABELS blender TIMEOUT 300)
+add_test(NAME blender_f_rigged_writeback
+  COMMAND test_gltf_write_back --gtest_filter=Blender.RiggedCharacterWriteBackChangesOnlyTheEdit)
+set_tests_properties(blender_f_rigged_writeback PROPERTIES
+  FIXTURES_REQUIRED blender_rigged LABELS blender
+  ENVIRONMENT SK_BLENDER_RIGGED=${SK_BLENDER_DIR}/rigged.glb
+  PASS_REGULAR_EXPRESSION "\\[  PASSED  \\] 1 test\\.")

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -34,6 +35,21 @@ const std::string kMorphCube = kAssimp + "/glTF-Sample-Models/AnimatedMorphCube-
 
 json file_json(const std::string& path) { return json::parse(split_gltf(read_file_bytes(path), path).json); }
 
+// A float MAT4 accessor's values (skins' inverse bind matrices), which read_accessor leaves out.
+std::vector<double> matrix_values(const tinygltf::Model& model, const tinygltf::Accessor& accessor) {
+  const tinygltf::BufferView& view = model.bufferViews.at(accessor.bufferView);
+  const size_t stride = view.byteStride ? view.byteStride : 64;
+  const auto& data = model.buffers.at(view.buffer).data;
+  std::vector<double> values;
+  for (size_t i = 0; i < accessor.count; ++i)
+    for (size_t c = 0; c < 16; ++c) {
+      float v = 0;
+      std::memcpy(&v, &data.at(view.byteOffset + accessor.byteOffset + i * stride + c * 4), 4);
+      values.push_back(v);
+    }
+  return values;
+}
+
 // The file's JSON with accessor data as numbers: each accessor gains its values and loses where
 // its bytes are; buffer views and buffers (the byte layout) are left out.
 json as_numbers(const std::string& path) {
@@ -41,7 +57,10 @@ json as_numbers(const std::string& path) {
   const Document doc = load_document(path);
   for (size_t a = 0; a < j["accessors"].size(); ++a) {
     json& accessor = j["accessors"][a];
-    accessor["values"] = read_accessor(doc.gltf->model, static_cast<int>(a), path).values;
+    const tinygltf::Accessor& read = doc.gltf->model.accessors[a];
+    const bool matrix = read.type == TINYGLTF_TYPE_MAT4 && read.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
+    accessor["values"] = matrix ? matrix_values(doc.gltf->model, read)
+                                : read_accessor(doc.gltf->model, static_cast<int>(a), path).values;
     accessor.erase("bufferView");
     accessor.erase("byteOffset");
     if (accessor.contains("sparse")) accessor["sparse"] = accessor["sparse"]["count"];
@@ -550,6 +569,48 @@ TEST(GltfWriteBack, QuantizedFileKeepsItsEncodingOutsideTheEdit) {
   const Document back = load_document(out);
   EXPECT_LT((back.sculpts[back.find_sculpt("smile")].positions - doc.sculpts[smile_target].positions)
                 .cwiseAbs().maxCoeff(), 1e-5);
+}
+
+// A skinned character made by Blender (tests/blender/export_rigged.py: armature, vertex groups,
+// two shape keys, a bone-rotation action and a shape-key action), in SK_BLENDER_RIGGED. Editing
+// one target changes that accessor only; adding one appends it and widens the `weights` track
+// only. Compared as JSON with accessor data as numbers; validator clean.
+TEST(Blender, RiggedCharacterWriteBackChangesOnlyTheEdit) {
+  const char* rigged = std::getenv("SK_BLENDER_RIGGED");
+  if (!rigged) GTEST_SKIP() << "reads Blender's rigged character; run ctest -L blender";
+  const std::string input = rigged;
+  const json raw = file_json(input);
+  ASSERT_EQ(raw["skins"].size(), 1u);
+  int weights_output = -1, trs_channels = 0;
+  for (const json& animation : raw["animations"])
+    for (const json& channel : animation["channels"]) {
+      if (channel["target"]["path"] == "weights") weights_output = animation["samplers"][channel["sampler"].get<int>()]["output"];
+      else ++trs_channels;
+    }
+  ASSERT_GE(weights_output, 0);
+  ASSERT_GT(trs_channels, 0);
+  const int bulge = raw["meshes"][0]["primitives"][0]["targets"][0]["POSITION"];
+  const json in = as_numbers(input);
+  const std::string dir = test::make_temp_dir("gltf-back-rigged");
+
+  Document edited = load_document(input);
+  ASSERT_EQ(target_names(edited), (std::vector<std::string>{"Bulge", "Flat"}));
+  edited.sculpts[edited.find_sculpt("Bulge")].positions.row(0).array() += 0.05;
+  const std::string edited_out = dir + "/edited.glb";
+  save_document(edited, edited_out);
+  expect_valid(edited_out, input);
+  expect_changes_only_in(in, as_numbers(edited_out), {accessor_path(bulge)});
+
+  Document added = load_document(input);
+  added.sculpts.push_back({"Grow", added.rest * 1.05});
+  const std::string added_out = dir + "/added.glb";
+  save_document(added, added_out);
+  expect_valid(added_out, input);
+  const json written = as_numbers(added_out);
+  expect_changes_only_in(in, written, {"/accessors/-", "/meshes/0/primitives/0/targets/-", "/meshes/0/extras/targetNames/-",
+                                       "/meshes/0/weights/-", accessor_path(weights_output)});
+  EXPECT_EQ(written["animations"], in["animations"]);
+  EXPECT_EQ(written["skins"], in["skins"]);
 }
 
 // Writes the write-back files Blender checks (tests/blender/writeback_check.py): the
