@@ -79,6 +79,7 @@ TEST(GltfWriteScene, WorldSpaceEditsGoBackToMeshSpaceAndTheSceneStays) {
   smile.row(body.first_vertex + 2) += push;
   const std::string out = l.dir + "/edited.glb";
   save_document(doc, out);
+  test::expect_valid_gltf(out);
   const Document back = load_document(out);
   ASSERT_EQ(back.num_vertices(), doc.num_vertices());
   EXPECT_LT(max_difference(back.rest, doc.rest), 1e-6);
@@ -126,6 +127,7 @@ TEST(GltfWriteScene, TargetsOnlyWhereTheyWereOrWhereTheSculptMoves) {
   EXPECT_EQ(gltf_meshes_with_sculpt(doc, 3), std::vector<std::string>{"Hat"});
   const std::string out = l.dir + "/targets.gltf";
   save_document(doc, out);
+  test::expect_valid_gltf(out);
   const Document back = load_document(out);
   const tinygltf::Model& m = back.gltf->model;
   const std::map<std::string, std::vector<std::string>> expected = {
@@ -161,6 +163,7 @@ TEST(GltfWriteScene, KeptTargetsKeepTheirWeights) {
   part_rows(grow, body) *= 1.1;
   doc.sculpts.push_back({"grow", grow});
   save_document(doc, dir + "/out.glb");
+  test::expect_valid_gltf(dir + "/out.glb");
   const Document back = load_document(dir + "/out.glb");
   const tinygltf::Model& m = back.gltf->model;
   EXPECT_EQ(target_names(m.meshes[0]), (std::vector<std::string>{"frown", "grow"}));
@@ -183,6 +186,7 @@ TEST(GltfWriteScene, SharedMeshTakesTheEditedInstanceAndTheFirstOfTwoEdits) {
   part_rows(blink, right).col(0).array() += 0.01;  // the mirrored eye, in world x
   const std::string out = l.dir + "/one_eye.glb";
   EXPECT_TRUE(save_document(doc, out).empty());
+  test::expect_valid_gltf(out);
   const Document back = load_document(out);
   EXPECT_LT(max_difference(part_rows(back.sculpts[2].positions, right), part_rows(blink, right)), 1e-6);
   // The left eye follows: its change is the same mesh-space change through its own transform.
@@ -194,6 +198,7 @@ TEST(GltfWriteScene, SharedMeshTakesTheEditedInstanceAndTheFirstOfTwoEdits) {
   part_rows(blink, left).col(1).array() += 0.02;  // now both eyes, differently
   const std::string both = l.dir + "/two_eyes.glb";
   const std::vector<std::string> warnings = save_document(doc, both);
+  test::expect_valid_gltf(both);
   ASSERT_EQ(warnings.size(), 1u);
   const std::string& warning = warnings[0];
   EXPECT_EQ(warning.rfind(both + ": mesh 'Eye' is shared by 'EyeL' and 'EyeR'", 0), 0u) << warning;
@@ -222,6 +227,7 @@ TEST(GltfWriteScene, TransferOntoSharedMeshWarnsAndWrites) {
   flat.sculpts.push_back({"wink", wink});
   const std::string source = l.dir + "/source.glb";
   save_document(flat, source);
+  test::expect_valid_gltf(source);
   const std::string target = l.scene.write(l.dir + "/target.gltf");
   const std::string out = l.dir + "/out.glb";
   const test::CommandResult r = test::run_cli("transfer --source " + test::quoted(source) + " --target " +
@@ -273,6 +279,7 @@ std::string flattened(const Document& doc, const std::string& path) {
   flat.rest = doc.rest;
   flat.sculpts = doc.sculpts;
   save_document(flat, path);
+  test::expect_valid_gltf(path);
   return path;
 }
 
@@ -359,6 +366,7 @@ TEST(GltfWriteObj, UvSeamsSplitOnWriteAndWeldBackOnRead) {
   lifted(6, 2) = 0.5;  // vertex 7 up, on a seam-free edge shared by B and the second A
   doc.sculpts.push_back({"lift", lifted});
   save_document(doc, dir + "/out.glb");
+  test::expect_valid_gltf(dir + "/out.glb");
 
   const Document back = load_document(dir + "/out.glb");
   ASSERT_EQ(back.num_vertices(), 9);
@@ -401,6 +409,7 @@ TEST(GltfWriteObj, UvSeamsSplitOnWriteAndWeldBackOnRead) {
 
   // Written again from the glTF document, the split layout and the welded document stay.
   save_document(back, dir + "/again.glb");
+  test::expect_valid_gltf(dir + "/again.glb");
   const Document again = load_document(dir + "/again.glb");
   EXPECT_EQ(again.num_vertices(), 9);
   expect_same_faces(*again.topology, *doc.topology);

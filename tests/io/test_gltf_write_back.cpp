@@ -87,14 +87,6 @@ void expect_changes_only_in(const json& in, const json& out, const std::vector<s
   }
 }
 
-// The Khronos glTF-Validator on a written file: no error, no UNUSED_OBJECT the input did not have.
-void expect_valid(const std::string& out, const std::string& in) {
-  const std::string script = test::source_dir() + "/tests/tools/gltf-validator/validate.mjs";
-  const test::CommandResult r =
-      test::run_shell("node " + test::quoted(script) + " " + test::quoted(out) + " " + test::quoted(in));
-  EXPECT_EQ(r.exit_code, 0) << r.out << r.err << "(scripts/install-test-tools.sh installs the validator)";
-}
-
 std::vector<std::string> target_names(const Document& doc) {
   std::vector<std::string> names;
   for (const Sculpt& s : doc.sculpts) names.push_back(s.name);
@@ -114,7 +106,7 @@ TEST(GltfWriteBack, MorphCubeGainsATargetAtTheEndAndItsWeightAnimationWidens) {
     SCOPED_TRACE(ext);
     const std::string out = dir + "/cube" + ext;
     save_document(doc, out);
-    expect_valid(out, kMorphCube);
+    test::expect_valid_gltf(out, kMorphCube);
     const Document back = load_document(out);
     EXPECT_EQ(target_names(back), (std::vector<std::string>{"thin", "angle", "puff"}));
     EXPECT_LT((back.sculpts[2].positions - puff).cwiseAbs().maxCoeff(), 1e-6);
@@ -227,7 +219,7 @@ TEST(GltfWriteBack, TenEditsKeepTheSizeAndTheJsonOutsideTheEdit) {
       EXPECT_LE(std::max(fs::file_size(out), first_size) - std::min(fs::file_size(out), first_size), 64u) << out;
       expect_changes_only_in(in, as_numbers(out), {accessor_path(smile) + "/values", accessor_path(smile) + "/min",
                                                    accessor_path(smile) + "/max"});
-      expect_valid(out, input);
+      test::expect_valid_gltf(out, input);
       previous = out;
     }
     const json last = file_json(previous);
@@ -263,7 +255,7 @@ TEST(GltfWriteBack, SparseTargetsStaySparseAndDenseStayDense) {
     if (part.node == "BodyNode") frown(part.first_vertex + 1, 0) += 0.1, smile(part.first_vertex, 1) -= 0.1;
   const std::string second = dir + "/edited.gltf";
   save_document(again, second);
-  expect_valid(second, first);
+  test::expect_valid_gltf(second, first);
   const json out = file_json(second);
   EXPECT_EQ(accessor_of(out, 0, 1)["sparse"]["count"], 2);
   EXPECT_FALSE(accessor_of(out, 0, 0).contains("sparse"));
@@ -311,7 +303,7 @@ TEST(GltfWriteBack, SplitInstancesGetAMeshOfTheirOwnAndKeepTheirEdits) {
   split.instances = GltfInstances::split;
   const std::string out = dir + "/out.gltf";
   EXPECT_TRUE(save_document(doc, out, split).empty());
-  expect_valid(out, input);
+  test::expect_valid_gltf(out, input);
   const Document back = load_document(out);
   const int blink = doc.find_sculpt("blink");
   EXPECT_LT((back.sculpts[back.find_sculpt("blink")].positions - doc.sculpts[blink].positions).cwiseAbs().maxCoeff(), 1e-6);
@@ -348,7 +340,7 @@ TEST(GltfWriteBack, CliPaintedSelectionOnTwoInstancesIsRefusedUnlessSplit) {
   const std::string split = dir + "/split.glb";
   const test::CommandResult s = test::run_cli(base + test::quoted(split) + " --instances split");
   ASSERT_EQ(s.exit_code, 0) << s.err;
-  expect_valid(split, input);
+  test::expect_valid_gltf(split, input);
   EXPECT_EQ(file_json(split)["meshes"].size(), file_json(input)["meshes"].size() + 1);
 }
 
@@ -379,7 +371,7 @@ TEST(GltfWriteBack, DracoInputIsDecodedAndWrittenBackUncompressed) {
   const std::string dir = test::make_temp_dir("gltf-back-draco");
   const std::string out = dir + "/engine.glb";
   save_document(doc, out);
-  expect_valid(out, input);
+  test::expect_valid_gltf(out, input);
   const json written = file_json(out);
   EXPECT_FALSE(written.contains("extensionsRequired"));
   EXPECT_FALSE(written.contains("extensionsUsed"));
@@ -440,7 +432,7 @@ TEST(GltfWriteBack, MeshoptInputIsDecodedAndWrittenBackUncompressed) {
   doc.sculpts[0].positions.row(0).array() += 0.1;
   const std::string out = dir + "/out.glb";
   save_document(doc, out);
-  expect_valid(out, kMorphCube);
+  test::expect_valid_gltf(out, kMorphCube);
   const json written_raw = file_json(out);
   EXPECT_FALSE(written_raw.dump().find("EXT_meshopt_compression") != std::string::npos);
   const json in = as_numbers(input), written = as_numbers(out);
@@ -478,7 +470,7 @@ TEST(GltfWriteBack, MeshoptRotationTrackIsDecoded) {
   doc.sculpts.push_back({"bulge", doc.rest * 1.1});
   const std::string out = dir + "/out.glb";
   save_document(doc, out);
-  expect_valid(out, plain_path);
+  test::expect_valid_gltf(out, plain_path);
   EXPECT_EQ(file_json(out).dump().find("EXT_meshopt_compression"), std::string::npos);
   const AccessorValues back = rotations(load_document(out), out);
   EXPECT_EQ(back.values, decoded.values);
@@ -529,7 +521,7 @@ TEST(GltfWriteBack, TwoUvSetsAndVertexColoursStay) {
   doc.sculpts.push_back({"grow", part_moved(doc, "BodyNode", 0.1)});
   const std::string out = dir + "/out.glb";
   save_document(doc, out);
-  expect_valid(out, input);
+  test::expect_valid_gltf(out, input);
   const json in = as_numbers(input), written = as_numbers(out);
   const int smile = file_json(input)["meshes"][0]["primitives"][0]["targets"][0]["POSITION"];
   expect_changes_only_in(in, written, {accessor_path(smile), "/accessors/-", "/meshes/0/primitives/0/targets/-",
@@ -552,7 +544,7 @@ TEST(GltfWriteBack, QuantizedFileKeepsItsEncodingOutsideTheEdit) {
     if (part.mesh == "Body") doc.sculpts[smile_target].positions.row(part.first_vertex).array() += 0.05;
   const std::string out = dir + "/out.glb";
   save_document(doc, out);
-  expect_valid(out, input);
+  test::expect_valid_gltf(out, input);
   const json written = as_numbers(out);
   const json raw = file_json(input);
   const int body = [&] {
@@ -598,14 +590,14 @@ TEST(Blender, RiggedCharacterWriteBackChangesOnlyTheEdit) {
   edited.sculpts[edited.find_sculpt("Bulge")].positions.row(0).array() += 0.05;
   const std::string edited_out = dir + "/edited.glb";
   save_document(edited, edited_out);
-  expect_valid(edited_out, input);
+  test::expect_valid_gltf(edited_out, input);
   expect_changes_only_in(in, as_numbers(edited_out), {accessor_path(bulge)});
 
   Document added = load_document(input);
   added.sculpts.push_back({"Grow", added.rest * 1.05});
   const std::string added_out = dir + "/added.glb";
   save_document(added, added_out);
-  expect_valid(added_out, input);
+  test::expect_valid_gltf(added_out, input);
   const json written = as_numbers(added_out);
   expect_changes_only_in(in, written, {"/accessors/-", "/meshes/0/primitives/0/targets/-", "/meshes/0/extras/targetNames/-",
                                        "/meshes/0/weights/-", accessor_path(weights_output)});
@@ -640,7 +632,7 @@ TEST(Blender, WriteBackFilesForImport) {
   character.sculpts.insert(character.sculpts.begin(), {"Grow", grow});
   save_document(character, std::string(dir) + "/writeback_scene.glb");
   for (const std::string name : {"cube", "skin", "scene"})
-    expect_valid(std::string(dir) + "/writeback_" + name + ".glb",
+    test::expect_valid_gltf(std::string(dir) + "/writeback_" + name + ".glb",
                  name == "cube" ? kMorphCube : name == "skin" ? kAssimp + "/simple_skin/simple_skin.gltf" : scene);
 }
 

@@ -54,6 +54,7 @@ TEST(GltfRoundTrip, KeepsLayoutNamesAndDeltas) {
     SCOPED_TRACE(ext);
     const std::string out = dir + "/cube" + ext;
     save_document(doc, out);
+    test::expect_valid_gltf(out);
     Document back = load_document(out);
     ASSERT_EQ(back.num_vertices(), doc.num_vertices());
     EXPECT_TRUE(back.topology->same_connectivity(*doc.topology));
@@ -88,6 +89,7 @@ TEST(GltfWrite, KeepsAnimationWhenTargetsMatchAndDropsUnusedData) {
   const size_t input_bytes = doc.gltf->model.buffers[0].data.size();
   doc.sculpts[0].positions.row(0) *= 1.5;  // same names: the weight animation still fits
   save_document(doc, dir + "/same.glb");
+  test::expect_valid_gltf(dir + "/same.glb");
   Document same = load_document(dir + "/same.glb");
   const tinygltf::Model& m = same.gltf->model;
   EXPECT_EQ(m.animations.size(), doc.gltf->model.animations.size());
@@ -107,6 +109,7 @@ TEST(GltfWrite, KeepsAnimationWhenTargetsMatchAndDropsUnusedData) {
 
   doc.sculpts.pop_back();  // one target fewer: the weight animation keeps the other target's values
   save_document(doc, dir + "/fewer.gltf");
+  test::expect_valid_gltf(dir + "/fewer.gltf");
   Document fewer = load_document(dir + "/fewer.gltf");
   EXPECT_EQ(fewer.sculpts.size(), 1u);
   ASSERT_EQ(fewer.gltf->model.animations.size(), 1u);
@@ -123,6 +126,7 @@ TEST(GltfWrite, SkinnedSceneKeepsSkinNodesAndJoints) {
   Document doc = load_document(kAssimp + "/simple_skin/simple_skin.gltf");
   doc.sculpts.push_back({"bulge", doc.rest * 1.1});
   save_document(doc, dir + "/skin.glb");
+  test::expect_valid_gltf(dir + "/skin.glb");
   Document back = load_document(dir + "/skin.glb");
   const auto& a = doc.gltf->model;
   const auto& b = back.gltf->model;
@@ -142,6 +146,7 @@ TEST(GltfWrite, NormalDeltasWhereTheBaseHasNormals) {
   SaveOptions normals;
   normals.normal_deltas = true;
   save_document(doc, dir + "/normals.glb", normals);
+  test::expect_valid_gltf(dir + "/normals.glb");
   Document back = load_document(dir + "/normals.glb");
   const auto& m = back.gltf->model;
   const auto& prim = m.meshes[0].primitives[0];
@@ -160,6 +165,7 @@ TEST(GltfWrite, NormalDeltasWhereTheBaseHasNormals) {
   bent(5, 2) += 0.5;
   plain.sculpts = {{"bend", bent}};
   save_document(plain, dir + "/grid.gltf", normals);
+  test::expect_valid_gltf(dir + "/grid.gltf");
   Document grid_back = load_document(dir + "/grid.gltf");
   const auto& gp = grid_back.gltf->model.meshes[0].primitives[0];
   EXPECT_TRUE(gp.attributes.count("NORMAL"));
@@ -174,6 +180,7 @@ TEST(GltfWrite, ExternalImageUrisFollowTheOutputFolder) {
   ASSERT_EQ(doc.gltf->model.images.size(), 1u);
   const std::string dir = test::make_temp_dir("gltf-images");
   save_document(doc, dir + "/box.gltf");
+  test::expect_valid_gltf(dir + "/box.gltf");
   Document back = load_document(dir + "/box.gltf");
   const std::string uri = back.gltf->model.images[0].uri;
   EXPECT_TRUE(fs::exists(fs::path(dir) / uri)) << uri;
@@ -200,6 +207,7 @@ TEST(GltfWrite, ObjDocumentRoundTripsQuadsExactly) {
   for (const std::string ext : {".glb", ".gltf"}) {
     SCOPED_TRACE(ext);
     save_document(doc, dir + "/ict" + ext, sparse);
+    test::expect_valid_gltf(dir + "/ict" + ext);
     Document back = load_document(dir + "/ict" + ext);
     ASSERT_EQ(back.num_vertices(), 26719);
     EXPECT_TRUE(back.topology->same_connectivity(*doc.topology));
@@ -225,6 +233,7 @@ TEST(GltfWrite, ObjDocumentRoundTripsQuadsExactly) {
                                doc.sculpts[s].positions - doc.rest), 1e-5);
     // Second generation: exact to 1e-6 since everything is float already.
     save_document(back, dir + "/ict2" + ext);
+    test::expect_valid_gltf(dir + "/ict2" + ext);
     Document again = load_document(dir + "/ict2" + ext);
     EXPECT_TRUE(again.topology->same_connectivity(*doc.topology));
     for (size_t s = 0; s < 3; ++s)
@@ -371,6 +380,8 @@ tinygltf::Model constructed_square() {
   tinygltf::Accessor target = position;
   target.bufferView = -1;
   target.name = "lift";
+  target.minValues = {0, 0, -1};  // of the deltas: 0 but at vertex 2
+  target.maxValues = {0.5, 0.25, 0};
   target.sparse.isSparse = true;
   target.sparse.count = 1;
   target.sparse.indices.bufferView = 2;
@@ -416,6 +427,7 @@ TEST(GltfRead, InterleavedSparseAndNodeTransform) {
   SaveOptions sparse;
   sparse.sparse = true;
   save_document(doc, dir + "/sparse.glb", sparse);
+  test::expect_valid_gltf(dir + "/sparse.glb");
   Document back = load_document(dir + "/sparse.glb");
   EXPECT_TRUE(back.gltf->model.accessors[back.gltf->model.meshes[0].primitives[0].targets[0].at("POSITION")]
                   .sparse.isSparse);
@@ -511,6 +523,7 @@ TEST(GltfWrite, SkippedLinePrimitivesGetMatchingZeroTargets) {
   EXPECT_NE(doc.warnings[0].find("skipped 1 point/line primitive"), std::string::npos);
   doc.sculpts.push_back({"second", doc.rest * 2.0});
   save_document(doc, dir + "/out.glb");
+  test::expect_valid_gltf(dir + "/out.glb");
   Document back = load_document(dir + "/out.glb");
   const auto& prims = back.gltf->model.meshes[0].primitives;
   ASSERT_EQ(prims.size(), 2u);
@@ -664,10 +677,12 @@ TEST(Blender, WriteMorphTargetFilesForImport) {
   SaveOptions dense;
   dense.normal_deltas = true;
   save_document(doc, std::string(dir) + "/dense.glb", dense);
+  test::expect_valid_gltf(std::string(dir) + "/dense.glb");
   expected(std::string(dir) + "/dense.glb");
   SaveOptions sparse;
   sparse.sparse = true;
   save_document(doc, std::string(dir) + "/sparse.gltf", sparse);
+  test::expect_valid_gltf(std::string(dir) + "/sparse.gltf");
   expected(std::string(dir) + "/sparse.gltf");
   // Our own reader agrees before Blender is asked.
   Document back = load_document(std::string(dir) + "/sparse.gltf");
@@ -687,6 +702,7 @@ TEST(Blender, WriteMorphTargetFilesForImport) {
   blender.sculpts.push_back({"Raise", raised});
   const std::string edited = std::string(dir) + "/edited.glb";
   save_document(blender, edited);
+  test::expect_valid_gltf(edited);
   const auto& map = blender.gltf->primitives[0].to_document;
   std::ostringstream out;
   out.precision(9);

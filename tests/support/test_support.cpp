@@ -80,4 +80,13 @@ void expect_load_error_at(const std::string& path, const std::string& fragment) 
   }
 }
 
+void expect_valid_gltf(const std::string& out, const std::string& in) {
+  const std::string script = source_dir() + "/tests/tools/gltf-validator/validate.mjs";
+  std::string command = "node";
+  for (const std::string& arg : {script, out, in})
+    if (!arg.empty()) command.append(" ").append(quoted(arg));
+  const CommandResult r = run_shell(command);
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err << "(scripts/install-test-tools.sh installs the validator)";
+}
+
 }  // namespace sk::test

@@ -39,4 +39,8 @@ std::string write_file(const std::string& path, const std::string& bytes);
 // contains `fragment`.
 void expect_load_error_at(const std::string& path, const std::string& fragment);
 
+// The Khronos glTF-Validator (tests/tools/gltf-validator) on a written file: no error and, given
+// the glTF input, no UNUSED_OBJECT the input did not have.
+void expect_valid_gltf(const std::string& out, const std::string& in = "");
+
 }  // namespace sk::test

@@ -1,6 +1,8 @@
 // Runs the Khronos glTF-Validator on a written file and, optionally, on the input it came from.
-// Usage: node validate.mjs OUTPUT [INPUT]. Prints one line per error and per UNUSED_OBJECT the
-// input did not already have; exits 1 when there is any, 2 when a file cannot be read.
+// Usage: node validate.mjs OUTPUT [INPUT]. Prints one line per error and, given the glTF INPUT,
+// per UNUSED_OBJECT the input did not already have (a file written from OBJ has no input to
+// compare with: its UVs without a texture are fine); exits 1 when there is any, 2 when a file
+// cannot be read.
 import fs from 'node:fs';
 import path from 'node:path';
 import validator from 'gltf-validator';
@@ -31,7 +33,7 @@ try {
   let bad = 0;
   for (const m of out.issues.messages) {
     const isError = m.severity === 0;
-    const newUnused = m.code === 'UNUSED_OBJECT' && !had.has(m.pointer);
+    const newUnused = input && m.code === 'UNUSED_OBJECT' && !had.has(m.pointer);
     if (!isError && !newUnused) continue;
     ++bad;
     console.log(`${output}: ${m.code} ${m.pointer ?? ''} ${m.message}`);
