@@ -23,6 +23,9 @@ foreach(src ${SK_TEST_SOURCES})
   if(name MATCHES "^test_ui_")
     target_link_libraries(${name} PRIVATE sculptkit_ui)
   endif()
+  if(name STREQUAL "test_meshopt")  # compresses its inputs with meshoptimizer's encoder
+    target_link_libraries(${name} PRIVATE meshoptimizer::meshoptimizer)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endforeach()
 

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/base/error.h"
+#include "core/io/gltf/accessor.h"
 
 namespace sk {
 namespace {
@@ -51,9 +52,10 @@ void unfilter(std::vector<unsigned char>& bytes, const Compressed& c, const std:
 std::vector<unsigned char> decoded(const tinygltf::Model& model, const Compressed& c, const std::string& path,
                                    const std::string& what) {
   if (c.buffer < 0 || c.buffer >= static_cast<int>(model.buffers.size()) ||
-      c.offset + c.length > model.buffers[c.buffer].data.size())
+      c.offset > model.buffers[c.buffer].data.size() || c.length > model.buffers[c.buffer].data.size() - c.offset)
     throw Error(path, what + "lies outside its buffer");
-  if (c.stride == 0 || c.stride > 256 || c.count == 0) throw Error(path, what + "has no byteStride or count");
+  if (c.stride == 0 || c.stride > 256 || c.count == 0 || c.count > static_cast<size_t>(kMaxAccessorCount))
+    throw Error(path, what + "has no byteStride or count, or too large a count");
   std::vector<unsigned char> bytes(c.count * c.stride);
   const unsigned char* in = model.buffers[c.buffer].data.data() + c.offset;
   const bool index_size = c.stride == 2 || c.stride == 4;
@@ -86,6 +88,7 @@ bool stand_in_fallback_buffers(nlohmann::json& json) {
     if (!ext.is_object() || !ext.contains(kMeshoptExtension) || !ext[kMeshoptExtension].is_object() ||
         ext[kMeshoptExtension].value("fallback", false) != true)
       continue;
+    buffer["extensions"][kMeshoptExtension]["byteLength"] = buffer.value("byteLength", 0);  // for decode_meshopt
     buffer["uri"] = "data:application/octet-stream;base64,AAAA";
     buffer["byteLength"] = 3;
     changed = true;
@@ -102,7 +105,22 @@ void forget_view_compression(nlohmann::json& json) {
   }
 }
 
+// Each fallback stand-in becomes its declared size in zeros.
+void size_fallback_buffers(tinygltf::Model& model, const std::string& path) {
+  constexpr size_t kMaxFallbackBytes = size_t{1} << 30;
+  for (size_t b = 0; b < model.buffers.size(); ++b) {
+    auto& buffer = model.buffers[b];
+    if (!buffer.extensions.count(kMeshoptExtension)) continue;
+    const size_t declared = size_member(buffer.extensions.at(kMeshoptExtension), "byteLength");
+    if (declared == 0) continue;  // not a stand-in
+    if (declared > kMaxFallbackBytes)
+      throw Error(path, "buffer " + std::to_string(b) + ": fallback buffer larger than 1 GiB");
+    buffer.data.assign(declared, 0);
+  }
+}
+
 void decode_meshopt(tinygltf::Model& model, const std::string& path) {
+  size_fallback_buffers(model, path);
   for (size_t v = 0; v < model.bufferViews.size(); ++v) {
     tinygltf::BufferView& view = model.bufferViews[v];
     if (!view.extensions.count(kMeshoptExtension)) continue;
@@ -113,7 +131,8 @@ void decode_meshopt(tinygltf::Model& model, const std::string& path) {
         bytes.size() > view.byteLength)
       throw Error(path, what + "does not fit its buffer view");
     auto& data = model.buffers[view.buffer].data;
-    data.resize(std::max(data.size(), (view.byteOffset + view.byteLength + 3) / 4 * 4), 0);
+    if (view.byteOffset > data.size() || bytes.size() > data.size() - view.byteOffset)
+      throw Error(path, what + "does not fit the buffer of its view");
     std::memcpy(data.data() + view.byteOffset, bytes.data(), bytes.size());
     view.extensions.erase(kMeshoptExtension);
   }

@@ -11,8 +11,9 @@ namespace sk {
 inline constexpr const char* kMeshoptExtension = "EXT_meshopt_compression";
 
 // tinygltf refuses a buffer without uri outside a .glb's first one, as fallback buffers have them.
-// Inputs: the file's JSON. Output: each such fallback buffer given a 3-byte stand-in (decode_meshopt
-// fills in the real bytes after loading); true when a buffer was changed.
+// Inputs: the file's JSON. Output: each such fallback buffer given a 3-byte stand-in, its declared
+// byteLength noted in its extension (decode_meshopt gives it that size after loading); true when
+// a buffer was changed.
 bool stand_in_fallback_buffers(nlohmann::json& json);
 
 // tinygltf does not serialise buffer view extensions, so a write cannot tell the decoding dropped
@@ -21,7 +22,7 @@ void forget_view_compression(nlohmann::json& json);
 
 // Inputs: model as tinygltf read it (buffers loaded), path for messages. Output: every buffer view
 // carrying the extension holds its decoded bytes (modes ATTRIBUTES / TRIANGLES / INDICES, filters
-// NONE / OCTAHEDRAL / QUATERNION / EXPONENTIAL) in its own buffer, which grows to hold them; the
+// NONE / OCTAHEDRAL / QUATERNION / EXPONENTIAL) in its own buffer (a stand-in at its declared size); the
 // extension leaves the views, the buffers, extensionsUsed and extensionsRequired. The compressed
 // bytes stay in their buffer, used by no view. Throws sk::Error(path, …) when a view does not decode.
 void decode_meshopt(tinygltf::Model& model, const std::string& path);
