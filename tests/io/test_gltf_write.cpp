@@ -79,7 +79,7 @@ TEST(GltfWriteScene, WorldSpaceEditsGoBackToMeshSpaceAndTheSceneStays) {
   smile.row(body.first_vertex + 2) += push;
   const std::string out = l.dir + "/edited.glb";
   save_document(doc, out);
-  test::expect_valid_gltf(out);
+  test::expect_valid_gltf(out, l.dir + "/character.gltf");
   const Document back = load_document(out);
   ASSERT_EQ(back.num_vertices(), doc.num_vertices());
   EXPECT_LT(max_difference(back.rest, doc.rest), 1e-6);
@@ -127,7 +127,7 @@ TEST(GltfWriteScene, TargetsOnlyWhereTheyWereOrWhereTheSculptMoves) {
   EXPECT_EQ(gltf_meshes_with_sculpt(doc, 3), std::vector<std::string>{"Hat"});
   const std::string out = l.dir + "/targets.gltf";
   save_document(doc, out);
-  test::expect_valid_gltf(out);
+  test::expect_valid_gltf(out, l.dir + "/character.gltf");
   const Document back = load_document(out);
   const tinygltf::Model& m = back.gltf->model;
   const std::map<std::string, std::vector<std::string>> expected = {
@@ -163,7 +163,7 @@ TEST(GltfWriteScene, KeptTargetsKeepTheirWeights) {
   part_rows(grow, body) *= 1.1;
   doc.sculpts.push_back({"grow", grow});
   save_document(doc, dir + "/out.glb");
-  test::expect_valid_gltf(dir + "/out.glb");
+  test::expect_valid_gltf(dir + "/out.glb", dir + "/weights.gltf");
   const Document back = load_document(dir + "/out.glb");
   const tinygltf::Model& m = back.gltf->model;
   EXPECT_EQ(target_names(m.meshes[0]), (std::vector<std::string>{"frown", "grow"}));
@@ -186,7 +186,7 @@ TEST(GltfWriteScene, SharedMeshTakesTheEditedInstanceAndTheFirstOfTwoEdits) {
   part_rows(blink, right).col(0).array() += 0.01;  // the mirrored eye, in world x
   const std::string out = l.dir + "/one_eye.glb";
   EXPECT_TRUE(save_document(doc, out).empty());
-  test::expect_valid_gltf(out);
+  test::expect_valid_gltf(out, l.dir + "/character.gltf");
   const Document back = load_document(out);
   EXPECT_LT(max_difference(part_rows(back.sculpts[2].positions, right), part_rows(blink, right)), 1e-6);
   // The left eye follows: its change is the same mesh-space change through its own transform.
@@ -198,7 +198,7 @@ TEST(GltfWriteScene, SharedMeshTakesTheEditedInstanceAndTheFirstOfTwoEdits) {
   part_rows(blink, left).col(1).array() += 0.02;  // now both eyes, differently
   const std::string both = l.dir + "/two_eyes.glb";
   const std::vector<std::string> warnings = save_document(doc, both);
-  test::expect_valid_gltf(both);
+  test::expect_valid_gltf(both, l.dir + "/character.gltf");
   ASSERT_EQ(warnings.size(), 1u);
   const std::string& warning = warnings[0];
   EXPECT_EQ(warning.rfind(both + ": mesh 'Eye' is shared by 'EyeL' and 'EyeR'", 0), 0u) << warning;
@@ -227,7 +227,7 @@ TEST(GltfWriteScene, TransferOntoSharedMeshWarnsAndWrites) {
   flat.sculpts.push_back({"wink", wink});
   const std::string source = l.dir + "/source.glb";
   save_document(flat, source);
-  test::expect_valid_gltf(source);
+  test::expect_valid_gltf(source, l.dir + "/character.gltf");
   const std::string target = l.scene.write(l.dir + "/target.gltf");
   const std::string out = l.dir + "/out.glb";
   const test::CommandResult r = test::run_cli("transfer --source " + test::quoted(source) + " --target " +
