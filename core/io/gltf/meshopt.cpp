@@ -1,6 +1,7 @@
 #include "core/io/gltf/meshopt.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 
 #include <meshoptimizer.h>
@@ -19,8 +20,11 @@ struct Compressed {
   std::string mode, filter = "NONE";
 };
 
+// The member as a size: 0 when absent, SIZE_MAX (refused by every bounds check) when negative or huge.
 size_t size_member(const tinygltf::Value& v, const char* key) {
-  return v.Has(key) && v.Get(key).IsNumber() ? static_cast<size_t>(v.Get(key).GetNumberAsDouble()) : 0;
+  if (!v.Has(key) || !v.Get(key).IsNumber()) return 0;
+  const double d = v.Get(key).GetNumberAsDouble();
+  return d >= 0 && d < 0x1p53 ? static_cast<size_t>(d) : SIZE_MAX;
 }
 
 Compressed described(const tinygltf::Value& v, const std::string& path, const std::string& what) {
