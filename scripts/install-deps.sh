@@ -7,7 +7,7 @@ packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev
   # core libraries
-  libeigen3-dev libopenmesh-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
+  libeigen3-dev libopenmesh-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libdraco-dev libmeshoptimizer-dev
   libsuitesparse-dev libopenblas0-pthread libopenblas-pthread-dev
   # app
   libglfw3-dev libimgui-dev libglm-dev libgl-dev libgl1-mesa-dri libegl-mesa0
@@ -22,6 +22,8 @@ packages=(
   python3-pip
   # sculptkit-farm: Dask distributed (dask scheduler / dask worker commands)
   python3-distributed python3-dask
+  # the glTF-Validator in the tests runs on node (its npm packages: scripts/install-test-tools.sh)
+  nodejs
 )
 
 if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi

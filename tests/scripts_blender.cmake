@@ -184,3 +184,36 @@ foreach(out arm_bandaged arm_corrective)
     FIXTURES_REQUIRED "blender_arm_fixed;blender_arm_corrective" LABELS blender TIMEOUT 300
     PASS_REGULAR_EXPRESSION "pose check ok" FAIL_REGULAR_EXPRESSION "FAIL:|Traceback")
 endforeach()
+# (e) Lossless write-back (issue 22): sculptkit writes back the AnimatedMorphCube, a skinned file
+# and Blender's character scene with targets added and edited; Blender imports each output and
+# finds the input's shape keys in their order, vertex groups, UV layers and actions.
+set(SK_ASSIMP_GLTF /usr/share/assimp/models/glTF2)
+add_test(NAME blender_e_writeback_write
+  COMMAND test_gltf_write_back --gtest_filter=Blender.WriteBackFilesForImport)
+set_tests_properties(blender_e_writeback_write PROPERTIES
+  FIXTURES_REQUIRED "blender_dir;blender_scene" FIXTURES_SETUP blender_writeback LABELS blender
+  ENVIRONMENT "SK_BLENDER_OUT=${SK_BLENDER_DIR};SK_BLENDER_SCENE=${SK_SCENE}"
+  PASS_REGULAR_EXPRESSION "\\[  PASSED  \\] 1 test\\.")
+add_test(NAME blender_e_writeback_check
+  COMMAND ${SK_BLENDER_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/blender/writeback_check.py --
+          ${SK_ASSIMP_GLTF}/glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf
+          ${SK_BLENDER_DIR}/writeback_cube.glb
+          ${SK_ASSIMP_GLTF}/simple_skin/simple_skin.gltf ${SK_BLENDER_DIR}/writeback_skin.glb
+          ${SK_SCENE} ${SK_BLENDER_DIR}/writeback_scene.glb)
+set_tests_properties(blender_e_writeback_check PROPERTIES
+  FIXTURES_REQUIRED blender_writeback LABELS blender TIMEOUT 300
+  FAIL_REGULAR_EXPRESSION "FAIL:|Traceback|Error:")
+
+# (f) A skinned character made by Blender (armature, vertex groups, shape keys, a bone-rotation
+# action and a shape-key action): sculptkit's write-back after an edit, compared as JSON with
+# accessor data as numbers, changes only the edited targets; validator clean.
+add_test(NAME blender_f_rigged_export
+  COMMAND ${SK_BLENDER_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/blender/export_rigged.py -- ${SK_BLENDER_DIR}/rigged.glb)
+set_tests_properties(blender_f_rigged_export PROPERTIES
+  FIXTURES_REQUIRED blender_dir FIXTURES_SETUP blender_rigged LABELS blender TIMEOUT 300)
+add_test(NAME blender_f_rigged_writeback
+  COMMAND test_gltf_write_back --gtest_filter=Blender.RiggedCharacterWriteBackChangesOnlyTheEdit)
+set_tests_properties(blender_f_rigged_writeback PROPERTIES
+  FIXTURES_REQUIRED blender_rigged LABELS blender
+  ENVIRONMENT SK_BLENDER_RIGGED=${SK_BLENDER_DIR}/rigged.glb
+  PASS_REGULAR_EXPRESSION "\\[  PASSED  \\] 1 test\\.")

@@ -31,7 +31,9 @@ const char* const kBandageUsage =
     "  --laplacian L     polygon (Bunge et al. 2020, default) or uniform (graph Laplacian)\n"
     "  --keep-volume     then inflate the fill smoothly until every closed part it touches has\n"
     "                    its rest volume again (the plain fill shrinks limbs)\n"
-    SK_CLI_PARTS_USAGE SK_CLI_POSE_USAGE;
+    SK_CLI_PARTS_USAGE SK_CLI_POSE_USAGE
+    "  --instances split a glTF mesh shared by nodes the selection edits differently: each such\n"
+    "                    node's edit becomes its own mesh (without it the write is refused)\n";
 
 namespace {
 
@@ -55,6 +57,7 @@ int run_bandage(Args& args) {
   const auto parts_spec = args.value("--parts");
   PoseEdit pose(args);
   const BandageOptions options = read_options(args);
+  const SaveOptions save = painted_selection_options(args, spec);
   args.finish();
   refuse_to_overwrite(out_path, {mesh_path, rest_path.value_or(mesh_path)});
 
@@ -77,7 +80,7 @@ int run_bandage(Args& args) {
   if (!stats.message.empty()) std::fprintf(stderr, "sculptkit-cli: bandage: %s\n", stats.message.c_str());
 
   pose.store(doc, out_path);
-  write_edited_shape(doc, shape, out_path);
+  write_edited_shape(doc, shape, out_path, save);
   using ms = std::chrono::duration<double, std::milli>;
   std::printf("bandaged %d vertices (power %d, %s Laplacian)\n", stats.free_vertices,
               options.power, laplacian_kind_name(options.laplacian));

@@ -34,7 +34,9 @@ const char* const kRelaxUsage =
     "                    implicit: converged local/global solve, best for slid edge loops and\n"
     "                    large deformations (ignores --iterations, --step, --volume)\n"
     "  --free-border     let selected vertices next to unselected ones move too\n"
-    SK_CLI_PARTS_USAGE SK_CLI_POSE_USAGE;
+    SK_CLI_PARTS_USAGE SK_CLI_POSE_USAGE
+    "  --instances split a glTF mesh shared by nodes the selection edits differently: each such\n"
+    "                    node's edit becomes its own mesh (without it the write is refused)\n";
 
 namespace {
 
@@ -64,6 +66,7 @@ int run_relax(Args& args) {
   const auto parts_spec = args.value("--parts");
   PoseEdit pose(args);
   const RelaxOptions options = read_options(args);
+  const SaveOptions save = painted_selection_options(args, spec);
   args.finish();
   refuse_to_overwrite(out_path, {rest_path, mesh_path});
 
@@ -82,7 +85,7 @@ int run_relax(Args& args) {
   const auto done = std::chrono::steady_clock::now();
 
   pose.store(doc, out_path);
-  write_edited_shape(doc, shape, out_path);
+  write_edited_shape(doc, shape, out_path, save);
   using ms = std::chrono::duration<double, std::milli>;
   std::printf("relaxed %d vertices (%d border vertices pinned, %d selected) with the %s solver\n",
               stats.moving_vertices, stats.pinned_border_vertices,

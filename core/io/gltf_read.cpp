@@ -14,6 +14,9 @@
 #include "core/base/atomic_file.h"
 #include "core/base/error.h"
 #include "core/io/gltf/accessor.h"
+#include "core/io/gltf/draco.h"
+#include "core/io/gltf/json_keep.h"
+#include "core/io/gltf/meshopt.h"
 #include "core/io/gltf/quads.h"
 #include "core/io/gltf/scene.h"
 #include "core/io/gltf/weld.h"
@@ -140,25 +143,78 @@ int json_nesting_depth(std::string_view json) {
   return deepest;
 }
 
-// Refuses inputs tinygltf cannot parse safely: empty files and JSON nested too deeply.
-void check_parsable(const std::string& path, bool binary) {
+// Required extensions whose data sculptkit reads, or keeps as it is without reading it.
+bool readable_extension(const std::string& name) {
+  return name == "KHR_mesh_quantization" || name == kDracoExtension || name == kMeshoptExtension ||
+         name == "KHR_texture_transform" || name == "KHR_texture_basisu" ||
+         name == "EXT_texture_webp" || name == "KHR_lights_punctual" || name == "FB_ngon_encoding" ||
+         name.rfind("KHR_materials_", 0) == 0;
+}
+
+// Refuses a file that requires an extension sculptkit cannot read, naming it.
+void check_required_extensions(const std::string& path, const std::string& json_text) {
+  const auto json = nlohmann::json::parse(json_text, nullptr, /*allow_exceptions=*/false);
+  if (!json.is_object() || !json.contains("extensionsRequired") || !json["extensionsRequired"].is_array()) return;
+  for (const auto& name : json["extensionsRequired"])
+    if (name.is_string() && !readable_extension(name.get<std::string>()))
+      throw Error(path, "requires the glTF extension " + name.get<std::string>() + ", which sculptkit cannot read");
+}
+
+// Refuses inputs tinygltf cannot parse safely (empty files, JSON nested too deeply) and files
+// requiring an extension sculptkit cannot read. Output: the file's JSON.
+std::string checked_json(const std::string& path) {
   const std::string bytes = read_file_bytes(path);
   if (bytes.empty()) throw Error(path, "file is empty");
-  std::string_view json = bytes;
-  if (binary && bytes.size() >= 20) {  // GLB: the JSON chunk follows the 12-byte header
-    uint32_t length = 0;
-    std::memcpy(&length, bytes.data() + 12, 4);
-    json = json.substr(20, length);
-  }
+  const std::string json = split_gltf(bytes, path).json;
   constexpr int kMaxDepth = 256;
   if (json_nesting_depth(json) > kMaxDepth)
     throw Error(path, "JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
+  check_required_extensions(path, json);
+  return json;
 }
 
-tinygltf::Model read_model(const std::string& path, std::vector<std::string>& warnings) {
+// tinygltf refuses index accessors without a buffer view, as Draco primitives have them: each such
+// accessor pointed at its primitive's compressed stream (decode_draco fills it in after loading);
+// true when one was.
+bool point_draco_indices_at_streams(nlohmann::json& json) {
+  if (!json.contains("meshes") || !json["meshes"].is_array() || !json.contains("accessors") ||
+      !json["accessors"].is_array())
+    return false;
+  // The member `key` of `j` when both are what they should be, else null.
+  const auto member = [](const nlohmann::json& j, const char* key) {
+    return j.is_object() && j.contains(key) ? j[key] : nlohmann::json();
+  };
+  bool patched = false;
+  for (const auto& mesh : json["meshes"])
+    for (const auto& prim : member(mesh, "primitives")) {
+      const auto draco = member(member(prim, "extensions"), kDracoExtension);
+      const auto indices = member(prim, "indices");
+      if (!draco.is_object() || !draco.contains("bufferView") || !indices.is_number_unsigned() ||
+          indices.get<size_t>() >= json["accessors"].size())
+        continue;
+      auto& accessor = json["accessors"][indices.get<size_t>()];
+      if (!accessor.is_object() || accessor.contains("bufferView")) continue;
+      accessor["bufferView"] = draco["bufferView"];
+      patched = true;
+    }
+  return patched;
+}
+
+// The JSON as tinygltf can load it when the file has compressed data (Draco index accessors,
+// meshopt fallback buffers); empty when it needs no change.
+std::string loadable_json(const std::string& json_text) {
+  auto json = nlohmann::json::parse(json_text, nullptr, /*allow_exceptions=*/false);
+  if (!json.is_object()) return {};
+  const bool draco = point_draco_indices_at_streams(json);
+  const bool meshopt = stand_in_fallback_buffers(json);
+  return draco || meshopt ? json.dump() : std::string();
+}
+
+// Inputs: path. Outputs: the parsed model, the file's JSON (`json`), tinygltf's warnings.
+tinygltf::Model read_model(const std::string& path, std::string& json, std::vector<std::string>& warnings) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw Error(path, "cannot open file");
-  check_parsable(path, model_is_binary(path));
+  json = checked_json(path);
   FolderGuard guard{fs::weakly_canonical(fs::absolute(path).parent_path(), ec), {}};
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks({guarded_exists, unexpanded, guarded_read, refuse_write, &guard});
@@ -166,9 +222,20 @@ tinygltf::Model read_model(const std::string& path, std::vector<std::string>& wa
   tinygltf::Model model;
   std::string err, warn;
   bool ok = false;
+  const std::string patched = loadable_json(json);
   try {
-    ok = model_is_binary(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
-                               : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+    if (!patched.empty()) {  // the patched JSON, with the file's binary chunk
+      const std::string bytes = model_is_binary(path) ? join_glb(patched, split_gltf(read_file_bytes(path), path).binary)
+                                                      : patched;
+      const std::string folder = fs::absolute(path).parent_path().string();
+      const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+      ok = model_is_binary(path)
+               ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, static_cast<unsigned>(bytes.size()), folder)
+               : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), folder);
+    } else {
+      ok = model_is_binary(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
+                                 : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+    }
   } catch (const std::exception& e) {  // tinygltf's own bounds checks throw std::out_of_range
     throw Error(path, std::string("not a valid glTF file (") + e.what() + ")");
   }
@@ -575,13 +642,28 @@ std::vector<MeshInstance> instances_to_read(const tinygltf::Model& model, const 
   return instances;
 }
 
+// Compressed primitives decoded into plain accessors; the model as read is kept (without its
+// buffers) so that a write can tell what the decoding changed.
+void decode_compressed(GltfSource& source, const std::string& path) {
+  const auto& used = source.model.extensionsUsed;
+  const auto uses = [&](const char* name) { return std::find(used.begin(), used.end(), name) != used.end(); };
+  const bool draco = uses(kDracoExtension), meshopt = uses(kMeshoptExtension);
+  if (!draco && !meshopt) return;
+  tinygltf::Model as_read = source.model;
+  for (auto& buffer : as_read.buffers) buffer.data.clear();
+  source.compressed = std::move(as_read);
+  if (meshopt) decode_meshopt(source.model, path);  // first: Draco streams may lie in meshopt buffers
+  if (draco) source.compressed_views = decode_draco(source.model, path);
+}
+
 }  // namespace
 
 Document read_gltf(const std::string& path) {
   Document doc;
   doc.path = path;
   auto source = std::make_shared<GltfSource>();
-  source->model = read_model(path, doc.warnings);
+  source->model = read_model(path, source->json, doc.warnings);
+  decode_compressed(*source, path);
   source->folder = fs::absolute(path).parent_path().string();
   const tinygltf::Model& model = source->model;
   source->target_names.resize(model.meshes.size());
