@@ -649,9 +649,7 @@ void decode_compressed(GltfSource& source, const std::string& path) {
   const auto uses = [&](const char* name) { return std::find(used.begin(), used.end(), name) != used.end(); };
   const bool draco = uses(kDracoExtension), meshopt = uses(kMeshoptExtension);
   if (!draco && !meshopt) return;
-  tinygltf::Model as_read = source.model;
-  for (auto& buffer : as_read.buffers) buffer.data.clear();
-  source.compressed = std::move(as_read);
+  keep_model_as_read(source);
   if (meshopt) decode_meshopt(source.model, path);  // first: Draco streams may lie in meshopt buffers
   if (draco) source.compressed_views = decode_draco(source.model, path);
 }

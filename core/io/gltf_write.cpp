@@ -918,7 +918,7 @@ std::string serialise(const tinygltf::Model& model, bool binary, const std::stri
 
 // The written scene's JSON with everything the write did not change as the input file had it.
 std::string kept_json(const GltfSource& source, const GltfChunks& written, bool binary, const std::string& path) {
-  tinygltf::Model before = source.compressed ? *source.compressed : source.model;  // as tinygltf read the file
+  tinygltf::Model before = source.as_read ? *source.as_read : source.model;  // as tinygltf read the file
   for (auto& buffer : before.buffers) buffer.data.clear();  // buffers are always the written ones
   with_modes(before);
   const auto parse = [&](const std::string& text) {

@@ -37,10 +37,11 @@ struct GltfMeshShapes {
 struct GltfSource {
   tinygltf::Model model;
   std::string json;                          // the input file's JSON, as it was
-  // The model as tinygltf read it (buffers left out) when compressed primitives were decoded
-  // into `model`, and the views that held the compressed streams.
-  std::optional<tinygltf::Model> compressed;
-  std::vector<int> compressed_views;
+  // The model as tinygltf read it (buffers left out) once `model` differs from it (compressed
+  // primitives decoded, a corrective's pose recorded in a mesh's extras), so that a write can
+  // tell what changed; unset while `model` is as read. See keep_model_as_read.
+  std::optional<tinygltf::Model> as_read;
+  std::vector<int> compressed_views;  // the views that held compressed streams
   std::string folder;                        // input folder, for relative image URIs
   std::vector<GltfPrimitiveLayout> primitives;  // per part, per triangle primitive
   std::vector<GltfPart> parts;                  // scene order (depth first)
@@ -48,6 +49,13 @@ struct GltfSource {
   std::vector<GltfMeshShapes> mesh_shapes;             // per model mesh (empty if not read)
   int file_vertex_count = 0;  // vertices over all triangle primitives before welding
 };
+
+// Call before changing source.model: keeps the model as read (without buffer data) unless kept.
+inline void keep_model_as_read(GltfSource& source) {
+  if (source.as_read) return;
+  source.as_read = source.model;
+  for (auto& buffer : source.as_read->buffers) buffer.data.clear();
+}
 
 // Mesh extras key marking a mesh whose vertices are document vertices (no welding on read).
 inline constexpr const char* kDocumentLayoutKey = "sculptkit_document_layout";

@@ -134,6 +134,7 @@ void add_corrective(Document& doc, const std::string& name, const Positions& scu
                     const Pose& pose) {
   if (doc.find_sculpt(name) >= 0) throw Error(doc.path, "already has a sculpt named '" + name + "'");
   auto source = std::make_shared<GltfSource>(*doc.gltf);
+  keep_model_as_read(*source);  // the recorded pose is a change the write must see
   const tinygltf::Value recorded = pose_value(source->model, rig, pose);
   for (const GltfPart& part : source->parts) {
     const auto rows = [&](const Positions& x) { return x.middleRows(part.first_vertex, part.vertex_count); };
