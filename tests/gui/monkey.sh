@@ -151,6 +151,12 @@ done
 close_menus
 settle 1
 running "$APP_PID" || fail "the app died while its popups were closed: $(tail -20 "$WORK/log1.txt")"
+# The monkey may have hidden or locked the sample's one part, which leaves nothing selectable:
+# show every part, and unlock it when the app's last parts line says it is locked.
+xdotool key ctrl+shift+h
+settle 0.5
+last_parts=$(grep "^sculptkit: parts: " "$WORK/log1.txt" | tail -1)
+case "$last_parts" in *"locked none"*|"") ;; *) xdotool key ctrl+l; settle 0.5 ;; esac
 touch "$WORK/before_edit"
 xdotool key ctrl+i  # invert the selection: always an edit, so there is unsaved work to autosave
 # The autosave (every 2 s while the state changes) must catch up with the edit, then stay put.
