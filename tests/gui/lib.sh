@@ -121,3 +121,31 @@ paint_elbow_stroke() {
   xdotool mouseup 1
   xdotool mousemove 700 300
 }
+
+# The sample arm's elbow painted, bandaged and applied, as a user would (after 0_start.png in
+# $WORK): the stroke must paint the elbow, Bandage must change it on screen and leave the
+# unpainted shoulder alone, Enter must apply. Screenshots 1_painted.png and 2_bandaged.png.
+bandage_elbow_and_apply() {
+  paint_elbow_stroke
+  settle
+  shot "$WORK/1_painted.png"
+  local ELBOW=140x110+930+460
+  local SHOULDER=120x100+540+470
+  local painted solved untouched
+  painted=$(region_changed_pixels "$WORK/0_start.png" "$WORK/1_painted.png" "$ELBOW")
+  echo "pixels changed by painting: $painted"
+  [ "$painted" -gt 500 ] || fail "the stroke did not paint the elbow ($painted pixels changed)"
+
+  xdotool key b
+  wait_for_log "$WORK/log.txt" "Bandage solved in [0-9.]+ ms" 60 || fail "no Bandage solve reported: $(cat "$WORK/log.txt")"
+  settle
+  shot "$WORK/2_bandaged.png"
+  solved=$(region_changed_pixels "$WORK/1_painted.png" "$WORK/2_bandaged.png" "$ELBOW")
+  untouched=$(region_changed_pixels "$WORK/1_painted.png" "$WORK/2_bandaged.png" "$SHOULDER")
+  echo "elbow pixels changed by Bandage: $solved, shoulder pixels changed: $untouched"
+  [ "$solved" -gt 200 ] || fail "Bandage did not change the elbow on screen ($solved pixels)"
+  [ "$untouched" -lt 20 ] || fail "Bandage changed the unpainted shoulder ($untouched pixels)"
+
+  xdotool key Return
+  wait_for_log "$WORK/log.txt" "Bandage applied to" 30 || fail "Apply not reported: $(cat "$WORK/log.txt")"
+}
