@@ -644,7 +644,9 @@ std::vector<PlannedMesh> plan_meshes(const Document& doc, const SaveOptions& opt
       InstanceConflict conflict;
       MeshWrite write = mesh_write(doc, m, parts, conflict);
       if (!conflict.shapes.empty() && options.instances == GltfInstances::refuse)
-        throw Error(path, conflict_refusal(source, m, conflict));
+        throw InstanceConflictError(path, conflict_refusal(source, m, conflict), source.model.meshes[m].name,
+                                    {node_label(source, conflict.winner), node_label(source, conflict.other)},
+                                    conflict.shapes[0]);
       if (!conflict.shapes.empty() && options.instances == GltfInstances::split) {
         parts.erase(std::find(parts.begin(), parts.end(), conflict.other));
         split_off.emplace_back(m, conflict.other);

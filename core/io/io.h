@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base/error.h"
 #include "core/mesh/document.h"
 
 namespace sk {
@@ -27,6 +28,17 @@ enum class GltfInstances {
   first,   // the first edited instance in scene order is written, with one warning (tools)
   refuse,  // sk::Error naming the mesh, the nodes and the shape (a painted selection)
   split,   // each instance edited differently from the first becomes a mesh of its own
+};
+
+// GltfInstances::refuse: what the write refused, for a front end to ask whether to split.
+class InstanceConflictError : public Error {
+ public:
+  InstanceConflictError(std::string where, std::string problem, std::string mesh, std::vector<std::string> nodes,
+                        std::string shape)
+      : Error(std::move(where), std::move(problem)), mesh(std::move(mesh)), nodes(std::move(nodes)), shape(std::move(shape)) {}
+  std::string mesh;                // the shared mesh
+  std::vector<std::string> nodes;  // the instances edited differently, as labelled in the message
+  std::string shape;               // the first shape they disagree on
 };
 
 struct SaveOptions {
