@@ -21,6 +21,7 @@
 #include "app/ui/live_resolve.h"
 #include "app/ui/live_tool.h"
 #include "app/ui/recent_files.h"
+#include "app/ui/split_prompt.h"
 #include "app/ui/unsaved_prompt.h"
 #include "core/geometry/raycast.h"
 #include "core/io/io.h"
@@ -97,6 +98,7 @@ class App {
   void set_document(Document doc, const std::string& note);
   void open_file(const std::string& path);
   bool save_to(const std::string& path, bool overwrite_ok);
+  void saved(const std::string& path, const std::vector<std::string>& warnings);  // after a write
   void save();
   bool can_save_in_place() const;  // has a path, and its format keeps every sculpt
   void request(const ui::PendingAction& action);
@@ -136,6 +138,7 @@ class App {
   void draw_dialogs();
   void draw_recovery_offer();
   void draw_unsaved_prompt();
+  void draw_split_prompt();  // "Split instances" / "Cancel" for a save SplitPrompt holds
 
   AppOptions options_;
   GLFWwindow* window_ = nullptr;
@@ -187,6 +190,8 @@ class App {
   ui::RecentFiles recent_;
   ui::UnsavedPrompt unsaved_;
   bool prompt_popup_pending_ = false;
+  ui::SplitPrompt split_;
+  bool split_popup_pending_ = false;
   FilePopup files_;
   SymmetryPanel symmetry_;
   PosePanel pose_;

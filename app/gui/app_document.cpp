@@ -56,16 +56,27 @@ void App::open_file(const std::string& path) {
   }
 }
 
+// The app's edits come from a painted selection: instances of a shared mesh edited differently
+// are not written as one of them; split_ asks first (draw_split_prompt).
 bool App::save_to(const std::string& path, bool overwrite_ok) {
-  std::vector<std::string> warnings;
+  std::optional<std::vector<std::string>> warnings;
   try {
     SaveOptions options = files_.export_options();
     options.allow_overwrite_input = overwrite_ok;
-    warnings = save_document(session_->document(), path, options);
+    warnings = split_.save(session_->document(), path, options);
   } catch (const std::exception& e) {
     show_error(e.what());
     return false;
   }
+  if (!warnings) {
+    split_popup_pending_ = true;
+    return false;
+  }
+  saved(path, *warnings);
+  return true;
+}
+
+void App::saved(const std::string& path, const std::vector<std::string>& warnings) {
   session_->mark_saved(path);
   recent_.add(path);
   autosave_.mark_clean(now_s(), session_->history().state_id());
@@ -73,7 +84,6 @@ bool App::save_to(const std::string& path, bool overwrite_ok) {
   std::filesystem::remove(recovery_path_, ec);
   status("saved " + path);
   for (const std::string& w : warnings) status("warning: " + w);  // the status bar keeps the last
-  return true;
 }
 
 bool App::can_save_in_place() const {

@@ -331,6 +331,7 @@ void App::draw_dialogs() {
   }
 
   draw_unsaved_prompt();
+  draw_split_prompt();
   draw_recovery_offer();
   if (const auto choice = files_.draw(session_->document().path, [this](int key) { return key_tapped(key); }))
     on_file_chosen(*choice);
@@ -363,6 +364,30 @@ void App::draw_unsaved_prompt() {
     }
     ImGui::EndPopup();
   }
+}
+
+void App::draw_split_prompt() {
+  if (split_popup_pending_) {
+    ImGui::OpenPopup("Split instances?");
+    split_popup_pending_ = false;
+  }
+  if (!ImGui::BeginPopupModal("Split instances?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  if (split_.pending()) ImGui::TextWrapped("%s", split_.pending()->question.c_str());
+  std::optional<ui::SplitChoice> choice;
+  if (ImGui::Button("Split instances")) choice = ui::SplitChoice::split;
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel") || key_tapped(GLFW_KEY_ESCAPE)) choice = ui::SplitChoice::cancel;
+  if (choice) {
+    ImGui::CloseCurrentPopup();
+    const std::string path = split_.pending() ? split_.pending()->path : "";
+    try {
+      if (auto warnings = split_.resolve(*choice, session_->document())) saved(path, *warnings);
+      else status("not saved: the instances stay shared, the edit is kept");
+    } catch (const std::exception& e) {
+      show_error(e.what());
+    }
+  }
+  ImGui::EndPopup();
 }
 
 void App::draw_recovery_offer() {
