@@ -68,6 +68,7 @@ TEST(CliBandage, FixesOneSculptOfAGltfAndKeepsEverythingElse) {
   const auto r = test::run_cli("bandage --mesh " + in + " -o " + out +
                                " --sculpt elbow_bend_90 --select sphere:30,0,0,6 --laplacian uniform");
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  test::expect_valid_gltf(out, in);
   const Document before = load_document(in), after = load_document(out);
   EXPECT_EQ(after.rest, before.rest);
   ASSERT_EQ(after.sculpts.size(), before.sculpts.size());
@@ -101,6 +102,7 @@ TEST(CliBandage, KeepVolumeGivesTheSculptItsRestVolumeBack) {
                                " --keep-volume");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("keep volume: added back"), std::string::npos) << r.out;
+  for (const char* name : {"/plain.glb", "/kept.glb"}) test::expect_valid_gltf(dir + name, in);
   auto sculpt_volume = [](const Document& doc) {
     for (const auto& sculpt : doc.sculpts)
       if (sculpt.name == "elbow_bend_90") return enclosed_volume(*doc.topology, sculpt.positions);

@@ -47,9 +47,13 @@ std::string write_selection(const Scene& s, const std::vector<int>& vertices) {
   return test::write_file(s.dir + "/selection.txt", text);
 }
 
+// A bandage of the scene's smile; what it writes passes the validator.
 test::CommandResult bandage(const Scene& s, const std::string& selection, const std::string& extra) {
-  return test::run_cli("bandage --mesh " + s.path + " -o " + s.dir + "/out.gltf --sculpt smile --select file:" +
-                       selection + " " + extra);
+  const std::string out = s.dir + "/out.gltf";
+  const test::CommandResult r =
+      test::run_cli("bandage --mesh " + s.path + " -o " + out + " --sculpt smile --select file:" + selection + " " + extra);
+  if (r.exit_code == 0) test::expect_valid_gltf(out, s.path);
+  return r;
 }
 
 json read_json(const std::string& path) { return json::parse(std::ifstream(path)); }
@@ -153,6 +157,7 @@ TEST(CliParts, RelaxKeepsToTheSculptsPartsToo) {
                                "/relaxed.gltf --sculpt smile --free-border --select file:" + sel);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("ignored 1 selected vertex on HatNode (1)"), std::string::npos) << r.out;
+  test::expect_valid_gltf(s.dir + "/relaxed.gltf", s.path);
   EXPECT_EQ(mesh_values(s.dir + "/relaxed.gltf", "Hat"), mesh_values(s.path, "Hat"));
 }
 

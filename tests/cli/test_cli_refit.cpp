@@ -46,6 +46,7 @@ TEST(CliRefit, ThickerForearmFollowsTheSkinnedBendOfTheEditedArm) {
   const auto r = test::run_cli("refit --document " + quoted(dir + "/arm.glb") + " --new-rest " +
                                quoted(dir + "/edited.obj") + " -o " + quoted(dir + "/refit.glb"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  test::expect_valid_gltf(dir + "/refit.glb", dir + "/arm.glb");
   const Document refit = load_document(dir + "/refit.glb");
   ASSERT_EQ(refit.sculpts.size(), character.sculpts.size());
   EXPECT_LE((refit.rest - edited_arm.rest.positions).cwiseAbs().maxCoeff(), 1e-5);  // float file

@@ -102,6 +102,7 @@ TEST(CliRelax, RelaxesANamedSculptOfAGltfDocument) {
   const auto r = test::run_cli("relax --rest '" + f.rest + "' --mesh '" + in + "' -o '" + out +
                                "' --select all --sculpt noisy");
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  test::expect_valid_gltf(out, in);
   const Document result = load_document(out);
   ASSERT_EQ(result.sculpts.size(), 2u);
   const int noisy = result.find_sculpt("noisy"), other = result.find_sculpt("other");

@@ -65,6 +65,7 @@ TEST(CliSymmetry, GltfFlipAddsTheOtherSideAndMirrorReplacesInPlace) {
   auto r = test::run_cli("symmetry flip --mesh " + quoted(in) + " --sculpt mouthSmile_L -o " + quoted(flipped));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("added sculpt 'mouthSmile_R'"), std::string::npos) << r.out;
+  test::expect_valid_gltf(flipped, in);
   const Document out = load_document(flipped);
   const Document artist = test::ict_document({"mouthSmile_R"});
   ASSERT_GE(out.find_sculpt("mouthSmile_R"), 0);
@@ -73,6 +74,7 @@ TEST(CliSymmetry, GltfFlipAddsTheOtherSideAndMirrorReplacesInPlace) {
   r = test::run_cli("symmetry mirror --mesh " + quoted(flipped) + " --sculpt mouthSmile_R --keep - -o " +
                     quoted(mirrored));
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  test::expect_valid_gltf(mirrored, flipped);
   const Document m = load_document(mirrored);
   ASSERT_EQ(m.sculpts.size(), out.sculpts.size());
   const Positions& symmetric = m.sculpts[m.find_sculpt("mouthSmile_R")].positions;
@@ -109,6 +111,7 @@ TEST(CliSymmetry, GltfSplitThenCombineGivesTheSculptBackBitForBit) {
   auto r = test::run_cli("symmetry split --mesh " + quoted(in) + " --sculpt mouthSmile_L --width 2 -o " + quoted(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.find("within an ulp"), std::string::npos) << r.out;
+  test::expect_valid_gltf(out, in);
   const Document original = load_document(in), split = load_document(out);
   ASSERT_GE(split.find_sculpt("mouthSmile_L_L"), 0);
   const Positions& left = split.sculpts[split.find_sculpt("mouthSmile_L_L")].positions;
@@ -136,6 +139,7 @@ TEST(CliSymmetry, GltfSplitThenCombineGivesTheSculptBackBitForBit) {
   r = test::run_cli("symmetry combine --mesh " + quoted(out) + " --sculpt mouthSmile_L_L --sculpt mouthSmile_L_R --as smile -o " +
                     quoted(back));
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  test::expect_valid_gltf(back, out);
   const Document combined = load_document(back);
   ASSERT_GE(combined.find_sculpt("smile"), 0);
   const Positions& sum = combined.sculpts[combined.find_sculpt("smile")].positions;
@@ -239,6 +243,7 @@ TEST(CliSymmetry, FlipChangesOnlyTheSourcesPartsAndTheirPartners) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("acts on EyeL, EyeR\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("replaced sculpt 'blink_R'"), std::string::npos) << r.out;
+  test::expect_valid_gltf(out, in);
   const Document before = load_document(in), after = load_document(out);
   const std::vector<Part> parts = document_parts(after);
   ASSERT_EQ(parts.size(), 3u);

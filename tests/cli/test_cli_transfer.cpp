@@ -81,6 +81,7 @@ TEST(CliTransfer, GltfRouteKeepsNamesAndStaticParts) {
                                quoted(dir + "/target.gltf") + " -o " + quoted(dir + "/out.gltf") +
                                " --only jawOpen,eyeBlink_L");
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  test::expect_valid_gltf(dir + "/out.gltf", dir + "/target.gltf");
   const Document out = load_document(dir + "/out.gltf");
   const Document target_loaded = load_document(dir + "/target.gltf");
   ASSERT_EQ(out.sculpts.size(), 2u);

@@ -69,6 +69,7 @@ TEST(CliTransferBatch, GltfBatchEqualsOneTargetAtATime) {
     const auto r = test::run_cli("transfer --source " + quoted(dir + "/source.glb") + " --target " +
                                  quoted(dir + "/" + id + ".glb") + " -o " + quoted(single));
     ASSERT_EQ(r.exit_code, 0) << r.err;
+    test::expect_valid_gltf(single, dir + "/" + id + ".glb");
     EXPECT_EQ(read_file_bytes(dir + "/batch/" + id + ".glb"), read_file_bytes(single)) << id;
   }
 }
