@@ -24,6 +24,15 @@ def run_cli(*args, expect_ok=True):
     return done
 
 
+def expect_valid_gltf(output, input=None):
+    """The Khronos glTF-Validator passes `output`: no error, no UNUSED_OBJECT `input` lacks (as
+    tests/support's expect_valid_gltf; scripts/install-test-tools.sh installs the validator)."""
+    script = os.path.join(SOURCE_DIR, "tests", "tools", "gltf-validator", "validate.mjs")
+    args = ["node", script, str(output)] + ([str(input)] if input else [])
+    done = subprocess.run(args, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stdout + done.stderr
+
+
 def cli_error_line(*args):
     """The one-line message the CLI prints for a failing command, without its prefix."""
     done = run_cli(*args, expect_ok=False)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import sculptkit
-from conftest import SAMPLE_ARM, cli_error_line, run_cli
+from conftest import SAMPLE_ARM, cli_error_line, expect_valid_gltf, run_cli
 
 ARM_SCULPTS = ["elbow_bend_90", "elbow_bend_135", "shoulder_raise_60", "elbow_bend_90_shoulder_45"]
 
@@ -37,6 +37,7 @@ def test_gltf_round_trip_keeps_names_order_and_positions(arm, tmp_path):
     edited.set_sculpt("extra", edited.rest * 1.01)   # appended
     path = str(tmp_path / "edited.glb")
     assert edited.save(path) == []  # the write's warnings: none for a one-mesh scene
+    expect_valid_gltf(path, SAMPLE_ARM)
     again = sculptkit.load(path)
     assert again.sculpt_names == ARM_SCULPTS + ["extra"]
     # glTF stores float32 positions and deltas: a few ulps of coordinates of size ~50.
