@@ -295,6 +295,22 @@ TEST(GltfWriteBack, InstancesEditedDifferentlyAreRefusedNamingMeshNodesAndShape)
   EXPECT_FALSE(fs::exists(out));
 }
 
+// The refusal carries what a front end names when it asks whether to split (app/ui/split_prompt).
+TEST(GltfWriteBack, TheInstancesRefusalCarriesTheMeshTheNodesAndTheShape) {
+  const std::string dir = test::make_temp_dir("gltf-back-refuse-fields");
+  const Document doc = eyes_blinking_differently(test::character_scene().write(dir + "/in.gltf"));
+  SaveOptions refuse;
+  refuse.instances = GltfInstances::refuse;
+  try {
+    save_document(doc, dir + "/out.gltf", refuse);
+    ADD_FAILURE() << "no error";
+  } catch (const InstanceConflictError& e) {
+    EXPECT_EQ(e.mesh, "Eye");
+    EXPECT_EQ(e.nodes, (std::vector<std::string>{"'EyeL'", "'EyeR'"}));
+    EXPECT_EQ(e.shape, "blink");
+  }
+}
+
 TEST(GltfWriteBack, SplitInstancesGetAMeshOfTheirOwnAndKeepTheirEdits) {
   const std::string dir = test::make_temp_dir("gltf-back-split");
   const std::string input = test::character_scene().write(dir + "/in.gltf");
