@@ -569,7 +569,7 @@ void App::autosave_tick(bool force) {
   if (!session_->modified()) return;
   try {
     ui::write_autosave(recovery_path_, session_->document(), session_->selection(),
-                            session_->active_sculpt());
+                            session_->active_sculpt(), session_->recovery_parts());
     autosave_.mark_written(t, state);
   } catch (const std::exception& e) {
     status(std::string("autosave failed: ") + e.what());

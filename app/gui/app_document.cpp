@@ -121,6 +121,7 @@ void App::perform(const ui::PendingAction& action) {
         RecoveryState r = read_recovery(recovery_path_);
         const std::string origin = r.document.path;
         set_document(std::move(r.document), "restored ");
+        session_->restore_parts(std::move(r.parts));
         // The recovered state is unsaved work: Save must ask where (the original may differ).
         session_->set_selection(r.selection, "Restore selection");
         session_->set_active_sculpt(r.active_sculpt);

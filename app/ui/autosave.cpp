@@ -8,11 +8,11 @@
 namespace sk::ui {
 
 void write_autosave(const std::string& path, const Document& doc, const VertexWeights& selection,
-                    int active_sculpt) {
+                    int active_sculpt, const RecoveryParts& parts) {
   // A missing folder surfaces as write_recovery's error naming the path.
   std::error_code ec;
   std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
-  write_recovery(path, doc, selection, active_sculpt);
+  write_recovery(path, doc, selection, active_sculpt, parts);
 }
 
 std::string default_recovery_path() {

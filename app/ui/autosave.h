@@ -5,15 +5,16 @@
 #include <cstdint>
 #include <string>
 
+#include "core/io/recovery.h"
 #include "core/mesh/document.h"
 #include "core/mesh/selection.h"
 
 namespace sk::ui {
 
-// Inputs: recovery path, session parts. Creates the recovery folder if needed, then writes with
+// Inputs: recovery path, session parts (parts: DocumentSession::recovery_parts()). Creates the recovery folder if needed, then writes with
 // sk::write_recovery (atomic: a crash mid-write leaves the previous recovery file).
 void write_autosave(const std::string& path, const Document& doc, const VertexWeights& selection,
-                    int active_sculpt);
+                    int active_sculpt, const RecoveryParts& parts = {});
 
 // $XDG_STATE_HOME/sculptkit/recovery.skr (or ~/.local/state/..., or /tmp/sculptkit/...).
 std::string default_recovery_path();

@@ -70,7 +70,7 @@ DocumentSession::DocumentSession(Document doc) : doc_(std::move(doc)) {
 
 const std::vector<Part>& DocumentSession::parts() const {
   if (parts_version_ != sculpts_version_) {
-    parts_ = document_parts(doc_);
+    parts_ = recorded_parts_.empty() ? document_parts(doc_) : recorded_parts(doc_, recorded_parts_);
     parts_version_ = sculpts_version_;
   }
   return parts_;
@@ -80,6 +80,17 @@ void DocumentSession::set_parts_state(PartsState state) {
   if (state.hidden != parts_state_.hidden) touch_shape();
   parts_state_ = std::move(state);
   keep_selection_editable();
+}
+
+RecoveryParts DocumentSession::recovery_parts() const {
+  return {parts(), parts_state_.hidden, parts_state_.locked};
+}
+
+void DocumentSession::restore_parts(RecoveryParts recovered) {
+  if (recovered.parts.empty()) return;
+  recorded_parts_ = std::move(recovered.parts);
+  ++sculpts_version_;
+  set_parts_state({std::move(recovered.hidden), std::move(recovered.locked)});
 }
 
 const Positions& DocumentSession::shown_positions(const Positions* preview, Positions& scratch) const {

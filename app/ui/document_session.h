@@ -9,6 +9,7 @@
 #include "core/mesh/document.h"
 #include "core/mesh/selection.h"
 #include "app/ui/parts_state.h"
+#include "core/io/recovery.h"
 #include "core/rig/pose.h"
 #include "app/ui/undo_stack.h"
 
@@ -54,6 +55,11 @@ class DocumentSession {
   // end of a stroke and undo/redo.
   const PartsState& parts_state() const { return parts_state_; }
   void set_parts_state(PartsState state);
+  // The parts and their hidden and locked state, for the recovery copy.
+  RecoveryParts recovery_parts() const;
+  // A restored document has no scene: its parts are the recorded ones (recorded_parts), with
+  // their hidden and locked state. Nothing changes when none were recorded (older files).
+  void restore_parts(RecoveryParts recovered);
   // Zeroes the selection on hidden and locked parts (the brush calls it after each dab).
   void keep_selection_editable();
   // What the tools get: the selection on the parts editable_parts() allows for the active sculpt.
@@ -96,6 +102,7 @@ class DocumentSession {
   std::string active_name() const;
 
   Document doc_;
+  std::vector<Part> recorded_parts_;  // restored from a recovery file; empty: from the document
   mutable std::vector<Part> parts_;
   mutable std::uint64_t parts_version_ = 0;  // sculpts_version_ the parts were computed at
   PartsState parts_state_;

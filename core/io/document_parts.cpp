@@ -24,4 +24,23 @@ std::vector<Part> document_parts(const Document& doc) {
   return parts;
 }
 
+std::vector<Part> recorded_parts(const Document& doc, const std::vector<Part>& recorded) {
+  std::vector<Part> parts = recorded;
+  for (Part& part : parts) part.sculpts.clear();
+  for (const Sculpt& sculpt : doc.sculpts) {
+    PartMask carries(recorded.size());
+    for (size_t p = 0; p < recorded.size(); ++p) {
+      const Part& part = recorded[p];
+      const auto& had = part.sculpts;
+      carries[p] = std::find(had.begin(), had.end(), sculpt.name) != had.end() ||
+                   sculpt.positions.middleRows(part.first_vertex, part.vertex_count) !=
+                       doc.rest.middleRows(part.first_vertex, part.vertex_count);
+    }
+    carries = whole_meshes(recorded, std::move(carries));
+    for (size_t p = 0; p < parts.size(); ++p)
+      if (carries[p]) parts[p].sculpts.push_back(sculpt.name);
+  }
+  return parts;
+}
+
 }  // namespace sk

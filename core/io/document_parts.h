@@ -12,4 +12,9 @@ namespace sk {
 // after its file's stem that carries every sculpt.
 std::vector<Part> document_parts(const Document& doc);
 
+// Inputs: a document without its scene (restored from a recovery file), the parts recorded with
+// it. Output: those parts, each carrying the sculpts recorded for it that the document still
+// has and those that move a vertex of its mesh (of any instance), in document order.
+std::vector<Part> recorded_parts(const Document& doc, const std::vector<Part>& recorded);
+
 }  // namespace sk

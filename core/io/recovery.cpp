@@ -49,6 +49,10 @@ class ChunkWriter {
   void put_bytes(const void* data, size_t size) {
     bytes_.append(static_cast<const char*>(data), size);
   }
+  void put_string(const std::string& text) {
+    put(static_cast<std::uint32_t>(text.size()));
+    put_bytes(text.data(), text.size());
+  }
   void put_row(const Positions& x, int row) { put_bytes(x.row(row).data(), kXyz); }
   std::string finish() {
     const std::uint64_t hash = fnv1a(bytes_);
@@ -87,6 +91,8 @@ class ChunkReader {
     if (n > data_.size() / item_size) fail("declares " + std::to_string(n) + " items, more than it holds");
     return n;
   }
+  // A u32 length and that many bytes.
+  std::string string() { return std::string(take(count(1))); }
   // `n` strictly ascending vertex indices below `limit`.
   std::vector<int> ascending_indices(size_t n, int limit) {
     std::vector<int> indices(n);
@@ -159,10 +165,54 @@ void check_finite(const Positions& x, const std::string& where, const char* what
   if (!x.allFinite()) throw Error(where, std::string("cannot write recovery: ") + what + " has non-finite positions");
 }
 
+void check_parts(const RecoveryParts& parts, int n, const std::string& where) {
+  if (parts.hidden.size() != parts.parts.size() || parts.locked.size() != parts.parts.size())
+    throw Error(where, "cannot write recovery: " + std::to_string(parts.parts.size()) +
+                           " parts but not one hidden and locked flag for each");
+  for (const Part& part : parts.parts)
+    if (part.first_vertex < 0 || part.vertex_count < 0 || part.vertex_count > n - part.first_vertex)
+      throw Error(where, "cannot write recovery: part '" + part.node + "' lies outside the mesh's " +
+                             std::to_string(n) + " vertices");
+}
+
+void put_parts(ChunkWriter& out, const RecoveryParts& parts) {
+  for (size_t p = 0; p < parts.parts.size(); ++p) {
+    const Part& part = parts.parts[p];
+    out.begin("PART");
+    out.put_string(part.node);
+    out.put_string(part.mesh);
+    out.put(static_cast<std::uint32_t>(part.first_vertex));
+    out.put(static_cast<std::uint32_t>(part.vertex_count));
+    out.put(static_cast<std::uint8_t>((parts.hidden[p] ? 1 : 0) | (parts.locked[p] ? 2 : 0)));
+    out.put(static_cast<std::uint32_t>(part.sculpts.size()));
+    for (const std::string& sculpt : part.sculpts) out.put_string(sculpt);
+    out.end();
+  }
+}
+
+void get_part(ChunkReader& in, int n, RecoveryParts& parts) {
+  Part part;
+  part.node = in.string();
+  part.mesh = in.string();
+  const std::uint32_t first = in.get<std::uint32_t>(), count = in.get<std::uint32_t>();
+  if (first > static_cast<std::uint32_t>(n) || count > static_cast<std::uint32_t>(n) - first)
+    in.fail("'" + part.node + "' lies outside the mesh's " + std::to_string(n) + " vertices");
+  part.first_vertex = static_cast<int>(first);
+  part.vertex_count = static_cast<int>(count);
+  const auto flags = in.get<std::uint8_t>();
+  if (flags > 3) in.fail("'" + part.node + "' has unknown flags");
+  // Each sculpt name takes at least its 4-byte length.
+  for (size_t s = in.count(sizeof(std::uint32_t)); s > 0; --s) part.sculpts.push_back(in.string());
+  in.finish();
+  parts.parts.push_back(std::move(part));
+  parts.hidden.push_back((flags & 1) != 0);
+  parts.locked.push_back((flags & 2) != 0);
+}
+
 }  // namespace
 
 std::string encode_recovery(const Document& doc, const VertexWeights& selection, int active_sculpt,
-                            const std::string& where) {
+                            const std::string& where, const RecoveryParts& parts) {
   if (!doc.topology) throw Error(where, "cannot write recovery: the document has no mesh");
   const Topology& topology = *doc.topology;
   const int n = topology.num_vertices();
@@ -185,6 +235,7 @@ std::string encode_recovery(const Document& doc, const VertexWeights& selection,
   if (active_sculpt < -1 || active_sculpt >= static_cast<int>(doc.sculpts.size()))
     throw Error(where, "cannot write recovery: active sculpt " + std::to_string(active_sculpt) +
                            " does not exist");
+  check_parts(parts, n, where);
 
   ChunkWriter out;
   out.begin("PATH");
@@ -224,6 +275,7 @@ std::string encode_recovery(const Document& doc, const VertexWeights& selection,
   out.begin("ACTV");
   out.put(static_cast<std::int32_t>(active_sculpt));
   out.end();
+  put_parts(out, parts);
   return out.finish();
 }
 
@@ -319,13 +371,17 @@ RecoveryState decode_recovery(const std::string& bytes, const std::string& where
       active.fail("names sculpt " + std::to_string(state.active_sculpt) + " of " +
                   std::to_string(doc.sculpts.size()));
   }
+  while (chunks[next].tag == "PART") {
+    ChunkReader part = expect("PART");
+    get_part(part, n, state.parts);
+  }
   expect("END ");
   return state;
 }
 
 void write_recovery(const std::string& path, const Document& doc, const VertexWeights& selection,
-                    int active_sculpt) {
-  write_file_atomic(path, encode_recovery(doc, selection, active_sculpt, path));
+                    int active_sculpt, const RecoveryParts& parts) {
+  write_file_atomic(path, encode_recovery(doc, selection, active_sculpt, path, parts));
 }
 
 RecoveryState read_recovery(const std::string& path) {

@@ -226,6 +226,74 @@ TEST(Recovery, ContentChecksCatchCraftedFiles) {
   }
 }
 
+// Two parts of the sample: a grid (carrying jawOpen) and the rest of its vertices on a cap
+// mesh with two instances; the cap hidden, the grid locked.
+RecoveryParts sample_parts() {
+  RecoveryParts p;
+  p.parts = {{"GridNode", "grid", 0, 12, {"jawOpen"}},
+             {"CapL", "cap \xc3\xbc", 12, 3, {}},
+             {"CapR", "cap \xc3\xbc", 15, 2, {}}};
+  p.hidden = {false, true, false};
+  p.locked = {true, false, false};
+  return p;
+}
+
+TEST(Recovery, PartsWithTheirHiddenAndLockedStateRoundTrip) {
+  const Sample s = make_sample();
+  const RecoveryParts parts = sample_parts();
+  const std::string path = test::make_temp_dir("recovery-parts") + "/parts.skr";
+  write_recovery(path, s.doc, s.selection, s.active, parts);
+  const RecoveryState r = read_recovery(path);
+  expect_same(r, s);
+  ASSERT_EQ(r.parts.parts.size(), 3u);
+  for (size_t p = 0; p < 3; ++p) {
+    EXPECT_EQ(r.parts.parts[p].node, parts.parts[p].node);
+    EXPECT_EQ(r.parts.parts[p].mesh, parts.parts[p].mesh);
+    EXPECT_EQ(r.parts.parts[p].first_vertex, parts.parts[p].first_vertex);
+    EXPECT_EQ(r.parts.parts[p].vertex_count, parts.parts[p].vertex_count);
+    EXPECT_EQ(r.parts.parts[p].sculpts, parts.parts[p].sculpts);
+  }
+  EXPECT_EQ(r.parts.hidden, parts.hidden);
+  EXPECT_EQ(r.parts.locked, parts.locked);
+}
+
+TEST(Recovery, FilesWithoutPartsReadWithNone) {
+  // Files written before parts were stored end with ACTV: they are still read, with no parts.
+  const Sample s = make_sample();
+  const std::string bytes = encode_recovery(s.doc, s.selection, s.active, "old.skr");
+  EXPECT_EQ(bytes.find("PART"), std::string::npos);
+  const RecoveryState r = decode_recovery(bytes, "old.skr");
+  expect_same(r, s);
+  EXPECT_TRUE(r.parts.parts.empty() && r.parts.hidden.empty() && r.parts.locked.empty());
+}
+
+TEST(Recovery, CraftedPartsAreRefused) {
+  const Sample s = make_sample();
+  const std::string good = encode_recovery(s.doc, s.selection, s.active, "memory", sample_parts());
+  const size_t first = 4 + 8 + 4 + 4;  // after "GridNode" and "grid"
+  const std::map<std::string, std::string> crafted = {
+      {"part node name too long", patched(good, "PART", 0, std::uint32_t{1000})},
+      {"part starts past the mesh", patched(good, "PART", first, std::uint32_t{18})},
+      {"part runs past the mesh", patched(good, "PART", first + 4, std::uint32_t{0xfffffff0})},
+      {"part flags 4", patched(good, "PART", first + 8, std::uint8_t{4})},
+      {"part sculpt count too large", patched(good, "PART", first + 9, std::uint32_t{3})},
+  };
+  for (const auto& [what, bytes] : crafted) {
+    try {
+      decode_recovery(bytes, "c.skr");
+      ADD_FAILURE() << what << " was accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.where(), "c.skr") << what;
+    }
+  }
+  RecoveryParts outside = sample_parts();
+  outside.parts[2].vertex_count = 3;  // 15 + 3 > 17 vertices
+  EXPECT_THROW(encode_recovery(s.doc, s.selection, s.active, "m", outside), Error);
+  RecoveryParts unflagged = sample_parts();
+  unflagged.locked.pop_back();
+  EXPECT_THROW(encode_recovery(s.doc, s.selection, s.active, "m", unflagged), Error);
+}
+
 TEST(Recovery, InconsistentInputIsRefusedAndTheOldFileKept) {
   const Sample s = make_sample();
   const std::string path = test::make_temp_dir("recovery-refused") + "/autosave.skr";

@@ -11,7 +11,9 @@
 #include "app/ui/document_session.h"
 #include "core/base/error.h"
 #include "core/mesh/primitives.h"
+#include "core/io/io.h"
 #include "core/io/recovery.h"
+#include "tests/io/gltf/scene_fixture.h"
 #include "tests/support/test_support.h"
 
 namespace {
@@ -116,6 +118,52 @@ TEST(UiAutosave, FailedAutosaveKeepsThePreviousRecoveryFile) {
   bad.sculpts[0].positions(3, 1) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(sk::ui::write_autosave(path, bad, session.selection(), 0), sk::Error);
   EXPECT_EQ(sk::read_file_bytes(path), before);
+}
+
+// The scene fixture's character (BodyNode; EyeL and EyeR sharing mesh Eye; HatNode) with the hat
+// hidden and the eyes locked: the restored document has no glTF scene, yet the session shows
+// the same parts in the same state, and the tools still leave the eyes and the hat alone.
+TEST(UiAutosave, RestoredDocumentKeepsItsPartsHiddenAndLocked) {
+  enum { kBody, kEyeL, kEyeR, kHat };
+  const std::string dir = sk::test::make_temp_dir("ui_autosave_parts");
+  sk::ui::DocumentSession session(sk::load_document(sk::test::character_scene().write(dir + "/scene.gltf")));
+  sk::ui::PartsState state = sk::ui::toggle_locked(session.parts(), session.parts_state(), kEyeR);
+  session.set_parts_state(sk::ui::toggle_hidden(state, kHat));
+  session.set_active_sculpt(session.document().find_sculpt("smile"));
+  const std::string path = dir + "/recovery.skr";
+  sk::ui::write_autosave(path, session.document(), session.selection(), session.active_sculpt(),
+                         session.recovery_parts());
+
+  sk::RecoveryState r = sk::read_recovery(path);
+  sk::ui::DocumentSession restored(std::move(r.document));
+  EXPECT_EQ(restored.parts().size(), 1u);  // without the scene: one part for the whole file
+  restored.restore_parts(std::move(r.parts));
+  restored.set_active_sculpt(r.active_sculpt);
+  ASSERT_EQ(restored.parts().size(), session.parts().size());
+  for (size_t p = 0; p < session.parts().size(); ++p) {
+    const sk::Part &a = restored.parts()[p], &b = session.parts()[p];
+    EXPECT_EQ(a.node, b.node);
+    EXPECT_EQ(a.mesh, b.mesh);
+    EXPECT_EQ(a.first_vertex, b.first_vertex);
+    EXPECT_EQ(a.vertex_count, b.vertex_count);
+    EXPECT_EQ(a.sculpts, b.sculpts) << a.node;
+  }
+  EXPECT_EQ(restored.parts_state(), session.parts_state());
+  EXPECT_EQ(restored.parts_state().locked, (std::vector<bool>{false, true, true, false}));
+  EXPECT_EQ(restored.parts_state().hidden, (std::vector<bool>{false, false, false, true}));
+  // Select all: only the body is selectable, and only the body reaches the tools.
+  restored.set_selection(sk::VertexWeights::Ones(restored.num_vertices()), "Select all");
+  const sk::VertexWeights tools = restored.tool_selection();
+  for (size_t p = 0; p < restored.parts().size(); ++p) {
+    const sk::Part& part = restored.parts()[p];
+    EXPECT_EQ(tools.segment(part.first_vertex, part.vertex_count).sum(), p == kBody ? part.vertex_count : 0.0)
+        << part.node;
+  }
+  // A sculpt made after the restore that moves the hat is carried by the hat's mesh only.
+  sk::Sculpt lift{"lift", restored.document().rest};
+  lift.positions.row(restored.parts()[kHat].first_vertex).y() += 0.25;
+  EXPECT_EQ(restored.add_sculpt(lift), "");
+  EXPECT_EQ(sk::ui::parts_carrying_text(restored.parts(), "lift"), "HatNode");
 }
 
 TEST(UiAutosave, ClockFiresOncePerIntervalAndOnlyWhenChanged) {
