@@ -262,12 +262,16 @@ void App::draw_sculpt_list() {
   }
   tooltip("Reset the active sculpt to the rest shape");
   ImGui::EndDisabled();
+  static PartMask new_sculpt_scope;
   if (ImGui::Button("New sculpt from rest")) {
-    session_->add_sculpt({session_->unique_name("sculpt"), doc.rest}, "New sculpt");
+    new_sculpt_scope = ui::new_sculpt_parts(session_->parts(), session_->selection());
+    ImGui::OpenPopup("New sculpt from rest");
   }
+  tooltip("A copy of the rest on the parts you choose (default: the parts under the selection)");
   symmetry_.draw(*session_, [this] { cancel_tool(); },
                  [this](const std::string& message) { show_error(message); },
                  [this](const std::string& message) { status(message); });
+  draw_new_sculpt_popup(new_sculpt_scope);
   if (ImGui::BeginPopupModal("Rename sculpt", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     const bool enter = ImGui::InputText("Name", &rename_buffer, ImGuiInputTextFlags_EnterReturnsTrue) ||
@@ -280,6 +284,28 @@ void App::draw_sculpt_list() {
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
+}
+
+// Which parts a new sculpt from the rest covers; ticking one instance ticks its whole mesh.
+void App::draw_new_sculpt_popup(PartMask& scope) {
+  if (!ImGui::BeginPopupModal("New sculpt from rest", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::TextUnformatted("The new sculpt covers these parts; the tools change only them:");
+  const std::vector<Part>& parts = session_->parts();
+  for (size_t p = 0; p < parts.size() && p < scope.size(); ++p) {
+    bool on = scope[p];
+    const std::string label = parts[p].node + "  (" + parts[p].mesh + ")##new" + std::to_string(p);
+    if (ImGui::Checkbox(label.c_str(), &on))
+      for (size_t q = 0; q < parts.size(); ++q)
+        if (parts[q].mesh == parts[p].mesh) scope[q] = on;
+  }
+  if (ImGui::Button("Create") || key_tapped(GLFW_KEY_ENTER)) {
+    cancel_tool();
+    if (auto m = session_->add_sculpt_from_rest(scope); !m.empty()) show_error(m);
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel") || key_tapped(GLFW_KEY_ESCAPE)) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
 }
 
 void App::draw_status_bar() {

@@ -71,6 +71,14 @@ DocumentSession::DocumentSession(Document doc) : doc_(std::move(doc)) {
 const std::vector<Part>& DocumentSession::parts() const {
   if (parts_version_ != sculpts_version_) {
     parts_ = recorded_parts_.empty() ? document_parts(doc_) : recorded_parts(doc_, recorded_parts_);
+    for (Part& part : parts_) {
+      for (const auto& [sculpt, meshes] : declared_meshes_)
+        if (meshes.count(part.mesh) && doc_.find_sculpt(sculpt) >= 0 && !part_carries(part, sculpt))
+          part.sculpts.push_back(sculpt);
+      std::sort(part.sculpts.begin(), part.sculpts.end(), [this](const std::string& a, const std::string& b) {
+        return doc_.find_sculpt(a) < doc_.find_sculpt(b);
+      });
+    }
     parts_version_ = sculpts_version_;
   }
   return parts_;
@@ -240,6 +248,7 @@ std::string DocumentSession::add_sculpts(std::vector<Sculpt> sculpts, const std:
       name = suffixed(name, k);
     }
     s.name = name;
+    declared_meshes_.erase(name);  // an earlier sculpt of that name no longer exists
     added->push_back(std::move(s));
   }
   const int first = static_cast<int>(doc_.sculpts.size());
@@ -312,12 +321,29 @@ std::string DocumentSession::rename_sculpt(int index, const std::string& name) {
   if (name == old_name) return "";
   if (doc_.find_sculpt(name) >= 0) return "a sculpt named \"" + name + "\" already exists";
   auto set = [this, index](const std::string& n) {
+    // A sculpt made for some meshes stays theirs under its new name.
+    if (auto declared = declared_meshes_.extract(doc_.sculpts[index].name)) {
+      declared.key() = n;
+      declared_meshes_.insert(std::move(declared));
+    }
     doc_.sculpts[index].name = n;
     ++sculpts_version_;
   };
   set(name);
   history_.push({"Rename " + old_name + " to " + name, [set, old_name] { set(old_name); },
                  [set, name] { set(name); }, name.size() + old_name.size()});
+  return "";
+}
+
+std::string DocumentSession::add_sculpt_from_rest(const PartMask& scope) {
+  std::set<std::string> meshes;
+  for (size_t p = 0; p < parts().size() && p < scope.size(); ++p)
+    if (scope[p]) meshes.insert(parts()[p].mesh);
+  if (meshes.empty()) return "choose at least one part for the new sculpt";
+  const std::string name = unique_name("sculpt");
+  if (std::string m = add_sculpt({name, doc_.rest}, "New sculpt"); !m.empty()) return m;
+  declared_meshes_[name] = std::move(meshes);
+  ++sculpts_version_;
   return "";
 }
 

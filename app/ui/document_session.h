@@ -3,6 +3,8 @@
 // the undo history of every edit. Plain state + operations; no window, no OpenGL.
 #pragma once
 #include <cstdint>
+#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -76,6 +78,9 @@ class DocumentSession {
   std::string copy_sculpt(int index);
   std::string delete_sculpt(int index);
   std::string rename_sculpt(int index, const std::string& name);
+  // "New sculpt from rest": a copy of the rest, made active, that the meshes of the `scope` parts
+  // carry (so the tools change only them) before it moves any vertex; parts() lists it on them.
+  std::string add_sculpt_from_rest(const PartMask& scope);
   // A name not used by any sculpt, derived from `base` (base, base_2, base_3, …).
   std::string unique_name(const std::string& base) const;
 
@@ -102,6 +107,8 @@ class DocumentSession {
   std::string active_name() const;
 
   Document doc_;
+  // Per sculpt name: the meshes a sculpt from the rest was made for (add_sculpt_from_rest).
+  std::map<std::string, std::set<std::string>> declared_meshes_;
   std::vector<Part> recorded_parts_;  // restored from a recovery file; empty: from the document
   mutable std::vector<Part> parts_;
   mutable std::uint64_t parts_version_ = 0;  // sculpts_version_ the parts were computed at

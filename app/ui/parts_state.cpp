@@ -59,6 +59,14 @@ PartMask greyed_parts(const std::vector<Part>& parts, const std::string& sculpt)
   return greyed;
 }
 
+PartMask new_sculpt_parts(const std::vector<Part>& parts, const VertexWeights& selection) {
+  PartMask under(parts.size(), false);
+  for (size_t p = 0; p < parts.size(); ++p)
+    under[p] = (selection.segment(parts[p].first_vertex, parts[p].vertex_count).array() > 0).any();
+  if (std::none_of(under.begin(), under.end(), [](bool b) { return b; })) return PartMask(parts.size(), true);
+  return whole_meshes(parts, std::move(under));
+}
+
 std::string parts_carrying_text(const std::vector<Part>& parts, const std::string& sculpt) {
   std::string text;
   for (const Part& part : parts)

@@ -41,6 +41,10 @@ PartMask editable_parts(const std::vector<Part>& parts, const PartsState& state,
 // Per part: drawn greyed, because its mesh does not carry the active sculpt.
 PartMask greyed_parts(const std::vector<Part>& parts, const std::string& sculpt);
 
+// The parts "New sculpt from rest" covers unless the user changes them: the parts with selected
+// vertices (weights > 0), widened to whole meshes; every part when nothing is selected.
+PartMask new_sculpt_parts(const std::vector<Part>& parts, const VertexWeights& selection);
+
 // "Body, EyeL": the parts carrying the sculpt, for the sculpt list.
 std::string parts_carrying_text(const std::vector<Part>& parts, const std::string& sculpt);
 

@@ -117,5 +117,37 @@ TEST(UiPartsState, HiddenPartsAreCollapsedInWhatTheViewportShows) {
   EXPECT_NE(s.document().rest.row(hat.first_vertex + 3), s.document().rest.row(hat.first_vertex));
 }
 
+TEST(UiPartsState, NewSculptFromRestCoversThePartsUnderTheSelection) {
+  DocumentSession s(character());
+  const int n = s.num_vertices();
+  EXPECT_EQ(ui::new_sculpt_parts(s.parts(), VertexWeights::Zero(n)), (PartMask(4, true)));
+  VertexWeights grazing = VertexWeights::Zero(n);
+  grazing[s.parts()[kEyeL].first_vertex + 2] = 0.25;  // one vertex of one eye: its whole mesh
+  EXPECT_EQ(ui::new_sculpt_parts(s.parts(), grazing), (PartMask{false, true, true, false}));
+
+  const size_t before = s.document().sculpts.size();
+  EXPECT_NE(s.add_sculpt_from_rest(PartMask(4, false)), "");  // no part: refused, nothing added
+  EXPECT_EQ(s.document().sculpts.size(), before);
+  s.set_selection(grazing, "Paint selection");
+  ASSERT_EQ(s.add_sculpt_from_rest(ui::new_sculpt_parts(s.parts(), s.selection())), "");
+  ASSERT_EQ(s.document().sculpts[static_cast<size_t>(s.active_sculpt())].name, "sculpt");
+  EXPECT_EQ(s.document().sculpts.back().positions, s.document().rest);
+  EXPECT_EQ(ui::parts_carrying_text(s.parts(), "sculpt"), "EyeL, EyeR");
+  EXPECT_EQ(ui::greyed_parts(s.parts(), "sculpt"), (PartMask{true, false, false, true}));
+  // Select all: the tools get the eyes only.
+  s.set_selection(VertexWeights::Ones(n), "Select all");
+  EXPECT_EQ(s.tool_selection().sum(), s.parts()[kEyeL].vertex_count + s.parts()[kEyeR].vertex_count);
+  EXPECT_EQ(s.tool_selection().segment(s.parts()[kBody].first_vertex, s.parts()[kBody].vertex_count).sum(), 0.0);
+  // Undo removes it from every part, redo brings it back on the eyes; a rename keeps its parts.
+  s.undo();
+  s.undo();
+  EXPECT_EQ(ui::parts_carrying_text(s.parts(), "sculpt"), "");
+  s.redo();
+  EXPECT_EQ(ui::parts_carrying_text(s.parts(), "sculpt"), "EyeL, EyeR");
+  ASSERT_EQ(s.rename_sculpt(s.active_sculpt(), "squint"), "");
+  EXPECT_EQ(ui::parts_carrying_text(s.parts(), "squint"), "EyeL, EyeR");
+  EXPECT_EQ(s.parts()[kEyeL].sculpts.back(), "squint");  // in document order, after blink
+}
+
 }  // namespace
 }  // namespace sk
