@@ -27,14 +27,15 @@ void MeshPrograms::draw_background() const {
 MeshRenderer::MeshRenderer() {
   glGenVertexArrays(1, &vao_);
   glGenVertexArrays(1, &wire_vao_);
-  unsigned buffers[6];
-  glGenBuffers(6, buffers);
+  unsigned buffers[7];
+  glGenBuffers(7, buffers);
   position_vbo_ = buffers[0];
   normal_vbo_ = buffers[1];
   selection_vbo_ = buffers[2];
   heat_vbo_ = buffers[3];
   triangle_ebo_ = buffers[4];
   edge_ebo_ = buffers[5];
+  greyed_vbo_ = buffers[6];
 
   auto attribute = [](unsigned vbo, int location, int components) {
     glBindBuffer(GL_ARRAY_BUFFER, vbo);
@@ -46,6 +47,7 @@ MeshRenderer::MeshRenderer() {
   attribute(normal_vbo_, 1, 3);
   attribute(selection_vbo_, 2, 1);
   attribute(heat_vbo_, 3, 1);
+  attribute(greyed_vbo_, 4, 1);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, triangle_ebo_);
   glBindVertexArray(wire_vao_);
   attribute(position_vbo_, 0, 3);
@@ -54,8 +56,8 @@ MeshRenderer::MeshRenderer() {
 }
 
 MeshRenderer::~MeshRenderer() {
-  unsigned buffers[6] = {position_vbo_, normal_vbo_, selection_vbo_, heat_vbo_, triangle_ebo_, edge_ebo_};
-  glDeleteBuffers(6, buffers);
+  unsigned buffers[7] = {position_vbo_, normal_vbo_, selection_vbo_, heat_vbo_, triangle_ebo_, edge_ebo_, greyed_vbo_};
+  glDeleteBuffers(7, buffers);
   glDeleteVertexArrays(1, &vao_);
   glDeleteVertexArrays(1, &wire_vao_);
 }
@@ -96,7 +98,7 @@ void MeshRenderer::set_mesh(const Topology& topology, const Positions& positions
     glBufferData(GL_ARRAY_BUFFER, n * 12, nullptr, GL_DYNAMIC_DRAW);
   }
   const std::vector<float> zeros(static_cast<std::size_t>(n), 0.f);
-  for (unsigned vbo : {selection_vbo_, heat_vbo_}) {
+  for (unsigned vbo : {selection_vbo_, heat_vbo_, greyed_vbo_}) {
     glBindBuffer(GL_ARRAY_BUFFER, vbo);
     glBufferData(GL_ARRAY_BUFFER, n * 4, zeros.data(), GL_DYNAMIC_DRAW);
   }
@@ -124,9 +126,13 @@ void MeshRenderer::update_selection(const Eigen::VectorXd& weights) {
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
-void MeshRenderer::update_heat(const Eigen::VectorXf& values) {
+void MeshRenderer::update_heat(const Eigen::VectorXf& values) { upload_scalars(heat_vbo_, values); }
+
+void MeshRenderer::update_greyed(const Eigen::VectorXf& values) { upload_scalars(greyed_vbo_, values); }
+
+void MeshRenderer::upload_scalars(unsigned vbo, const Eigen::VectorXf& values) {
   const Eigen::VectorXf v = values.size() == num_vertices_ ? values : Eigen::VectorXf::Zero(num_vertices_);
-  glBindBuffer(GL_ARRAY_BUFFER, heat_vbo_);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
   glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(v.size() * 4), v.data());
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 }

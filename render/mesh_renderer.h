@@ -42,6 +42,7 @@ class MeshRenderer {
   void update_positions(const Positions& positions);
   void update_selection(const Eigen::VectorXd& weights);
   void update_heat(const Eigen::VectorXf& values);  // empty = all zero
+  void update_greyed(const Eigen::VectorXf& values);  // 1 = drawn greyed; empty = none
   bool empty() const { return num_vertices_ == 0; }
   int num_vertices() const { return num_vertices_; }
 
@@ -50,8 +51,11 @@ class MeshRenderer {
             const DrawOptions& options) const;
 
  private:
+  // One float per vertex into `vbo` (zeros when `values` is not one per vertex).
+  void upload_scalars(unsigned vbo, const Eigen::VectorXf& values);
+
   unsigned vao_ = 0, wire_vao_ = 0;
-  unsigned position_vbo_ = 0, normal_vbo_ = 0, selection_vbo_ = 0, heat_vbo_ = 0;
+  unsigned position_vbo_ = 0, normal_vbo_ = 0, selection_vbo_ = 0, heat_vbo_ = 0, greyed_vbo_ = 0;
   unsigned triangle_ebo_ = 0, edge_ebo_ = 0;
   int num_vertices_ = 0;
   long triangle_indices_ = 0, edge_indices_ = 0;

@@ -1,11 +1,13 @@
 #version 330 core
 // Neutral studio look: clay albedo, key + fill + rim lights in view space, hemisphere ambient.
 // Flat shading uses the screen-space derivative normal; back faces get a tint so holes and
-// flipped polygons are obvious. Selection and heat map are overlays on the albedo.
+// flipped polygons are obvious. Selection and heat map are overlays on the albedo; parts without
+// the active sculpt are drawn in a flat, darker grey.
 in vec3 v_view_position;
 in vec3 v_view_normal;
 in float v_selection;
 in float v_heat;
+in float v_greyed;  // 1 on parts without the active sculpt
 
 uniform bool u_flat;
 uniform bool u_show_selection;
@@ -27,7 +29,7 @@ void main() {
   vec3 view_dir = normalize(-v_view_position);
   if (dot(n, view_dir) < 0.0) n = -n;  // light both sides; the tint marks back faces
 
-  vec3 albedo = u_albedo;
+  vec3 albedo = mix(u_albedo, vec3(0.32), clamp(v_greyed, 0.0, 1.0) * 0.8);
   if (u_show_heat) albedo = mix(albedo, heat_colour(v_heat), 0.85);
   if (u_show_selection) albedo = mix(albedo, vec3(1.0, 0.42, 0.08), clamp(v_selection, 0.0, 1.0) * 0.8);
   if (!gl_FrontFacing) albedo = mix(albedo, vec3(0.55, 0.15, 0.25), 0.6);

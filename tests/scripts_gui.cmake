@@ -32,7 +32,8 @@ if(SK_BUILD_GUI)
       set_tests_properties(gui_blender_scene PROPERTIES LABELS gui TIMEOUT 180
                            RESOURCE_LOCK gui_window PASS_REGULAR_EXPRESSION "blender_scene: ok")
       # The Parts commands on that character: lock the eyes, hide the hat, isolate the body,
-      # paint across the eyes, Bandage, export; Blender finds the eyes and the hat unchanged.
+      # show all and hide the hat again, paint across the visible locked eyes, Bandage, export;
+      # Blender finds the eyes and the hat unchanged.
       add_test(NAME gui_parts_panel
                COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/parts_panel.sh $<TARGET_FILE:sculptkit>
                        ${SK_BLENDER} ${CMAKE_CURRENT_BINARY_DIR}/gui_parts_panel)

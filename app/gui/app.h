@@ -136,6 +136,7 @@ class App {
   void draw_dialogs();
   void draw_recovery_offer();
   void draw_new_sculpt_popup(PartMask& scope);
+  void draw_parts_rows();
   void draw_unsaved_prompt();
 
   AppOptions options_;

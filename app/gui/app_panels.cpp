@@ -30,6 +30,7 @@ void command_tooltip(ui::CommandId id) {
 void App::draw_ui() {
   draw_menu_bar();
   draw_tool_panel();
+  draw_parts_panel();
   pose_.draw(*session_, ImGui::GetIO().DisplaySize.x, ImGui::GetFrameHeight(), tool_.kind() != ui::ToolKind::none,
              [this] { cancel_tool(); });
   draw_status_bar();
@@ -128,21 +129,32 @@ void App::draw_tool_panel() {
   if (live_tool && !tool_.last_note().empty()) ImGui::TextDisabled("%s", tool_.last_note().c_str());
 
   draw_sculpt_list();
-  draw_parts_panel();
   ImGui::End();
 }
 
 // The outliner: every part with its mesh, vertex count and the sculpts its mesh carries; the
 // picked row is what Hide / Isolate / Lock act on. Parts without the active sculpt are greyed.
+// Its own window in the viewport's bottom-right corner, so it is in view without scrolling.
 void App::draw_parts_panel() {
-  if (!ImGui::CollapsingHeader("Parts", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 10, io.DisplaySize.y - kStatusHeight - 10), ImGuiCond_Always,
+                          ImVec2(1, 1));
+  ImGui::SetNextWindowSize(ImVec2(340, 0));
+  ImGui::Begin("Parts", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoSavedSettings);
+  draw_parts_rows();
+  ImGui::End();
+}
+
+void App::draw_parts_rows() {
   const std::vector<Part>& parts = session_->parts();
   const ui::PartsState& state = session_->parts_state();
   const int active = session_->active_sculpt();
   const std::string sculpt = active < 0 ? "" : session_->document().sculpts[static_cast<size_t>(active)].name;
   const PartMask greyed = ui::greyed_parts(parts, sculpt);
   if (!sculpt.empty()) ImGui::TextWrapped("'%s' is on: %s", sculpt.c_str(), ui::parts_carrying_text(parts, sculpt).c_str());
-  ImGui::BeginChild("parts_list", ImVec2(0, 130), true);
+  ImGui::BeginChild("parts_list", ImVec2(0, 110), true);
   for (int p = 0; p < static_cast<int>(parts.size()); ++p) {
     const Part& part = parts[static_cast<size_t>(p)];
     std::string sculpts;

@@ -13,6 +13,7 @@ class GlMeshView : public ui::MeshView {
   void update_positions(const Positions& positions) override { renderer.update_positions(positions); }
   void update_selection(const VertexWeights& weights) override { renderer.update_selection(weights); }
   void update_heat(const Eigen::VectorXf& values) override { renderer.update_heat(values); }
+  void update_greyed(const Eigen::VectorXf& values) override { renderer.update_greyed(values); }
 
   render::MeshRenderer renderer;
   ui::ViewSyncState sync;

@@ -15,6 +15,17 @@ Eigen::VectorXf displacement_heat(const Positions& a, const Positions& b) {
 
 namespace sk::ui {
 
+Eigen::VectorXf greyed_vertices(const DocumentSession& session) {
+  const int active = session.active_sculpt();
+  const std::string sculpt = active < 0 ? "" : session.document().sculpts[static_cast<size_t>(active)].name;
+  const std::vector<Part>& parts = session.parts();
+  const PartMask greyed = greyed_parts(parts, sculpt);
+  Eigen::VectorXf values = Eigen::VectorXf::Zero(session.num_vertices());
+  for (size_t p = 0; p < parts.size(); ++p)
+    if (greyed[p]) values.segment(parts[p].first_vertex, parts[p].vertex_count).setOnes();
+  return values;
+}
+
 void sync_view(const DocumentSession& session, const Positions* preview,
                std::uint64_t preview_version, bool heat, ViewSyncState& state, MeshView& view) {
   const Topology* topology = session.document().topology.get();
@@ -27,6 +38,7 @@ void sync_view(const DocumentSession& session, const Positions* preview,
     const Positions& shown = session.shown_positions(preview, scratch);
     if (new_mesh) view.set_mesh(*topology, shown);
     else view.update_positions(shown);
+    view.update_greyed(greyed_vertices(session));
     if (heat) view.update_heat(displacement_heat(shown, session.document().rest));
     else if (state.heat || new_mesh) view.update_heat(Eigen::VectorXf());
   }

@@ -19,6 +19,8 @@ class MeshView {
   virtual void update_selection(const VertexWeights& weights) = 0;
   // Per-vertex scalar in [0, 1] for the heat map; an empty vector turns it off.
   virtual void update_heat(const Eigen::VectorXf& values) = 0;
+  // Per vertex 1 where its part lacks the active sculpt (drawn greyed), else 0.
+  virtual void update_greyed(const Eigen::VectorXf& values) = 0;
 };
 
 // Per-vertex displacement magnitude |a − b| scaled to [0, 1] by its maximum (all zero if equal).
@@ -37,9 +39,12 @@ struct ViewSyncState {
   bool heat = false;
 };
 
+// Per vertex: 1 on the parts greyed_parts() greys for the session's active sculpt, else 0.
+Eigen::VectorXf greyed_vertices(const DocumentSession& session);
+
 // Brings `view` up to date with the session: a new topology → set_mesh; a changed shape (sculpt
 // switch, edit, or a new preview result `preview`, numbered by `preview_version`) → positions
-// only; a changed selection → selection only. `heat` shows |shown − rest| as the heat map.
+// only, with the greyed parts (greyed_vertices); a changed selection → selection only. `heat` shows |shown − rest| as the heat map.
 void sync_view(const DocumentSession& session, const Positions* preview,
                std::uint64_t preview_version, bool heat, ViewSyncState& state, MeshView& view);
 

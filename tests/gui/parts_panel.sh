@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The Parts commands on a Blender-made character (tests/blender/export_scene.py): with the
 # body's Puff active, lock the eyes, hide the hat and isolate the body through their shortcuts
-# (each acting on the part under the cursor), paint a stroke across the eyes, Bandage, Apply and
-# export; Blender then checks that the eyes and the hat are unchanged in the export.
+# (each acting on the part under the cursor); then show every part and hide the hat again, so the
+# eyes are in view but locked; paint a stroke across the eyes, Bandage, Apply and export; Blender
+# then checks that the eyes and the hat are unchanged in the export.
 # Usage: parts_panel.sh SCULPTKIT BLENDER WORKDIR
 source "$(dirname "$0")/lib.sh"
 APP=$1
@@ -63,6 +64,14 @@ hat_region="60x40+$((hx - 30))+$((hy - 20))"
 gone=$(region_changed_pixels "$WORK/0_start.png" "$WORK/1_isolated.png" "$hat_region")
 echo "pixels changed where the hat was: $gone"
 [ "$gone" -gt 300 ] || fail "hiding did not remove the hat from the view ($gone pixels changed)"
+
+# Every part back, then the hat hidden again: the stroke below crosses the visible, locked eyes.
+xdotool mousemove 700 400
+xdotool key ctrl+shift+h
+wait_for_log "$WORK/log.txt" "parts: hidden none; locked EyeL, EyeR" 10 || fail "show all: $(grep 'parts:' "$WORK/log.txt" | tail -1)"
+part_key Hat ctrl+h "parts: hidden Hat; locked EyeL, EyeR"
+settle
+shot "$WORK/1b_eyes_locked.png"
 
 # A stroke from the left eye's position to the right eye's, across the face.
 read -r lx ly < <(part_point EyeL)

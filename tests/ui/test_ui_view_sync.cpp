@@ -4,18 +4,22 @@
 
 #include "app/ui/document_session.h"
 #include "app/ui/mesh_view.h"
+#include "core/io/io.h"
 #include "core/mesh/primitives.h"
+#include "tests/io/gltf/scene_fixture.h"
+#include "tests/support/test_support.h"
 
 namespace {
 
 struct CountingView : sk::ui::MeshView {
   int meshes = 0, positions = 0, selections = 0, heats = 0;
   sk::Positions last_positions;
-  Eigen::VectorXf last_heat;
+  Eigen::VectorXf last_heat, last_greyed;
   void set_mesh(const sk::Topology&, const sk::Positions& p) override { ++meshes; last_positions = p; }
   void update_positions(const sk::Positions& p) override { ++positions; last_positions = p; }
   void update_selection(const sk::VertexWeights&) override { ++selections; }
   void update_heat(const Eigen::VectorXf& v) override { ++heats; last_heat = v; }
+  void update_greyed(const Eigen::VectorXf& v) override { last_greyed = v; }
 };
 
 sk::Document doc() {
@@ -68,6 +72,32 @@ TEST(UiViewSync, HeatMapIsDisplacementFromRest) {
   ASSERT_EQ(v.last_heat.size(), s.num_vertices());
   EXPECT_FLOAT_EQ(v.last_heat[5], 1.0f);  // the only moved vertex has the peak
   EXPECT_FLOAT_EQ(v.last_heat.sum(), 1.0f);
+}
+
+// The scene fixture's character (BodyNode; EyeL and EyeR sharing mesh Eye; HatNode): the view
+// greys every vertex of the parts without the active sculpt, and nothing on the rest.
+TEST(UiViewSync, PartsWithoutTheActiveSculptAreGreyedInTheView) {
+  const std::string dir = sk::test::make_temp_dir("ui-view-greyed");
+  sk::ui::DocumentSession s(sk::load_document(sk::test::character_scene().write(dir + "/scene.gltf")));
+  CountingView v;
+  sk::ui::ViewSyncState state;
+  auto expect_greyed = [&](const std::vector<bool>& greyed) {
+    ASSERT_EQ(v.last_greyed.size(), s.num_vertices());
+    for (size_t p = 0; p < s.parts().size(); ++p) {
+      const sk::Part& part = s.parts()[p];
+      const Eigen::VectorXf values = v.last_greyed.segment(part.first_vertex, part.vertex_count);
+      EXPECT_EQ(values, Eigen::VectorXf::Constant(part.vertex_count, greyed[p] ? 1.f : 0.f)) << part.node;
+    }
+  };
+  s.set_active_sculpt(s.document().find_sculpt("blink"));
+  sk::ui::sync_view(s, nullptr, 0, false, state, v);
+  expect_greyed({true, false, false, true});
+  s.set_active_sculpt(s.document().find_sculpt("smile"));
+  sk::ui::sync_view(s, nullptr, 0, false, state, v);
+  expect_greyed({false, true, true, true});
+  s.set_active_sculpt(-1);
+  sk::ui::sync_view(s, nullptr, 0, false, state, v);
+  expect_greyed({false, false, false, false});
 }
 
 }  // namespace
