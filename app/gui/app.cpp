@@ -564,7 +564,7 @@ void App::handle_shortcuts() {
 void App::autosave_tick(bool force) {
   if (!options_.screenshot.empty() || offer_recovery_) return;
   const double t = now_s();
-  const std::uint64_t state = session_->history().state_id();
+  const std::uint64_t state = session_->recovery_state_id();
   if (!force && !autosave_.due(t, state)) return;
   if (!session_->modified()) return;
   try {

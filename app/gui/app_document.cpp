@@ -35,7 +35,7 @@ void App::set_document(Document doc, const std::string& note) {
   ++preview_version_;
   camera_.set_preset(ui::ViewPreset::front);
   frame_view();
-  autosave_.mark_clean(now_s(), session_->history().state_id());
+  autosave_.mark_clean(now_s(), session_->recovery_state_id());
   const Topology& t = *session_->document().topology;
   num_quads_ = t.num_quads();
   char line[256];
@@ -68,7 +68,7 @@ bool App::save_to(const std::string& path, bool overwrite_ok) {
   }
   session_->mark_saved(path);
   recent_.add(path);
-  autosave_.mark_clean(now_s(), session_->history().state_id());
+  autosave_.mark_clean(now_s(), session_->recovery_state_id());
   std::error_code ec;
   std::filesystem::remove(recovery_path_, ec);
   status("saved " + path);

@@ -86,6 +86,7 @@ const std::vector<Part>& DocumentSession::parts() const {
 
 void DocumentSession::set_parts_state(PartsState state) {
   if (state.hidden != parts_state_.hidden) touch_shape();
+  if (state != parts_state_) ++parts_changes_;
   parts_state_ = std::move(state);
   keep_selection_editable();
 }

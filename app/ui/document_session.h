@@ -57,6 +57,9 @@ class DocumentSession {
   // end of a stroke and undo/redo.
   const PartsState& parts_state() const { return parts_state_; }
   void set_parts_state(PartsState state);
+  // Changes whenever what the recovery copy holds changes: an edit, an undo/redo or a change of
+  // the hidden and locked parts (not an edit, but kept in the copy).
+  std::uint64_t recovery_state_id() const { return history_.state_id() * 0x9E3779B97F4A7C15ull + parts_changes_; }
   // The parts and their hidden and locked state, for the recovery copy.
   RecoveryParts recovery_parts() const;
   // A restored document has no scene: its parts are the recorded ones (recorded_parts), with
@@ -113,6 +116,7 @@ class DocumentSession {
   mutable std::vector<Part> parts_;
   mutable std::uint64_t parts_version_ = 0;  // sculpts_version_ the parts were computed at
   PartsState parts_state_;
+  std::uint64_t parts_changes_ = 0;  // set_parts_state calls that changed the state
   int active_ = -1;
   double preview_weight_ = 1.0;
   VertexWeights selection_;

@@ -166,6 +166,22 @@ TEST(UiAutosave, RestoredDocumentKeepsItsPartsHiddenAndLocked) {
   EXPECT_EQ(sk::ui::parts_carrying_text(restored.parts(), "lift"), "HatNode");
 }
 
+TEST(UiAutosave, LockingOrHidingAPartMakesTheAutosaveDue) {
+  const std::string dir = sk::test::make_temp_dir("ui_autosave_parts_due");
+  sk::ui::DocumentSession session(sk::load_document(sk::test::character_scene().write(dir + "/scene.gltf")));
+  sk::ui::AutosaveClock clock(60.0);
+  clock.mark_written(0.0, session.recovery_state_id());
+  EXPECT_FALSE(clock.due(100.0, session.recovery_state_id()));
+  const sk::ui::PartsState same = session.parts_state();
+  session.set_parts_state(same);  // no change: nothing new to write
+  EXPECT_FALSE(clock.due(100.0, session.recovery_state_id()));
+  session.set_parts_state(sk::ui::toggle_locked(session.parts(), same, 1));
+  EXPECT_TRUE(clock.due(100.0, session.recovery_state_id()));
+  clock.mark_written(100.0, session.recovery_state_id());
+  session.set_parts_state(sk::ui::toggle_hidden(session.parts_state(), 3));
+  EXPECT_TRUE(clock.due(200.0, session.recovery_state_id()));
+}
+
 TEST(UiAutosave, ClockFiresOncePerIntervalAndOnlyWhenChanged) {
   sk::ui::AutosaveClock clock(60.0);
   clock.mark_clean(0.0, 7);
