@@ -564,12 +564,12 @@ void App::handle_shortcuts() {
 void App::autosave_tick(bool force) {
   if (!options_.screenshot.empty() || offer_recovery_) return;
   const double t = now_s();
-  const std::uint64_t state = session_->history().state_id();
+  const std::uint64_t state = session_->recovery_state_id();
   if (!force && !autosave_.due(t, state)) return;
   if (!session_->modified()) return;
   try {
     ui::write_autosave(recovery_path_, session_->document(), session_->selection(),
-                            session_->active_sculpt());
+                            session_->active_sculpt(), session_->recovery_parts());
     autosave_.mark_written(t, state);
   } catch (const std::exception& e) {
     status(std::string("autosave failed: ") + e.what());

@@ -137,6 +137,8 @@ class App {
   void draw_brush_cursor();
   void draw_dialogs();
   void draw_recovery_offer();
+  void draw_new_sculpt_popup(PartMask& scope);
+  void draw_parts_rows();
   void draw_unsaved_prompt();
   void draw_split_prompt();  // "Split instances" / "Cancel" for a save SplitPrompt holds
 

@@ -35,7 +35,7 @@ void App::set_document(Document doc, const std::string& note) {
   ++preview_version_;
   camera_.set_preset(ui::ViewPreset::front);
   frame_view();
-  autosave_.mark_clean(now_s(), session_->history().state_id());
+  autosave_.mark_clean(now_s(), session_->recovery_state_id());
   const Topology& t = *session_->document().topology;
   num_quads_ = t.num_quads();
   char line[256];
@@ -79,7 +79,7 @@ bool App::save_to(const std::string& path, bool overwrite_ok) {
 void App::saved(const std::string& path, const std::vector<std::string>& warnings) {
   session_->mark_saved(path);
   recent_.add(path);
-  autosave_.mark_clean(now_s(), session_->history().state_id());
+  autosave_.mark_clean(now_s(), session_->recovery_state_id());
   std::error_code ec;
   std::filesystem::remove(recovery_path_, ec);
   status("saved " + path);
@@ -131,6 +131,7 @@ void App::perform(const ui::PendingAction& action) {
         RecoveryState r = read_recovery(recovery_path_);
         const std::string origin = r.document.path;
         set_document(std::move(r.document), "restored ");
+        session_->restore_parts(std::move(r.parts));
         // The recovered state is unsaved work: Save must ask where (the original may differ).
         session_->set_selection(r.selection, "Restore selection");
         session_->set_active_sculpt(r.active_sculpt);

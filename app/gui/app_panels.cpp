@@ -30,6 +30,7 @@ void command_tooltip(ui::CommandId id) {
 void App::draw_ui() {
   draw_menu_bar();
   draw_tool_panel();
+  draw_parts_panel();
   pose_.draw(*session_, ImGui::GetIO().DisplaySize.x, ImGui::GetFrameHeight(), tool_.kind() != ui::ToolKind::none,
              [this] { cancel_tool(); });
   draw_status_bar();
@@ -128,21 +129,32 @@ void App::draw_tool_panel() {
   if (live_tool && !tool_.last_note().empty()) ImGui::TextDisabled("%s", tool_.last_note().c_str());
 
   draw_sculpt_list();
-  draw_parts_panel();
   ImGui::End();
 }
 
 // The outliner: every part with its mesh, vertex count and the sculpts its mesh carries; the
 // picked row is what Hide / Isolate / Lock act on. Parts without the active sculpt are greyed.
+// Its own window in the viewport's bottom-right corner, so it is in view without scrolling.
 void App::draw_parts_panel() {
-  if (!ImGui::CollapsingHeader("Parts", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 10, io.DisplaySize.y - kStatusHeight - 10), ImGuiCond_Always,
+                          ImVec2(1, 1));
+  ImGui::SetNextWindowSize(ImVec2(340, 0));
+  ImGui::Begin("Parts", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoSavedSettings);
+  draw_parts_rows();
+  ImGui::End();
+}
+
+void App::draw_parts_rows() {
   const std::vector<Part>& parts = session_->parts();
   const ui::PartsState& state = session_->parts_state();
   const int active = session_->active_sculpt();
   const std::string sculpt = active < 0 ? "" : session_->document().sculpts[static_cast<size_t>(active)].name;
   const PartMask greyed = ui::greyed_parts(parts, sculpt);
   if (!sculpt.empty()) ImGui::TextWrapped("'%s' is on: %s", sculpt.c_str(), ui::parts_carrying_text(parts, sculpt).c_str());
-  ImGui::BeginChild("parts_list", ImVec2(0, 130), true);
+  ImGui::BeginChild("parts_list", ImVec2(0, 110), true);
   for (int p = 0; p < static_cast<int>(parts.size()); ++p) {
     const Part& part = parts[static_cast<size_t>(p)];
     std::string sculpts;
@@ -262,12 +274,16 @@ void App::draw_sculpt_list() {
   }
   tooltip("Reset the active sculpt to the rest shape");
   ImGui::EndDisabled();
+  static PartMask new_sculpt_scope;
   if (ImGui::Button("New sculpt from rest")) {
-    session_->add_sculpt({session_->unique_name("sculpt"), doc.rest}, "New sculpt");
+    new_sculpt_scope = ui::new_sculpt_parts(session_->parts(), session_->selection());
+    ImGui::OpenPopup("New sculpt from rest");
   }
+  tooltip("A copy of the rest on the parts you choose (default: the parts under the selection)");
   symmetry_.draw(*session_, [this] { cancel_tool(); },
                  [this](const std::string& message) { show_error(message); },
                  [this](const std::string& message) { status(message); });
+  draw_new_sculpt_popup(new_sculpt_scope);
   if (ImGui::BeginPopupModal("Rename sculpt", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     const bool enter = ImGui::InputText("Name", &rename_buffer, ImGuiInputTextFlags_EnterReturnsTrue) ||
@@ -280,6 +296,28 @@ void App::draw_sculpt_list() {
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
+}
+
+// Which parts a new sculpt from the rest covers; ticking one instance ticks its whole mesh.
+void App::draw_new_sculpt_popup(PartMask& scope) {
+  if (!ImGui::BeginPopupModal("New sculpt from rest", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::TextUnformatted("The new sculpt covers these parts; the tools change only them:");
+  const std::vector<Part>& parts = session_->parts();
+  for (size_t p = 0; p < parts.size() && p < scope.size(); ++p) {
+    bool on = scope[p];
+    const std::string label = parts[p].node + "  (" + parts[p].mesh + ")##new" + std::to_string(p);
+    if (ImGui::Checkbox(label.c_str(), &on))
+      for (size_t q = 0; q < parts.size(); ++q)
+        if (parts[q].mesh == parts[p].mesh) scope[q] = on;
+  }
+  if (ImGui::Button("Create") || key_tapped(GLFW_KEY_ENTER)) {
+    cancel_tool();
+    if (auto m = session_->add_sculpt_from_rest(scope); !m.empty()) show_error(m);
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel") || key_tapped(GLFW_KEY_ESCAPE)) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
 }
 
 void App::draw_status_bar() {

@@ -3,12 +3,15 @@
 // the undo history of every edit. Plain state + operations; no window, no OpenGL.
 #pragma once
 #include <cstdint>
+#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "core/mesh/document.h"
 #include "core/mesh/selection.h"
 #include "app/ui/parts_state.h"
+#include "core/io/recovery.h"
 #include "core/rig/pose.h"
 #include "app/ui/undo_stack.h"
 
@@ -54,6 +57,14 @@ class DocumentSession {
   // end of a stroke and undo/redo.
   const PartsState& parts_state() const { return parts_state_; }
   void set_parts_state(PartsState state);
+  // Changes whenever what the recovery copy holds changes: an edit, an undo/redo or a change of
+  // the hidden and locked parts (not an edit, but kept in the copy).
+  std::uint64_t recovery_state_id() const { return history_.state_id() * 0x9E3779B97F4A7C15ull + parts_changes_; }
+  // The parts and their hidden and locked state, for the recovery copy.
+  RecoveryParts recovery_parts() const;
+  // A restored document has no scene: its parts are the recorded ones (recorded_parts), with
+  // their hidden and locked state. Nothing changes when none were recorded (older files).
+  void restore_parts(RecoveryParts recovered);
   // Zeroes the selection on hidden and locked parts (the brush calls it after each dab).
   void keep_selection_editable();
   // What the tools get: the selection on the parts editable_parts() allows for the active sculpt.
@@ -70,6 +81,9 @@ class DocumentSession {
   std::string copy_sculpt(int index);
   std::string delete_sculpt(int index);
   std::string rename_sculpt(int index, const std::string& name);
+  // "New sculpt from rest": a copy of the rest, made active, that the meshes of the `scope` parts
+  // carry (so the tools change only them) before it moves any vertex; parts() lists it on them.
+  std::string add_sculpt_from_rest(const PartMask& scope);
   // A name not used by any sculpt, derived from `base` (base, base_2, base_3, …).
   std::string unique_name(const std::string& base) const;
 
@@ -96,9 +110,13 @@ class DocumentSession {
   std::string active_name() const;
 
   Document doc_;
+  // Per sculpt name: the meshes a sculpt from the rest was made for (add_sculpt_from_rest).
+  std::map<std::string, std::set<std::string>> declared_meshes_;
+  std::vector<Part> recorded_parts_;  // restored from a recovery file; empty: from the document
   mutable std::vector<Part> parts_;
   mutable std::uint64_t parts_version_ = 0;  // sculpts_version_ the parts were computed at
   PartsState parts_state_;
+  std::uint64_t parts_changes_ = 0;  // set_parts_state calls that changed the state
   int active_ = -1;
   double preview_weight_ = 1.0;
   VertexWeights selection_;
