@@ -50,8 +50,9 @@ echo "viewport pixels changed by the pose: $bent"
 # "(rest)" in the Sculpts list: no sculpt overrides the file's morph weights at the pose.
 xdotool mousemove 37 541 click 1
 settle 0.5
-# The collapsed elbow of the bent arm, framed in the top view (see 1_bent.png).
-ELBOW=260x200+830+420
+# The collapsed elbow of the bent arm, framed in the top view (see 1_bent.png), above the Parts
+# window in the viewport's bottom-right corner (its text changes when a sculpt is added).
+ELBOW=260x155+830+420
 UPPER=150x100+560+490
 xdotool mousemove 860 470
 sleep 0.3
