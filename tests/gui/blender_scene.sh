@@ -23,13 +23,8 @@ settle 1.5
 # F frames the mesh once the window has its real size; the log gives the box and the viewport.
 # (The app shows the first sculpt, Smile, which raises the body's top but stays inside the box
 # the hat's tip and the body's sides set.)
-xdotool mousemove 700 400
-xdotool key f
-settle
-line=$(grep "framed mesh box" "$WORK/log.txt" | tail -1)
-[ -n "$line" ] || fail "no framing reported: $(cat "$WORK/log.txt")"
-read -r -a app_box < <(echo "$line" | sed -E 's/.*min \(([^)]*)\) max \(([^)]*)\).*/\1 \2/; s/,//g')
-read -r vp_w vp_h vp_x vp_y < <(echo "$line" | sed -E 's/.*in viewport ([0-9.]+)x([0-9.]+)\+([0-9.]+)\+([0-9.]+).*/\1 \2 \3 \4/')
+frame_view "$WORK/log.txt"
+app_box=("${FRAMED_BOX[@]}")
 echo "Blender world box: ${blender_box[*]}"
 echo "app framed box:    ${app_box[*]} (viewport ${vp_w}x${vp_h}+${vp_x}+${vp_y})"
 for k in 0 1 2 3 4 5; do

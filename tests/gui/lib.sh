@@ -149,3 +149,16 @@ bandage_elbow_and_apply() {
   xdotool key Return
   wait_for_log "$WORK/log.txt" "Bandage applied to" 30 || fail "Apply not reported: $(cat "$WORK/log.txt")"
 }
+
+# F over the viewport frames the mesh; the app's log line gives the framed box and the viewport:
+# FRAMED_BOX=(x0 y0 z0 x1 y1 z1) and vp_w vp_h vp_x vp_y.
+frame_view() {
+  local line
+  xdotool mousemove 700 400
+  xdotool key f
+  settle
+  line=$(grep "framed mesh box" "$1" | tail -1)
+  [ -n "$line" ] || fail "no framing reported: $(cat "$1")"
+  read -r -a FRAMED_BOX < <(echo "$line" | sed -E 's/.*min \(([^)]*)\) max \(([^)]*)\).*/\1 \2/; s/,//g')
+  read -r vp_w vp_h vp_x vp_y < <(echo "$line" | sed -E 's/.*in viewport ([0-9.]+)x([0-9.]+)\+([0-9.]+)\+([0-9.]+).*/\1 \2 \3 \4/')
+}

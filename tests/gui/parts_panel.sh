@@ -19,13 +19,8 @@ start_session "$WORK"
 APP_PID=$!
 wait_for_log "$WORK/log.txt" "opened|vertices" 30 || fail "app did not start: $(cat "$WORK/log.txt")"
 settle 1.5
-xdotool mousemove 700 400
-xdotool key f
-settle
-line=$(grep "framed mesh box" "$WORK/log.txt" | tail -1)
-[ -n "$line" ] || fail "no framing reported: $(cat "$WORK/log.txt")"
-read -r -a box < <(echo "$line" | sed -E 's/.*min \(([^)]*)\) max \(([^)]*)\).*/\1 \2/; s/,//g')
-read -r vp_w vp_h vp_x vp_y < <(echo "$line" | sed -E 's/.*in viewport ([0-9.]+)x([0-9.]+)\+([0-9.]+)\+([0-9.]+).*/\1 \2 \3 \4/')
+frame_view "$WORK/log.txt"
+box=("${FRAMED_BOX[@]}")
 
 # Screen point of a glTF-axes world point in the framed front view (the camera model of
 # blender_scene.sh: fov 0.7 rad, the box's circumscribed sphere with 5 % margin, looking down −z).
