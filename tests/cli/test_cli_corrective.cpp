@@ -62,6 +62,7 @@ TEST(CliCorrective, RelaxInPoseStoresACorrectiveThatSkinsBackToTheRelaxedPose) {
   const test::CommandResult r = test::run_cli(args + quoted(f.dir + "/out.glb") + " --as elbow_relax");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("corrective 'elbow_relax' at Bend@1"), std::string::npos) << r.out;
+  test::expect_valid_gltf(f.dir + "/out.glb", f.tube);
 
   const Document relaxed = load_document(f.dir + "/relaxed.obj");
   const Document out = load_document(f.dir + "/out.glb");
@@ -77,6 +78,7 @@ TEST(CliCorrective, RelaxInPoseStoresACorrectiveThatSkinsBackToTheRelaxedPose) {
                                               quoted(f.dir + "/relaxed.obj") + " --as elbow_relax -o " +
                                               quoted(f.dir + "/from_obj.glb"));
   ASSERT_EQ(c.exit_code, 0) << c.err;
+  test::expect_valid_gltf(f.dir + "/from_obj.glb", f.tube);
   const Document from_obj = load_document(f.dir + "/from_obj.glb");
   EXPECT_EQ(from_obj.sculpts.back().positions, out.sculpts.back().positions);
 }
@@ -95,10 +97,12 @@ TEST(CliCorrective, ShapeWeightsAsGivenAreTheShapesUnderTheFix) {
   const test::CommandResult given = test::run_cli(args + quoted(f.dir + "/given.glb") + " --shape-weight Swell=1");
   ASSERT_EQ(given.exit_code, 0) << given.err;
   EXPECT_NE(given.out.find(": 1 vertices moved"), std::string::npos) << given.out;
+  test::expect_valid_gltf(f.dir + "/given.glb", f.tube);
   // With the file's weight (0.25) the rest of the Swell becomes part of the fix.
   const test::CommandResult file_weights = test::run_cli(args + quoted(f.dir + "/file.glb"));
   ASSERT_EQ(file_weights.exit_code, 0) << file_weights.err;
   EXPECT_EQ(file_weights.out.find(": 1 vertices moved"), std::string::npos) << file_weights.out;
+  test::expect_valid_gltf(f.dir + "/file.glb", f.tube);
   const test::CommandResult unknown = test::run_cli(args + quoted(f.dir + "/unknown.glb") + " --shape-weight Smile=1");
   EXPECT_EQ(unknown.exit_code, 1);
   EXPECT_NE(unknown.err.find("has no sculpt named 'Smile'"), std::string::npos) << unknown.err;

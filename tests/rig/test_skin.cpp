@@ -17,7 +17,8 @@ namespace sk {
 namespace {
 
 TEST(Skin, InfluencesOverBothSetsSumToOne) {
-  const test::SkinnedTube tube;
+  test::SkinnedTube tube;
+  tube.repeated_joint = true;  // the elbow in both sets: its two weights add up
   const Document doc = load_document(test::write_skinned_tube(test::make_temp_dir("skin_sets"), "tube", tube));
   const Rig rig = read_rig(doc);
   ASSERT_EQ(static_cast<int>(rig.first.size()), doc.num_vertices() + 1);

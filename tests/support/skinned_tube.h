@@ -1,8 +1,9 @@
 // A small skinned glTF character for the rig tests, written as .gltf + .bin: a tube along +x
-// (quads as triangle pairs), joints "root" (at the origin) → "elbow" (at x = elbow), weights
-// blending root→elbow around the elbow, the elbow's weight split over JOINTS_0 and JOINTS_1,
-// a morph target "Swell" at a default weight, and an animation "Bend" turning the elbow about +z
-// from 0° at 0 s to `bend_degrees` at 1 s.
+// (quads as triangle pairs), joints "root" (at the origin) → "elbow" (at x = elbow) → "forearm"
+// (on the elbow), weights blending root→elbow around the elbow, the elbow's weight split over
+// elbow in JOINTS_0 and forearm in JOINTS_1, a morph target "Swell" at a default weight, and an
+// animation "Bend" turning the elbow about +z from 0° at 0 s to `bend_degrees` at 1 s. A valid
+// glTF (the Khronos validator reports no error) unless `repeated_joint`.
 #pragma once
 #include <string>
 
@@ -17,6 +18,8 @@ struct SkinnedTube {
   std::string interpolation = "LINEAR";
   double swell_weight = 0.25;
   bool skinned = true;  // false: the same file without skin, joints and weights
+  // true: no forearm, the elbow itself in JOINTS_1 as well (invalid glTF, as some exporters write)
+  bool repeated_joint = false;
 };
 
 // Rest position of tube vertex v (ring-major), in the file's space.

@@ -129,6 +129,7 @@ TEST(UiPose, ApplyStoresACorrectiveThatSkinsBackToTheFixAndUndoes) {
   // Saved: the target and its pose in the mesh extras.
   const std::string out = test::make_temp_dir("ui-pose-apply-out") + "/out.gltf";
   save_document(doc, out);
+  test::expect_valid_gltf(out, doc.path);
   const Document back = load_document(out);
   ASSERT_GE(back.find_sculpt(name), 0);
   std::stringstream json;
