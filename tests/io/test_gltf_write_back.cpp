@@ -22,6 +22,7 @@
 #include "core/io/gltf/source.h"
 #include "core/io/io.h"
 #include "tests/io/gltf/scene_fixture.h"
+#include "tests/support/skinned_tube.h"
 #include "tests/support/test_support.h"
 
 namespace sk {
@@ -94,6 +95,39 @@ std::vector<std::string> target_names(const Document& doc) {
 }
 
 std::string accessor_path(int a) { return "/accessors/" + std::to_string(a); }
+
+// The validator's comparison with the input can fail: a written file is not blamed for the
+// input's own errors, but each error the input lacks, or has fewer times, is reported.
+TEST(GltfValidator, ReportsWhatTheWrittenFileAddsToTheInput) {
+  const std::string dir = test::make_temp_dir("validator_compare");
+  const std::string valid = test::write_skinned_tube(dir, "tube");
+  const std::string written = dir + "/written.gltf";
+  save_document(load_document(valid), written);
+  test::expect_valid_gltf(written, valid);
+
+  json broken = file_json(written);  // a copy whose target lacks the min glTF requires
+  broken["accessors"][broken["meshes"][0]["primitives"][0]["targets"][0]["POSITION"].get<int>()].erase("min");
+  const test::CommandResult r = test::validate_gltf(test::write_file(dir + "/broken.gltf", broken.dump()), valid);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(test::count_lines(r.out), 1) << r.out;
+  EXPECT_NE(r.out.find("MESH_PRIMITIVE_POSITION_ACCESSOR_WITHOUT_BOUNDS /meshes/0/primitives/0/targets/0/POSITION"),
+            std::string::npos) << r.out;
+
+  // An input with a joint repeated over JOINTS_0/JOINTS_1: written back, its errors are its own.
+  test::SkinnedTube repeated;
+  repeated.repeated_joint = true;
+  const std::string invalid = test::write_skinned_tube(dir, "repeated", repeated);
+  const std::string from_invalid = dir + "/from_repeated.gltf";
+  save_document(load_document(invalid), from_invalid);
+  EXPECT_EQ(test::validate_gltf(from_invalid).exit_code, 1);
+  test::expect_valid_gltf(from_invalid, invalid);
+  // The same error at more vertices (a wider blend) than the input has is reported.
+  repeated.blend = 0.6;
+  const test::CommandResult more = test::validate_gltf(test::write_skinned_tube(dir, "wider", repeated), invalid);
+  EXPECT_EQ(more.exit_code, 1);
+  EXPECT_NE(more.out.find("ACCESSOR_JOINTS_INDEX_DUPLICATE /meshes/0/primitives/0/attributes/JOINTS_0"),
+            std::string::npos) << more.out;
+}
 
 // The Khronos AnimatedMorphCube ("thin", "angle", a LINEAR weights animation) gains "puff".
 TEST(GltfWriteBack, MorphCubeGainsATargetAtTheEndAndItsWeightAnimationWidens) {

@@ -25,7 +25,7 @@ def run_cli(*args, expect_ok=True):
 
 
 def expect_valid_gltf(output, input=None):
-    """The Khronos glTF-Validator passes `output`: no error, no UNUSED_OBJECT `input` lacks (as
+    """The Khronos glTF-Validator passes `output`: no error or UNUSED_OBJECT `input` lacks (as
     tests/support's expect_valid_gltf; scripts/install-test-tools.sh installs the validator)."""
     script = os.path.join(SOURCE_DIR, "tests", "tools", "gltf-validator", "validate.mjs")
     args = ["node", script, str(output)] + ([str(input)] if input else [])

@@ -80,12 +80,16 @@ void expect_load_error_at(const std::string& path, const std::string& fragment) 
   }
 }
 
-void expect_valid_gltf(const std::string& out, const std::string& in) {
+CommandResult validate_gltf(const std::string& out, const std::string& in) {
   const std::string script = source_dir() + "/tests/tools/gltf-validator/validate.mjs";
   std::string command = "node";
   for (const std::string& arg : {script, out, in})
     if (!arg.empty()) command.append(" ").append(quoted(arg));
-  const CommandResult r = run_shell(command);
+  return run_shell(command);
+}
+
+void expect_valid_gltf(const std::string& out, const std::string& in) {
+  const CommandResult r = validate_gltf(out, in);
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err << "(scripts/install-test-tools.sh installs the validator)";
 }
 

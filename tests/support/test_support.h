@@ -39,8 +39,12 @@ std::string write_file(const std::string& path, const std::string& bytes);
 // contains `fragment`.
 void expect_load_error_at(const std::string& path, const std::string& fragment);
 
-// The Khronos glTF-Validator (tests/tools/gltf-validator) on a written file: no error and, given
-// the glTF input, no UNUSED_OBJECT the input did not have.
+// The Khronos glTF-Validator (tests/tools/gltf-validator/validate.mjs) on a written file: one
+// line per error and, given the glTF input, per UNUSED_OBJECT, each beyond what the input already
+// has (by code and pointer); exit code 0 when there is none.
+CommandResult validate_gltf(const std::string& out, const std::string& in = "");
+
+// Expects validate_gltf(out, in) to find nothing.
 void expect_valid_gltf(const std::string& out, const std::string& in = "");
 
 }  // namespace sk::test
