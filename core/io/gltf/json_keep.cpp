@@ -40,11 +40,28 @@ uint32_t read_u32(const std::string& bytes, size_t at) {
 
 void append_u32(std::string& out, uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); }
 
+// The input mesh whose copy mesh `m` of `after` is: a mesh past the input's that a node shows in
+// place of its input mesh (split off a shared one); −1 for any other.
+int split_source(const json& input, const json& after, size_t m) {
+  const json& nodes = after.value("nodes", json::array());
+  const json& input_nodes = input.value("nodes", json::array());
+  for (size_t n = 0; n < nodes.size() && n < input_nodes.size(); ++n)
+    if (nodes[n].value("mesh", -1) == static_cast<int>(m) && input_nodes[n].contains("mesh"))
+      return input_nodes[n]["mesh"].get<int>();
+  return -1;
+}
+
 }  // namespace
 
 nlohmann::json keep_input_json(const json& input, const json& before, const json& after) {
   json out = keep(input, before, after);
   if (after.contains("buffers")) out["buffers"] = after["buffers"];
+  const size_t had = input.contains("meshes") && before.contains("meshes") ? input["meshes"].size() : 0;
+  for (size_t m = had; m < out.value("meshes", json::array()).size(); ++m) {
+    const int s = split_source(input, after, m);
+    if (s >= 0 && s < static_cast<int>(had) && s < static_cast<int>(before["meshes"].size()))
+      out["meshes"][m] = keep(input["meshes"][s], before["meshes"][s], after["meshes"][m]);
+  }
   return out;
 }
 

@@ -10,7 +10,9 @@ namespace sk {
 // Inputs: the input file's JSON; the serialisations (same serialiser) of the model as read
 // (`before`) and as written (`after`). Output: `after`, where every value that serialises the
 // same before and after is the input's own (a member the input did not have stays absent, one
-// the serialiser does not know is kept). Buffers are always `after`'s (the write embeds them).
+// the serialiser does not know is kept). Buffers are always `after`'s (the write embeds them). A
+// mesh split off a shared one (past the input's meshes, shown by a node in place of its input
+// mesh) is kept likewise against that input mesh.
 nlohmann::json keep_input_json(const nlohmann::json& input, const nlohmann::json& before,
                                const nlohmann::json& after);
 

@@ -33,6 +33,26 @@ TEST(JsonKeep, AppendedElementsAndBuffersAreTheWrittenOnes) {
   EXPECT_EQ(kept["buffers"], after["buffers"]);  // the write embeds every buffer
 }
 
+TEST(JsonKeep, AMeshSplitOffASharedOneIsKeptAsItsSourceMesh) {
+  // Nodes 0 and 1 share mesh 0; the write splits node 1 off as mesh 1 with its own target.
+  const json mesh = {{"name", "Eye"}, {"weights", {0}}, {"primitives", {{{"indices", 3}, {"targets", {{{"POSITION", 4}}}}}}}};
+  const json input = {{"nodes", {{{"mesh", 0}}, {{"mesh", 0}}}}, {"meshes", {mesh}}};
+  json serialised = mesh;  // the serialiser writes mode 4 and weights as floats
+  serialised["weights"] = {0.0};
+  serialised["primitives"][0]["mode"] = 4;
+  const json before = {{"nodes", {{{"mesh", 0}}, {{"mesh", 0}}}}, {"meshes", {serialised}}};
+  json split = serialised;
+  split["name"] = "Eye.EyeR";
+  split["primitives"][0]["targets"][0]["POSITION"] = 7;
+  const json after = {{"nodes", {{{"mesh", 0}}, {{"mesh", 1}}}}, {"meshes", {serialised, split}}};
+  json expected = mesh;
+  expected["name"] = "Eye.EyeR";
+  expected["primitives"][0]["targets"][0]["POSITION"] = 7;
+  const json kept = keep_input_json(input, before, after);
+  EXPECT_EQ(kept["meshes"], (json{mesh, expected}));
+  EXPECT_EQ(kept["nodes"][1]["mesh"], 1);
+}
+
 TEST(JsonKeep, GlbChunksSplitAndJoin) {
   const std::string glb = join_glb("{\"asset\":{}}", std::string("\x01\x02\x03", 3));
   EXPECT_EQ(glb.size() % 4, 0u);
