@@ -39,6 +39,14 @@ if(SK_BUILD_GUI)
                        ${SK_BLENDER} ${CMAKE_CURRENT_BINARY_DIR}/gui_parts_panel)
       set_tests_properties(gui_parts_panel PROPERTIES LABELS gui TIMEOUT 240
                            RESOURCE_LOCK gui_window PASS_REGULAR_EXPRESSION "parts_panel: ok")
+      # The "Split instances?" modal on that character: the eyes (one mesh) bandaged differently,
+      # Save asks, Cancel writes nothing, Export asks again, Split instances writes EyeR's own mesh.
+      find_program(SK_PYTHON3 python3 REQUIRED)
+      add_test(NAME gui_split_instances
+               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/split_instances.sh $<TARGET_FILE:sculptkit>
+                       ${SK_BLENDER} ${SK_PYTHON3} ${CMAKE_CURRENT_BINARY_DIR}/gui_split_instances)
+      set_tests_properties(gui_split_instances PROPERTIES LABELS gui TIMEOUT 240
+                           RESOURCE_LOCK gui_window PASS_REGULAR_EXPRESSION "split_instances: ok")
     endif()
     # A USD character: open, bandage live, export (needs usd-core for the Python below).
     if(SK_USD_PYTHON)

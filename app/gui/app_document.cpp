@@ -69,6 +69,7 @@ bool App::save_to(const std::string& path, bool overwrite_ok) {
     return false;
   }
   if (!warnings) {
+    status(split_.pending()->question);  // the log keeps what the modal asks
     split_popup_pending_ = true;
     return false;
   }

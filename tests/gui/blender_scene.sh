@@ -37,22 +37,6 @@ VIEWPORT="${vp_w%.*}x${vp_h%.*}+${vp_x%.*}+${vp_y%.*}"
 sd=$(region_stddev "$WORK/scene.png" "$VIEWPORT")
 awk -v s="$sd" 'BEGIN { exit !(s > 0.05) }' || fail "viewport looks blank (stddev $sd)"
 
-# Screen point of a glTF-axes world point in the framed front view, computed here from the
-# camera model (fov 0.7 rad, the box's circumscribed sphere fitted with 5 % margin, looking
-# down −z), independently of the app's own projection.
-screen_point() {
-  awk -v x="$1" -v y="$2" -v z="$3" -v w="$vp_w" -v h="$vp_h" -v ox="$vp_x" -v oy="$vp_y" \
-      -v x0="${app_box[0]}" -v y0="${app_box[1]}" -v z0="${app_box[2]}" \
-      -v x1="${app_box[3]}" -v y1="${app_box[4]}" -v z1="${app_box[5]}" 'BEGIN {
-    cx = (x0 + x1) / 2; cy = (y0 + y1) / 2; cz = (z0 + z1) / 2
-    r = sqrt((x1 - x0) ^ 2 + (y1 - y0) ^ 2 + (z1 - z0) ^ 2) / 2
-    half = 0.35; if (w < h) half = 0.35 * w / h
-    d = r / sin(half) * 1.05; t = sin(0.35) / cos(0.35)
-    depth = cz + d - z
-    nx = (x - cx) / (depth * t * w / h); ny = (y - cy) / (depth * t)
-    printf "%d %d\n", ox + (nx + 1) * w / 2, oy + (1 - ny) * h / 2 }'
-}
-
 # A short stroke at each part's Blender position (box centre; the eyes' front-most vertex, as
 # they sit on the body); the app must name that part.
 for part in Body Hat EyeL EyeR; do

@@ -66,13 +66,18 @@ running() { [ -e "/proc/$1" ] && [ "$(awk '{ print $3 }' "/proc/$1/stat")" != "Z
 # 60). PAUSE (default 1.5 s) lets the browser open before typing.
 try_export() {
   local path=$1 log=$2 seconds=${3:-60} pause=${4:-1.5}
+  type_export "$path" "$pause"
+  wait_for_log "$log" "saved $path" "$seconds"
+}
+
+# The keys of try_export, without waiting for the save.
+type_export() {
   xdotool key ctrl+e
-  settle "$pause"
+  settle "$2"
   xdotool keydown ctrl+a; settle 0.3; xdotool keyup ctrl+a
   xdotool keydown BackSpace; settle 1.5; xdotool keyup BackSpace
-  xdotool type --delay 20 "$path"
+  xdotool type --delay 20 "$1"
   xdotool key Return
-  wait_for_log "$log" "saved $path" "$seconds"
 }
 
 # try_export, failing the test when the save is not reported.
@@ -161,4 +166,52 @@ frame_view() {
   [ -n "$line" ] || fail "no framing reported: $(cat "$1")"
   read -r -a FRAMED_BOX < <(echo "$line" | sed -E 's/.*min \(([^)]*)\) max \(([^)]*)\).*/\1 \2/; s/,//g')
   read -r vp_w vp_h vp_x vp_y < <(echo "$line" | sed -E 's/.*in viewport ([0-9.]+)x([0-9.]+)\+([0-9.]+)\+([0-9.]+).*/\1 \2 \3 \4/')
+}
+
+# Screen point "x y" of a glTF-axes world point in the front view frame_view framed (the camera
+# model of the app: fov 0.7 rad, FRAMED_BOX's circumscribed sphere fitted with 5 % margin,
+# looking down −z), computed here independently of the app's own projection.
+screen_point() {
+  awk -v x="$1" -v y="$2" -v z="$3" -v w="$vp_w" -v h="$vp_h" -v ox="$vp_x" -v oy="$vp_y" \
+      -v x0="${FRAMED_BOX[0]}" -v y0="${FRAMED_BOX[1]}" -v z0="${FRAMED_BOX[2]}" \
+      -v x1="${FRAMED_BOX[3]}" -v y1="${FRAMED_BOX[4]}" -v z1="${FRAMED_BOX[5]}" 'BEGIN {
+    cx = (x0 + x1) / 2; cy = (y0 + y1) / 2; cz = (z0 + z1) / 2
+    r = sqrt((x1 - x0) ^ 2 + (y1 - y0) ^ 2 + (z1 - z0) ^ 2) / 2
+    half = 0.35; if (w < h) half = 0.35 * w / h
+    d = r / sin(half) * 1.05; t = sin(0.35) / cos(0.35)
+    depth = cz + d - z
+    nx = (x - cx) / (depth * t * w / h); ny = (y - cy) / (depth * t)
+    printf "%d %d\n", ox + (nx + 1) * w / 2, oy + (1 - ny) * h / 2 }'
+}
+
+# Screen point of part NAME of tests/blender/export_scene.py's character, from its report REPORT:
+# the part's box centre, or for the eyes (which sit on the body) their front-most vertex unless
+# the third argument is "centre".
+part_point() {
+  local p
+  read -r -a p < <(awk -v n="$2" '$1 == "part" && $2 == n { print $4, $5, $6, $8, $9, $10 }' "$1")
+  [ "${#p[@]}" = 6 ] || fail "part $2 is not in $1"
+  case $2:${3:-} in Eye*:) screen_point "${p[3]}" "${p[4]}" "${p[5]}" ;; *) screen_point "${p[0]}" "${p[1]}" "${p[2]}" ;; esac
+}
+
+# Centres "x y", left to right, of the buttons of the open modal in screenshot IMAGE: the modal is
+# the window with the active title bar colour (#294A7A in the app's style), its buttons the runs
+# of columns below that title which hold button-coloured (#2A4C74) pixels in the button row.
+modal_buttons() {
+  local title w h x y
+  title=$(convert "$1" -fill black +opaque '#294A7A' -fill white -opaque '#294A7A' -format '%@' info: 2>/dev/null)
+  IFS='x+' read -r w h x y <<<"$title"
+  [ "$w" -gt 20 ] || return 0
+  convert "$1" -crop "${w}x400+${x}+$((y + h))" +repage -depth 8 txt:- | grep '#2A4C74' |
+    awk -F'[,: ]+' -v ox="$x" -v oy="$((y + h))" '
+    { n++; bx[n] = $1; by[n] = $2; row[$2]++ }
+    END {
+      for (r in row) if (row[r] > best) best = row[r]
+      for (r in row) if (row[r] >= best / 2) { band[r] = 1; if (y0 == "" || r + 0 < y0) y0 = r + 0; if (r + 0 > y1) y1 = r + 0 }
+      for (i = 1; i <= n; i++) if (by[i] in band) { col[bx[i]] = 1; if (bx[i] > xmax) xmax = bx[i] }
+      for (c = 0; c <= xmax + 3; c++) {
+        if (c in col) { if (start == "") start = c; last = c }
+        else if (start != "" && c > last + 2) { printf "%d %d\n", ox + (start + last) / 2, oy + (y0 + y1) / 2; start = "" }
+      }
+    }'
 }

@@ -20,29 +20,10 @@ APP_PID=$!
 wait_for_log "$WORK/log.txt" "opened|vertices" 30 || fail "app did not start: $(cat "$WORK/log.txt")"
 settle 1.5
 frame_view "$WORK/log.txt"
-box=("${FRAMED_BOX[@]}")
 
-# Screen point of a glTF-axes world point in the framed front view (the camera model of
-# blender_scene.sh: fov 0.7 rad, the box's circumscribed sphere with 5 % margin, looking down −z).
-screen_point() {
-  awk -v x="$1" -v y="$2" -v z="$3" -v w="$vp_w" -v h="$vp_h" -v ox="$vp_x" -v oy="$vp_y" \
-      -v x0="${box[0]}" -v y0="${box[1]}" -v z0="${box[2]}" -v x1="${box[3]}" -v y1="${box[4]}" -v z1="${box[5]}" 'BEGIN {
-    cx = (x0 + x1) / 2; cy = (y0 + y1) / 2; cz = (z0 + z1) / 2
-    r = sqrt((x1 - x0) ^ 2 + (y1 - y0) ^ 2 + (z1 - z0) ^ 2) / 2
-    half = 0.35; if (w < h) half = 0.35 * w / h
-    d = r / sin(half) * 1.05; t = sin(0.35) / cos(0.35)
-    depth = cz + d - z
-    nx = (x - cx) / (depth * t * w / h); ny = (y - cy) / (depth * t)
-    printf "%d %d\n", ox + (nx + 1) * w / 2, oy + (1 - ny) * h / 2 }'
-}
-# A part's screen point: its box centre, or for the eyes their front-most vertex.
-part_point() {
-  read -r -a p < <(awk -v n="$1" '$1 == "part" && $2 == n { print $4, $5, $6, $8, $9, $10 }' "$WORK/blender.txt")
-  case $1 in Eye*) screen_point "${p[3]}" "${p[4]}" "${p[5]}" ;; *) screen_point "${p[0]}" "${p[1]}" "${p[2]}" ;; esac
-}
 # Hovers the part and presses the keysym; waits for the parts status line to match.
 part_key() {
-  read -r sx sy < <(part_point "$1")
+  read -r sx sy < <(part_point "$WORK/blender.txt" "$1")
   xdotool mousemove "$sx" "$sy"
   settle 0.4
   xdotool key "$2"
@@ -54,7 +35,7 @@ part_key Hat ctrl+h "parts: hidden Hat; locked EyeL, EyeR"
 part_key Body slash "parts: hidden EyeL, EyeR, Hat; locked EyeL, EyeR"
 settle
 shot "$WORK/1_isolated.png"
-read -r hx hy < <(part_point Hat)
+read -r hx hy < <(part_point "$WORK/blender.txt" Hat)
 hat_region="60x40+$((hx - 30))+$((hy - 20))"
 gone=$(region_changed_pixels "$WORK/0_start.png" "$WORK/1_isolated.png" "$hat_region")
 echo "pixels changed where the hat was: $gone"
@@ -69,8 +50,8 @@ settle
 shot "$WORK/1b_eyes_locked.png"
 
 # A stroke from the left eye's position to the right eye's, across the face.
-read -r lx ly < <(part_point EyeL)
-read -r rx ry < <(part_point EyeR)
+read -r lx ly < <(part_point "$WORK/blender.txt" EyeL)
+read -r rx ry < <(part_point "$WORK/blender.txt" EyeR)
 xdotool mousemove "$lx" "$ly"
 settle 0.3
 xdotool mousedown 1
