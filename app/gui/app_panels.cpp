@@ -410,7 +410,11 @@ void App::draw_split_prompt() {
     split_popup_pending_ = false;
   }
   if (!ImGui::BeginPopupModal("Split instances?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  if (split_.pending()) ImGui::TextWrapped("%s", split_.pending()->question.c_str());
+  if (split_.pending()) {
+    ImGui::PushTextWrapPos(560);  // as the Error modal: an auto-sized window wraps at its own width
+    ImGui::TextUnformatted(split_.pending()->question.c_str());
+    ImGui::PopTextWrapPos();
+  }
   std::optional<ui::SplitChoice> choice;
   if (ImGui::Button("Split instances")) choice = ui::SplitChoice::split;
   ImGui::SameLine();

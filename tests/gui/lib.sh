@@ -195,16 +195,18 @@ part_point() {
 }
 
 # Centres "x y", left to right, of the buttons of the open modal in screenshot IMAGE: the modal is
-# the window with the active title bar colour (#294A7A in the app's style), its buttons the runs
-# of columns below that title which hold button-coloured (#2A4C74) pixels in the button row.
+# the window with the active title bar colour (#294A7A in the app's style, opaque), its buttons
+# the runs of columns below that title which hold button-coloured pixels (about #2A4C74: the
+# translucent modal lets the view behind shift it a little) in the button row.
 modal_buttons() {
   local title w h x y
   title=$(convert "$1" -fill black +opaque '#294A7A' -fill white -opaque '#294A7A' -format '%@' info: 2>/dev/null)
   IFS='x+' read -r w h x y <<<"$title"
   [ "$w" -gt 20 ] || return 0
-  convert "$1" -crop "${w}x400+${x}+$((y + h))" +repage -depth 8 txt:- | grep '#2A4C74' |
-    awk -F'[,: ]+' -v ox="$x" -v oy="$((y + h))" '
-    { n++; bx[n] = $1; by[n] = $2; row[$2]++ }
+  convert "$1" -crop "${w}x400+${x}+$((y + h))" +repage -depth 8 txt:- |
+    awk -F'[,: ()]+' -v ox="$x" -v oy="$((y + h))" '
+    function near(v, c) { return v >= c - 8 && v <= c + 8 }
+    NR > 1 && near($3, 42) && near($4, 76) && near($5, 116) { n++; bx[n] = $1; by[n] = $2; row[$2]++ }
     END {
       for (r in row) if (row[r] > best) best = row[r]
       for (r in row) if (row[r] >= best / 2) { band[r] = 1; if (y0 == "" || r + 0 < y0) y0 = r + 0; if (r + 0 > y1) y1 = r + 0 }
