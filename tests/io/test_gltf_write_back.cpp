@@ -101,6 +101,7 @@ std::string accessor_path(int a) { return "/accessors/" + std::to_string(a); }
 TEST(GltfValidator, ReportsWhatTheWrittenFileAddsToTheInput) {
   const std::string dir = test::make_temp_dir("validator_compare");
   const std::string valid = test::write_skinned_tube(dir, "tube");
+  test::expect_valid_gltf(valid);  // the skinned fixture itself, without an input to excuse it
   const std::string written = dir + "/written.gltf";
   save_document(load_document(valid), written);
   test::expect_valid_gltf(written, valid);

@@ -72,10 +72,10 @@ std::string write_skinned_tube(const std::string& dir, const std::string& name, 
       swell.push_back(static_cast<float>(d[c]));
     }
     // A joint at zero weight is written as 0, as glTF asks of unused slots.
-    const uint16_t elbow = w > 0 ? 1 : 0, forearm = w > 0 ? (tube.repeated_joint ? 1 : 2) : 0;
+    const uint16_t elbow = w > 0 ? 1 : 0, set1 = w > 0 ? (tube.repeated_joint ? 1 : 2) : 0;
     joints0.insert(joints0.end(), {0, elbow, 0, 0});
     weights0.insert(weights0.end(), {static_cast<float>(1 - w), static_cast<float>(0.75 * w), 0, 0});
-    joints1.insert(joints1.end(), {forearm, 0, 0, 0});
+    joints1.insert(joints1.end(), {set1, 0, 0, 0});
     weights1.insert(weights1.end(), {static_cast<float>(w - static_cast<float>(0.75 * w)), 0, 0, 0});
   }
   std::vector<uint32_t> indices;
@@ -117,7 +117,7 @@ std::string write_skinned_tube(const std::string& dir, const std::string& name, 
     const int output = buffer.add(rotations, kFloat, "VEC4", static_cast<int>(rotations.size() / 4));
     nodes.push_back({{"name", "root"}, {"children", json::array({1})}});
     nodes.push_back({{"name", "elbow"}, {"translation", {tube.elbow, 0, 0}}});
-    if (!tube.repeated_joint) nodes.back()["children"] = {3};
+    if (!tube.repeated_joint) nodes.back()["children"] = json::array({3});
     mesh_node["skin"] = 0;
     const json joint_nodes = tube.repeated_joint ? json{0, 1} : json{0, 1, 3};
     gltf["skins"] = json::array({json{{"joints", joint_nodes}, {"inverseBindMatrices", ibm}}});
