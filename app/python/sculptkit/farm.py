@@ -425,6 +425,17 @@ def _error_text(future) -> str:
     return f"{type(error).__name__}: {error}"
 
 
+def _read_source_everywhere(client, job: _Job):
+    """The source's shape names (raising on a bad source), with a task per worker that reads the
+    source into that worker's cache at the same time, so no worker waits for another's read before
+    its first target. Returns the names and those tasks' futures: keep them until the job ends
+    (a released future cancels its task)."""
+    workers = list(client.scheduler_info()["workers"])
+    reads = [client.submit(describe_source_task, job, workers=[w], allow_other_workers=True, pure=False)
+             for w in workers] or [client.submit(describe_source_task, job, pure=False)]
+    return reads[0].result(), reads
+
+
 def _job_for(sources, only, method: str, anchor_static: bool, mask: Optional[str]) -> _Job:
     if isinstance(sources, str):
         if not _is_gltf(sources):
@@ -498,7 +509,7 @@ def transfer_library(sources, targets: Sequence[str], out_dir: Optional[str], cl
         inputs = [job.source[0]] + list(targets)
     _check_outputs(units, inputs)
     with _client_or_local(client, workers, progress) as c:
-        names = c.submit(describe_source_task, job, pure=False).result()
+        names, source_reads = _read_source_everywhere(c, job)  # kept until the job ends
         for unit in units:
             unit.shapes = len(names)
 
