@@ -1,7 +1,6 @@
 #include "core/rig/skin.h"
 
 #include <algorithm>
-#include <array>
 #include <cstring>
 #include <utility>
 
@@ -143,27 +142,29 @@ Rig read_rig(const Document& doc) {
 
 namespace {
 
-// The top three rows of each skinning matrix, row-major: the 12 numbers a blend accumulates.
-using Rows = std::vector<std::array<double, 12>>;
+// The top three rows of a skinning matrix: the affine part a blend accumulates. Row-major and
+// fixed-size, so the weighted sum of a vertex's influences runs in SIMD packets.
+using Affine = Eigen::Matrix<double, 3, 4, Eigen::RowMajor>;
 
-Rows affine_rows(const std::vector<Eigen::Matrix4d>& skinning) {
-  Rows rows(skinning.size());
-  for (size_t t = 0; t < skinning.size(); ++t)
-    for (int i = 0; i < 12; ++i) rows[t][i] = skinning[t](i / 4, i % 4);
-  return rows;
+std::vector<Affine> affine_parts(const std::vector<Eigen::Matrix4d>& skinning) {
+  std::vector<Affine> parts(skinning.size());
+  for (size_t t = 0; t < skinning.size(); ++t) parts[t] = skinning[t].topRows<3>();
+  return parts;
 }
 
-BlendedMatrix blend_at(const Rig& rig, const Rows& rows, int v) {
-  std::array<double, 12> m{};
-  for (int k = rig.first[v]; k < rig.first[v + 1]; ++k) {
-    const double w = rig.weight[k];
-    const std::array<double, 12>& a = rows[rig.transform[k]];
-    for (int i = 0; i < 12; ++i) m[i] += w * a[i];
-  }
-  BlendedMatrix b;
-  b.linear << m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10];
-  b.shift << m[3], m[7], m[11];
-  return b;
+// Calls visit(v, blend) for every vertex v < n in parallel, blend = Σ weight · affine part: the
+// one rule behind both skin_positions and blended_matrices (a template, so the blend stays in
+// registers inside each caller's loop).
+template <class Visit>
+void for_each_blend(const Rig& rig, const std::vector<Eigen::Matrix4d>& skinning, int n, const Visit& visit) {
+  const std::vector<Affine> parts = affine_parts(skinning);
+  parallel_for(n, 0, 4096, [&](int begin, int end) {
+    for (int v = begin; v < end; ++v) {
+      Affine m = Affine::Zero();
+      for (int k = rig.first[v]; k < rig.first[v + 1]; ++k) m.noalias() += rig.weight[k] * parts[rig.transform[k]];
+      visit(v, m);
+    }
+  });
 }
 
 }  // namespace
@@ -171,30 +172,15 @@ BlendedMatrix blend_at(const Rig& rig, const Rows& rows, int v) {
 std::vector<BlendedMatrix> blended_matrices(const Rig& rig, const std::vector<Eigen::Matrix4d>& skinning) {
   const int n = static_cast<int>(rig.first.size()) - 1;
   std::vector<BlendedMatrix> blended(static_cast<size_t>(n));
-  const Rows rows = affine_rows(skinning);
-  parallel_for(n, 0, 4096, [&](int begin, int end) {
-    for (int v = begin; v < end; ++v) blended[v] = blend_at(rig, rows, v);
-  });
+  for_each_blend(rig, skinning, n, [&](int v, const Affine& m) { blended[v] = {m.leftCols<3>(), m.col(3)}; });
   return blended;
 }
 
 Positions skin_positions(const Rig& rig, const std::vector<Eigen::Matrix4d>& skinning, const Positions& shape) {
-  const int n = static_cast<int>(shape.rows());
-  Positions posed(n, 3);
-  const Rows rows = affine_rows(skinning);
-  parallel_for(n, 0, 4096, [&](int begin, int end) {
-    for (int v = begin; v < end; ++v) {
-      const double x = shape(v, 0), y = shape(v, 1), z = shape(v, 2);
-      double p0 = 0, p1 = 0, p2 = 0;
-      for (int k = rig.first[v]; k < rig.first[v + 1]; ++k) {
-        const double w = rig.weight[k];
-        const double* a = rows[rig.transform[k]].data();
-        p0 += w * (a[0] * x + a[1] * y + a[2] * z + a[3]);
-        p1 += w * (a[4] * x + a[5] * y + a[6] * z + a[7]);
-        p2 += w * (a[8] * x + a[9] * y + a[10] * z + a[11]);
-      }
-      posed(v, 0) = p0, posed(v, 1) = p1, posed(v, 2) = p2;
-    }
+  Positions posed(shape.rows(), 3);
+  for_each_blend(rig, skinning, static_cast<int>(shape.rows()), [&](int v, const Affine& m) {
+    const Eigen::Vector3d x = shape.row(v).transpose();
+    posed.row(v) = (m.leftCols<3>() * x + m.col(3)).transpose();
   });
   return posed;
 }

@@ -29,7 +29,7 @@ struct BlendedMatrix {
   Eigen::Vector3d shift;
 };
 
-// The posed position of x under blend b (equal to skin_positions up to rounding).
+// The posed position of x under blend b (what skin_positions computes).
 inline Eigen::Vector3d apply_blend(const BlendedMatrix& b, const Eigen::Vector3d& x) { return b.linear * x + b.shift; }
 
 // Inputs: document read from glTF. Output: its rig; the vertices of skinned mesh instances take
