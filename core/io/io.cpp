@@ -59,7 +59,8 @@ Document load_document(const std::string& path) {
 Document load_sculpt_set(const std::string& rest_path, const std::vector<std::string>& sculpt_paths) {
   Document doc = load_document(rest_path);
   for (const std::string& path : sculpt_paths) {
-    const Document shape = load_document(path);
+    const Document shape =
+        format_from_extension(path) == FileFormat::obj ? read_obj(path, doc.topology) : load_document(path);
     check_same_connectivity(*shape.topology, path, *doc.topology, rest_path);
     const std::string name = std::filesystem::path(path).stem().string();
     if (doc.find_sculpt(name) >= 0)

@@ -160,7 +160,7 @@ void resolve_side_indices(const std::vector<PendingFace>& faces, ObjSource& sour
 
 }  // namespace
 
-Document parse_obj(std::string bytes, const std::string& path) {
+Document parse_obj(std::string bytes, const std::string& path, TopologyPtr same_as) {
   check_encoding(bytes, path);
   auto source = std::make_shared<ObjSource>();
   std::vector<double> coords;
@@ -269,7 +269,9 @@ Document parse_obj(std::string bytes, const std::string& path) {
   doc.path = path;
   doc.format = FileFormat::obj;
   doc.rest = source->parsed;
-  doc.topology = std::make_shared<Topology>(static_cast<int>(num_vertices), face_lists, path);
+  doc.topology = same_as && same_as->has_faces(static_cast<int>(num_vertices), face_lists)
+                     ? std::move(same_as)
+                     : std::make_shared<Topology>(static_cast<int>(num_vertices), face_lists, path);
   source->faces = doc.topology;
   if (int isolated = doc.topology->num_isolated_vertices(); isolated > 0)
     doc.warnings.push_back(std::to_string(isolated) + " vertices are used by no face");
@@ -280,7 +282,9 @@ Document parse_obj(std::string bytes, const std::string& path) {
   return doc;
 }
 
-Document read_obj(const std::string& path) { return parse_obj(read_file_bytes(path), path); }
+Document read_obj(const std::string& path, TopologyPtr same_as) {
+  return parse_obj(read_file_bytes(path), path, std::move(same_as));
+}
 
 namespace {
 

@@ -29,11 +29,13 @@ struct ObjSource {
 
 // Inputs: OBJ text and the name used in messages (and to resolve mtllib). Output: document with
 // format obj, the file's faces and vertex order, `obj` set. Throws sk::Error(path, "line N: ...")
-// on malformed input; non-fatal problems go to Document::warnings.
-Document parse_obj(std::string bytes, const std::string& path);
+// on malformed input; non-fatal problems go to Document::warnings. `same_as`: the topology the
+// faces are expected to have (a sculpt file of that rest); when they do, the document shares it
+// instead of building its own.
+Document parse_obj(std::string bytes, const std::string& path, TopologyPtr same_as = nullptr);
 
 // Reads the file at `path` and parses it.
-Document read_obj(const std::string& path);
+Document read_obj(const std::string& path, TopologyPtr same_as = nullptr);
 
 // Inputs: positions (rows = the source's vertex count). Output: the source's bytes with the `v`
 // coordinates replaced; vertices equal to the parsed ones keep their original text. Numbers are

@@ -140,6 +140,36 @@ TEST(ObjRead, FaceFormsNegativeIndicesAndNgons) {
   EXPECT_EQ(lines[9], "f -4/1 -3/1 -1/1 -2/1 # comment");
 }
 
+// A sculpt file with its rest's faces shares the rest's topology (a sculpt set builds one, not one
+// per file); one whose faces differ gets its own, and the set refuses it naming the first face.
+TEST(ObjRead, SculptOfTheSameFacesSharesTheRestTopology) {
+  const std::string dir = test::make_temp_dir("obj-shared");
+  const std::string quads = "f 1 2 3 4\nf 2 5 6 3\n";
+  const std::string points = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\n";
+  const std::string rest = test::write_file(dir + "/rest.obj", points + quads);
+  const std::string raised =
+      test::write_file(dir + "/raised.obj", "v 0 0 0\nv 1 0 0.5\nv 1 1 0.5\nv 0 1 0\nv 2 0 0\nv 2 1 0\n" + quads);
+  const std::string flipped = test::write_file(dir + "/flipped.obj", points + "f 1 2 3 4\nf 2 3 6 5\n");
+  const Document set = load_sculpt_set(rest, {raised});
+  ASSERT_EQ(set.sculpts.size(), 1u);
+  EXPECT_EQ(set.sculpts[0].positions(1, 2), 0.5);
+  const Document alone = read_obj(raised);
+  const Document shared = read_obj(raised, set.topology);
+  EXPECT_EQ(shared.topology, set.topology);
+  EXPECT_NE(alone.topology, set.topology);
+  EXPECT_TRUE(alone.topology->same_connectivity(*shared.topology));
+  const Document other = read_obj(flipped, set.topology);
+  EXPECT_NE(other.topology, set.topology);
+  EXPECT_EQ(other.topology->num_faces(), 2);
+  try {
+    load_sculpt_set(rest, {flipped});
+    ADD_FAILURE() << "a sculpt with other faces was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where(), flipped);
+    EXPECT_NE(e.problem().find("first differing face 1"), std::string::npos) << e.problem();
+  }
+}
+
 // What a glTF writer takes from the faces: per corner its vt and vn (relative indices resolved),
 // per face its usemtl group (names in first-use order, −1 before the first).
 TEST(ObjRead, FaceSideDataForGltf) {
