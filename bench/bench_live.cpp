@@ -26,6 +26,7 @@
 #include <string>
 
 #include "app/ui/camera.h"
+#include "bench/bench_meshes.h"
 #include "app/ui/document_session.h"
 #include "app/ui/live_tool.h"
 #include "core/geometry/raycast.h"
@@ -61,7 +62,7 @@ struct Face {
 };
 
 sk::Document face_document(int vertices) {
-  const std::string dir = std::string(SK_SHARED_DATA_DIR) + "/ict-facekit/";
+  const std::string dir = sk::bench::shared_data_dir() + "/ict-facekit/";
   sk::Document doc = sk::load_document(dir + "generic_neutral_mesh.obj");
   sk::Positions jaw = sk::load_document(dir + "jawOpen.obj").rest;
   for (int level = 0; level < 2 && doc.num_vertices() != vertices; ++level) {

@@ -1,6 +1,8 @@
 #include "bench/bench_meshes.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <map>
 
 #include "core/mesh/primitives.h"
@@ -29,5 +31,19 @@ std::vector<int> breadth_first_order(const Topology& topology, int seed) {
       }
   return order;
 }
+
+std::string shared_data_dir() {
+  const char* data = std::getenv("SK_SHARED_DATA_DIR");
+  return data ? data : SK_SHARED_DATA_DIR;
+}
+
+double status_mb(const std::string& key) {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind(key + ":", 0) == 0) return std::stod(line.substr(key.size() + 1)) / 1024.0;
+  return 0;
+}
+
+void reset_peak_rss() { std::ofstream("/proc/self/clear_refs") << "5"; }
 
 }  // namespace sk::bench

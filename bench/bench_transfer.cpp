@@ -27,6 +27,7 @@
 #include <stdexcept>
 #include <sys/resource.h>
 
+#include "bench/bench_meshes.h"
 #include "core/io/io.h"
 #include "tests/support/baselines/subdivide.h"
 #include "core/tools/transfer/transfer.h"
@@ -51,17 +52,8 @@ double peak_rss_mb() {
   return usage.ru_maxrss / 1024.0;  // Linux reports KiB
 }
 
-// A line "Key:   N kB" of /proc/self/status, in MB (0 if absent).
-double status_mb(const std::string& key) {
-  std::ifstream status("/proc/self/status");
-  for (std::string line; std::getline(status, line);)
-    if (line.rfind(key + ":", 0) == 0) return std::stod(line.substr(key.size() + 1)) / 1024.0;
-  return 0;
-}
-
-// Resets the peak resident size to the current one (Linux ≥ 4.0), so that a later
-// status_mb("VmHWM") is the peak of what runs in between.
-void reset_peak_rss() { std::ofstream("/proc/self/clear_refs") << "5"; }
+using bench::reset_peak_rss;
+using bench::status_mb;
 
 struct Case {
   TopologyPtr topology;
@@ -79,7 +71,7 @@ const Case& ict_case(int vertices) {
   static std::map<int, Case> cases;
   auto it = cases.find(levels);
   if (it != cases.end()) return it->second;
-  const std::string dir = std::string(SK_SHARED_DATA_DIR) + "/ict-facekit/";
+  const std::string dir = bench::shared_data_dir() + "/ict-facekit/";
   const Document neutral = load_document(dir + "generic_neutral_mesh.obj");
   std::vector<Positions> expressions;
   for (const char* name : {"jawOpen", "mouthSmile_L", "mouthSmile_R", "eyeBlink_L", "eyeBlink_R",
@@ -225,7 +217,7 @@ struct Library {
 
 const Library& ict_library() {
   static const Library library = [] {
-    const std::string dir = std::string(SK_SHARED_DATA_DIR) + "/ict-facekit/";
+    const std::string dir = bench::shared_data_dir() + "/ict-facekit/";
     const Document neutral = load_document(dir + "generic_neutral_mesh.obj");
     Library l{neutral.topology, neutral.rest, {}, {}, {}};
     for (int i = 0; i < 4; ++i)

@@ -6,11 +6,11 @@
 //                         binary payload back)
 #include <benchmark/benchmark.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <stdexcept>
 
+#include "bench/bench_meshes.h"
 #include "core/io/io.h"
 #include "tests/support/baselines/subdivide.h"
 
@@ -25,8 +25,7 @@ constexpr int kVertices = 106117;
 // The two files, written once per process into the temp folder.
 const std::map<std::string, std::string>& character_files() {
   static const std::map<std::string, std::string> files = [] {
-    const char* data = std::getenv("SK_SHARED_DATA_DIR");  // a worktree's data lives elsewhere
-    const std::string dir = std::string(data ? data : SK_SHARED_DATA_DIR) + "/ict-facekit/";
+    const std::string dir = bench::shared_data_dir() + "/ict-facekit/";
     std::vector<std::string> sculpts;
     for (const char* name : kExpressions) sculpts.push_back(dir + name + ".obj");
     Document face = load_sculpt_set(dir + "generic_neutral_mesh.obj", sculpts);

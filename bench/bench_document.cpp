@@ -1,0 +1,95 @@
+// Opening a big rig: the ICT face after 1 or 2 linear subdivisions (106,117 or 422,121 vertices)
+// with S shapes, each moving a contiguous 5–30 % of the head (a breadth-first disk around a seed,
+// a smooth bump), written once per process as a .glb with dense float morph targets, then read
+// with load_document:
+//   Document/Open/<vertices>/<shapes>
+// Counters: file_mb, the .glb's size; open_peak_mb, the peak resident memory the open adds to what
+// was resident before it (the document it returns included); document_mb, what the opened
+// document still holds resident afterwards.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <utility>
+
+#include "bench/bench_meshes.h"
+#include "core/io/io.h"
+#include "tests/support/baselines/subdivide.h"
+
+namespace sk {
+namespace {
+
+// The ICT neutral, linearly subdivided `levels` times.
+Document subdivided_neutral(int levels) {
+  Document doc = load_document(bench::shared_data_dir() + "/ict-facekit/generic_neutral_mesh.obj");
+  for (int l = 0; l < levels; ++l) {
+    const Subdivision sub = subdivide_polygons(*doc.topology);
+    doc.topology = sub.topology;
+    doc.rest = subdivide_positions(sub, doc.rest);
+  }
+  doc.obj.reset();
+  return doc;
+}
+
+// Shape k: the first 5–30 % of the head's vertices in breadth-first order from a seed on it,
+// moved along one direction by a bump that falls off linearly with that order.
+Positions shape_moving_a_region(const Document& doc, const std::vector<int>& head, int k) {
+  const int seed = head[static_cast<size_t>(k) * 7919 % head.size()];
+  const std::vector<int> order = bench::breadth_first_order(*doc.topology, seed);
+  const double fraction = 0.05 + 0.25 * ((k * 37) % 100) / 100.0;
+  const auto moved = std::min(order.size(), static_cast<size_t>(fraction * static_cast<double>(head.size())));
+  const Eigen::RowVector3d direction = Eigen::RowVector3d(std::sin(k), std::cos(k), 0.5).normalized();
+  Positions p = doc.rest;
+  for (size_t r = 0; r < moved; ++r)
+    p.row(order[r]) += 0.3 * (1.0 - static_cast<double>(r) / static_cast<double>(moved)) * direction;
+  return p;
+}
+
+// The file for (vertices, shapes), written on first use into the temp folder.
+const std::string& rig_file(int vertices, int shapes) {
+  static std::map<std::pair<int, int>, std::string> files;
+  auto it = files.find({vertices, shapes});
+  if (it != files.end()) return it->second;
+  Document doc = subdivided_neutral(vertices > 106117 ? 2 : 1);
+  if (doc.num_vertices() != vertices) throw std::runtime_error("unexpected ICT face size");
+  const std::vector<int> head = bench::breadth_first_order(*doc.topology, 0);
+  if (head.size() * 4 < static_cast<size_t>(vertices)) throw std::runtime_error("vertex 0 is not on the head");
+  for (int k = 0; k < shapes; ++k) doc.sculpts.push_back({"shape" + std::to_string(k), shape_moving_a_region(doc, head, k)});
+  const auto folder = std::filesystem::temp_directory_path() / "sculptkit-bench-document";
+  std::filesystem::create_directories(folder);
+  const std::string path = (folder / ("face_" + std::to_string(vertices) + "_" + std::to_string(shapes) + ".glb")).string();
+  save_document(doc, path);
+  return files[{vertices, shapes}] = path;
+}
+
+void BM_Open(benchmark::State& state) {
+  const auto vertices = static_cast<int>(state.range(0)), shapes = static_cast<int>(state.range(1));
+  const std::string& path = rig_file(vertices, shapes);
+  double open_peak = 0, held = 0;
+  for (auto _ : state) {
+    const double before = bench::status_mb("VmRSS");
+    bench::reset_peak_rss();
+    const Document doc = load_document(path);
+    open_peak = bench::status_mb("VmHWM") - before;
+    held = bench::status_mb("VmRSS") - before;
+    if (doc.num_vertices() != vertices || static_cast<int>(doc.sculpts.size()) != shapes)
+      state.SkipWithError("wrong document");
+    benchmark::DoNotOptimize(doc.rest.data());
+  }
+  state.counters["file_mb"] = static_cast<double>(std::filesystem::file_size(path)) / (1024.0 * 1024.0);
+  state.counters["open_peak_mb"] = open_peak;
+  state.counters["document_mb"] = held;
+}
+
+BENCHMARK(BM_Open)
+    ->Name("Document/Open")
+    ->Args({106117, 3})
+    ->Args({106117, 44})
+    ->Args({106117, 300})
+    ->Args({422121, 3})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+}  // namespace sk
