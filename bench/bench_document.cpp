@@ -5,10 +5,12 @@
 //   Document/Open/<vertices>/<shapes>
 // Counters: file_mb, the .glb's size; open_peak_mb, the peak resident memory the open adds to what
 // was resident before it (the document it returns included); document_mb, what the opened
-// document still holds resident afterwards.
+// document still holds resident afterwards. Freed memory is handed back to the system
+// (malloc_trim) before each reading, so that neither counts what the C library merely kept.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <malloc.h>
 #include <map>
 #include <stdexcept>
 #include <utility>
@@ -68,10 +70,12 @@ void BM_Open(benchmark::State& state) {
   const std::string& path = rig_file(vertices, shapes);
   double open_peak = 0, held = 0;
   for (auto _ : state) {
+    malloc_trim(0);
     const double before = bench::status_mb("VmRSS");
     bench::reset_peak_rss();
     const Document doc = load_document(path);
     open_peak = bench::status_mb("VmHWM") - before;
+    malloc_trim(0);
     held = bench::status_mb("VmRSS") - before;
     if (doc.num_vertices() != vertices || static_cast<int>(doc.sculpts.size()) != shapes)
       state.SkipWithError("wrong document");
