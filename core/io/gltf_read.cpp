@@ -11,6 +11,11 @@
 #include <sstream>
 #include <string_view>
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include "core/base/atomic_file.h"
 #include "core/base/error.h"
 #include "core/io/gltf/accessor.h"
@@ -160,10 +165,38 @@ void check_required_extensions(const std::string& path, const std::string& json_
       throw Error(path, "requires the glTF extension " + name.get<std::string>() + ", which sculptkit cannot read");
 }
 
+// The file's bytes, memory-mapped read-only (POSIX), so that the checks and tinygltf read one
+// copy of them, the page cache's.
+class MappedFile {
+ public:
+  explicit MappedFile(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw Error(path, std::string("cannot open: ") + std::strerror(errno));
+    struct stat status {};
+    if (::fstat(fd, &status) == 0 && status.st_size > 0) {
+      size_ = static_cast<size_t>(status.st_size);
+      data_ = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
+    }
+    ::close(fd);
+    if (data_ == MAP_FAILED) throw Error(path, std::string("cannot read: ") + std::strerror(errno));
+  }
+  ~MappedFile() {
+    if (data_ != MAP_FAILED) ::munmap(data_, size_);
+  }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  std::string_view bytes() const {
+    return data_ == MAP_FAILED ? std::string_view() : std::string_view(static_cast<const char*>(data_), size_);
+  }
+
+ private:
+  void* data_ = MAP_FAILED;
+  size_t size_ = 0;
+};
+
 // Refuses inputs tinygltf cannot parse safely (empty files, JSON nested too deeply) and files
-// requiring an extension sculptkit cannot read. Output: the file's JSON.
-std::string checked_json(const std::string& path) {
-  const std::string bytes = read_file_bytes(path);
+// requiring an extension sculptkit cannot read. Inputs: the file's bytes. Output: its JSON.
+std::string checked_json(std::string_view bytes, const std::string& path) {
   if (bytes.empty()) throw Error(path, "file is empty");
   const std::string json = split_gltf(bytes, path).json;
   constexpr int kMaxDepth = 256;
@@ -214,7 +247,8 @@ std::string loadable_json(const std::string& json_text) {
 tinygltf::Model read_model(const std::string& path, std::string& json, std::vector<std::string>& warnings) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw Error(path, "cannot open file");
-  json = checked_json(path);
+  const MappedFile file(path);
+  json = checked_json(file.bytes(), path);
   FolderGuard guard{fs::weakly_canonical(fs::absolute(path).parent_path(), ec), {}};
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks({guarded_exists, unexpanded, guarded_read, refuse_write, &guard});
@@ -223,19 +257,16 @@ tinygltf::Model read_model(const std::string& path, std::string& json, std::vect
   std::string err, warn;
   bool ok = false;
   const std::string patched = loadable_json(json);
+  const bool binary = model_is_binary(path);
+  // The patched JSON (with the file's binary chunk) when there is one, else the file as it is;
+  // the folder as tinygltf's own file loaders would take it.
+  const std::string joined = binary && !patched.empty() ? join_glb(patched, split_gltf(file.bytes(), path).binary) : "";
+  const std::string_view bytes = patched.empty() ? file.bytes() : binary ? std::string_view(joined) : std::string_view(patched);
+  const std::string folder = patched.empty() ? fs::path(path).parent_path().string() : fs::absolute(path).parent_path().string();
   try {
-    if (!patched.empty()) {  // the patched JSON, with the file's binary chunk
-      const std::string bytes = model_is_binary(path) ? join_glb(patched, split_gltf(read_file_bytes(path), path).binary)
-                                                      : patched;
-      const std::string folder = fs::absolute(path).parent_path().string();
-      const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
-      ok = model_is_binary(path)
-               ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, static_cast<unsigned>(bytes.size()), folder)
-               : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), folder);
-    } else {
-      ok = model_is_binary(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
-                                 : loader.LoadASCIIFromFile(&model, &err, &warn, path);
-    }
+    const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+    ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, static_cast<unsigned>(bytes.size()), folder)
+                : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), folder);
   } catch (const std::exception& e) {  // tinygltf's own bounds checks throw std::out_of_range
     throw Error(path, std::string("not a valid glTF file (") + e.what() + ")");
   }
@@ -499,10 +530,9 @@ WeldMap weld_mesh(const MeshPrimitives& mesh, bool document_layout, int& file_ve
 
 // One mesh read once and welded in its own space; every instance of it copies this.
 struct LocalMesh {
-  MeshPrimitives read;
+  MeshPrimitives read;                     // layouts and triangles; the deltas are freed once welded
   WeldMap weld;                            // over the primitives' vertices, concatenated
-  Positions rest;                          // per welded vertex, mesh space
-  std::vector<Positions> deltas;           // per target, per welded vertex, mesh space
+  GltfMeshShapes shapes;                   // per welded vertex, mesh space (then GltfSource's)
   std::vector<std::vector<int>> polygons;  // over welded vertices
   std::vector<std::string> target_names;
 };
@@ -524,9 +554,39 @@ void add_primitive_faces(LocalMesh& local, const ReadPrimitive& prim, const std:
     }
     welded.push_back(w);
   }
-  auto polygons = prim.ngon ? decode_ngon_fans(welded) : pair_consecutive_triangles(welded, local.rest);
+  auto polygons = prim.ngon ? decode_ngon_fans(welded) : pair_consecutive_triangles(welded, local.shapes.rest);
   local.polygons.insert(local.polygons.end(), std::make_move_iterator(polygons.begin()),
                         std::make_move_iterator(polygons.end()));
+}
+
+// Inputs: weld map, the first file vertex of a primitive in it, the primitive's rows (file
+// vertices × 3). Output: `to` (welded vertices × 3) holds each welded file vertex's row.
+template <class From, class To>
+void gather_rows(const std::vector<int>& welded, size_t base, const From& from, To& to) {
+  for (Eigen::Index i = 0; i < from.rows(); ++i)
+    if (const int w = welded[base + static_cast<size_t>(i)]; w >= 0) to.row(w) = from.row(i);
+}
+
+// The welded rest and deltas of a mesh; each primitive's copy of a target is freed once gathered,
+// so that a mesh's targets exist twice only one at a time.
+void gather_welded_shapes(LocalMesh& local) {
+  const int n = local.weld.num_welded;
+  local.shapes.rest = Positions::Zero(n, 3);
+  size_t base = 0;
+  for (const ReadPrimitive& prim : local.read.prims) {
+    gather_rows(local.weld.welded, base, prim.layout.file_positions, local.shapes.rest);
+    base += static_cast<size_t>(prim.layout.file_positions.rows());
+  }
+  local.shapes.deltas.resize(local.read.target_count);
+  for (size_t t = 0; t < local.read.target_count; ++t) {
+    local.shapes.deltas[t] = Positions::Zero(n, 3);
+    base = 0;
+    for (ReadPrimitive& prim : local.read.prims) {
+      gather_rows(local.weld.welded, base, prim.deltas[t], local.shapes.deltas[t]);
+      base += static_cast<size_t>(prim.layout.file_positions.rows());
+      prim.deltas[t] = Positions();
+    }
+  }
 }
 
 LocalMesh read_local_mesh(const tinygltf::Model& model, int m, const std::string& path,
@@ -539,21 +599,8 @@ LocalMesh read_local_mesh(const tinygltf::Model& model, int m, const std::string
   local.target_names = target_names(model, mesh, local.read.target_count, warnings);
   const bool document_layout = mesh.extras.IsObject() && mesh.extras.Has(kDocumentLayoutKey);
   local.weld = weld_mesh(local.read, document_layout, counts.file_vertices, counts.undone_welds);
-  const int n = local.weld.num_welded;
-  local.rest = Positions::Zero(n, 3);
-  local.deltas.assign(local.read.target_count, Positions::Zero(n, 3));
+  gather_welded_shapes(local);
   size_t base = 0;
-  for (const ReadPrimitive& prim : local.read.prims) {
-    const auto& x = prim.layout.file_positions;
-    for (Eigen::Index i = 0; i < x.rows(); ++i) {
-      const int w = local.weld.welded[base + static_cast<size_t>(i)];
-      if (w < 0) continue;
-      local.rest.row(w) = x.row(i);
-      for (size_t t = 0; t < prim.deltas.size(); ++t) local.deltas[t].row(w) = prim.deltas[t].row(i);
-    }
-    base += static_cast<size_t>(x.rows());
-  }
-  base = 0;
   for (const ReadPrimitive& prim : local.read.prims) {
     const auto first = local.weld.welded.begin() + static_cast<std::ptrdiff_t>(base);
     add_primitive_faces(local, prim, std::vector<int>(first, first + prim.layout.file_positions.rows()), counts);
@@ -566,69 +613,101 @@ LocalMesh read_local_mesh(const tinygltf::Model& model, int m, const std::string
   return local;
 }
 
-// Document under construction: mesh instances appended one after the other, in world space.
-struct Assembly {
-  std::vector<double> rest;                        // xyz per document vertex
-  std::vector<std::string> sculpt_names;           // document order
-  std::vector<std::vector<double>> sculpt_deltas;  // per sculpt, xyz per document vertex
-  std::vector<std::vector<int>> faces;
-
-  // Document sculpt of each of the mesh's targets (same name → same sculpt across meshes).
-  std::vector<int> sculpts_for(const std::vector<std::string>& names) {
-    std::vector<int> index;
-    for (const std::string& name : names) {
-      auto it = std::find(sculpt_names.begin(), sculpt_names.end(), name);
-      if (it == sculpt_names.end()) {
-        sculpt_names.push_back(name);
-        sculpt_deltas.emplace_back(rest.size(), 0.0);
-        it = sculpt_names.end() - 1;
-      }
-      index.push_back(static_cast<int>(it - sculpt_names.begin()));
-    }
-    return index;
-  }
-
-  // Positions by the world matrix, deltas by its linear part; a mirroring matrix (negative
-  // determinant) also reverses the faces, so they face outwards in world space as well.
-  GltfPart add_instance(const LocalMesh& local, const MeshInstance& instance, int part,
-                        std::vector<GltfPrimitiveLayout>& layouts) {
-    const std::vector<int> sculpt_of_target = sculpts_for(local.target_names);
-    GltfPart placed{instance.node, instance.mesh, instance.world, static_cast<int>(rest.size() / 3),
-                    static_cast<int>(local.rest.rows())};
-    const Eigen::Matrix3d linear = instance.world.topLeftCorner<3, 3>();
-    const Eigen::Vector3d shift = instance.world.topRightCorner<3, 1>();
-    rest.resize(rest.size() + 3 * static_cast<size_t>(placed.vertex_count));
-    for (auto& d : sculpt_deltas) d.resize(rest.size(), 0.0);
-    for (int w = 0; w < placed.vertex_count; ++w) {
-      const size_t v = static_cast<size_t>(placed.first_vertex + w);
-      const Eigen::Vector3d x = linear * local.rest.row(w).transpose() + shift;
-      for (int c = 0; c < 3; ++c) rest[3 * v + c] = x[c];
-      for (size_t t = 0; t < local.deltas.size(); ++t) {
-        const Eigen::Vector3d d = linear * local.deltas[t].row(w).transpose();
-        for (int c = 0; c < 3; ++c) sculpt_deltas[sculpt_of_target[t]][3 * v + c] = d[c];
-      }
-    }
-    const bool mirrored = linear.determinant() < 0;
-    for (std::vector<int> polygon : local.polygons) {
-      for (int& v : polygon) v += placed.first_vertex;
-      if (mirrored) std::reverse(polygon.begin() + 1, polygon.end());
-      faces.push_back(std::move(polygon));
-    }
-    size_t base = 0;
-    for (const ReadPrimitive& prim : local.read.prims) {
-      GltfPrimitiveLayout layout = prim.layout;
-      layout.part = part;
-      layout.to_document.assign(static_cast<size_t>(layout.file_positions.rows()), -1);
-      for (size_t i = 0; i < layout.to_document.size(); ++i) {
-        const int w = local.weld.welded[base + i];
-        if (w >= 0) layout.to_document[i] = placed.first_vertex + w;
-      }
-      base += layout.to_document.size();
-      layouts.push_back(std::move(layout));
-    }
-    return placed;
-  }
+// One mesh instance placed in the document: its mesh as read and welded, its shapes (the
+// source's), its first document vertex, and per document sculpt the mesh's target (−1: none).
+struct Placement {
+  const MeshInstance* instance = nullptr;
+  const LocalMesh* local = nullptr;
+  const GltfMeshShapes* shapes = nullptr;
+  int first_vertex = 0;
+  std::vector<int> target_of_sculpt;
 };
+
+// Document sculpt names in order (same name → same sculpt across meshes) and each instance's
+// placement. Output: the document's vertex count.
+int place_instances(std::vector<Placement>& placements, std::vector<std::string>& sculpt_names) {
+  int vertices = 0;
+  std::vector<std::vector<int>> sculpt_of_target(placements.size());
+  for (size_t k = 0; k < placements.size(); ++k) {
+    placements[k].first_vertex = vertices;
+    vertices += static_cast<int>(placements[k].shapes->rest.rows());
+    for (const std::string& name : placements[k].local->target_names) {
+      auto it = std::find(sculpt_names.begin(), sculpt_names.end(), name);
+      if (it == sculpt_names.end()) it = sculpt_names.insert(sculpt_names.end(), name);
+      sculpt_of_target[k].push_back(static_cast<int>(it - sculpt_names.begin()));
+    }
+  }
+  for (size_t k = 0; k < placements.size(); ++k) {
+    placements[k].target_of_sculpt.assign(sculpt_names.size(), -1);
+    for (size_t t = 0; t < sculpt_of_target[k].size(); ++t)
+      placements[k].target_of_sculpt[sculpt_of_target[k][t]] = static_cast<int>(t);
+  }
+  return vertices;
+}
+
+// Writes one instance's rows into the document: positions by the world matrix, deltas by its
+// linear part (a sculpt its mesh does not carry is its rest there).
+void place_rows(Document& doc, const Placement& p) {
+  const Eigen::Matrix3d linear = p.instance->world.topLeftCorner<3, 3>();
+  const Eigen::Vector3d shift = p.instance->world.topRightCorner<3, 1>();
+  const Eigen::Index count = p.shapes->rest.rows();
+  for (Eigen::Index w = 0; w < count; ++w)
+    doc.rest.row(p.first_vertex + w) = (linear * p.shapes->rest.row(w).transpose() + shift).transpose();
+  for (size_t s = 0; s < doc.sculpts.size(); ++s) {
+    Positions& x = doc.sculpts[s].positions;
+    const int t = p.target_of_sculpt[s];
+    for (Eigen::Index w = 0, v = p.first_vertex; w < count; ++w, ++v) {
+      if (t < 0) {
+        x.row(v) = doc.rest.row(v);
+        continue;
+      }
+      const Eigen::Vector3d d = linear * p.shapes->deltas[t].row(w).transpose();
+      x.row(v) = doc.rest.row(v) + d.transpose();
+    }
+  }
+}
+
+// An instance's faces over document vertices (a mirroring world matrix, negative determinant,
+// reverses them, so they face outwards in world space as well) and its primitives' layouts.
+void place_faces(const Placement& p, int part, std::vector<std::vector<int>>& faces,
+                 std::vector<GltfPrimitiveLayout>& layouts) {
+  const bool mirrored = p.instance->world.topLeftCorner<3, 3>().determinant() < 0;
+  for (std::vector<int> polygon : p.local->polygons) {
+    for (int& v : polygon) v += p.first_vertex;
+    if (mirrored) std::reverse(polygon.begin() + 1, polygon.end());
+    faces.push_back(std::move(polygon));
+  }
+  size_t base = 0;
+  for (const ReadPrimitive& prim : p.local->read.prims) {
+    GltfPrimitiveLayout layout = prim.layout;
+    layout.part = part;
+    layout.to_document.assign(static_cast<size_t>(layout.file_positions.rows()), -1);
+    for (size_t i = 0; i < layout.to_document.size(); ++i) {
+      const int w = p.local->weld.welded[base + i];
+      if (w >= 0) layout.to_document[i] = p.first_vertex + w;
+    }
+    base += layout.to_document.size();
+    layouts.push_back(std::move(layout));
+  }
+}
+
+// The document's vertices, sculpts and faces: the instances one after the other, in world space,
+// written once into the document's own storage. Output: the faces.
+std::vector<std::vector<int>> assemble(Document& doc, GltfSource& source, std::vector<Placement>& placements) {
+  std::vector<std::string> names;
+  const int n = place_instances(placements, names);
+  doc.rest.resize(n, 3);
+  for (const std::string& name : names) doc.sculpts.push_back({name, Positions(n, 3)});
+  std::vector<std::vector<int>> faces;
+  for (const Placement& p : placements) {
+    place_rows(doc, p);
+    const int part = static_cast<int>(source.parts.size());
+    source.parts.push_back({p.instance->node, p.instance->mesh, p.instance->world, p.first_vertex,
+                            static_cast<int>(p.shapes->rest.rows())});
+    place_faces(p, part, faces, source.primitives);
+  }
+  return faces;
+}
 
 std::vector<MeshInstance> instances_to_read(const tinygltf::Model& model, const std::string& path,
                                             std::vector<std::string>& warnings) {
@@ -667,22 +746,23 @@ Document read_gltf(const std::string& path) {
   source->target_names.resize(model.meshes.size());
   source->mesh_shapes.resize(model.meshes.size());
 
-  Assembly assembly;
   ReadCounts counts;
   std::map<int, LocalMesh> meshes;  // each mesh read once, whatever its instance count
-  for (const MeshInstance& instance : instances_to_read(model, path, doc.warnings)) {
+  const std::vector<MeshInstance> instances = instances_to_read(model, path, doc.warnings);
+  std::vector<Placement> placements;
+  for (const MeshInstance& instance : instances) {
     auto it = meshes.find(instance.mesh);
     if (it == meshes.end()) {
       it = meshes.emplace(instance.mesh, read_local_mesh(model, instance.mesh, path, doc.warnings, counts)).first;
       source->target_names[instance.mesh] = it->second.target_names;
-      source->mesh_shapes[instance.mesh] = {it->second.rest, it->second.deltas};
+      source->mesh_shapes[instance.mesh] = std::move(it->second.shapes);
     }
-    if (it->second.read.prims.empty()) continue;
-    source->parts.push_back(assembly.add_instance(it->second, instance,
-                                                  static_cast<int>(source->parts.size()), source->primitives));
+    if (!it->second.read.prims.empty())
+      placements.push_back({&instance, &it->second, &source->mesh_shapes[instance.mesh], 0, {}});
   }
   source->file_vertex_count = counts.file_vertices;
-  if (assembly.faces.empty())
+  const std::vector<std::vector<int>> faces = assemble(doc, *source, placements);
+  if (faces.empty())
     throw Error(path, counts.skipped_primitives ? "the scene's meshes hold only point/line primitives; sculptkit needs triangles"
                                                 : "no triangle primitives in the scene's meshes");
   if (counts.skipped_primitives)
@@ -693,13 +773,7 @@ Document read_gltf(const std::string& path) {
   if (counts.degenerate)
     doc.warnings.push_back("skipped " + std::to_string(counts.degenerate) +
                            " triangle(s) whose corners weld together");
-
-  const int n = static_cast<int>(assembly.rest.size() / 3);
-  doc.rest = Eigen::Map<const Positions>(assembly.rest.data(), n, 3);
-  for (size_t s = 0; s < assembly.sculpt_names.size(); ++s)
-    doc.sculpts.push_back({assembly.sculpt_names[s],
-                           doc.rest + Eigen::Map<const Positions>(assembly.sculpt_deltas[s].data(), n, 3)});
-  doc.topology = std::make_shared<Topology>(n, assembly.faces, path);
+  doc.topology = std::make_shared<Topology>(static_cast<int>(doc.rest.rows()), faces, path);
   doc.format = model_is_binary(path) ? FileFormat::glb : FileFormat::gltf;
   doc.gltf = std::move(source);
   return doc;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <malloc.h>
 
 #include "core/base/atomic_file.h"
 #include "core/base/error.h"
@@ -47,13 +48,22 @@ std::string format_obj(const Document& doc, const Positions& positions) {
   return format_plain_obj(*doc.topology, positions);
 }
 
-}  // namespace
-
-Document load_document(const std::string& path) {
+Document read_document(const std::string& path) {
   const FileFormat format = format_from_extension(path);
   if (format == FileFormat::obj) return read_obj(path);
   if (format == FileFormat::usd) return read_usd(path);
   return read_gltf(path);
+}
+
+}  // namespace
+
+Document load_document(const std::string& path) {
+  Document doc = read_document(path);
+  // A reader frees transients several times the document's size (decoded accessors, welding
+  // keys); glibc keeps freed heap resident, which would leave an app with a big rig holding
+  // twice its memory.
+  malloc_trim(0);
+  return doc;
 }
 
 Document load_sculpt_set(const std::string& rest_path, const std::vector<std::string>& sculpt_paths) {

@@ -32,7 +32,7 @@ json keep(const json& input, const json& before, const json& after) {
   return after;
 }
 
-uint32_t read_u32(const std::string& bytes, size_t at) {
+uint32_t read_u32(std::string_view bytes, size_t at) {
   uint32_t v = 0;
   std::memcpy(&v, bytes.data() + at, 4);
   return v;
@@ -48,17 +48,17 @@ nlohmann::json keep_input_json(const json& input, const json& before, const json
   return out;
 }
 
-GltfChunks split_gltf(const std::string& bytes, const std::string& where) {
-  if (bytes.size() < 4 || bytes.compare(0, 4, "glTF") != 0) return {bytes, {}};
+GltfChunks split_gltf(std::string_view bytes, const std::string& where) {
+  if (bytes.size() < 4 || bytes.compare(0, 4, "glTF") != 0) return {std::string(bytes), {}};
   if (bytes.size() < 20) throw Error(where, "GLB header truncated");
   const size_t json_length = read_u32(bytes, 12);
   if (json_length > bytes.size() - 20) throw Error(where, "GLB JSON chunk truncated");
-  GltfChunks chunks{bytes.substr(20, json_length), {}};
+  GltfChunks chunks{std::string(bytes.substr(20, json_length)), {}};
   const size_t bin = 20 + json_length;
   if (bytes.size() >= bin + 8) {
     const size_t length = read_u32(bytes, bin);
     if (length > bytes.size() - bin - 8) throw Error(where, "GLB binary chunk truncated");
-    chunks.binary = bytes.substr(bin + 8, length);
+    chunks.binary = std::string(bytes.substr(bin + 8, length));
   }
   return chunks;
 }

@@ -2,6 +2,7 @@
 // the serialiser fills in (`zfar: 0`, empty extras) and members it does not know stay as they were.
 #pragma once
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -19,7 +20,7 @@ nlohmann::json keep_input_json(const nlohmann::json& input, const nlohmann::json
 struct GltfChunks {
   std::string json, binary;
 };
-GltfChunks split_gltf(const std::string& bytes, const std::string& where);
+GltfChunks split_gltf(std::string_view bytes, const std::string& where);
 
 // GLB bytes of a JSON chunk and an optional binary chunk, each padded to 4 bytes.
 std::string join_glb(const std::string& json, const std::string& binary);
