@@ -324,10 +324,12 @@ void check_position_type(const tinygltf::Model& model, int accessor, const std::
                           ") and the file does not use KHR_mesh_quantization");
 }
 
-Positions as_positions(const AccessorValues& values, const std::string& path, const std::string& what) {
+template <class Rows = Positions>
+Rows as_positions(const AccessorValues& values, const std::string& path, const std::string& what) {
   if (values.components != 3) throw Error(path, what + " is not VEC3");
-  Positions p(values.count, 3);
-  std::copy(values.values.begin(), values.values.end(), p.data());
+  Rows p(values.count, 3);
+  std::transform(values.values.begin(), values.values.end(), p.data(),
+                 [](double v) { return static_cast<typename Rows::Scalar>(v); });
   return p;
 }
 
@@ -393,7 +395,7 @@ void restore_face_order(const tinygltf::Mesh& mesh, std::vector<std::vector<int>
 struct ReadPrimitive {
   GltfPrimitiveLayout layout;
   std::vector<Triangle> triangles;  // file vertex indices
-  std::vector<Positions> deltas;    // per mesh target
+  std::vector<FloatRows> deltas;    // per mesh target
   std::vector<double> document_vertex;  // kDocumentVertexAttribute per file vertex, when present
   bool ngon = false;
 };
@@ -422,10 +424,10 @@ ReadPrimitive read_primitive(const tinygltf::Model& model, int m, int p, const s
   for (const auto& target : prim.targets) {
     auto t = target.find("POSITION");
     if (t == target.end()) {
-      read.deltas.push_back(Positions::Zero(count, 3));  // the target leaves positions alone
+      read.deltas.push_back(FloatRows::Zero(count, 3));  // the target leaves positions alone
       continue;
     }
-    read.deltas.push_back(as_positions(read_accessor(model, t->second, path), path, what + "target POSITION"));
+    read.deltas.push_back(as_positions<FloatRows>(read_accessor(model, t->second, path), path, what + "target POSITION"));
     check_position_type(model, t->second, path, what + "target POSITION");
     if (read.deltas.back().rows() != count)
       throw Error(path, what + "a morph target has " + std::to_string(read.deltas.back().rows()) +
@@ -504,7 +506,7 @@ WeldMap weld_mesh(const MeshPrimitives& mesh, bool document_layout, int& file_ve
       for (int v : t) used[v] = 1;
     for (Eigen::Index i = 0; i < x.rows(); ++i) {
       for (int c = 0; c < 3; ++c) keys.push_back(x(i, c));
-      for (const Positions& d : read.deltas)
+      for (const FloatRows& d : read.deltas)
         for (int c = 0; c < 3; ++c) keys.push_back(d(i, c));
       if (document_layout)
         keys.push_back(by_document_vertex ? read.document_vertex[static_cast<size_t>(i)]
@@ -579,12 +581,12 @@ void gather_welded_shapes(LocalMesh& local) {
   }
   local.shapes.deltas.resize(local.read.target_count);
   for (size_t t = 0; t < local.read.target_count; ++t) {
-    local.shapes.deltas[t] = Positions::Zero(n, 3);
+    local.shapes.deltas[t] = FloatRows::Zero(n, 3);
     base = 0;
     for (ReadPrimitive& prim : local.read.prims) {
       gather_rows(local.weld.welded, base, prim.deltas[t], local.shapes.deltas[t]);
       base += static_cast<size_t>(prim.layout.file_positions.rows());
-      prim.deltas[t] = Positions();
+      prim.deltas[t] = FloatRows();
     }
   }
 }
@@ -661,7 +663,7 @@ void place_rows(Document& doc, const Placement& p) {
         x.row(v) = doc.rest.row(v);
         continue;
       }
-      const Eigen::Vector3d d = linear * p.shapes->deltas[t].row(w).transpose();
+      const Eigen::Vector3d d = linear * p.shapes->deltas[t].row(w).transpose().cast<double>();
       x.row(v) = doc.rest.row(v) + d.transpose();
     }
   }

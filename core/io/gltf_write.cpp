@@ -601,8 +601,8 @@ MeshWrite mesh_write(const Document& doc, int mesh, const std::vector<int>& part
   for (size_t s = 0; s < doc.sculpts.size(); ++s) {
     const auto it = std::find(had.begin(), had.end(), doc.sculpts[s].name);
     const bool carried = it != had.end();
-    const Positions zero = Positions::Zero(original.rest.rows(), 3);
-    const Positions& before = carried ? original.deltas[it - had.begin()] : zero;
+    const Positions before = carried ? Positions(original.deltas[it - had.begin()].cast<double>())
+                                     : Positions::Zero(original.rest.rows(), 3);
     candidates.clear();
     for (int p : parts) {
       const GltfPart& part = source.parts[p];

@@ -90,8 +90,8 @@ TEST(GltfWriteScene, WorldSpaceEditsGoBackToMeshSpaceAndTheSceneStays) {
   // linear part (scale (2, 1, 0.5), then 90° about z): world (a, b, c) → mesh (b/2, −a, 2c).
   const tinygltf::Model& m = back.gltf->model;
   const int body_mesh = mesh_index(m, "Body");
-  const Positions& local = back.gltf->mesh_shapes[body_mesh].deltas[0];
-  const Positions& before = doc.gltf->mesh_shapes[body_mesh].deltas[0];
+  const Positions local = back.gltf->mesh_shapes[body_mesh].deltas[0].cast<double>();
+  const Positions before = doc.gltf->mesh_shapes[body_mesh].deltas[0].cast<double>();
   const Positions change = local - before;
   int changed_rows = 0;
   for (int v = 0; v < change.rows(); ++v)

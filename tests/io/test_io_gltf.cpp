@@ -242,6 +242,34 @@ TEST(GltfWrite, ObjDocumentRoundTripsQuadsExactly) {
   }
 }
 
+// The float deltas a document keeps of its file (GltfSource::mesh_shapes) are what a write
+// re-encodes an unedited target from: a sparse write of dense targets, another sculpt edited,
+// gives back every delta of the file bit for bit, and the document reads back identical.
+TEST(GltfRoundTrip, UneditedDeltasAreWrittenBackBitForBit) {
+  const std::string dir = test::make_temp_dir("gltf-delta-bits");
+  Document doc = ict_with_sculpts({"jawOpen", "eyeBlink_L"});
+  doc.sculpts.push_back({"nudge", doc.rest});
+  doc.sculpts.back().positions.row(100) += Eigen::RowVector3d(0.1234567, -2.0 / 3.0, 1e-3 / 7.0);
+  save_document(doc, dir + "/dense.glb");
+  Document first = load_document(dir + "/dense.glb");
+  first.sculpts[1].positions.row(7) += Eigen::RowVector3d(0.01, 0, 0);
+  SaveOptions sparse;
+  sparse.sparse = true;
+  save_document(first, dir + "/sparse.glb", sparse);
+  const Document back = load_document(dir + "/sparse.glb");
+  const auto target = [](const Document& d, int k) {
+    return d.gltf->model.meshes[0].primitives[0].targets[static_cast<size_t>(k)].at("POSITION");
+  };
+  ASSERT_FALSE(first.gltf->model.accessors[target(first, 2)].sparse.isSparse);
+  EXPECT_TRUE(back.gltf->model.accessors[target(back, 2)].sparse.isSparse);  // re-encoded
+  for (int k : {0, 2}) {
+    SCOPED_TRACE(first.sculpts[k].name);
+    EXPECT_EQ(read_accessor(back.gltf->model, target(back, k), "back").values,
+              read_accessor(first.gltf->model, target(first, k), "first").values);
+    EXPECT_TRUE(back.sculpts[k].positions == first.sculpts[k].positions);
+  }
+}
+
 TEST(GltfWrite, RefusesToOverwriteInput) {
   const std::string dir = test::make_temp_dir("gltf-overwrite");
   fs::copy_file(kMorphCube, dir + "/cube.gltf");

@@ -28,10 +28,15 @@ struct GltfPart {
   int first_vertex = 0, vertex_count = 0;               // its document vertices
 };
 
+// Rows of float xyz, as glTF stores morph target deltas.
+using FloatRows = Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>;
+
 // A mesh's welded shapes as read, in mesh space: what its instances are compared with on write.
+// Deltas stay float, as the accessors hold them (a quantized target's dequantized values are
+// rounded to float, the precision any write gives them).
 struct GltfMeshShapes {
   Positions rest;
-  std::vector<Positions> deltas;  // per target, in the order of GltfSource::target_names
+  std::vector<FloatRows> deltas;  // per target, in the order of GltfSource::target_names
 };
 
 struct GltfSource {
