@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -26,6 +27,7 @@
 #include "core/io/gltf/scene.h"
 #include "core/io/gltf/weld.h"
 #include "core/io/io.h"
+#include "core/numerics/parallel.h"
 
 namespace sk {
 namespace {
@@ -407,6 +409,25 @@ struct MeshPrimitives {
   int skipped = 0;  // point and line primitives
 };
 
+// Runs body(k) for every k in [0, count), spread over the cores (parallel_for). Of the errors
+// thrown, the one of the smallest k is rethrown here, the one a serial loop would have thrown.
+template <class Body>
+void for_each_index(int count, const Body& body) {
+  std::vector<std::exception_ptr> errors(static_cast<size_t>(count));
+  parallel_for(count, 0, 1, [&](int begin, int end) {
+    for (int k = begin; k < end; ++k) {
+      try {
+        body(k);
+      } catch (...) {
+        errors[k] = std::current_exception();
+        return;
+      }
+    }
+  });
+  for (const std::exception_ptr& error : errors)
+    if (error) std::rethrow_exception(error);
+}
+
 ReadPrimitive read_primitive(const tinygltf::Model& model, int m, int p, const std::string& path) {
   const tinygltf::Primitive& prim = model.meshes[m].primitives[p];
   const std::string what = "mesh " + std::to_string(m) + " primitive " + std::to_string(p) + ": ";
@@ -421,18 +442,19 @@ ReadPrimitive read_primitive(const tinygltf::Model& model, int m, int p, const s
       as_positions(read_accessor(model, position->second, path), path, what + "POSITION");
   check_position_type(model, position->second, path, what + "POSITION");
   const Eigen::Index count = read.layout.file_positions.rows();
-  for (const auto& target : prim.targets) {
-    auto t = target.find("POSITION");
-    if (t == target.end()) {
-      read.deltas.push_back(FloatRows::Zero(count, 3));  // the target leaves positions alone
-      continue;
+  read.deltas.resize(prim.targets.size());
+  for_each_index(static_cast<int>(prim.targets.size()), [&](int k) {
+    auto t = prim.targets[k].find("POSITION");
+    if (t == prim.targets[k].end()) {
+      read.deltas[k] = FloatRows::Zero(count, 3);  // the target leaves positions alone
+      return;
     }
-    read.deltas.push_back(as_positions<FloatRows>(read_accessor(model, t->second, path), path, what + "target POSITION"));
+    read.deltas[k] = as_positions<FloatRows>(read_accessor(model, t->second, path), path, what + "target POSITION");
     check_position_type(model, t->second, path, what + "target POSITION");
-    if (read.deltas.back().rows() != count)
-      throw Error(path, what + "a morph target has " + std::to_string(read.deltas.back().rows()) +
+    if (read.deltas[k].rows() != count)
+      throw Error(path, what + "a morph target has " + std::to_string(read.deltas[k].rows()) +
                             " vertices, POSITION has " + std::to_string(count));
-  }
+  });
   if (auto id = prim.attributes.find(kDocumentVertexAttribute); id != prim.attributes.end()) {
     AccessorValues values = read_accessor(model, id->second, path);
     if (values.components == 1 && values.count == count) read.document_vertex = std::move(values.values);
@@ -497,21 +519,28 @@ WeldMap weld_mesh(const MeshPrimitives& mesh, bool document_layout, int& file_ve
                   int& undone_welds) {
   const bool by_document_vertex = document_layout && has_document_vertices(mesh);
   const int key_size = 3 * static_cast<int>(1 + mesh.target_count) + (document_layout ? 1 : 0);
-  std::vector<double> keys;
+  size_t total = 0;
+  for (const ReadPrimitive& read : mesh.prims) total += static_cast<size_t>(read.layout.file_positions.rows());
+  std::vector<double> keys(total * static_cast<size_t>(key_size));
   std::vector<char> use;
+  use.reserve(total);
   for (const ReadPrimitive& read : mesh.prims) {
     const auto& x = read.layout.file_positions;
     std::vector<char> used(static_cast<size_t>(x.rows()), document_layout ? 1 : 0);
     for (const Triangle& t : read.triangles)
       for (int v : t) used[v] = 1;
+    const size_t base = use.size();
+    const auto key = [&](Eigen::Index i) { return keys.data() + (base + static_cast<size_t>(i)) * key_size; };
     for (Eigen::Index i = 0; i < x.rows(); ++i) {
-      for (int c = 0; c < 3; ++c) keys.push_back(x(i, c));
-      for (const FloatRows& d : read.deltas)
-        for (int c = 0; c < 3; ++c) keys.push_back(d(i, c));
+      for (int c = 0; c < 3; ++c) key(i)[c] = x(i, c);
       if (document_layout)
-        keys.push_back(by_document_vertex ? read.document_vertex[static_cast<size_t>(i)]
-                                          : static_cast<double>(use.size() + static_cast<size_t>(i)));
+        key(i)[key_size - 1] = by_document_vertex ? read.document_vertex[static_cast<size_t>(i)]
+                                                  : static_cast<double>(base + static_cast<size_t>(i));
     }
+    for_each_index(static_cast<int>(read.deltas.size()), [&](int t) {
+      for (Eigen::Index i = 0; i < x.rows(); ++i)
+        for (int c = 0; c < 3; ++c) key(i)[3 + 3 * t + c] = read.deltas[t](i, c);
+    });
     use.insert(use.end(), used.begin(), used.end());
     file_vertex_count += static_cast<int>(std::count(used.begin(), used.end(), 1));
   }
@@ -580,15 +609,15 @@ void gather_welded_shapes(LocalMesh& local) {
     base += static_cast<size_t>(prim.layout.file_positions.rows());
   }
   local.shapes.deltas.resize(local.read.target_count);
-  for (size_t t = 0; t < local.read.target_count; ++t) {
+  for_each_index(static_cast<int>(local.read.target_count), [&](int t) {
     local.shapes.deltas[t] = FloatRows::Zero(n, 3);
-    base = 0;
+    size_t first = 0;
     for (ReadPrimitive& prim : local.read.prims) {
-      gather_rows(local.weld.welded, base, prim.deltas[t], local.shapes.deltas[t]);
-      base += static_cast<size_t>(prim.layout.file_positions.rows());
+      gather_rows(local.weld.welded, first, prim.deltas[t], local.shapes.deltas[t]);
+      first += static_cast<size_t>(prim.layout.file_positions.rows());
       prim.deltas[t] = FloatRows();
     }
-  }
+  });
 }
 
 LocalMesh read_local_mesh(const tinygltf::Model& model, int m, const std::string& path,
@@ -655,7 +684,7 @@ void place_rows(Document& doc, const Placement& p) {
   const Eigen::Index count = p.shapes->rest.rows();
   for (Eigen::Index w = 0; w < count; ++w)
     doc.rest.row(p.first_vertex + w) = (linear * p.shapes->rest.row(w).transpose() + shift).transpose();
-  for (size_t s = 0; s < doc.sculpts.size(); ++s) {
+  for_each_index(static_cast<int>(doc.sculpts.size()), [&](int s) {
     Positions& x = doc.sculpts[s].positions;
     const int t = p.target_of_sculpt[s];
     for (Eigen::Index w = 0, v = p.first_vertex; w < count; ++w, ++v) {
@@ -666,7 +695,7 @@ void place_rows(Document& doc, const Placement& p) {
       const Eigen::Vector3d d = linear * p.shapes->deltas[t].row(w).transpose().cast<double>();
       x.row(v) = doc.rest.row(v) + d.transpose();
     }
-  }
+  });
 }
 
 // An instance's faces over document vertices (a mirroring world matrix, negative determinant,
