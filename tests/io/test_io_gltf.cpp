@@ -270,6 +270,41 @@ TEST(GltfRoundTrip, UneditedDeltasAreWrittenBackBitForBit) {
   }
 }
 
+// A rig's worth of targets (more than the cores that decode them): each of 300 shapes moves its
+// own band of a quad sphere by its own delta. Floats throughout (rest and deltas), so each read is
+// exact: the names and order of the targets, and every sculpt bit for bit, after a write and
+// after a second write with one sculpt edited.
+TEST(GltfRoundTrip, ThreeHundredShapesKeepOrderNamesAndEveryBit) {
+  const std::string dir = test::make_temp_dir("gltf-300");
+  const Mesh sphere = make_quad_sphere(6);
+  Document doc;
+  doc.topology = sphere.topology;
+  doc.rest = sphere.positions.cast<float>().cast<double>();
+  for (int k = 0; k < 300; ++k) {
+    Positions x = doc.rest;
+    for (int v = k % 50; v < doc.num_vertices(); v += 50)
+      x.row(v) += Eigen::RowVector3f(0.01f * static_cast<float>(k % 7 + 1), -1e-3f * static_cast<float>(k), 0.5f / static_cast<float>(k + 1)).cast<double>();
+    doc.sculpts.push_back({"shape" + std::to_string(k), x});
+  }
+  save_document(doc, dir + "/rig.glb");
+  Document first = load_document(dir + "/rig.glb");
+  ASSERT_EQ(first.num_vertices(), doc.num_vertices());
+  EXPECT_TRUE(first.rest == doc.rest);
+  ASSERT_EQ(first.sculpts.size(), doc.sculpts.size());
+  for (size_t k = 0; k < doc.sculpts.size(); ++k) {
+    ASSERT_EQ(first.sculpts[k].name, doc.sculpts[k].name);
+    ASSERT_TRUE(first.sculpts[k].positions == doc.sculpts[k].positions) << k;
+  }
+  first.sculpts[150].positions.row(3) += Eigen::RowVector3d(0.25, 0, 0);
+  save_document(first, dir + "/edited.glb");
+  const Document back = load_document(dir + "/edited.glb");
+  ASSERT_EQ(back.sculpts.size(), first.sculpts.size());
+  for (size_t k = 0; k < first.sculpts.size(); ++k) {
+    ASSERT_EQ(back.sculpts[k].name, first.sculpts[k].name);
+    ASSERT_TRUE(back.sculpts[k].positions == first.sculpts[k].positions) << k;
+  }
+}
+
 TEST(GltfWrite, RefusesToOverwriteInput) {
   const std::string dir = test::make_temp_dir("gltf-overwrite");
   fs::copy_file(kMorphCube, dir + "/cube.gltf");
