@@ -17,7 +17,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "core/base/atomic_file.h"
 #include "core/base/error.h"
 #include "core/io/gltf/accessor.h"
 #include "core/io/gltf/draco.h"
@@ -175,25 +174,23 @@ class MappedFile {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) throw Error(path, std::string("cannot open: ") + std::strerror(errno));
     struct stat status {};
-    if (::fstat(fd, &status) == 0 && status.st_size > 0) {
-      size_ = static_cast<size_t>(status.st_size);
-      data_ = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
-    }
+    void* data = nullptr;
+    if (::fstat(fd, &status) == 0 && status.st_size > 0)
+      data = ::mmap(nullptr, static_cast<size_t>(status.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+    const int error = errno;
     ::close(fd);
-    if (data_ == MAP_FAILED) throw Error(path, std::string("cannot read: ") + std::strerror(errno));
+    if (data == MAP_FAILED) throw Error(path, std::string("cannot read: ") + std::strerror(error));
+    if (data) bytes_ = std::string_view(static_cast<const char*>(data), static_cast<size_t>(status.st_size));
   }
   ~MappedFile() {
-    if (data_ != MAP_FAILED) ::munmap(data_, size_);
+    if (!bytes_.empty()) ::munmap(const_cast<char*>(bytes_.data()), bytes_.size());
   }
   MappedFile(const MappedFile&) = delete;
   MappedFile& operator=(const MappedFile&) = delete;
-  std::string_view bytes() const {
-    return data_ == MAP_FAILED ? std::string_view() : std::string_view(static_cast<const char*>(data_), size_);
-  }
+  std::string_view bytes() const { return bytes_; }  // empty for an empty file
 
  private:
-  void* data_ = MAP_FAILED;
-  size_t size_ = 0;
+  std::string_view bytes_;
 };
 
 // Refuses inputs tinygltf cannot parse safely (empty files, JSON nested too deeply) and files
