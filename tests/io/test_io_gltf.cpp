@@ -625,6 +625,22 @@ TEST(GltfRead, MalformedConstructedFilesFailCleanly) {
   expect_model_error(m, "appears twice");
 }
 
+// The file is memory-mapped; an empty one has no mapping and is refused as empty (the message
+// names the problem, not only a file whose name says it).
+TEST(GltfRead, EmptyFileIsRefusedAsEmpty) {
+  const std::string dir = test::make_temp_dir("gltf-blank");
+  for (const std::string ext : {".glb", ".gltf"}) {
+    const std::string path = dir + "/blank" + ext;
+    std::ofstream{path};
+    try {
+      load_document(path);
+      ADD_FAILURE() << ext << " loaded";
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()), path + ": file is empty");
+    }
+  }
+}
+
 TEST(GltfRead, RefusesBufferOutsideTheFolder) {
   const std::string dir = test::make_temp_dir("gltf-escape");
   fs::create_directories(dir + "/inner");
