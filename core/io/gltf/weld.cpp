@@ -29,6 +29,13 @@ struct KeyHash {
   }
 };
 
+// The hash's high bits mixed into its low ones, which pick the slot (the keys are mostly floats
+// widened to double, whose low mantissa bits are zero).
+size_t spread(uint64_t h) {
+  h = (h ^ (h >> 33)) * 0xff51afd7ed558ccdull;
+  return static_cast<size_t>(h ^ (h >> 33));
+}
+
 // A welded vertex whose triangles form several fans (parts touching at one point) is
 // non-manifold too. For merged vertices whose link (the far edges of their triangles) falls
 // apart, returns per input vertex the fan its triangles belong to (−1 elsewhere).
@@ -72,14 +79,24 @@ WeldMap weld_equal_keys(const std::vector<double>& keys, int key_size, const std
   WeldMap map;
   const size_t count = use.size();
   map.welded.assign(count, -1);
-  std::unordered_map<KeyView, int, KeyHash> first;
-  first.reserve(count);
+  const auto key = [&](size_t i) {
+    return KeyView{std::span<const double>(keys.data() + i * static_cast<size_t>(key_size), static_cast<size_t>(key_size))};
+  };
+  // Open addressing, probed linearly: a slot holds the first vertex of its key (−1: free), so the
+  // table is one allocation, not one per vertex.
+  const size_t slots = std::bit_ceil(2 * count + 1), mask = slots - 1;
+  std::vector<int> first(slots, -1);
   for (size_t i = 0; i < count; ++i) {
     if (!use[i]) continue;
-    KeyView key{std::span<const double>(keys.data() + i * key_size, static_cast<size_t>(key_size))};
-    auto [it, inserted] = first.try_emplace(key, map.num_welded);
-    if (inserted) ++map.num_welded;
-    map.welded[i] = it->second;
+    const KeyView k = key(i);
+    size_t s = spread(KeyHash{}(k)) & mask;
+    while (first[s] >= 0 && !(key(static_cast<size_t>(first[s])) == k)) s = (s + 1) & mask;
+    if (first[s] < 0) {
+      first[s] = static_cast<int>(i);
+      map.welded[i] = map.num_welded++;
+    } else {
+      map.welded[i] = map.welded[static_cast<size_t>(first[s])];
+    }
   }
   return map;
 }
