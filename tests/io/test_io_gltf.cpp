@@ -242,6 +242,69 @@ TEST(GltfWrite, ObjDocumentRoundTripsQuadsExactly) {
   }
 }
 
+// The float deltas a document keeps of its file (GltfSource::mesh_shapes) are what a write
+// re-encodes an unedited target from: a sparse write of dense targets, another sculpt edited,
+// gives back every delta of the file bit for bit, and the document reads back identical.
+TEST(GltfRoundTrip, UneditedDeltasAreWrittenBackBitForBit) {
+  const std::string dir = test::make_temp_dir("gltf-delta-bits");
+  Document doc = ict_with_sculpts({"jawOpen", "eyeBlink_L"});
+  doc.sculpts.push_back({"nudge", doc.rest});
+  doc.sculpts.back().positions.row(100) += Eigen::RowVector3d(0.1234567, -2.0 / 3.0, 1e-3 / 7.0);
+  save_document(doc, dir + "/dense.glb");
+  Document first = load_document(dir + "/dense.glb");
+  first.sculpts[1].positions.row(7) += Eigen::RowVector3d(0.01, 0, 0);
+  SaveOptions sparse;
+  sparse.sparse = true;
+  save_document(first, dir + "/sparse.glb", sparse);
+  const Document back = load_document(dir + "/sparse.glb");
+  const auto target = [](const Document& d, int k) {
+    return d.gltf->model.meshes[0].primitives[0].targets[static_cast<size_t>(k)].at("POSITION");
+  };
+  ASSERT_FALSE(first.gltf->model.accessors[target(first, 2)].sparse.isSparse);
+  EXPECT_TRUE(back.gltf->model.accessors[target(back, 2)].sparse.isSparse);  // re-encoded
+  for (int k : {0, 2}) {
+    SCOPED_TRACE(first.sculpts[k].name);
+    EXPECT_EQ(read_accessor(back.gltf->model, target(back, k), "back").values,
+              read_accessor(first.gltf->model, target(first, k), "first").values);
+    EXPECT_TRUE(back.sculpts[k].positions == first.sculpts[k].positions);
+  }
+}
+
+// A rig's worth of targets (more than the cores that decode them): each of 300 shapes moves its
+// own band of a quad sphere by its own delta. Floats throughout (rest and deltas), so each read is
+// exact: the names and order of the targets, and every sculpt bit for bit, after a write and
+// after a second write with one sculpt edited.
+TEST(GltfRoundTrip, ThreeHundredShapesKeepOrderNamesAndEveryBit) {
+  const std::string dir = test::make_temp_dir("gltf-300");
+  const Mesh sphere = make_quad_sphere(6);
+  Document doc;
+  doc.topology = sphere.topology;
+  doc.rest = sphere.positions.cast<float>().cast<double>();
+  for (int k = 0; k < 300; ++k) {
+    Positions x = doc.rest;
+    for (int v = k % 50; v < doc.num_vertices(); v += 50)
+      x.row(v) += Eigen::RowVector3f(0.01f * static_cast<float>(k % 7 + 1), -1e-3f * static_cast<float>(k), 0.5f / static_cast<float>(k + 1)).cast<double>();
+    doc.sculpts.push_back({"shape" + std::to_string(k), x});
+  }
+  save_document(doc, dir + "/rig.glb");
+  Document first = load_document(dir + "/rig.glb");
+  ASSERT_EQ(first.num_vertices(), doc.num_vertices());
+  EXPECT_TRUE(first.rest == doc.rest);
+  ASSERT_EQ(first.sculpts.size(), doc.sculpts.size());
+  for (size_t k = 0; k < doc.sculpts.size(); ++k) {
+    ASSERT_EQ(first.sculpts[k].name, doc.sculpts[k].name);
+    ASSERT_TRUE(first.sculpts[k].positions == doc.sculpts[k].positions) << k;
+  }
+  first.sculpts[150].positions.row(3) += Eigen::RowVector3d(0.25, 0, 0);
+  save_document(first, dir + "/edited.glb");
+  const Document back = load_document(dir + "/edited.glb");
+  ASSERT_EQ(back.sculpts.size(), first.sculpts.size());
+  for (size_t k = 0; k < first.sculpts.size(); ++k) {
+    ASSERT_EQ(back.sculpts[k].name, first.sculpts[k].name);
+    ASSERT_TRUE(back.sculpts[k].positions == first.sculpts[k].positions) << k;
+  }
+}
+
 TEST(GltfWrite, RefusesToOverwriteInput) {
   const std::string dir = test::make_temp_dir("gltf-overwrite");
   fs::copy_file(kMorphCube, dir + "/cube.gltf");
@@ -560,6 +623,22 @@ TEST(GltfRead, MalformedConstructedFilesFailCleanly) {
   m = constructed_square();
   m.nodes[0].children = {0};
   expect_model_error(m, "appears twice");
+}
+
+// The file is memory-mapped; an empty one has no mapping and is refused as empty (the message
+// names the problem, not only a file whose name says it).
+TEST(GltfRead, EmptyFileIsRefusedAsEmpty) {
+  const std::string dir = test::make_temp_dir("gltf-blank");
+  for (const std::string ext : {".glb", ".gltf"}) {
+    const std::string path = dir + "/blank" + ext;
+    std::ofstream{path};
+    try {
+      load_document(path);
+      ADD_FAILURE() << ext << " loaded";
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()), path + ": file is empty");
+    }
+  }
 }
 
 TEST(GltfRead, RefusesBufferOutsideTheFolder) {
