@@ -6,6 +6,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/pose_edit.h"
 #include "app/cli/shape_output.h"
+#include "app/cli/tool_options.h"
 #include "core/io/io.h"
 #include "core/mesh/selection.h"
 
@@ -27,22 +28,19 @@ const char* const kBandageUsage =
     "  --select SPEC     all | sphere:x,y,z,r | file:PATH (weights 0-1); sphere coordinates are\n"
     "                    those of the shape being fixed. A selection must leave at least one\n"
     "                    vertex of every connected component unselected.\n"
-    "  --power K         1 membrane, 2 thin plate (default), 3 minimal variation\n"
-    "  --laplacian L     polygon (Bunge et al. 2020, default) or uniform (graph Laplacian)\n"
-    "  --keep-volume     then inflate the fill smoothly until every closed part it touches has\n"
-    "                    its rest volume again (the plain fill shrinks limbs)\n"
     SK_CLI_PARTS_USAGE SK_CLI_POSE_USAGE
     "  --instances split a glTF mesh shared by nodes the selection edits differently: each such\n"
-    "                    node's edit becomes its own mesh (without it the write is refused)\n";
+    "                    node's edit becomes its own mesh (without it the write is refused)\n"
+    "Bandage settings:\n";
 
 namespace {
 
 BandageOptions read_options(Args& args) {
+  using namespace bandage_settings;
   BandageOptions o;
-  o.power = args.integer("--power", o.power);
-  if (o.power < 1 || o.power > 3) throw UsageError("--power must be 1, 2 or 3");
-  o.laplacian = enum_option(args, "--laplacian", "polygon", parse_laplacian_kind);
-  o.keep_volume = args.flag("--keep-volume");
+  o.power = static_cast<int>(setting_option(args, power));
+  o.laplacian = choice_option(args, laplacian, parse_laplacian_kind);
+  o.keep_volume = setting_option(args, keep_volume) != 0;
   return o;
 }
 

@@ -5,6 +5,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/pose_edit.h"
 #include "app/cli/shape_output.h"
+#include "app/cli/tool_options.h"
 #include "core/io/io.h"
 #include "core/tools/relax/relax.h"
 #include "core/mesh/selection.h"
@@ -25,33 +26,22 @@ const char* const kRelaxUsage =
     "\n"
     "  --select SPEC     all | sphere:x,y,z,r | file:PATH (weights 0-1), sphere coordinates are\n"
     "                    those of the shape being relaxed\n"
-    "  --iterations N    explicit sweeps (default 20)\n"
-    "  --alpha A         rest influence 0-1: 1 restores rest detail, 0 is span-aware smoothing\n"
-    "                    (default 1)\n"
-    "  --step H          step per sweep, 0 < H <= 1 (default 0.5)\n"
-    "  --volume B        0-1, blend of the surface-constrained step that keeps volume (default 0)\n"
-    "  --solver S        explicit: Jacobi sweeps, best against noise (default);\n"
-    "                    implicit: converged local/global solve, best for slid edge loops and\n"
-    "                    large deformations (ignores --iterations, --step, --volume)\n"
-    "  --free-border     let selected vertices next to unselected ones move too\n"
     SK_CLI_PARTS_USAGE SK_CLI_POSE_USAGE
     "  --instances split a glTF mesh shared by nodes the selection edits differently: each such\n"
-    "                    node's edit becomes its own mesh (without it the write is refused)\n";
+    "                    node's edit becomes its own mesh (without it the write is refused)\n"
+    "Relax settings:\n";
 
 namespace {
 
 RelaxOptions read_options(Args& args) {
+  using namespace relax_settings;
   RelaxOptions o;
-  o.iterations = args.integer("--iterations", o.iterations);
-  o.alpha = args.number("--alpha", o.alpha);
-  o.step = args.number("--step", o.step);
-  o.volume = args.number("--volume", o.volume);
-  o.solver = enum_option(args, "--solver", "explicit", parse_relax_solver);
-  o.pin_border = !args.flag("--free-border");
-  if (o.iterations < 0) throw UsageError("--iterations must be >= 0");
-  if (!(o.alpha >= 0 && o.alpha <= 1)) throw UsageError("--alpha must be in [0, 1]");
-  if (!(o.step > 0 && o.step <= 1)) throw UsageError("--step must be in (0, 1]");
-  if (!(o.volume >= 0 && o.volume <= 1)) throw UsageError("--volume must be in [0, 1]");
+  o.iterations = static_cast<int>(setting_option(args, iterations));
+  o.alpha = setting_option(args, alpha);
+  o.step = setting_option(args, step);
+  o.volume = setting_option(args, volume);
+  o.solver = choice_option(args, solver, parse_relax_solver);
+  o.pin_border = setting_option(args, pin_border) != 0;
   return o;
 }
 

@@ -7,6 +7,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/shape_output.h"
+#include "app/cli/tool_options.h"
 #include "core/base/error.h"
 #include "core/io/document_parts.h"
 #include "core/io/io.h"
@@ -39,19 +40,18 @@ const char* const kSymmetryUsage =
     "\n"
     "  --plane P       x (default), y, z or the plane Ax+By+Cz+D=0; its + side is the\n"
     "                  character's left (_L)\n"
-    "  --by M          topology (default): grow the map over ordered 1-rings from positional\n"
-    "                  seeds, so an asymmetric rest still maps; position: mirror images only\n"
-    "  --tolerance T   position match distance relative to the bounding-box diagonal (1e-3)\n"
     "  --seam-edge V1,V2  seed the topological map with an edge on the seam (0-based vertices)\n"
     "Displacements cross over through each vertex's local rest frame, so a flip on an asymmetric\n"
-    "rest still looks like the original sculpt on the other side.\n";
+    "rest still looks like the original sculpt on the other side.\n"
+    "Symmetry settings:\n";
 
 namespace {
 
 struct Request {
   std::string action, mesh, out;
   std::vector<std::string> sculpts;
-  std::optional<std::string> as, keep, width;
+  std::optional<std::string> as, keep;
+  std::optional<double> width;
   SymmetryMapOptions map;
 };
 
@@ -71,15 +71,15 @@ Request read_request(Args& args) {
   r.sculpts = args.values("--sculpt");
   r.as = args.value("--as");
   r.keep = args.value("--keep");
-  r.width = args.value("--width");
+  if (const double width = setting_option(args, symmetry_settings::width); std::isfinite(width))
+    r.width = width;
   try {
     r.map.plane = parse_symmetry_plane(args.value("--plane").value_or("x"), "--plane");
   } catch (const Error& e) {
     throw UsageError(e.what());
   }
-  r.map.match = enum_option(args, "--by", "topology", parse_symmetry_match);
-  r.map.tolerance = args.number("--tolerance", r.map.tolerance);
-  if (!(r.map.tolerance > 0)) throw UsageError("--tolerance must be positive");
+  r.map.match = choice_option(args, symmetry_settings::by, parse_symmetry_match);
+  r.map.tolerance = setting_option(args, symmetry_settings::tolerance);
   if (const auto edge = args.value("--seam-edge")) r.map.seam_edge = parse_seam_edge(*edge);
   const std::vector<std::string> rest = args.positionals();
   if (rest.size() != 1) throw UsageError("expected one action: map, flip, mirror, split or combine");
@@ -166,15 +166,7 @@ void print_map(const SymmetryMap& map, const std::string& path) {
 }
 
 double split_width(const Request& r, const Document& doc, const SymmetryPlane& plane) {
-  if (!r.width) {
-    const Eigen::VectorXd s = doc.rest * plane.normal;
-    return 0.1 * (s.maxCoeff() - s.minCoeff());
-  }
-  char* end = nullptr;
-  const double w = std::strtod(r.width->c_str(), &end);
-  if (end == r.width->c_str() || *end != '\0' || !(w >= 0) || !std::isfinite(w))
-    throw UsageError("--width must be a non-negative number");
-  return w;
+  return r.width ? *r.width : default_split_width(doc.rest, plane);
 }
 
 // OUT_L.obj and OUT_R.obj beside OUT.

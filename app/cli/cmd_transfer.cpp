@@ -16,6 +16,7 @@
 #include "core/io/usd_bridge.h"
 #include "core/mesh/selection.h"
 #include "app/cli/shape_output.h"
+#include "app/cli/tool_options.h"
 #include "core/tools/transfer/transfer.h"
 
 namespace sk::cli {
@@ -46,16 +47,14 @@ const char* const kTransferUsage =
     "                   rows, .json the rows and the summary\n"
     "  --skip-existing  leave targets whose outputs all exist untouched (resumes a batch)\n"
     "\n"
-    "  --method pixar   rest-aligned transfer F = R F̄ Rᵀ (default)\n"
-    "  --method sp04    Sumner–Popović 2004 (F = F̄, ignores the target's orientation)\n"
     "  --mask SPEC      blend with the target rest: all | sphere:x,y,z,r | file:PATH (weights\n"
     "                   0–1, in target coordinates)\n"
-    "  --anchor-static  one factorization for every sculpt: vertices a sculpt leaves in place only\n"
-    "                   fix the part's translation and may drift slightly (faster on big batches)\n"
     "\n"
     "Per connected part: vertices the sculpt leaves in place stay exactly at the target rest (parts\n"
     "it does not touch are copied bit for bit); a part it moves entirely moves by the rotated\n"
-    "displacement.\n";
+    "displacement; --anchor-static instead uses one factorization for every sculpt, and those\n"
+    "vertices only fix the part's translation (faster on big batches).\n"
+    "Transfer settings:\n";
 
 namespace {
 
@@ -95,8 +94,11 @@ TransferArgs read_args(Args& args) {
   a.mask = args.value("--mask");
   a.report = args.value("--report");
   a.skip_existing = args.flag("--skip-existing");
-  a.options.method = parse_transfer_method(args.value("--method").value_or("pixar"), "--method");
-  a.options.hold_static_vertices = !args.flag("--anchor-static");
+  // A bad method is bad input (exit 1) here, as it always was.
+  const Setting& method = transfer_settings::method;
+  a.options.method = parse_transfer_method(
+      args.value(method.option).value_or(setting_default_text(method)), method.option);
+  a.options.hold_static_vertices = setting_option(args, transfer_settings::hold_static_vertices) != 0;
   args.finish();
   if (a.report && lower_extension(*a.report) != ".csv" && lower_extension(*a.report) != ".json")
     throw UsageError("--report must name a .csv or .json file");

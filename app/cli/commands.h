@@ -1,17 +1,20 @@
 // The sculptkit-cli subcommands. Each lives in its own cmd_<name>.cpp and returns the exit code;
 // it throws UsageError for wrong usage (exit 2) and sk::Error for bad input (exit 1).
 #pragma once
+#include <span>
 #include <string>
 
 #include "app/common/args.h"
+#include "core/base/settings.h"
 
 namespace sk::cli {
 
 struct Command {
   const char* name;
   const char* summary;
-  const char* usage;  // full --help text
+  const char* usage;  // --help text, before the settings' lines
   int (*run)(Args& args);
+  std::span<const Setting> settings;  // the tool's table: its --help lines are generated
 };
 
 // Every subcommand, in the order `sculptkit-cli --help` lists them (defined in main.cpp).

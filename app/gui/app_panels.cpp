@@ -3,10 +3,12 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
 #include "app/gui/app.h"
+#include "core/mesh/brush_settings.h"
 
 namespace sk::gui {
 
@@ -23,6 +25,31 @@ void command_tooltip(ui::CommandId id) {
   const std::string keys = ui::shortcut_text(c);
   if (keys.empty()) ImGui::SetTooltip("%s", c.help);
   else ImGui::SetTooltip("%s (%s)", c.help, keys.c_str());
+}
+
+// A slider over the setting's soft range (core's settings table). A Ctrl+click typed value is
+// kept up to the table's limits: ImGui does not clamp typed values without AlwaysClamp.
+float accepted(const Setting& s, float value) {
+  const double low = s.min_exclusive ? s.soft_min : s.min;
+  return static_cast<float>(std::clamp(static_cast<double>(value), low, s.max));
+}
+
+bool setting_slider(const char* label, const Setting& s, int& value, const char* format = "%d") {
+  if (!ImGui::SliderInt(label, &value, static_cast<int>(s.soft_min), static_cast<int>(s.soft_max),
+                        format))
+    return false;
+  value = static_cast<int>(accepted(s, static_cast<float>(value)));
+  return true;
+}
+
+bool setting_slider(const char* label, const Setting& s, double& value, const char* format = "%.3f",
+                    ImGuiSliderFlags flags = ImGuiSliderFlags_None) {
+  float shown = static_cast<float>(value);
+  if (!ImGui::SliderFloat(label, &shown, static_cast<float>(s.soft_min),
+                          static_cast<float>(s.soft_max), format, flags))
+    return false;
+  value = accepted(s, shown);
+  return true;
 }
 
 }  // namespace
@@ -98,8 +125,8 @@ void App::draw_tool_panel() {
 
   const bool live_tool = tool_.kind() != ui::ToolKind::none;
   if (ImGui::CollapsingHeader("Bandage  (B)", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ImGui::SliderInt("Continuity", &settings_.bandage.power, 1, 3,
-                     settings_.bandage.power == 1 ? "C0 membrane" : settings_.bandage.power == 2 ? "C1 thin plate" : "C2");
+    setting_slider("Continuity", bandage_settings::power, settings_.bandage.power,
+                   settings_.bandage.power == 1 ? "C0 membrane" : settings_.bandage.power == 2 ? "C1 thin plate" : "C2");
     tooltip("Power of the Laplacian: 2 (thin plate) is smooth across the selection border");
     int lap = static_cast<int>(settings_.bandage.laplacian);
     if (ImGui::Combo("Laplacian", &lap, "polygon (cotan on triangles)\0uniform\0"))
@@ -109,14 +136,11 @@ void App::draw_tool_panel() {
     draw_tool_section(ui::ToolKind::bandage);
   }
   if (ImGui::CollapsingHeader("Relax  (R)", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ImGui::SliderInt("Iterations", &settings_.relax.iterations, 1, 200);
-    float step = static_cast<float>(settings_.relax.step);
-    if (ImGui::SliderFloat("Step", &step, 0.05f, 1.f)) settings_.relax.step = step;
-    float alpha = static_cast<float>(settings_.relax.alpha);
-    if (ImGui::SliderFloat("Rest influence", &alpha, 0.f, 1.f)) settings_.relax.alpha = alpha;
+    setting_slider("Iterations", relax_settings::iterations, settings_.relax.iterations);
+    setting_slider("Step", relax_settings::step, settings_.relax.step);
+    setting_slider("Rest influence", relax_settings::alpha, settings_.relax.alpha);
     tooltip("1 restores the rest detail (rotated), 0 is span-aware smoothing");
-    float volume = static_cast<float>(settings_.relax.volume);
-    if (ImGui::SliderFloat("Volume", &volume, 0.f, 1.f)) settings_.relax.volume = volume;
+    setting_slider("Volume", relax_settings::volume, settings_.relax.volume);
     ImGui::Checkbox("Pin selection border", &settings_.relax.pin_border);
     bool implicit = settings_.relax.solver == RelaxSolver::implicit_local_global;
     if (ImGui::Checkbox("Implicit solve", &implicit))
@@ -180,16 +204,15 @@ void App::draw_parts_rows() {
 
 void App::draw_brush_section() {
   if (!ImGui::CollapsingHeader("Selection brush", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  float radius = static_cast<float>(brush_.radius_px());
-  if (ImGui::SliderFloat("Radius px", &radius, float(ui::BrushController::kMinRadiusPx),
-                         float(ui::BrushController::kMaxRadiusPx), "%.0f", ImGuiSliderFlags_Logarithmic))
+  double radius = brush_.radius_px();
+  if (setting_slider("Radius px", brush_settings::radius_px, radius, "%.0f",
+                     ImGuiSliderFlags_Logarithmic))
     brush_.set_radius_px(radius);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Brush radius on screen (%s and %s)",
                       ui::shortcut_text(ui::command(ui::CommandId::brush_smaller)).c_str(),
                       ui::shortcut_text(ui::command(ui::CommandId::brush_larger)).c_str());
-  float strength = static_cast<float>(brush_.strength);
-  if (ImGui::SliderFloat("Strength", &strength, 0.01f, 1.f)) brush_.strength = strength;
+  setting_slider("Strength", brush_settings::strength, brush_.strength);
   int falloff = static_cast<int>(brush_.falloff);
   if (ImGui::Combo("Falloff", &falloff, "smooth\0linear\0constant\0")) brush_.falloff = static_cast<Falloff>(falloff);
   ImGui::Checkbox("Symmetry", &brush_.symmetry);

@@ -34,8 +34,7 @@ void SymmetryPanel::reset() {
 double SymmetryPanel::default_split_width(const ui::DocumentSession& session) const {
   const Positions& rest = session.document().rest;
   if (rest.rows() == 0) return 1.0;
-  const Eigen::VectorXd across = rest * parse_symmetry_plane(kPlanes[plane_], "plane").normal;
-  return std::max((across.maxCoeff() - across.minCoeff()) / 10.0, 1e-6);
+  return std::max(sk::default_split_width(rest, parse_symmetry_plane(kPlanes[plane_], "plane")), 1e-6);
 }
 
 void SymmetryPanel::draw_options() {

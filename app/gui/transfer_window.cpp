@@ -9,6 +9,7 @@
 
 #include "app/gui/gl_matrix.h"
 #include "core/io/io.h"
+#include "core/tools/solver_cache.h"
 #include "core/tools/transfer/transfer.h"
 
 namespace sk::gui {
@@ -16,33 +17,31 @@ namespace sk::gui {
 namespace {
 
 // The dialog's runner. The precompute (factoring K) depends only on the target document, which
-// the dialog never changes in place (a new target is a new Document), so "Run again" with another
-// method, mask or choice of sculpts reuses it. Runs never overlap (the dialog joins the previous
-// run before starting one), so the cache needs no lock.
+// the dialog never changes in place (a new target is a new Document), and on no transfer setting
+// (solver_cache.h), so "Run again" with another method, mask or choice of sculpts reuses it. Runs
+// never overlap (the dialog joins the previous run before starting one), so the cache needs no
+// lock. It holds the document so that its address stays a valid key.
 ui::TransferRunner transfer_runner() {
   struct Cache {
     std::shared_ptr<const Document> document;
-    std::unique_ptr<TransferTarget> target;
+    SolverCache<TransferTarget> target{{}};  // K depends on no transfer setting
   };
   auto cache = std::make_shared<Cache>();
   return [cache](const ui::TransferRequest& request, const ui::TransferProgress& progress) {
     if (!progress(0.0)) return std::vector<Positions>{};
-    if (!cache->target || cache->document != request.target) {
-      cache->target.reset();  // free the old factor before building the next one
-      cache->document.reset();
-      cache->target = std::make_unique<TransferTarget>(precompute_transfer_target(
-          request.target->topology, request.target->rest,
-          request.target->path.empty() ? "target" : request.target->path));
-      cache->document = request.target;
-    }
-    std::vector<const Positions*> shapes;
-    for (int i : request.sculpts)
-      shapes.push_back(&request.source->sculpts[static_cast<std::size_t>(i)].positions);
     TransferOptions options;
     options.method = request.method;
     options.mask = request.mask;
-    TransferResult result =
-        transfer_sculpts(*cache->target, request.source->rest, shapes, options, progress);
+    const TransferTarget& target = cache->target.get(request.target.get(), {}, [&] {
+      return std::make_unique<TransferTarget>(precompute_transfer_target(
+          request.target->topology, request.target->rest,
+          request.target->path.empty() ? "target" : request.target->path));
+    });
+    cache->document = request.target;
+    std::vector<const Positions*> shapes;
+    for (int i : request.sculpts)
+      shapes.push_back(&request.source->sculpts[static_cast<std::size_t>(i)].positions);
+    TransferResult result = transfer_sculpts(target, request.source->rest, shapes, options, progress);
     if (result.cancelled) return std::vector<Positions>{};
     return std::move(result.sculpts);
   };

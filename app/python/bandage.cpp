@@ -8,6 +8,7 @@
 #include "app/python/bindings.h"
 #include "core/base/error.h"
 #include "core/tools/bandage/bandage.h"
+#include "core/tools/solver_cache.h"
 
 namespace sk::python {
 
@@ -15,23 +16,45 @@ namespace {
 
 struct BandageHandle {
   TopologyPtr topology;
-  std::unique_ptr<BandageSolver> solver;
+  Positions rest;
+  SolverCache<BandageSolver> solver{kBandageSettings};  // the factor is kept across reconfigure()
   std::mutex mutex;  // BandageSolver is not thread-safe: one solve at a time per object
   BandageStats last;
+
+  // Takes these options, keeping the solver when it serves them (solver_cache.h); true when
+  // it was kept. Takes the mutex.
+  bool configure(const BandageOptions& options) {
+    std::lock_guard lock(mutex);
+    solver.get(topology.get(), setting_values(options), [&] {
+      return std::make_unique<BandageSolver>(topology, rest, options);
+    }).set_keep_volume(options.keep_volume);
+    return solver.reused();
+  }
 };
 
-std::unique_ptr<BandageHandle> make_bandage(const TopologyHandle& topology, const py::handle& rest,
-                                            int power, const std::string& laplacian, bool keep_volume) {
+BandageOptions read_options(int power, const std::string& laplacian, bool keep_volume) {
   BandageOptions options;
   options.power = power;
   options.laplacian = parse_laplacian_kind(laplacian, "laplacian");
   options.keep_volume = keep_volume;
+  return options;
+}
+
+std::unique_ptr<BandageHandle> make_bandage(const TopologyHandle& topology, const py::handle& rest,
+                                            int power, const std::string& laplacian, bool keep_volume) {
+  const BandageOptions options = read_options(power, laplacian, keep_volume);
   auto handle = std::make_unique<BandageHandle>();
   handle->topology = topology.topology;
-  const Positions rest_positions = to_positions(rest, topology.num_vertices(), "rest");
+  handle->rest = to_positions(rest, topology.num_vertices(), "rest");
   py::gil_scoped_release unlocked;
-  handle->solver = std::make_unique<BandageSolver>(topology.topology, rest_positions, options);
+  handle->configure(options);
   return handle;
+}
+
+bool reconfigure(BandageHandle& self, int power, const std::string& laplacian, bool keep_volume) {
+  const BandageOptions options = read_options(power, laplacian, keep_volume);
+  py::gil_scoped_release unlocked;
+  return self.configure(options);
 }
 
 py::array_t<double> solve(BandageHandle& self, const py::handle& shape, const py::handle& weights) {
@@ -43,7 +66,7 @@ py::array_t<double> solve(BandageHandle& self, const py::handle& shape, const py
     py::gil_scoped_release unlocked;
     std::lock_guard lock(self.mutex);
     BandageStats stats;
-    out = self.solver->solve(current, selection, &stats);
+    out = self.solver.current()->solve(current, selection, &stats);
     self.last = stats;
   }
   return to_numpy(std::move(out));
@@ -65,6 +88,12 @@ BandageStats last_stats(BandageHandle& self) {
 }  // namespace
 
 void bind_bandage(py::module_& m) {
+  static const std::string init_doc =
+      "Bandage(topology, rest" + keyword_list(kBandageSettings) + ")\n\n"
+      "rest: float64 (n, 3), the geometry the Laplacian is built on.\n"
+      "power: 1 membrane, 2 thin plate, 3 minimal variation.\n"
+      "laplacian: 'polygon' (Bunge et al. 2020) or 'uniform'.\n"
+      "keep_volume: restore the rest volume of every closed part the fill touches.";
   py::class_<BandageStats>(m, "BandageStats", "What one Bandage.solve() did and cost.")
       .def_property_readonly("update", [](const BandageStats& s) { return update_name(s.update); },
                              "'none' (nothing solved), 'solve_only' (same free set: back-substitution "
@@ -91,29 +120,30 @@ void bind_bandage(py::module_& m) {
                             "energy of the whole mesh, every unselected vertex fixed.\n\n"
                             "Keep one object per character: it caches the factor of the last free "
                             "set, so repeating or slightly changing the selection is cheap.")
-      .def(py::init(&make_bandage), py::arg("topology"), py::arg("rest"), py::arg("power") = 2,
-           py::arg("laplacian") = "polygon", py::arg("keep_volume") = false,
-           "Bandage(topology, rest, power=2, laplacian='polygon', keep_volume=False)\n\n"
-           "rest: float64 (n, 3), the geometry the Laplacian is built on.\n"
-           "power: 1 membrane, 2 thin plate, 3 minimal variation.\n"
-           "laplacian: 'polygon' (Bunge et al. 2020) or 'uniform'.\n"
-           "keep_volume: restore the rest volume of every closed part the fill touches.")
+      .def(py::init(&make_bandage), py::arg("topology"), py::arg("rest"),
+           setting_arg(bandage_settings::power), setting_arg(bandage_settings::laplacian),
+           setting_arg(bandage_settings::keep_volume), init_doc.c_str())
       .def("solve", &solve, py::arg("shape"), py::arg("weights"),
            "solve(shape, weights) -> float64 (n, 3)\n\n"
            "shape: float64 (n, 3), the pose or sculpt to fix. weights: float64 (n,) in [0, 1], > 0 "
            "= free; the fill is blended with the input by the weight, unselected rows are copied "
            "bit for bit. Releases the GIL; last_stats describes the call.")
+      .def("reconfigure", &reconfigure, py::arg("power"), py::arg("laplacian"),
+           py::arg("keep_volume"),
+           "reconfigure(power, laplacian, keep_volume) -> bool\n\n"
+           "Takes these settings, keeping the factor unless one it depends on (power, laplacian) "
+           "changed; True when it was kept. The rule is the app's live tool's.")
       .def_property(
-          "keep_volume", [](const BandageHandle& b) { return b.solver->options().keep_volume; },
+          "keep_volume", [](const BandageHandle& b) { return b.solver.current()->options().keep_volume; },
           [](BandageHandle& b, bool on) {
             py::gil_scoped_release unlocked;
             std::lock_guard lock(b.mutex);
-            b.solver->set_keep_volume(on);
+            b.solver.current()->set_keep_volume(on);
           },
           "Switchable without losing the factor.")
-      .def_property_readonly("power", [](const BandageHandle& b) { return b.solver->options().power; })
+      .def_property_readonly("power", [](const BandageHandle& b) { return b.solver.current()->options().power; })
       .def_property_readonly("laplacian", [](const BandageHandle& b) {
-        return std::string(laplacian_kind_name(b.solver->options().laplacian));
+        return std::string(laplacian_kind_name(b.solver.current()->options().laplacian));
       })
       .def_property_readonly("last_stats", &last_stats, "BandageStats of the last solve().");
 }

@@ -2,6 +2,10 @@
 #pragma once
 #include <pybind11/pybind11.h>
 
+#include <span>
+#include <string>
+
+#include "core/base/settings.h"
 #include "core/mesh/document.h"
 #include "core/mesh/mesh.h"
 
@@ -23,6 +27,13 @@ struct DocumentHandle {
 // Faces as a list of lists of vertex indices.
 py::list face_list(const Topology& topology);
 
+// A setting's default as a Python value; its keyword argument with that default; and
+// ", name=default, ..." for a docstring's signature line (app/python/settings.cpp).
+py::object setting_default(const Setting& setting);
+py::arg_v setting_arg(const Setting& setting);
+std::string keyword_list(std::span<const Setting> settings);
+
+void bind_settings(py::module_& m);
 void bind_topology(py::module_& m);
 void bind_document(py::module_& m);
 void bind_transfer(py::module_& m);

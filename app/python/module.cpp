@@ -14,6 +14,7 @@ PYBIND11_MODULE(_core, m) {
       "Python type (power='2') raises TypeError.\n"
       "Solves release the GIL, so threads working on different objects run in parallel.";
   pybind11::register_exception<sk::Error>(m, "Error");
+  sk::python::bind_settings(m);
   sk::python::bind_topology(m);
   sk::python::bind_document(m);
   sk::python::bind_pose(m);

@@ -63,6 +63,15 @@ RelaxStats last_stats(RelaxHandle& self) {
 }  // namespace
 
 void bind_relax(py::module_& m) {
+  using namespace relax_settings;
+  static const std::string relax_doc =
+      "relax(shape, weights" + keyword_list(kRelaxSettings) + ") -> float64 (n, 3)\n\n"
+      "shape: float64 (n, 3). weights: float64 (n,) in [0, 1], > 0 = selected.\n"
+      "alpha: rest influence (1 restores rest detail, 0 span-aware smoothing).\n"
+      "volume: 0-1 blend of the surface-constrained step. solver: 'explicit' (sweeps, "
+      "against noise) or 'implicit' (converged local/global solve, for slid edge loops).\n"
+      "pin_border=False is sculptkit-cli --free-border. Ranges: sculptkit.tool_settings()['relax']. "
+      "Releases the GIL.";
   py::class_<RelaxStats>(m, "RelaxStats", "What one Relax.relax() did.")
       .def_readonly("moving_vertices", &RelaxStats::moving_vertices)
       .def_readonly("pinned_border_vertices", &RelaxStats::pinned_border_vertices)
@@ -78,17 +87,10 @@ void bind_relax(py::module_& m) {
                           "and edge-span layout inside a selection.")
       .def(py::init(&make_relax), py::arg("topology"), py::arg("rest"),
            "Relax(topology, rest)\n\nrest: float64 (n, 3); precomputes the span-aware weights.")
-      .def("relax", &relax, py::arg("shape"), py::arg("weights"), py::arg("iterations") = 20,
-           py::arg("step") = 0.5, py::arg("alpha") = 1.0, py::arg("volume") = 0.0,
-           py::arg("pin_border") = true, py::arg("solver") = "explicit",
-           py::arg("implicit_steps") = 2, py::arg("rotation_interval") = 4, py::arg("threads") = 0,
-           "relax(shape, weights, iterations=20, step=0.5, alpha=1.0, volume=0.0, pin_border=True, "
-           "solver='explicit', implicit_steps=2, rotation_interval=4, threads=0) -> float64 (n, 3)\n\n"
-           "shape: float64 (n, 3). weights: float64 (n,) in [0, 1], > 0 = selected.\n"
-           "alpha: rest influence (1 restores rest detail, 0 span-aware smoothing).\n"
-           "volume: 0-1 blend of the surface-constrained step. solver: 'explicit' (sweeps, "
-           "against noise) or 'implicit' (converged local/global solve, for slid edge loops).\n"
-           "pin_border=False is sculptkit-cli --free-border. Releases the GIL.")
+      .def("relax", &relax, py::arg("shape"), py::arg("weights"), setting_arg(iterations),
+           setting_arg(step), setting_arg(alpha), setting_arg(volume), setting_arg(pin_border),
+           setting_arg(solver), setting_arg(implicit_steps), setting_arg(rotation_interval),
+           setting_arg(threads), relax_doc.c_str())
       .def_property_readonly("last_stats", &last_stats, "RelaxStats of the last relax().");
 }
 

@@ -49,19 +49,15 @@ std::vector<Positions> source_shapes(const py::handle& sculpts, Eigen::Index row
   return shapes;
 }
 
+// The options, range-checked by transfer_sculpts against the transfer settings table.
 TransferOptions read_options(const std::string& method, const py::object& mask, bool hold_static,
                              double static_tolerance, int threads, Eigen::Index rows) {
   TransferOptions options;
   options.method = parse_transfer_method(method, "method");
   options.hold_static_vertices = hold_static;
-  if (!(static_tolerance >= 0)) throw Error("static_tolerance", "must be >= 0");
   options.static_tolerance = static_tolerance;
   options.threads = threads;
-  if (!mask.is_none()) {
-    options.mask = to_weights(mask, rows, "mask");
-    if (options.mask.size() > 0 && (options.mask.minCoeff() < 0 || options.mask.maxCoeff() > 1))
-      throw Error("mask", "weights must be in [0, 1]");
-  }
+  if (!mask.is_none()) options.mask = to_weights(mask, rows, "mask");
   return options;
 }
 
@@ -96,6 +92,18 @@ py::object transfer(TransferHandle& self, const py::handle& source_rest, const p
 }  // namespace
 
 void bind_transfer(py::module_& m) {
+  using namespace transfer_settings;
+  const Setting after_mask[] = {hold_static_vertices, static_tolerance, threads};
+  static const std::string transfer_doc =
+      "transfer(source_rest, sculpts" + keyword_list(std::span(&method, 1)) + ", mask=None" +
+      keyword_list(after_mask) + ")\n\n"
+      "source_rest: float64 (n, 3), the source character's rest (same connectivity).\n"
+      "sculpts: dict {name: (n, 3)} -> returns a dict with the same names in the same order; "
+      "or a list of (n, 3) -> returns a list.\n"
+      "method: 'pixar' (F = R F_bar R^T) or 'sp04' (Sumner-Popovic 2004).\n"
+      "mask: optional float64 (n,) weights in [0, 1] blending with the target rest.\n"
+      "hold_static_vertices: False = sculptkit-cli --anchor-static.\n"
+      "Releases the GIL while solving.";
   py::class_<TransferHandle>(m, "TransferTarget",
                              "Sculpt Transfer (Pixar, 'Sculpt Processing for Character Rigging', "
                              "section 2) onto one target character.\n\nThe constructor factors the "
@@ -106,18 +114,8 @@ void bind_transfer(py::module_& m) {
            "TransferTarget(topology, target_rest, name='target')\n\ntarget_rest: float64 (n, 3). "
            "name: how errors refer to the target.")
       .def("transfer", &transfer, py::arg("source_rest"), py::arg("sculpts"),
-           py::arg("method") = "pixar", py::arg("mask") = py::none(),
-           py::arg("hold_static_vertices") = true, py::arg("static_tolerance") = 1e-9,
-           py::arg("threads") = 0,
-           "transfer(source_rest, sculpts, method='pixar', mask=None, hold_static_vertices=True, "
-           "static_tolerance=1e-9, threads=0)\n\n"
-           "source_rest: float64 (n, 3), the source character's rest (same connectivity).\n"
-           "sculpts: dict {name: (n, 3)} -> returns a dict with the same names in the same order; "
-           "or a list of (n, 3) -> returns a list.\n"
-           "method: 'pixar' (F = R F_bar R^T) or 'sp04' (Sumner-Popovic 2004).\n"
-           "mask: optional float64 (n,) weights in [0, 1] blending with the target rest.\n"
-           "hold_static_vertices: False = sculptkit-cli --anchor-static.\n"
-           "Releases the GIL while solving.")
+           setting_arg(method), py::arg("mask") = py::none(), setting_arg(hold_static_vertices),
+           setting_arg(static_tolerance), setting_arg(threads), transfer_doc.c_str())
       .def_property_readonly("degenerate_target_faces",
                              [](const TransferHandle& t) { return t.degenerate_target_faces; },
                              "Of the last transfer: target faces with weight 0.")

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "core/mesh/brush_settings.h"
 #include "core/mesh/mesh.h"
 #include "core/mesh/selection_ops.h"
 
@@ -12,15 +13,16 @@ namespace sk::ui {
 
 class BrushController {
  public:
-  static constexpr double kMinRadiusPx = 3, kMaxRadiusPx = 600;
+  static constexpr double kMinRadiusPx = brush_settings::radius_px.min;
+  static constexpr double kMaxRadiusPx = brush_settings::radius_px.max;
 
   double radius_px() const { return radius_px_; }
   void set_radius_px(double r);  // clamped to [kMinRadiusPx, kMaxRadiusPx]
   void smaller() { set_radius_px(radius_px_ / 1.2); }  // the [ key
   void larger() { set_radius_px(radius_px_ * 1.2); }   // the ] key
 
-  double strength = 0.6;
-  Falloff falloff = Falloff::smooth;
+  double strength = brush_settings::strength.fallback;
+  Falloff falloff = static_cast<Falloff>(brush_settings::falloff.fallback);
   bool symmetry = false;
   int symmetry_axis = 0;  // mirror plane x_axis = 0 of the rest shape
 
@@ -46,7 +48,7 @@ class BrushController {
   void forget_mesh() { mirror_axis_ = -1; }
 
  private:
-  double radius_px_ = 40;
+  double radius_px_ = brush_settings::radius_px.fallback;
   Eigen::Vector2d last_dab_{-1e9, -1e9};
   std::vector<int> mirror_;
   int mirror_axis_ = -1;

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <mutex>
 
+#include "core/tools/solver_cache.h"
+
 namespace sk::ui {
 
 const char* tool_name(ToolKind kind) {
@@ -32,8 +34,10 @@ std::string LiveStatus::text() const {
 struct LiveTool::Solvers {
   TopologyPtr topology;
   Positions rest;
-  std::unique_ptr<BandageSolver> bandage;
-  std::unique_ptr<Relaxer> relaxer;
+  // Keyed on the topology, though one Solvers serves one document: Relax's rest weights depend
+  // on no setting, Bandage's energy on its precompute settings.
+  SolverCache<BandageSolver> bandage{kBandageSettings};
+  SolverCache<Relaxer> relaxer{{}};
   std::mutex note_mutex;  // note and status: written by the worker, read by poll()
   std::string note;
   LiveStatus status;
@@ -48,16 +52,23 @@ struct LiveTool::Solvers {
   // which reports the error).
   void precompute() {
     try {
-      bandage = std::make_unique<BandageSolver>(topology, rest, BandageOptions{});
+      bandage_solver(BandageOptions{});
     } catch (const std::exception&) {
       bandage.reset();
     }
     if (stop_precompute) return;
     try {
-      relaxer = std::make_unique<Relaxer>(topology, rest);
+      relax_solver();
     } catch (const std::exception&) {
       relaxer.reset();
     }
+  }
+  BandageSolver& bandage_solver(const BandageOptions& options) {
+    return bandage.get(topology.get(), setting_values(options),
+                       [&] { return std::make_unique<BandageSolver>(topology, rest, options); });
+  }
+  Relaxer& relax_solver() {
+    return relaxer.get(topology.get(), {}, [&] { return std::make_unique<Relaxer>(topology, rest); });
   }
 };
 
@@ -86,11 +97,10 @@ Positions LiveTool::run_request(Solvers& s, ToolKind kind, const Positions& shap
   if (kind == ToolKind::bandage) {
     // One Solvers per document (set_document), so only the options can differ: no per-dab
     // comparison of the whole rest shape.
-    if (!s.bandage || !s.bandage->same_energy(settings.bandage))
-      s.bandage = std::make_unique<BandageSolver>(s.topology, s.rest, settings.bandage);
-    s.bandage->set_keep_volume(settings.bandage.keep_volume);
+    BandageSolver& bandage = s.bandage_solver(settings.bandage);
+    bandage.set_keep_volume(settings.bandage.keep_volume);
     BandageStats stats;
-    out = s.bandage->solve(shape, selection, &stats);
+    out = bandage.solve(shape, selection, &stats);
     note = stats.message.empty() ? std::string(dirichlet_update_name(stats.update)) + ", " +
                                        std::to_string(stats.free_vertices) + " free"
                                  : stats.message;
@@ -99,9 +109,8 @@ Positions LiveTool::run_request(Solvers& s, ToolKind kind, const Positions& shap
     status.region_vertices = stats.region_vertices;
     status.factor_ms = stats.factor_ms;
   } else {
-    if (!s.relaxer) s.relaxer = std::make_unique<Relaxer>(s.topology, s.rest);
     RelaxStats stats;
-    out = s.relaxer->relax(shape, selection, settings.relax, &stats);
+    out = s.relax_solver().relax(shape, selection, settings.relax, &stats);
     note = std::to_string(stats.moving_vertices) + " moving";
     status.vertices = stats.moving_vertices;
   }

@@ -126,6 +126,15 @@ class CellGrid {
 };
 }  // namespace
 
+const char* falloff_name(Falloff falloff) {
+  switch (falloff) {
+    case Falloff::smooth: return "smooth";
+    case Falloff::linear: return "linear";
+    case Falloff::constant: return "constant";
+  }
+  return "?";
+}
+
 double falloff_weight(Falloff falloff, double d) {
   if (!(d < 1)) return 0;  // also NaN
   d = std::max(d, 0.0);

@@ -24,6 +24,8 @@ struct BrushDab {
 // Brush weight at normalised distance d = |x − centre| / radius (1 at d = 0, 0 for d ≥ 1):
 // smooth = 1 − 3d² + 2d³ (zero slope at both ends), linear = 1 − d, constant = 1.
 double falloff_weight(Falloff falloff, double d);
+// "smooth", "linear", "constant".
+const char* falloff_name(Falloff falloff);
 
 // Applies one dab to `weights` (vertices strictly within radius of the centre in `positions`, the
 // shape being painted). With s = strength·falloff at the vertex: add sets w ← min(1, w + s),

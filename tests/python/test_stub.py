@@ -33,6 +33,45 @@ def test_stub_names_match_the_module():
     assert aliases.isdisjoint(module_names)
 
 
+def keyword_defaults(function):
+    """{keyword: default} of a stub function."""
+    args = function.args.args + function.args.kwonlyargs
+    defaults = [None] * (len(function.args.args) - len(function.args.defaults)) + function.args.defaults
+    defaults += function.args.kw_defaults
+    return {a.arg: ast.literal_eval(d) for a, d in zip(args, defaults) if d is not None}
+
+
+def test_stub_defaults_are_the_core_settings_tables():
+    """Each tool keyword of the stub has the default (and type) of the core's settings table,
+    which the module's keywords are built from; every table setting the module takes is there."""
+    tables = {tool: {s["name"]: s["default"] for s in settings}
+              for tool, settings in sculptkit.tool_settings().items()}
+    classes = {node.name: node for node in stub_tree().body if isinstance(node, ast.ClassDef)}
+    checked = {"bandage": set(), "relax": set(), "transfer": set()}
+    not_keywords = {"mask", "sculpts_per_solve"}  # mask=None is the array; no per-pass keyword
+    for class_name, method, tool in (("Bandage", "__init__", "bandage"), ("Relax", "relax", "relax"),
+                                     ("TransferTarget", "transfer", "transfer")):
+        functions = [n for n in classes[class_name].body
+                     if isinstance(n, ast.FunctionDef) and n.name == method]
+        assert functions, (class_name, method)
+        for function in functions:  # every overload
+            for name, value in keyword_defaults(function).items():
+                if name in tables[tool] and name not in not_keywords:
+                    expected = tables[tool][name]
+                    assert (value, type(value)) == (expected, type(expected)), (class_name, name)
+                    checked[tool].add(name)
+    assert checked["bandage"] == set(tables["bandage"])
+    assert checked["relax"] == set(tables["relax"])
+    assert checked["transfer"] == set(tables["transfer"]) - not_keywords
+
+
+def test_module_docstrings_show_the_table_defaults():
+    def keywords(tool):
+        return ", ".join(f"{s['name']}={s['default']!r}" for s in sculptkit.tool_settings()[tool])
+    assert f"Bandage(topology, rest, {keywords('bandage')})" in sculptkit.Bandage.__init__.__doc__
+    assert f"relax(shape, weights, {keywords('relax')})" in sculptkit.Relax.relax.__doc__
+
+
 def test_help_shows_docstrings():
     text = pydoc.render_doc(sculptkit.Bandage)
     assert "Sculpt Processing for Character Rigging" in text

@@ -110,17 +110,19 @@ TEST(UiLiveWorker, JobErrorsAreReportedNotThrown) {
 }
 
 TEST(UiLiveWorker, DestructorStopsALongJob) {
-  std::atomic<bool> started{false};
+  std::atomic<bool> started{false}, observed_cancel{false};
   {
     LiveWorker worker;
     worker.submit([&](const std::atomic<bool>& cancelled) {
       started = true;
       while (!cancelled) std::this_thread::yield();
+      observed_cancel = cancelled.load();
       return tagged(0);
     });
     while (!started) std::this_thread::yield();
-  }  // must return: the job sees the cancel flag
-  SUCCEED();
+    EXPECT_FALSE(observed_cancel);  // still running: only the destructor cancels it
+  }  // the destructor sets the job's cancel flag and joins the worker
+  EXPECT_TRUE(observed_cancel);
 }
 
 }  // namespace

@@ -14,7 +14,7 @@ bl_info = {
 import bpy
 from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, StringProperty
 
-from . import engine, live, operators
+from . import engine, live, operators, tools
 
 
 class SculptkitPreferences(bpy.types.AddonPreferences):
@@ -22,6 +22,7 @@ class SculptkitPreferences(bpy.types.AddonPreferences):
 
     module_path: StringProperty(
         name="Module folder", subtype='DIR_PATH',
+        update=lambda self, _context: register_settings(self.module_path),
         description="Folder holding the sculptkit package, used when the add-on does not carry its own "
                     "copy (e.g. a sculptkit build's build/python)")
 
@@ -29,6 +30,7 @@ class SculptkitPreferences(bpy.types.AddonPreferences):
         self.layout.prop(self, "module_path")
 
 
+# The add-on's own properties; the tool settings are added from sculptkit.tool_settings().
 class SculptkitSettings(bpy.types.PropertyGroup):
     selection: EnumProperty(
         name="Selection", default='GROUP',
@@ -36,38 +38,60 @@ class SculptkitSettings(bpy.types.PropertyGroup):
                ('GROUP', "Vertex Group", "A vertex group as soft weights (weight paint mode)")])
     vertex_group: StringProperty(name="Group",
                                  description="Vertex group holding the weights (none: the active group)")
-    power: IntProperty(name="Power", default=2, min=1, max=3,
-                       description="1 membrane, 2 thin plate, 3 minimal variation")
-    laplacian: EnumProperty(
-        name="Laplacian", default='POLYGON',
-        items=[('POLYGON', "Polygon", "Bunge et al. 2020 polygon Laplacian (cotan on triangles)"),
-               ('UNIFORM', "Uniform", "Graph Laplacian over polygon edges")])
-    keep_volume: BoolProperty(name="Keep Volume",
-                              description="Give every closed part the fill touches its rest volume")
-    iterations: IntProperty(name="Iterations", default=20, min=0, max=1000)
-    alpha: FloatProperty(name="Rest Influence", default=1.0, min=0.0, max=1.0,
-                         description="1 restores the rest detail, 0 is span-aware smoothing")
-    step: FloatProperty(name="Step", default=0.5, min=0.01, max=1.0)
-    volume: FloatProperty(name="Volume", default=0.0, min=0.0, max=1.0,
-                          description="Blend of the surface-constrained step that keeps volume")
-    relax_solver: EnumProperty(
-        name="Solver", default='EXPLICIT',
-        items=[('EXPLICIT', "Explicit", "Jacobi sweeps, best against noise"),
-               ('IMPLICIT', "Implicit", "Converged local/global solve, for slid edge loops")])
-    pin_border: BoolProperty(name="Pin Border", default=True,
-                             description="Hold selected vertices next to unselected ones")
     live: BoolProperty(name="Live", update=live.toggled,
                        description="Re-solve the active key whenever the weights change")
     live_tool: EnumProperty(name="Live Tool", default='BANDAGE',
                             items=[('BANDAGE', "Bandage", ""), ('RELAX', "Relax", "")])
     live_note: StringProperty()
-    method: EnumProperty(
-        name="Method", default='PIXAR',
-        items=[('PIXAR', "Pixar", "Rest-aligned transfer F = R F̄ Rᵀ"),
-               ('SP04', "SP04", "Sumner-Popović 2004 (ignores the target's orientation)")])
     only_checked: BoolProperty(name="Only Checked Keys",
                                description="Transfer only the source keys whose checkbox is on")
     mask_group: StringProperty(name="Mask", description="Target vertex group blending with its rest")
+
+
+# (property, tool, setting, label): the tool settings the panel shows, their defaults, ranges and
+# help read from the sculptkit module when the add-on is registered.
+TOOL_PROPERTIES = (
+    ("power", "bandage", "power", "Power"),
+    ("laplacian", "bandage", "laplacian", "Laplacian"),
+    ("keep_volume", "bandage", "keep_volume", "Keep Volume"),
+    ("iterations", "relax", "iterations", "Iterations"),
+    ("alpha", "relax", "alpha", "Rest Influence"),
+    ("step", "relax", "step", "Step"),
+    ("volume", "relax", "volume", "Volume"),
+    ("relax_solver", "relax", "solver", "Solver"),
+    ("pin_border", "relax", "pin_border", "Pin Border"),
+    ("method", "transfer", "method", "Method"),
+)
+_INT_LIMIT = 2 ** 31 - 1
+
+
+def tool_property(setting, label):
+    """The bpy property of a sculptkit setting: its default and range (the soft range as the
+    slider's), enum items named by the setting's choices in upper case."""
+    kind, help_text = setting["type"], setting["help"][:1].upper() + setting["help"][1:]
+    if kind == "bool":
+        return BoolProperty(name=label, default=setting["default"], description=help_text)
+    if kind == "str":
+        items = [(c.upper(), c.capitalize(), help_text) for c in setting["choices"]]
+        return EnumProperty(name=label, default=setting["default"].upper(), items=items,
+                            description=help_text)
+    # Blender's bounds are inclusive: an open lower end takes the slider's lower end.
+    low = setting["soft_min"] if setting["min_exclusive"] else setting["min"]
+    if kind == "int":
+        bounds = [int(max(-_INT_LIMIT, min(_INT_LIMIT, x)))
+                  for x in (low, setting["max"], setting["soft_min"], setting["soft_max"])]
+        return IntProperty(name=label, default=setting["default"], min=bounds[0], max=bounds[1],
+                           soft_min=bounds[2], soft_max=bounds[3], description=help_text)
+    return FloatProperty(name=label, default=setting["default"], min=low, max=setting["max"],
+                         soft_min=setting["soft_min"], soft_max=setting["soft_max"],
+                         description=help_text)
+
+
+def add_tool_properties(sk):
+    """Adds the TOOL_PROPERTIES to SculptkitSettings from the module's settings tables."""
+    tables = {tool: {s["name"]: s for s in settings} for tool, settings in sk.tool_settings().items()}
+    for prop, tool, name, label in TOOL_PROPERTIES:
+        SculptkitSettings.__annotations__[prop] = tool_property(tables[tool][name], label)
 
 
 class VIEW3D_PT_sculptkit(bpy.types.Panel):
@@ -80,6 +104,9 @@ class VIEW3D_PT_sculptkit(bpy.types.Panel):
         layout = self.layout
         settings = context.scene.sculptkit
         obj = context.active_object
+        if "power" not in SculptkitSettings.__annotations__:
+            layout.label(text="sculptkit module not found: set its folder in the add-on preferences")
+            return
         layout.prop(settings, "selection")
         if settings.selection == 'GROUP' and obj is not None:
             layout.prop_search(settings, "vertex_group", obj, "vertex_groups")
@@ -123,10 +150,25 @@ class VIEW3D_PT_sculptkit(bpy.types.Panel):
 classes = (SculptkitPreferences, SculptkitSettings, VIEW3D_PT_sculptkit) + operators.classes
 
 
-def register():
-    for cls in classes:
-        bpy.utils.register_class(cls)
+def register_settings(module_path):
+    """(Re)registers SculptkitSettings with the tool properties of the sculptkit module found
+    beside the add-on or in `module_path`; without one only the add-on's own properties, until
+    the preferences' module folder names one."""
+    try:
+        add_tool_properties(engine.sculptkit(module_path))
+    except ImportError as error:
+        print(f"sculptkit: {error}")
+    if SculptkitSettings.is_registered:
+        bpy.utils.unregister_class(SculptkitSettings)
+    bpy.utils.register_class(SculptkitSettings)
     bpy.types.Scene.sculptkit = bpy.props.PointerProperty(type=SculptkitSettings)
+
+
+def register():
+    bpy.utils.register_class(SculptkitPreferences)
+    register_settings(tools.addon_module_path(bpy.context))
+    for cls in classes[2:]:
+        bpy.utils.register_class(cls)
 
 
 def unregister():

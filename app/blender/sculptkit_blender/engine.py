@@ -137,11 +137,13 @@ class Solvers:
                 and np.array_equal(self.rest, rest))
 
     def bandage_solver(self, sk, power, laplacian, keep_volume):
-        """The Bandage solver, rebuilt only when the energy (power, Laplacian) changes."""
-        if (self.bandage is None or self.bandage.power != power
-                or self.bandage.laplacian != laplacian):
-            self.bandage = sk.Bandage(self.topology, self.rest, power=power, laplacian=laplacian)
-        self.bandage.keep_volume = keep_volume
+        """The Bandage solver with these settings; sculptkit decides whether its factor is kept
+        (Bandage.reconfigure, the rule of the app's live tool)."""
+        if self.bandage is None:
+            self.bandage = sk.Bandage(self.topology, self.rest, power=power, laplacian=laplacian,
+                                      keep_volume=keep_volume)
+        else:
+            self.bandage.reconfigure(power=power, laplacian=laplacian, keep_volume=keep_volume)
         return self.bandage
 
     def relax_solver(self, sk):

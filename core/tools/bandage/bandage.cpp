@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/base/error.h"
+#include "core/tools/solver_cache.h"
 
 namespace sk {
 namespace {
@@ -13,8 +14,7 @@ using Clock = std::chrono::steady_clock;
 
 Eigen::SparseMatrix<double> checked_energy_matrix(const Topology& topology, const Positions& rest,
                                                   const BandageOptions& options) {
-  if (options.power < 1 || options.power > 3)
-    throw Error("bandage", "power must be 1, 2 or 3 (got " + std::to_string(options.power) + ")");
+  check_setting("bandage", bandage_settings::power, options.power);
   if (rest.rows() != topology.num_vertices())
     throw Error("rest", "has " + std::to_string(rest.rows()) + " vertices but the mesh has " +
                             std::to_string(topology.num_vertices()));
@@ -210,8 +210,14 @@ BandageSolver::BandageSolver(TopologyPtr topology, const Positions& rest, Bandag
 
 bool BandageSolver::matches(const TopologyPtr& topology, const Positions& rest,
                             const BandageOptions& options) const {
-  return topology == topology_ && same_energy(options) && rest.rows() == rest_.rows() &&
-         rest == rest_;
+  return topology == topology_ &&
+         precompute_serves(kBandageSettings, setting_values(options_), setting_values(options)) &&
+         rest.rows() == rest_.rows() && rest == rest_;
+}
+
+std::vector<double> setting_values(const BandageOptions& options) {
+  static_assert(std::size(kBandageSettings) == 3, "one value per setting, in table order");
+  return {double(options.power), double(options.laplacian), double(options.keep_volume)};
 }
 
 void BandageSolver::check_components(std::span<const int> free) const {

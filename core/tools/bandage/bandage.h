@@ -19,18 +19,20 @@
 #include "core/geometry/laplacian.h"
 #include "core/mesh/mesh.h"
 #include "core/mesh/selection.h"
+#include "core/tools/bandage/bandage_settings.h"
 
 namespace sk {
 
+// Defaults and ranges: bandage_settings.h (kBandageSettings).
 struct BandageOptions {
-  int power = 2;  // 1 membrane, 2 thin plate (default), 3 minimal variation
-  LaplacianKind laplacian = LaplacianKind::polygon;
+  int power = bandage_settings::power.fallback;  // 1 membrane, 2 thin plate, 3 minimal variation
+  LaplacianKind laplacian = static_cast<LaplacianKind>(bandage_settings::laplacian.fallback);
   // Keep volume: the smooth fill shrinks tubes (a bent elbow loses volume). When on, the energy is minimised subject to every touched closed
   // component having its REST volume: the fill is moved along its smoothest volume-changing
   // displacement A_FF⁻¹ ∇V_F (C^(k−1) at the border like the fill; one extra back-substitution
   // per step, re-evaluated until it settles) by the amplitude that gives the exact volume.
   // Open components are left as filled, with a message.
-  bool keep_volume = false;
+  bool keep_volume = bandage_settings::keep_volume.fallback != 0;
 };
 
 struct BandageStats {
@@ -66,14 +68,10 @@ class BandageSolver {
   void solve(const Positions& current, const VertexWeights& selection, Positions& out,
              BandageStats* stats = nullptr);
 
-  // Cache key: true when this solver was built for this topology and rest with the same power
-  // and Laplacian (what the factor depends on); keep_volume is switched with set_keep_volume().
+  // True when this solver was built for this topology and rest and its precompute serves
+  // `options` (solver_cache.h's rule); keep_volume is switched with set_keep_volume().
   bool matches(const TopologyPtr& topology, const Positions& rest,
                const BandageOptions& options) const;
-  // The options part of that key, for callers that own one solver per topology and rest.
-  bool same_energy(const BandageOptions& options) const {
-    return options.power == options_.power && options.laplacian == options_.laplacian;
-  }
   void set_keep_volume(bool on) { options_.keep_volume = on; }
 
   const BandageOptions& options() const { return options_; }
@@ -95,6 +93,9 @@ class BandageSolver {
   Positions volume_gradient_, volume_direction_;  // keep-volume scratch, zero between calls
   DirichletSolver solver_;
 };
+
+// The options as values of kBandageSettings, in table order (the solver cache's key).
+std::vector<double> setting_values(const BandageOptions& options);
 
 // One-shot convenience (the CLI): builds a solver and solves once.
 Positions bandage(TopologyPtr topology, const Positions& rest, const Positions& current,

@@ -181,10 +181,7 @@ void Relaxer::relax_in_place(Positions& shape, const VertexWeights& selection,
     throw Error("relax selection", "has " + std::to_string(selection.size()) +
                                        " weights for " + std::to_string(n) + " vertices");
   if (!selection.allFinite()) throw Error("relax selection", "contains NaN or infinite weights");
-  if (o.iterations < 0 || o.implicit_steps < 0 || !(o.step > 0 && o.step <= 1) ||
-      !(o.alpha >= 0 && o.alpha <= 1) || !(o.volume >= 0 && o.volume <= 1))
-    throw Error("relax options",
-                "need iterations >= 0, 0 < step <= 1, alpha and volume in [0, 1]");
+  check_relax_options(o);
   const Region& region = region_for(selection, o.pin_border);
   RelaxStats stats;
   stats.moving_vertices = region.moving;
@@ -209,6 +206,15 @@ void Relaxer::relax_in_place(Positions& shape, const VertexWeights& selection,
       shape.row(region.vertices[i]) << x[3 * i], x[3 * i + 1], x[3 * i + 2];
   }
   if (stats_out) *stats_out = stats;
+}
+
+void check_relax_options(const RelaxOptions& o) {
+  using namespace relax_settings;
+  const double values[] = {double(o.iterations), o.step, o.alpha, o.volume,
+                           double(o.implicit_steps), double(o.rotation_interval), double(o.threads)};
+  const Setting* settings[] = {&iterations, &step, &alpha, &volume,
+                               &implicit_steps, &rotation_interval, &threads};
+  for (int i = 0; i < 7; ++i) check_setting("relax", *settings[i], values[i]);
 }
 
 Positions Relaxer::relax(const Positions& current, const VertexWeights& selection,

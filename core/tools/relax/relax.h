@@ -40,29 +40,28 @@
 
 #include "core/mesh/mesh.h"
 #include "core/mesh/selection.h"
+#include "core/tools/relax/relax_settings.h"
 
 namespace sk {
 
-enum class RelaxSolver { explicit_sweeps, implicit_local_global };
-
-// "explicit" / "implicit"; throws sk::Error naming `where` for anything else.
-RelaxSolver parse_relax_solver(const std::string& name, const std::string& where);
-const char* relax_solver_name(RelaxSolver solver);
-
+// Defaults and ranges: relax_settings.h (kRelaxSettings).
 struct RelaxOptions {
-  int iterations = 20;       // explicit sweeps
-  double step = 0.5;         // h, the paper's half step
-  double alpha = 1.0;        // rest influence α ∈ [0, 1]
-  double volume = 0.0;       // β ∈ [0, 1]: weight of the surface-constrained (chart) step
-  bool pin_border = true;    // also pin selected vertices that touch an unselected one
-  RelaxSolver solver = RelaxSolver::explicit_sweeps;
-  int implicit_steps = 2;    // local/global rounds of the implicit solver (1–3 suffice)
+  int iterations = relax_settings::iterations.fallback;  // explicit sweeps
+  double step = relax_settings::step.fallback;           // h, the paper's half step
+  double alpha = relax_settings::alpha.fallback;         // rest influence α
+  double volume = relax_settings::volume.fallback;       // β: weight of the chart step
+  bool pin_border = relax_settings::pin_border.fallback != 0;  // pin selected border vertices
+  RelaxSolver solver = static_cast<RelaxSolver>(relax_settings::solver.fallback);
+  int implicit_steps = relax_settings::implicit_steps.fallback;  // local/global rounds
   // Explicit: re-fit R_i every this many sweeps (1 = every sweep, as in the formulation). A refit
   // sweep costs several plain ones; lagging it by a few sweeps barely changes the restoration and
   // keeps rest and rigid motions exact fixed points.
-  int rotation_interval = 4;
-  int threads = 0;           // explicit: worker threads, 0 = one per core (small regions use one)
+  int rotation_interval = relax_settings::rotation_interval.fallback;
+  int threads = relax_settings::threads.fallback;  // explicit: 0 = one per core
 };
+
+// Throws sk::Error("relax", …) naming the first option outside its kRelaxSettings range.
+void check_relax_options(const RelaxOptions& options);
 
 struct RelaxStats {
   int moving_vertices = 0;        // selected, not pinned

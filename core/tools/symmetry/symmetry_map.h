@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/tools/symmetry/symmetry_settings.h"
 #include "core/mesh/mesh.h"
 
 namespace sk {
@@ -32,16 +33,13 @@ struct SymmetryPlane {
 // sk::Error(where, …) on anything else or a zero normal.
 SymmetryPlane parse_symmetry_plane(const std::string& text, const std::string& where);
 
-enum class SymmetryMatch { position, topology };
-SymmetryMatch parse_symmetry_match(const std::string& name, const std::string& where);
-const char* symmetry_match_name(SymmetryMatch match);
-
+// Defaults and ranges: symmetry_settings.h (kSymmetrySettings).
 struct SymmetryMapOptions {
   SymmetryPlane plane;
-  SymmetryMatch match = SymmetryMatch::topology;
+  SymmetryMatch match = static_cast<SymmetryMatch>(symmetry_settings::by.fallback);
   // Position matching accepts a partner within tolerance × bounding-box diagonal of the mirror
   // image; topology matching uses the same tolerance to tell seam vertices from the rest.
-  double tolerance = 1e-3;
+  double tolerance = symmetry_settings::tolerance.fallback;
   // Topology only: an edge whose two vertices lie on the seam (each maps to itself). It seeds
   // its connected part instead of the positional seed.
   std::optional<std::array<int, 2>> seam_edge;

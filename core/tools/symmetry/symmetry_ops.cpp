@@ -128,6 +128,11 @@ double exact_complement(double rest, double whole, double left) {
 
 }  // namespace
 
+double default_split_width(const Positions& rest, const SymmetryPlane& plane) {
+  const Eigen::VectorXd s = rest * plane.normal;
+  return symmetry_settings::split_width_fraction * (s.maxCoeff() - s.minCoeff());
+}
+
 MirrorSide parse_mirror_side(const std::string& text, const std::string& where) {
   if (text == "+") return MirrorSide::positive;
   if (text == "-") return MirrorSide::negative;

@@ -51,6 +51,10 @@ std::array<T, 2> split_displacement(T d, T w) {
   return {d - right, right};
 }
 
+// The split falloff width when none is given: symmetry_settings::split_width_fraction of the
+// rest's extent across the plane. Inputs: rest (n×3), the plane.
+double default_split_width(const Positions& rest, const SymmetryPlane& plane);
+
 class SymmetryOps {
  public:
   // Precompute. Inputs: topology and rest (n×3) of the character, its map (must be complete),

@@ -33,19 +33,15 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
+#include "core/tools/transfer/transfer_settings.h"
 
 namespace sk {
 
-enum class TransferMethod { pixar, sp04 };
-
-// "pixar" / "sp04"; throws sk::Error naming `where` for anything else.
-TransferMethod parse_transfer_method(const std::string& name, const std::string& where);
-const char* transfer_method_name(TransferMethod method);
-
+// Defaults and ranges: transfer_settings.h (kTransferSettings).
 struct TransferOptions {
-  TransferMethod method = TransferMethod::pixar;
+  TransferMethod method = static_cast<TransferMethod>(transfer_settings::method.fallback);
   // A source vertex is static when it moves at most this × the source rest's bbox diagonal.
-  double static_tolerance = 1e-9;
+  double static_tolerance = transfer_settings::static_tolerance.fallback;
   // Optional per-target-vertex weights in [0, 1] (empty = 1 everywhere): output = rest +
   // mask · (transferred − rest).
   Eigen::VectorXd mask;
@@ -53,11 +49,15 @@ struct TransferOptions {
   // factorization per distinct moved set). false: every sculpt uses only the shared factor and
   // the static vertices just fix the part's translation (their mean displacement is zero); they
   // may then drift slightly (a few percent of the motion on a face's jawOpen).
-  bool hold_static_vertices = true;
+  bool hold_static_vertices = transfer_settings::hold_static_vertices.fallback != 0;
   // Sculpts back-substituted per pass (3 columns each); bounds the RHS memory.
-  int sculpts_per_solve = 32;
-  int threads = 0;  // face/vertex loops; 0 = hardware concurrency
+  int sculpts_per_solve = transfer_settings::sculpts_per_solve.fallback;
+  int threads = transfer_settings::threads.fallback;  // face/vertex loops; 0 = hardware concurrency
 };
+
+// Throws sk::Error("transfer", …) for an option outside its kTransferSettings range, naming
+// "mask" for a mask weight outside [0, 1].
+void check_transfer_options(const TransferOptions& options);
 
 // Called after each sculpt is assembled and after each block is solved, with the fraction of
 // the work done in [0, 1]. Return false to cancel; the solve stops at the next call.
@@ -110,7 +110,8 @@ struct TransferResult {
 };
 
 // Inputs: the target precompute, the source rest (same vertex count) and source sculpts (full
-// positions). Output: transferred sculpts. Throws sk::Error on size mismatches.
+// positions). Output: transferred sculpts. Throws sk::Error on size mismatches and options outside
+// their kTransferSettings range (a mask weight outside [0, 1] names "mask").
 TransferResult transfer_sculpts(const TransferTarget& target, const Positions& source_rest,
                                 std::span<const Positions* const> source_sculpts,
                                 const TransferOptions& options = {},
