@@ -23,7 +23,9 @@ struct BandageHandle {
 
   // Takes these options, keeping the solver when it serves them (solver_cache.h); true when
   // it was kept. Takes the mutex.
+  // Bad options are refused before the cache drops the current solver.
   bool configure(const BandageOptions& options) {
+    check_bandage_options(options);
     std::lock_guard lock(mutex);
     solver.get(topology.get(), setting_values(options), [&] {
       return std::make_unique<BandageSolver>(topology, rest, options);

@@ -57,13 +57,17 @@ TEST(Settings, EveryTableIsSelfConsistent) {
       SCOPED_TRACE(std::string(table.tool) + " " + s.name);
       EXPECT_TRUE(names.insert(s.name).second);
       EXPECT_FALSE(std::string(s.help).empty());
-      if (std::isfinite(s.fallback)) EXPECT_EQ(setting_problem(s, s.fallback), "");
+      if (std::isfinite(s.fallback)) {
+        EXPECT_EQ(setting_problem(s, s.fallback), "");
+      }
       EXPECT_LE(s.min, s.soft_min);
       EXPECT_LE(s.soft_min, s.soft_max);
       EXPECT_LE(s.soft_max, s.max);
       EXPECT_EQ(s.type == SettingType::choice, s.name_of != nullptr);
       for (int i = 0; i < s.choice_count; ++i) EXPECT_STRNE(s.name_of(i), "?");
-      if (s.type == SettingType::choice) EXPECT_EQ(s.max + 1, s.choice_count);
+      if (s.type == SettingType::choice) {
+        EXPECT_EQ(s.max + 1, s.choice_count);
+      }
     }
   }
   EXPECT_EQ(tools, (std::set<std::string>{"bandage", "relax", "transfer", "symmetry", "brush"}));

@@ -69,6 +69,26 @@ def test_bandage_reuses_its_factor(arm, elbow_weights):
     assert not np.array_equal(first, second)
 
 
+def test_bandage_reconfigure_keeps_the_factor_unless_the_energy_changes(arm, elbow_weights):
+    """The live tool's reuse rule through Python (what the Blender add-on calls)."""
+    weights, _ = elbow_weights
+    shape = arm.sculpt("elbow_bend_135")
+    bandage = sculptkit.Bandage(arm.topology, arm.rest)
+    bandage.solve(shape, weights)
+    assert bandage.reconfigure(power=2, laplacian="polygon", keep_volume=True)  # solve-side only
+    kept = bandage.solve(shape, weights)
+    assert bandage.last_stats.update == "solve_only" and bandage.keep_volume
+    expected = sculptkit.Bandage(arm.topology, arm.rest, keep_volume=True).solve(shape, weights)
+    assert np.abs(kept - expected).max() <= 1e-12
+    assert not bandage.reconfigure(power=3, laplacian="polygon", keep_volume=False)
+    rebuilt = bandage.solve(shape, weights)
+    assert bandage.last_stats.update == "refactor" and bandage.power == 3
+    expected = sculptkit.Bandage(arm.topology, arm.rest, power=3).solve(shape, weights)
+    assert np.abs(rebuilt - expected).max() <= 1e-12
+    with pytest.raises(sculptkit.Error, match="^bandage: power must be 1, 2 or 3"):
+        bandage.reconfigure(power=4, laplacian="polygon", keep_volume=False)
+
+
 def test_empty_selection_returns_the_shape_with_a_message(arm):
     bandage = sculptkit.Bandage(arm.topology, arm.rest)
     shape = arm.sculpt("elbow_bend_90")

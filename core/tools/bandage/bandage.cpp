@@ -14,7 +14,7 @@ using Clock = std::chrono::steady_clock;
 
 Eigen::SparseMatrix<double> checked_energy_matrix(const Topology& topology, const Positions& rest,
                                                   const BandageOptions& options) {
-  check_setting("bandage", bandage_settings::power, options.power);
+  check_bandage_options(options);
   if (rest.rows() != topology.num_vertices())
     throw Error("rest", "has " + std::to_string(rest.rows()) + " vertices but the mesh has " +
                             std::to_string(topology.num_vertices()));
@@ -213,6 +213,10 @@ bool BandageSolver::matches(const TopologyPtr& topology, const Positions& rest,
   return topology == topology_ &&
          precompute_serves(kBandageSettings, setting_values(options_), setting_values(options)) &&
          rest.rows() == rest_.rows() && rest == rest_;
+}
+
+void check_bandage_options(const BandageOptions& options) {
+  check_setting("bandage", bandage_settings::power, options.power);
 }
 
 std::vector<double> setting_values(const BandageOptions& options) {

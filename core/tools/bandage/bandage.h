@@ -94,6 +94,9 @@ class BandageSolver {
   DirichletSolver solver_;
 };
 
+// Throws sk::Error("bandage", …) for an option outside its kBandageSettings range.
+void check_bandage_options(const BandageOptions& options);
+
 // The options as values of kBandageSettings, in table order (the solver cache's key).
 std::vector<double> setting_values(const BandageOptions& options);
 

@@ -24,8 +24,8 @@ inline constexpr Setting hold_static_vertices{
     "hold_static_vertices", "--anchor-static", boolean, 1, 0, 1, 0, 1, "",
     "hold the vertices a sculpt leaves in place exactly at the target rest"};
 inline constexpr Setting static_tolerance{
-    "static_tolerance", "", real, 1e-9, 0, kUnbounded, 0, 1e-6, "of the source's diagonal",
-    "a source vertex moving at most this is static"};
+    "static_tolerance", "", real, 1e-9, -kUnbounded, kUnbounded, 0, 1e-6,
+    "of the source's diagonal", "a source vertex moving at most this is static (negative: none is)"};
 inline constexpr Setting sculpts_per_solve{"sculpts_per_solve", "", integer, 32, 1, kUnbounded, 1, 64,
                                            "", "sculpts back-substituted per pass"};
 inline constexpr Setting threads{"threads", "", integer, 0, 0, kUnbounded, 0, 16, "",
