@@ -52,6 +52,15 @@ bool setting_slider(const char* label, const Setting& s, double& value, const ch
   return true;
 }
 
+// A combo over a choice setting's names.
+bool setting_combo(const char* label, const Setting& s, int& index) {
+  auto name = [](void* data, int i, const char** text) {
+    *text = static_cast<const Setting*>(data)->name_of(i);
+    return true;
+  };
+  return ImGui::Combo(label, &index, name, const_cast<Setting*>(&s), s.choice_count);
+}
+
 }  // namespace
 
 void App::draw_ui() {
@@ -214,7 +223,7 @@ void App::draw_brush_section() {
                       ui::shortcut_text(ui::command(ui::CommandId::brush_larger)).c_str());
   setting_slider("Strength", brush_settings::strength, brush_.strength);
   int falloff = static_cast<int>(brush_.falloff);
-  if (ImGui::Combo("Falloff", &falloff, "smooth\0linear\0constant\0")) brush_.falloff = static_cast<Falloff>(falloff);
+  if (setting_combo("Falloff", brush_settings::falloff, falloff)) brush_.falloff = static_cast<Falloff>(falloff);
   ImGui::Checkbox("Symmetry", &brush_.symmetry);
   command_tooltip(ui::CommandId::symmetry);
   ImGui::SameLine();
