@@ -3,6 +3,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/shape_output.h"
+#include "app/cli/tool_options.h"
 #include "core/base/error.h"
 #include "core/io/io.h"
 #include "core/io/usd_bridge.h"
@@ -20,16 +21,15 @@ const char* const kRefitUsage =
     "sculpts, keeping CHAR's scene, names and layout. Vertices a sculpt leaves in place stay at\n"
     "the new rest. Files: CHAR and OUT .gltf/.glb, EDITED any mesh file.\n"
     "\n"
-    "  --method pixar|sp04  as for transfer (default pixar)\n"
-    "  --anchor-static      one factorization for every sculpt (see transfer --help)\n";
+    "Transfer settings (see transfer --help):\n";
 
 int run_refit(Args& args) {
   const std::string document_path = args.required("--document");
   const std::string new_rest_path = args.required("--new-rest");
   const std::string output = args.required("-o");
   TransferOptions options;
-  options.method = enum_option(args, "--method", "pixar", parse_transfer_method);
-  options.hold_static_vertices = !args.flag("--anchor-static");
+  options.method = choice_option(args, transfer_settings::method, parse_transfer_method);
+  options.hold_static_vertices = setting_option(args, transfer_settings::hold_static_vertices) != 0;
   args.finish();
   const std::string ext = lower_extension(output);
   if (ext != ".gltf" && ext != ".glb" && !is_usd_path(output))

@@ -19,7 +19,7 @@ const Command kCommands[] = {
     {"info", "print mesh, sculpt and BLAS facts about a file", kInfoUsage, run_info, {}},
     {"make-sample", "generate the bundled sample characters", kMakeSampleUsage, run_make_sample, {}},
     {"transfer", "refit a source character's sculpts onto a target", kTransferUsage, run_transfer, kTransferSettings},
-    {"refit", "move every sculpt of a character onto its edited neutral", kRefitUsage, run_refit, {}},
+    {"refit", "move every sculpt of a character onto its edited neutral", kRefitUsage, run_refit, kTransferSettings},
     {"compare", "RMS and max vertex distance between two shapes", kCompareUsage, run_compare, {}},
     {"bandage", "replace a selected region by a smooth surface", kBandageUsage, run_bandage, kBandageSettings},
     {"relax", "rest-aware relaxation inside a selection", kRelaxUsage, run_relax, kRelaxSettings},

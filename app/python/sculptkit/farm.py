@@ -24,6 +24,9 @@ from typing import Dict, List, Optional, Sequence, Tuple, Union
 
 import sculptkit
 
+# The transfer method's default and names: the core's settings table.
+_METHOD = next(s for s in sculptkit.tool_settings()["transfer"] if s["name"] == "method")
+
 PROG = "sculptkit-farm"
 # Shapes per OBJ-route task: the transfer solver's block of sculpts (TransferOptions::
 # sculpts_per_solve), so a task amortises its per-pair setup and is seconds long at 100k vertices
@@ -467,7 +470,7 @@ def _gltf_units(targets: Sequence[str], out_dir: Optional[str], output: Optional
 
 def transfer_library(sources, targets: Sequence[str], out_dir: Optional[str], client=None, *,
                      output: Optional[str] = None, only: Optional[Sequence[str]] = None,
-                     method: str = "pixar", anchor_static: bool = False, mask: Optional[str] = None,
+                     method: str = _METHOD["default"], anchor_static: bool = False, mask: Optional[str] = None,
                      report: Optional[str] = None, skip_existing: bool = False,
                      chunk: int = DEFAULT_CHUNK, workers: Optional[int] = None,
                      progress: bool = False) -> Report:
@@ -542,7 +545,7 @@ def read_pairs(path: str) -> List[Tuple[str, str]]:
     return pairs
 
 
-def refit_library(pairs: Sequence[Tuple[str, str]], out_dir: str, client=None, *, method: str = "pixar",
+def refit_library(pairs: Sequence[Tuple[str, str]], out_dir: str, client=None, *, method: str = _METHOD["default"],
                   anchor_static: bool = False, report: Optional[str] = None,
                   skip_existing: bool = False, workers: Optional[int] = None,
                   progress: bool = False) -> Report:
@@ -620,7 +623,7 @@ def _parser() -> argparse.ArgumentParser:
     cluster.add_argument("--scheduler", help="tcp://HOST:8786 of a running `dask scheduler` "
                          "(default: a LocalCluster on this machine)")
     cluster.add_argument("--workers", type=int, help="LocalCluster worker processes (default: one per core)")
-    cluster.add_argument("--method", default="pixar", choices=["pixar", "sp04"])
+    cluster.add_argument("--method", default=_METHOD["default"], choices=_METHOD["choices"])
     cluster.add_argument("--anchor-static", action="store_true")
     cluster.add_argument("--report", help="FILE.csv|FILE.json, as sculptkit-cli transfer --report")
     cluster.add_argument("--skip-existing", action="store_true",
