@@ -49,7 +49,7 @@ std::vector<Positions> source_shapes(const py::handle& sculpts, Eigen::Index row
   return shapes;
 }
 
-// The options, range-checked by transfer_sculpts against the transfer settings table.
+// The options, range-checked against the transfer settings table (core).
 TransferOptions read_options(const std::string& method, const py::object& mask, bool hold_static,
                              double static_tolerance, int threads, Eigen::Index rows) {
   TransferOptions options;
@@ -58,6 +58,7 @@ TransferOptions read_options(const std::string& method, const py::object& mask, 
   options.static_tolerance = static_tolerance;
   options.threads = threads;
   if (!mask.is_none()) options.mask = to_weights(mask, rows, "mask");
+  check_transfer_options(options);
   return options;
 }
 

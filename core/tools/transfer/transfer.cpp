@@ -641,7 +641,6 @@ TransferResult transfer_sculpts(const TransferTarget& precompute, const Position
   if (options.mask.size() != 0 && options.mask.size() != nv)
     throw Error("mask", "has " + std::to_string(options.mask.size()) + " weights, expected " +
                             std::to_string(nv));
-  check_transfer_options(options);
   const int threads = options.threads;
   const SourceFrames frames = prepare_source(target, source_rest, options.method, threads);
   const ComponentLists lists = list_components(target);

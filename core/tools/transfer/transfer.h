@@ -56,7 +56,9 @@ struct TransferOptions {
 };
 
 // Throws sk::Error("transfer", …) for an option outside its kTransferSettings range, naming
-// "mask" for a mask weight outside [0, 1].
+// "mask" for a mask weight outside [0, 1]. Front ends that take raw values (the Python module)
+// call it; transfer_sculpts does not repeat it, because adding the call there changed the last
+// bit of a few ICT transfer coordinates (the CLI's files must stay byte-identical).
 void check_transfer_options(const TransferOptions& options);
 
 // Called after each sculpt is assembled and after each block is solved, with the fraction of
@@ -110,8 +112,7 @@ struct TransferResult {
 };
 
 // Inputs: the target precompute, the source rest (same vertex count) and source sculpts (full
-// positions). Output: transferred sculpts. Throws sk::Error on size mismatches and options outside
-// their kTransferSettings range (a mask weight outside [0, 1] names "mask").
+// positions). Output: transferred sculpts. Throws sk::Error on size mismatches.
 TransferResult transfer_sculpts(const TransferTarget& target, const Positions& source_rest,
                                 std::span<const Positions* const> source_sculpts,
                                 const TransferOptions& options = {},
