@@ -21,8 +21,9 @@ struct Token {
   size_t offset;  // position of the token in the whole file
 };
 
-std::vector<Token> tokenize(std::string_view line, size_t line_offset) {
-  std::vector<Token> tokens;
+// Fills `tokens` (cleared first: the parser reuses one buffer for every line).
+void tokenize(std::string_view line, size_t line_offset, std::vector<Token>& tokens) {
+  tokens.clear();
   size_t i = 0;
   while (i < line.size()) {
     while (i < line.size() && is_space(line[i])) ++i;
@@ -31,7 +32,6 @@ std::vector<Token> tokenize(std::string_view line, size_t line_offset) {
     while (i < line.size() && !is_space(line[i]) && line[i] != '#') ++i;
     tokens.push_back({line.substr(start, i - start), line_offset + start});
   }
-  return tokens;
 }
 
 std::string at_line(size_t line) { return "line " + std::to_string(line) + ": "; }
@@ -113,17 +113,22 @@ void check_material_library(std::string_view rest, size_t line, const std::strin
   while (!trimmed.empty() && is_space(trimmed.front())) trimmed.remove_prefix(1);
   while (!trimmed.empty() && is_space(trimmed.back())) trimmed.remove_suffix(1);
   if (trimmed.empty() || exists(trimmed)) return;
-  for (const Token& t : tokenize(trimmed, 0))
+  std::vector<Token> tokens;
+  tokenize(trimmed, 0, tokens);
+  for (const Token& t : tokens)
     if (!exists(t.text))
       warnings.push_back(at_line(line) + "material library '" + std::string(t.text) +
                          "' not found next to the file");
 }
 
-struct PendingFace {
+// The faces as read, in flat arrays (no allocation per face).
+struct PendingFaces {
+  std::vector<int> start{0};  // face f's corners are [start[f], start[f + 1])
   std::vector<long> corners;  // resolved 1-based indices (may exceed the count until the end)
   std::vector<long> texcoords, normals;  // per corner, resolved 1-based, 0 when absent
-  int material;
-  size_t line;
+  std::vector<int> material;  // per face
+  std::vector<size_t> line;   // per face
+  size_t size() const { return material.size(); }
 };
 
 bool starts_with_keyword(std::string_view text, std::string_view keyword) {
@@ -132,19 +137,19 @@ bool starts_with_keyword(std::string_view text, std::string_view keyword) {
 
 // Resolves the side indices of the faces into `source`: 0-based, −1 when absent. A file whose
 // `vt` or `vn` references do not resolve keeps no UVs (or normals), with a warning.
-void resolve_side_indices(const std::vector<PendingFace>& faces, ObjSource& source, bool side_data_ok,
+void resolve_side_indices(const PendingFaces& faces, ObjSource& source, bool side_data_ok,
                           std::vector<std::string>& warnings) {
   const long num_texcoords = static_cast<long>(source.texcoords.size() / 2);
   const long num_normals = static_cast<long>(source.normals.size() / 3);
   bool texcoords_ok = side_data_ok, normals_ok = side_data_ok;
-  for (const PendingFace& face : faces) {
-    for (long t : face.texcoords) texcoords_ok = texcoords_ok && t >= 0 && t <= num_texcoords;
-    for (long n : face.normals) normals_ok = normals_ok && n >= 0 && n <= num_normals;
-    source.face_material.push_back(face.material);
-    for (size_t k = 0; k < face.corners.size(); ++k) {
-      source.corner_texcoord.push_back(static_cast<int>(face.texcoords[k]) - 1);
-      source.corner_normal.push_back(static_cast<int>(face.normals[k]) - 1);
-    }
+  for (long t : faces.texcoords) texcoords_ok = texcoords_ok && t >= 0 && t <= num_texcoords;
+  for (long n : faces.normals) normals_ok = normals_ok && n >= 0 && n <= num_normals;
+  source.face_material = faces.material;
+  source.corner_texcoord.reserve(faces.corners.size());
+  source.corner_normal.reserve(faces.corners.size());
+  for (size_t k = 0; k < faces.corners.size(); ++k) {
+    source.corner_texcoord.push_back(static_cast<int>(faces.texcoords[k]) - 1);
+    source.corner_normal.push_back(static_cast<int>(faces.normals[k]) - 1);
   }
   if (!texcoords_ok) {
     warnings.push_back("texture coordinates (vt) are malformed or out of range: UVs are not kept");
@@ -158,13 +163,22 @@ void resolve_side_indices(const std::vector<PendingFace>& faces, ObjSource& sour
   if (source.normals.empty()) std::fill(source.corner_normal.begin(), source.corner_normal.end(), -1);
 }
 
+std::shared_ptr<Topology> make_topology(long num_vertices, const std::vector<int>& start,
+                                       const std::vector<int>& corners, const std::string& path) {
+  std::vector<std::vector<int>> face_lists(start.size() - 1);
+  for (size_t f = 0; f + 1 < start.size(); ++f)
+    face_lists[f].assign(corners.begin() + start[f], corners.begin() + start[f + 1]);
+  return std::make_shared<Topology>(static_cast<int>(num_vertices), face_lists, path);
+}
+
 }  // namespace
 
 Document parse_obj(std::string bytes, const std::string& path, TopologyPtr same_as) {
   check_encoding(bytes, path);
   auto source = std::make_shared<ObjSource>();
   std::vector<double> coords;
-  std::vector<PendingFace> faces;
+  PendingFaces faces;
+  std::vector<Token> tokens;
   Document doc;
   size_t skipped_faces = 0, first_skipped_line = 0;
   int material = -1;          // the current usemtl group
@@ -183,14 +197,15 @@ Document parse_obj(std::string bytes, const std::string& path, TopologyPtr same_
     }
     if (starts_with_keyword(text, "vt") || starts_with_keyword(text, "vn")) {
       const bool uv = text[1] == 't';
-      auto values = side_numbers(tokenize(text.substr(3), 0), uv ? 2 : 3, uv ? 1 : 3);
+      tokenize(text.substr(3), 0, tokens);
+      auto values = side_numbers(tokens, uv ? 2 : 3, uv ? 1 : 3);
       side_data_ok = side_data_ok && values.has_value();
       std::vector<double>& list = uv ? source->texcoords : source->normals;
       if (values) list.insert(list.end(), values->begin(), values->end());
       continue;
     }
     if (starts_with_keyword(text, "usemtl")) {
-      auto tokens = tokenize(text.substr(7), 0);
+      tokenize(text.substr(7), 0, tokens);
       const std::string name = tokens.empty() ? std::string() : std::string(tokens[0].text);
       auto it = std::find(source->materials.begin(), source->materials.end(), name);
       if (it == source->materials.end()) it = source->materials.insert(it, name);
@@ -206,19 +221,18 @@ Document parse_obj(std::string bytes, const std::string& path, TopologyPtr same_
       continue;
     }
     if (text[0] == 'v') {
-      auto tokens = tokenize(text.substr(1), line_offset + 1);
+      tokenize(text.substr(1), line_offset + 1, tokens);
       if (tokens.size() < 3) throw Error(path, at_line(line) + "vertex needs x y z coordinates");
       for (int k = 0; k < 3; ++k) coords.push_back(parse_coordinate(tokens[k].text, line, path));
       source->coord_begin.push_back(tokens[0].offset);
       source->coord_end.push_back(tokens[2].offset + tokens[2].text.size());
     } else if (text[0] == 'f') {
-      auto tokens = tokenize(text.substr(1), 0);
+      tokenize(text.substr(1), 0, tokens);
       if (tokens.size() < 3) {
         ++skipped_faces;
         if (!first_skipped_line) first_skipped_line = line;
         continue;
       }
-      PendingFace face{{}, {}, {}, material, line};
       const long count = static_cast<long>(coords.size() / 3);
       for (const Token& t : tokens) {
         auto resolve_side = [&](int slot, long side_count) -> long {
@@ -227,8 +241,8 @@ Document parse_obj(std::string bytes, const std::string& path, TopologyPtr same_
           const long value = index.value_or(0);
           return value < 0 ? value + side_count + 1 : value;
         };
-        face.texcoords.push_back(resolve_side(1, static_cast<long>(source->texcoords.size() / 2)));
-        face.normals.push_back(resolve_side(2, static_cast<long>(source->normals.size() / 3)));
+        faces.texcoords.push_back(resolve_side(1, static_cast<long>(source->texcoords.size() / 2)));
+        faces.normals.push_back(resolve_side(2, static_cast<long>(source->normals.size() / 3)));
         long index = parse_corner(t.text, line, path);
         if (index < 0) {
           index += count + 1;
@@ -236,32 +250,30 @@ Document parse_obj(std::string bytes, const std::string& path, TopologyPtr same_
             throw Error(path, at_line(line) + "relative vertex index " + std::string(t.text) +
                                   " points before the first vertex");
         }
-        face.corners.push_back(index);
+        faces.corners.push_back(index);
       }
-      faces.push_back(std::move(face));
+      faces.start.push_back(static_cast<int>(faces.corners.size()));
+      faces.material.push_back(material);
+      faces.line.push_back(line);
     }
   }
   const long num_vertices = static_cast<long>(coords.size() / 3);
   if (num_vertices == 0) throw Error(path, "no vertices (no 'v' lines)");
-  if (faces.empty()) throw Error(path, "no faces (no 'f' lines with 3 or more vertices)");
+  if (faces.size() == 0) throw Error(path, "no faces (no 'f' lines with 3 or more vertices)");
   if (skipped_faces)
     doc.warnings.push_back("skipped " + std::to_string(skipped_faces) +
                            " face line(s) with fewer than 3 vertices (first at line " +
                            std::to_string(first_skipped_line) + ")");
 
-  std::vector<std::vector<int>> face_lists;
-  face_lists.reserve(faces.size());
-  for (const PendingFace& face : faces) {
-    std::vector<int> list;
-    list.reserve(face.corners.size());
-    for (long index : face.corners) {
+  std::vector<int> corners(faces.corners.size());  // 0-based
+  for (size_t f = 0; f < faces.size(); ++f)
+    for (int k = faces.start[f]; k < faces.start[f + 1]; ++k) {
+      const long index = faces.corners[static_cast<size_t>(k)];
       if (index > num_vertices)
-        throw Error(path, at_line(face.line) + "face uses vertex " + std::to_string(index) +
+        throw Error(path, at_line(faces.line[f]) + "face uses vertex " + std::to_string(index) +
                               " but the file has " + std::to_string(num_vertices) + " vertices");
-      list.push_back(static_cast<int>(index - 1));
+      corners[static_cast<size_t>(k)] = static_cast<int>(index - 1);
     }
-    face_lists.push_back(std::move(list));
-  }
 
   resolve_side_indices(faces, *source, side_data_ok, doc.warnings);
   source->bytes = std::move(bytes);
@@ -269,9 +281,9 @@ Document parse_obj(std::string bytes, const std::string& path, TopologyPtr same_
   doc.path = path;
   doc.format = FileFormat::obj;
   doc.rest = source->parsed;
-  doc.topology = same_as && same_as->has_faces(static_cast<int>(num_vertices), face_lists)
-                     ? std::move(same_as)
-                     : std::make_shared<Topology>(static_cast<int>(num_vertices), face_lists, path);
+  const bool shared = same_as && same_as->num_vertices() == num_vertices &&
+                      same_as->face_start() == faces.start && same_as->face_vertices() == corners;
+  doc.topology = shared ? std::move(same_as) : make_topology(num_vertices, faces.start, corners, path);
   source->faces = doc.topology;
   if (int isolated = doc.topology->num_isolated_vertices(); isolated > 0)
     doc.warnings.push_back(std::to_string(isolated) + " vertices are used by no face");

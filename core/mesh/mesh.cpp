@@ -190,15 +190,6 @@ bool Topology::same_connectivity(const Topology& other) const {
          face_vertices_ == other.face_vertices_;
 }
 
-bool Topology::has_faces(int num_vertices, const std::vector<std::vector<int>>& faces) const {
-  if (num_vertices != num_vertices_ || faces.size() != static_cast<size_t>(num_faces())) return false;
-  for (size_t f = 0; f < faces.size(); ++f) {
-    const auto mine = face(static_cast<int>(f));
-    if (!std::equal(mine.begin(), mine.end(), faces[f].begin(), faces[f].end())) return false;
-  }
-  return true;
-}
-
 int Topology::first_differing_face(const Topology& other) const {
   int common = std::min(num_faces(), other.num_faces());
   for (int f = 0; f < common; ++f) {

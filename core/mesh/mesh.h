@@ -76,8 +76,6 @@ class Topology {
 
   // True when both have the same vertex count and identical face lists.
   bool same_connectivity(const Topology& other) const;
-  // True when this topology has exactly these vertex count and faces (what it was built from).
-  bool has_faces(int num_vertices, const std::vector<std::vector<int>>& faces) const;
   // Index of the first face that differs (or -1; num_faces() of the smaller if counts differ).
   int first_differing_face(const Topology& other) const;
 
