@@ -178,6 +178,10 @@ def main():
     chunks = [t for t in report.tasks if t["kind"] == "chunk"]
     mean_chunk = statistics.mean(t["seconds"]["task"] for t in chunks)
     print(f"speed-up 2 workers / 1 worker: {w1 / w2:.2f}x;  serial / 2 workers: {serial / w2:.2f}x")
+    solve = {w: sum(t["seconds"]["solve"] for t in results[w][1].tasks) / n_shapes for w in (1, 2)}
+    print(f"solve per shape: {solve[1]:.3f} s alone, {solve[2]:.3f} s with both workers computing "
+          f"({solve[2] / solve[1]:.2f}x: the two cores share the machine's resources; "
+          f"2 / that = {2 * solve[1] / solve[2]:.2f}x is the speed-up bound of the solve)")
     print(f"per-task overhead: {1e3 * per_task:.2f} ms of worker time per task (round trip "
           f"{1e3 * trip:.1f} ms); mean chunk task {mean_chunk:.2f} s -> {100 * per_task / mean_chunk:.2f} %")
     print(f"locality: {sum(t['cached'] for t in chunks)} of {len(chunks)} chunk tasks found their target "
