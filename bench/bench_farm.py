@@ -27,18 +27,12 @@ import numpy as np
 import sculptkit
 from sculptkit import farm
 
+from bench_python import cpu_model  # the one CPU-model reader of the Python benchmarks
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ICT = os.path.join(HERE, "..", "..", "shared", "data", "ict-facekit")
 EXPRESSIONS = ["jawOpen", "mouthSmile_L", "mouthSmile_R", "eyeBlink_L", "eyeBlink_R", "browInnerUp_L",
                "browDown_R", "cheekPuff_L", "mouthFunnel", "mouthPucker", "noseSneer_L"]
-
-
-def cpu_model():
-    with open("/proc/cpuinfo") as f:
-        for line in f:
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    return "unknown"
 
 
 class Subdivision:

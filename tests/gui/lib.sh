@@ -136,23 +136,39 @@ bandage_elbow_and_apply() {
   shot "$WORK/1_painted.png"
   local ELBOW=140x110+930+460
   local SHOULDER=120x100+540+470
-  local painted solved untouched
+  local painted
   painted=$(region_changed_pixels "$WORK/0_start.png" "$WORK/1_painted.png" "$ELBOW")
   echo "pixels changed by painting: $painted"
   [ "$painted" -gt 500 ] || fail "the stroke did not paint the elbow ($painted pixels changed)"
 
-  xdotool key b
-  wait_for_log "$WORK/log.txt" "Bandage solved in [0-9.]+ ms" 60 || fail "no Bandage solve reported: $(cat "$WORK/log.txt")"
-  settle
-  shot "$WORK/2_bandaged.png"
-  solved=$(region_changed_pixels "$WORK/1_painted.png" "$WORK/2_bandaged.png" "$ELBOW")
-  untouched=$(region_changed_pixels "$WORK/1_painted.png" "$WORK/2_bandaged.png" "$SHOULDER")
-  echo "elbow pixels changed by Bandage: $solved, shoulder pixels changed: $untouched"
-  [ "$solved" -gt 200 ] || fail "Bandage did not change the elbow on screen ($solved pixels)"
-  [ "$untouched" -lt 20 ] || fail "Bandage changed the unpainted shoulder ($untouched pixels)"
+  bandage_and_check "$WORK/1_painted.png" "$WORK/2_bandaged.png" "$ELBOW" "$SHOULDER" elbow shoulder
+  apply_bandage "Bandage applied to"
+}
 
+# B runs Bandage on the painted selection; waits for its solve in the log.
+run_bandage() {
+  xdotool key b
+  wait_for_log "$WORK/log.txt" "Bandage solved in [0-9.]+ ms" 60 || fail "no Bandage solve reported: $(tail -5 "$WORK/log.txt")"
+}
+
+# Enter applies the live tool; waits for the log line matching $1.
+apply_bandage() {
   xdotool key Return
-  wait_for_log "$WORK/log.txt" "Bandage applied to" 30 || fail "Apply not reported: $(cat "$WORK/log.txt")"
+  wait_for_log "$WORK/log.txt" "$1" 30 || fail "Apply not reported: $(tail -5 "$WORK/log.txt")"
+}
+
+# run_bandage, then screenshot $2 and check against $1 that region $3 changed on screen and
+# region $4 did not ($5, $6: what the two regions show, for the messages).
+bandage_and_check() {
+  local before=$1 after=$2 solved untouched
+  run_bandage
+  settle
+  shot "$after"
+  solved=$(region_changed_pixels "$before" "$after" "$3")
+  untouched=$(region_changed_pixels "$before" "$after" "$4")
+  echo "$5 pixels changed by Bandage: $solved, $6 pixels changed: $untouched"
+  [ "$solved" -gt 200 ] || fail "Bandage did not change the $5 on screen ($solved pixels)"
+  [ "$untouched" -lt 20 ] || fail "Bandage changed the unpainted $6 ($untouched pixels)"
 }
 
 # F over the viewport frames the mesh; the app's log line gives the framed box and the viewport:

@@ -62,10 +62,8 @@ done
 xdotool mouseup 1
 settle
 shot "$WORK/2_painted.png"
-xdotool key b
-wait_for_log "$WORK/log.txt" "Bandage solved in [0-9.]+ ms" 60 || fail "no Bandage solve: $(tail -5 "$WORK/log.txt")"
-xdotool key Return
-wait_for_log "$WORK/log.txt" "Bandage applied to" 30 || fail "Apply not reported: $(tail -5 "$WORK/log.txt")"
+run_bandage
+apply_bandage "Bandage applied to"
 settle
 shot "$WORK/3_bandaged.png"
 export_to "$WORK/export.glb" "$WORK/log.txt"

@@ -68,19 +68,8 @@ painted=$(region_changed_pixels "$WORK/1_bent.png" "$WORK/2_painted.png" "$ELBOW
 echo "elbow pixels changed by painting: $painted"
 [ "$painted" -gt 500 ] || fail "the stroke did not paint the posed elbow ($painted pixels changed)"
 
-xdotool key b
-wait_for_log "$WORK/log.txt" "Bandage solved in [0-9.]+ ms" 60 || fail "no Bandage solve reported: $(cat "$WORK/log.txt")"
-settle
-shot "$WORK/3_bandaged.png"
-solved=$(region_changed_pixels "$WORK/2_painted.png" "$WORK/3_bandaged.png" "$ELBOW")
-untouched=$(region_changed_pixels "$WORK/2_painted.png" "$WORK/3_bandaged.png" "$UPPER")
-echo "elbow pixels changed by Bandage: $solved, upper arm pixels changed: $untouched"
-[ "$solved" -gt 200 ] || fail "Bandage did not change the posed elbow on screen ($solved pixels)"
-[ "$untouched" -lt 20 ] || fail "Bandage changed the unpainted upper arm ($untouched pixels)"
-
-xdotool key Return
-wait_for_log "$WORK/log.txt" "corrective 'corrective_Bend_1' at Bend@1: [1-9][0-9]* vertices moved" 30 ||
-  fail "Apply as corrective not reported: $(cat "$WORK/log.txt")"
+bandage_and_check "$WORK/2_painted.png" "$WORK/3_bandaged.png" "$ELBOW" "$UPPER" "posed elbow" "upper arm"
+apply_bandage "corrective 'corrective_Bend_1' at Bend@1: [1-9][0-9]* vertices moved"
 settle
 shot "$WORK/4_applied.png"
 # The corrective is now the active sculpt at weight 1: the posed arm shows the fix, not the collapse.

@@ -52,10 +52,8 @@ dab "$rx" "$((ry + 16))" 2 EyeR
 xdotool mousemove 700 150
 settle
 shot "$WORK/1_painted.png"
-xdotool key b
-wait_for_log "$WORK/log.txt" "Bandage solved in [0-9.]+ ms" 60 || fail "no Bandage solve: $(tail -5 "$WORK/log.txt")"
-xdotool key Return
-wait_for_log "$WORK/log.txt" "Bandage applied to Blink" 30 || fail "Apply not reported: $(tail -5 "$WORK/log.txt")"
+run_bandage
+apply_bandage "Bandage applied to Blink"
 settle
 shot "$WORK/2_bandaged.png"
 
