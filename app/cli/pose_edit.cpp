@@ -47,6 +47,11 @@ void PoseEdit::store(Document& doc, const std::string& out_path) {
   if (!name_) throw UsageError("--pose with a .gltf/.glb output needs --as NAME (the corrective's name)");
   CorrectiveStats stats;
   const Positions sculpt = corrective_sculpt(doc, rig_, pose_, posed_, {}, &stats);
+  if (stats.moved == 0) {  // an edit that moved nothing (an empty selection) adds no empty target
+    std::printf("corrective '%s' at %s: the edit moved no vertex, so no corrective is added\n", name_->c_str(),
+                pose_label(*spec_).c_str());
+    return;
+  }
   add_corrective(doc, *name_, sculpt, rig_, pose_);
   print_corrective_report(*name_, *spec_, stats, bounding_box_diagonal(posed_));
 }

@@ -83,6 +83,23 @@ TEST(CliCorrective, RelaxInPoseStoresACorrectiveThatSkinsBackToTheRelaxedPose) {
   EXPECT_EQ(from_obj.sculpts.back().positions, out.sculpts.back().positions);
 }
 
+// A selection that reaches no vertex in pose moves nothing: the file is written back with its own
+// targets only, not with an empty corrective.
+TEST(CliCorrective, AnEditThatMovesNothingAddsNoCorrective) {
+  const Fixture f("cli_corrective_empty");
+  const test::CommandResult r = test::run_cli("bandage --mesh " + quoted(f.tube) +
+                                              " --pose Bend@1 --as nothing --select sphere:100,100,100,1 -o " +
+                                              quoted(f.dir + "/out.glb"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("corrective 'nothing' at Bend@1: the edit moved no vertex"), std::string::npos) << r.out;
+  const Document in = load_document(f.tube), out = load_document(f.dir + "/out.glb");
+  ASSERT_EQ(out.sculpts.size(), in.sculpts.size());
+  EXPECT_EQ(out.find_sculpt("nothing"), -1);
+  for (size_t i = 0; i < in.sculpts.size(); ++i) EXPECT_EQ(out.sculpts[i].positions, in.sculpts[i].positions);
+  EXPECT_EQ(out.rest, in.rest);
+  test::expect_valid_gltf(f.dir + "/out.glb", f.tube);
+}
+
 TEST(CliCorrective, ShapeWeightsAsGivenAreTheShapesUnderTheFix) {
   const Fixture f("cli_corrective_weights");
   const Document doc = load_document(f.tube);
