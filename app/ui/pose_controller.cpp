@@ -78,7 +78,10 @@ std::string PoseController::apply(DocumentSession& session, const Positions& fix
   if (fixed.rows() != session.num_vertices()) return "the fixed mesh does not match the document";
   positions(session);  // the pose the fix was made on, for the document as it is now
   try {
-    const Positions sculpt = corrective_sculpt(session.document(), rig_, *pose_, fixed, {}, stats);
+    CorrectiveStats own_stats;
+    CorrectiveStats& counted = stats ? *stats : own_stats;
+    const Positions sculpt = corrective_sculpt(session.document(), rig_, *pose_, fixed, {}, &counted);
+    if (counted.moved == 0) return "the edit moved no vertex, so no corrective is added";
     return session.add_corrective(name, sculpt, rig_, *pose_);
   } catch (const Error& e) {
     return e.what();

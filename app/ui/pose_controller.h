@@ -48,7 +48,8 @@ class PoseController {
   // "corrective_<animation>_<time>", made unique among the session's sculpts.
   std::string default_name(const DocumentSession& session) const;
   // Stores `fixed` (the posed mesh edited, n×3) as corrective `name` at spec(): appended as the
-  // last sculpt with its pose recorded, one undo entry. "" on success, else a message (no change).
+  // last sculpt with its pose recorded, one undo entry. "" on success, else a message (no change;
+  // also when the edit moved no vertex, as the CLI's --pose --as does).
   std::string apply(DocumentSession& session, const Positions& fixed, const std::string& name,
                     CorrectiveStats* stats = nullptr);
 

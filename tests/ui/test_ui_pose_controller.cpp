@@ -1,7 +1,8 @@
 // PoseController: the pose control's state (animation, clamped time, play wrapping at the end),
 // the posed mesh against the tube's rotation written out by hand (the active sculpt at its preview
 // weight on top of the file's weights), and Apply as a corrective that,
-// skinned at that pose, gives the fixed mesh back, as one undo entry that also undoes the extras.
+// skinned at that pose, gives the fixed mesh back, as one undo entry that also undoes the extras;
+// an edit that moves nothing adds no corrective.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -150,6 +151,20 @@ TEST(UiPose, ApplyRefusesAtTheBindPose) {
   const size_t sculpts_before = f.session.document().sculpts.size();
   EXPECT_NE(f.pose.apply(f.session, f.session.document().rest, "fix"), "");
   EXPECT_EQ(f.session.document().sculpts.size(), sculpts_before);
+}
+
+TEST(UiPose, ApplyOfAnEditThatMovesNothingAddsNoCorrective) {
+  Fixture f("ui-pose-unmoved");
+  f.pose.set_animation(0);
+  f.pose.set_time(1);
+  const Positions unchanged = f.pose.positions(f.session);
+  const size_t sculpts_before = f.session.document().sculpts.size();
+  const bool could_undo = f.session.history().can_undo();
+  CorrectiveStats stats;
+  EXPECT_EQ(f.pose.apply(f.session, unchanged, "fix", &stats), "the edit moved no vertex, so no corrective is added");
+  EXPECT_EQ(stats.moved, 0);
+  EXPECT_EQ(f.session.document().sculpts.size(), sculpts_before);
+  EXPECT_EQ(f.session.history().can_undo(), could_undo);
 }
 
 }  // namespace
