@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <mutex>
 
+#include "core/base/background_job.h"
 #include "core/tools/solver_cache.h"
 
 namespace sk::ui {
@@ -29,8 +30,9 @@ std::string LiveStatus::text() const {
   return out;
 }
 
-// The solvers of one document. The precomputation thread fills them before the worker may touch
-// them (each job waits for `precomputed` first); after that only the worker, one job at a time.
+// The solvers of one document. The precomputation job fills them before the worker may touch
+// them (each request waits for `precomputed` first); after that only the worker, one request at a
+// time.
 struct LiveTool::Solvers {
   TopologyPtr topology;
   Positions rest;
@@ -41,22 +43,18 @@ struct LiveTool::Solvers {
   std::mutex note_mutex;  // note and status: written by the worker, read by poll()
   std::string note;
   LiveStatus status;
-  std::atomic<bool> stop_precompute{false};
-  std::shared_future<void> precomputed;  // last member: waited for before the others go
+  // Last member: destroyed first, it stops and joins the precomputation before the others go.
+  BackgroundJob<void> precomputed;
 
-  ~Solvers() {
-    stop_precompute = true;
-    if (precomputed.valid()) precomputed.wait();
-  }
   // Rest-only setup with the default options (a failure leaves the solver to the first request,
   // which reports the error).
-  void precompute() {
+  void precompute(const std::atomic<bool>& stop) {
     try {
       bandage_solver(BandageOptions{});
     } catch (const std::exception&) {
       bandage.reset();
     }
-    if (stop_precompute) return;
+    if (stop) return;
     try {
       relax_solver();
     } catch (const std::exception&) {
@@ -82,8 +80,9 @@ void LiveTool::set_document(TopologyPtr topology, const Positions& rest) {
   solvers_->topology = std::move(topology);
   solvers_->rest = rest;
   shape_.reset();
-  Solvers* raw = solvers_.get();  // the future is waited for in ~Solvers, so raw outlives the task
-  solvers_->precomputed = std::async(std::launch::async, [raw] { raw->precompute(); }).share();
+  Solvers* raw = solvers_.get();  // the job is joined in ~Solvers, so raw outlives it
+  solvers_->precomputed =
+      BackgroundJob<void>([raw](const std::atomic<bool>& stop) { raw->precompute(stop); });
 }
 
 Positions LiveTool::run_request(Solvers& s, ToolKind kind, const Positions& shape,
@@ -161,12 +160,11 @@ LiveStatus LiveTool::status() const {
 }
 
 bool LiveTool::precomputing() const {
-  return solvers_ && solvers_->precomputed.valid() &&
-         solvers_->precomputed.wait_for(std::chrono::seconds(0)) != std::future_status::ready;
+  return solvers_ && solvers_->precomputed.valid() && !solvers_->precomputed.ready();
 }
 
 void LiveTool::wait_precomputed() const {
-  if (solvers_ && solvers_->precomputed.valid()) solvers_->precomputed.wait();
+  if (solvers_) solvers_->precomputed.wait();
 }
 
 void LiveTool::cancel() {

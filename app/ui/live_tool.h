@@ -7,7 +7,6 @@
 // never on the caller's. Solvers are rebuilt on the worker only when the options need another one.
 #pragma once
 #include <atomic>
-#include <future>
 #include <memory>
 #include <optional>
 #include <string>

@@ -5,17 +5,18 @@
 
 namespace sk::ui {
 
-LiveWorker::LiveWorker() { thread_ = std::thread([this] { run(); }); }
+LiveWorker::LiveWorker()
+    : serving_([this](const std::atomic<bool>& stopping) { serve(stopping); }) {}
 
+// serving_, the last member, is destroyed first: it joins the loop before the rest goes.
 LiveWorker::~LiveWorker() {
   {
     std::lock_guard lock(mutex_);
-    stop_ = true;
+    serving_.cancel();
     pending_ = nullptr;
     cancel_running_ = true;
   }
   wake_.notify_all();
-  thread_.join();
 }
 
 std::uint64_t LiveWorker::submit(LiveJob job) {
@@ -58,11 +59,11 @@ bool LiveWorker::busy() const {
   return pending_ || running_generation_ != 0;
 }
 
-void LiveWorker::run() {
+void LiveWorker::serve(const std::atomic<bool>& stopping) {
   std::unique_lock lock(mutex_);
   for (;;) {
-    wake_.wait(lock, [this] { return stop_ || pending_; });
-    if (stop_) return;
+    wake_.wait(lock, [&] { return stopping || pending_; });
+    if (stopping) return;
     LiveJob job = std::move(pending_);
     pending_ = nullptr;
     running_generation_ = pending_generation_;

@@ -2,6 +2,9 @@
 // always runs the NEWEST request (older pending ones are dropped), and the viewport takes the
 // newest finished result without ever waiting. Results are handed out in increasing generation
 // order only, and cancel() discards everything submitted before it.
+//
+// The worker is one BackgroundJob that serves requests for the worker's lifetime, so a dab's
+// solve starts as soon as the previous one ends, on a thread that is already running.
 #pragma once
 #include <atomic>
 #include <condition_variable>
@@ -10,8 +13,8 @@
 #include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 
+#include "core/base/background_job.h"
 #include "core/mesh/mesh.h"
 
 namespace sk::ui {
@@ -44,7 +47,8 @@ class LiveWorker {
   bool busy() const;
 
  private:
-  void run();
+  // The serving loop: runs requests until `stopping` is set (under mutex_, by the destructor).
+  void serve(const std::atomic<bool>& stopping);
 
   mutable std::mutex mutex_;
   std::condition_variable wake_, idle_;
@@ -56,8 +60,7 @@ class LiveWorker {
   std::uint64_t last_taken_ = 0;
   std::optional<LiveResult> finished_;
   std::atomic<bool> cancel_running_{false};
-  bool stop_ = false;
-  std::thread thread_;  // last: it starts after every other member is initialised
+  BackgroundJob<void> serving_;  // last: it starts after every other member is initialised
 };
 
 }  // namespace sk::ui

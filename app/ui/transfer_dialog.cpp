@@ -12,14 +12,7 @@ TransferDialog::TransferDialog(SourceLoader load_source, TargetLoader load_targe
       load_target_(std::move(load_target)),
       runner_(std::move(runner)) {}
 
-TransferDialog::~TransferDialog() {
-  cancel_ = true;
-  join();
-}
-
-void TransferDialog::join() {
-  if (thread_.joinable()) thread_.join();
-}
+TransferDialog::~TransferDialog() = default;  // run_ cancels and joins
 
 void TransferDialog::set_target_document(std::shared_ptr<const Document> target) {
   target_ = std::move(target);
@@ -69,59 +62,50 @@ bool TransferDialog::run() {
   }
   TransferRequest request{source_, target_, indices, method,
                           use_mask ? mask : VertexWeights()};
-  join();
   results_.clear();
-  run_output_.clear();
-  run_error_.clear();
   run_sculpts_ = indices;
   message_.clear();
   progress_ = 0;
-  cancel_ = false;
-  finished_ = false;
   state_ = State::running;
-  thread_ = std::thread([this, request] {
-    std::vector<Positions> output;
-    std::string error;
-    try {
-      output = runner_(request, [this](double f) {
-        progress_ = f;
-        return !cancel_.load();
+  run_ = BackgroundJob<std::vector<Positions>>(
+      [this, request](const std::atomic<bool>& cancelled) {
+        return runner_(request, [this, &cancelled](double f) {
+          progress_ = f;
+          return !cancelled.load();
+        });
       });
-      if (!cancel_ && output.size() != request.sculpts.size())
-        error = "transfer returned " + std::to_string(output.size()) + " shapes for " +
-                std::to_string(request.sculpts.size()) + " sculpts";
-    } catch (const std::exception& e) {
-      error = e.what();
-    }
-    std::lock_guard lock(result_mutex_);
-    run_output_ = std::move(output);
-    run_error_ = std::move(error);
-    finished_ = true;
-  });
   return true;
 }
 
 void TransferDialog::cancel_run() {
-  if (state_ == State::running) cancel_ = true;
+  if (state_ == State::running) run_.cancel();
 }
 
 void TransferDialog::poll() {
-  if (state_ != State::running || !finished_) return;
-  join();
-  std::lock_guard lock(result_mutex_);
-  if (cancel_) {
+  if (state_ != State::running || !run_.ready()) return;
+  const bool cancelled = run_.cancel_requested();
+  std::vector<Positions> output;
+  std::string error;
+  try {
+    output = run_.take();
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  if (cancelled) {
     state_ = State::ready;
     message_ = "transfer cancelled";
     return;
   }
-  if (!run_error_.empty()) {
+  if (error.empty() && output.size() != run_sculpts_.size())
+    error = "transfer returned " + std::to_string(output.size()) + " shapes for " +
+            std::to_string(run_sculpts_.size()) + " sculpts";
+  if (!error.empty()) {
     state_ = State::ready;
-    message_ = run_error_;
+    message_ = error;
     return;
   }
-  for (std::size_t k = 0; k < run_output_.size(); ++k)
-    results_.push_back({source_->sculpts[run_sculpts_[k]].name, std::move(run_output_[k])});
-  run_output_.clear();
+  for (std::size_t k = 0; k < output.size(); ++k)
+    results_.push_back({source_->sculpts[run_sculpts_[k]].name, std::move(output[k])});
   step = 0;
   state_ = State::preview;
 }
@@ -138,8 +122,7 @@ std::optional<std::pair<Document, std::vector<Sculpt>>> TransferDialog::accept()
 }
 
 void TransferDialog::close() {
-  cancel_ = true;
-  join();
+  run_ = {};  // cancels and joins a run still going, dropping its result
   state_ = State::done;
 }
 

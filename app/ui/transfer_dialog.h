@@ -2,17 +2,16 @@
 //   choosing → (load + connectivity check) → ready → run → running → preview → accept → done
 // with cancel during the run (back to ready), errors shown as messages in the state they happen,
 // and close at any time. Loading and the transfer itself are injected so the flow is testable
-// without files or the solver; the run happens on a worker thread and poll() picks up the result.
+// without files or the solver; the run is a BackgroundJob and poll() picks up its result.
 #pragma once
 #include <atomic>
 #include <functional>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "core/base/background_job.h"
 #include "core/mesh/document.h"
 #include "core/mesh/selection.h"
 #include "core/tools/transfer/transfer.h"
@@ -84,8 +83,6 @@ class TransferDialog {
   void close();
 
  private:
-  void join();
-
   SourceLoader load_source_;
   TargetLoader load_target_;
   TransferRunner runner_;
@@ -94,15 +91,10 @@ class TransferDialog {
   std::shared_ptr<const Document> source_, target_;
   bool target_is_open_document_ = false;
 
-  std::thread thread_;
   std::atomic<double> progress_{0};
-  std::atomic<bool> cancel_{false};
-  std::atomic<bool> finished_{false};
-  std::mutex result_mutex_;
-  std::vector<Positions> run_output_;
-  std::string run_error_;
   std::vector<int> run_sculpts_;
   std::vector<Sculpt> results_;
+  BackgroundJob<std::vector<Positions>> run_;  // last: joined before the members it writes go
 };
 
 }  // namespace sk::ui

@@ -190,9 +190,7 @@ DirichletSolver::DirichletSolver(Eigen::SparseMatrix<double> A, DirichletOptions
   ring_of_.assign(static_cast<size_t>(A_->rows()), -1);
 }
 
-DirichletSolver::~DirichletSolver() {
-  if (next_.valid()) next_.wait();
-}
+DirichletSolver::~DirichletSolver() = default;  // next_ joins a background refactor still running
 DirichletSolver::DirichletSolver(DirichletSolver&&) noexcept = default;
 DirichletSolver& DirichletSolver::operator=(DirichletSolver&&) noexcept = default;
 
@@ -274,8 +272,8 @@ bool DirichletSolver::try_update(std::span<const int> free, int& added, int& rem
 
 bool DirichletSolver::adopt_background(bool wait) {
   if (!next_.valid()) return false;
-  if (!wait && next_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return false;
-  std::unique_ptr<Region> done = next_.get();
+  if (!wait && !next_.ready()) return false;
+  std::unique_ptr<Region> done = next_.take();
   if (!done->factored) {  // its free set was not positive definite: nothing to adopt
     spare_ = std::move(done);
     return false;
@@ -289,17 +287,17 @@ void DirichletSolver::start_background() {
   if (!options_.background_refactor || next_.valid()) return;
   std::unique_ptr<Region> target =
       spare_ ? std::move(spare_) : std::make_unique<Region>(A_->rows());
-  next_ = std::async(std::launch::async,
-                     [A = A_, target = std::move(target), free = region_->free,
-                      margin = margin_rings_]() mutable {
-                       try {
-                         target->build(*A, free, margin);
-                       } catch (const std::exception& e) {
-                         target->factored = false;
-                         target->failure = e.what();
-                       }
-                       return std::move(target);
-                     });
+  next_ = BackgroundJob<std::unique_ptr<Region>>(
+      [A = A_, target = std::move(target), free = region_->free,
+       margin = margin_rings_](const std::atomic<bool>&) mutable {
+        try {
+          target->build(*A, free, margin);
+        } catch (const std::exception& e) {
+          target->factored = false;
+          target->failure = e.what();
+        }
+        return std::move(target);
+      });
 }
 
 // RHS −A_FC X_C: the fixed vertices that can couple to F are the region's fixed rows and the

@@ -30,11 +30,11 @@
 // newest free set: skipping intermediate sets is always valid (the difference is just larger).
 #pragma once
 #include <Eigen/SparseCore>
-#include <future>
 #include <memory>
 #include <span>
 #include <vector>
 
+#include "core/base/background_job.h"
 #include "core/mesh/mesh.h"
 #include "core/numerics/sparse_cholesky.h"
 
@@ -106,7 +106,7 @@ class DirichletSolver {
   DirichletOptions options_;
   std::unique_ptr<Region> region_;  // the factor solves use
   std::unique_ptr<Region> spare_;   // recycled for the next background refactor
-  std::future<std::unique_ptr<Region>> next_;  // background refactor in flight, if valid
+  BackgroundJob<std::unique_ptr<Region>> next_;  // background refactor in flight, if valid
   int margin_rings_ = 2;      // current margin (options_.margin_rings, widened by growth)
   std::vector<int> ring_of_;  // scratch of rings_to(): −1 everywhere between calls
 };

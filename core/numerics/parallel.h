@@ -1,4 +1,5 @@
-// Fork-join loops on std::threads, the one threading idiom of the core: a team of workers (the
+// Fork-join loops on std::threads, the project's idiom for data-parallel loops (the other idiom,
+// core/base/background_job.h, runs one computation beside the caller): a team of workers (the
 // calling thread is worker 0) that each take one contiguous chunk of an index range. The loops
 // it serves are coarse (one chunk per core, thousands of items each), so a team per call costs
 // nothing measurable and needs no scheduler.
