@@ -23,7 +23,7 @@ set_tests_properties(blender_a_export PROPERTIES
   FIXTURES_REQUIRED blender_dir FIXTURES_SETUP blender_grid LABELS blender TIMEOUT 300)
 
 add_test(NAME blender_a_sculptkit_loads
-  COMMAND test_io_gltf --gtest_filter=Blender.ExportedQuadGridLoadsWithQuadsAndShapeKeys)
+  COMMAND test_gltf --gtest_filter=Blender.ExportedQuadGridLoadsWithQuadsAndShapeKeys)
 set_tests_properties(blender_a_sculptkit_loads PROPERTIES
   FIXTURES_REQUIRED blender_grid LABELS blender
   ENVIRONMENT SK_BLENDER_GRID=${SK_BLENDER_DIR}/blender_grid.glb
@@ -36,7 +36,7 @@ set_tests_properties(blender_a_cli_info PROPERTIES
   PASS_REGULAR_EXPRESSION "faces: +30 \\(30 quads, 0 triangles, 0 n-gons\\)")
 
 add_test(NAME blender_b_sculptkit_writes
-  COMMAND test_io_gltf --gtest_filter=Blender.WriteMorphTargetFilesForImport)
+  COMMAND test_gltf --gtest_filter=Blender.WriteMorphTargetFilesForImport)
 set_tests_properties(blender_b_sculptkit_writes PROPERTIES
   FIXTURES_REQUIRED "blender_dir;blender_grid" FIXTURES_SETUP blender_written LABELS blender
   ENVIRONMENT "SK_BLENDER_OUT=${SK_BLENDER_DIR};SK_BLENDER_GRID=${SK_BLENDER_DIR}/blender_grid.glb"

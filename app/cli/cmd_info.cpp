@@ -6,7 +6,7 @@
 #include "core/numerics/blas_info.h"
 #include "app/cli/commands.h"
 #include "core/io/io.h"
-#include "core/io/gltf.h"
+#include "core/io/gltf/gltf.h"
 #include "core/io/usd_bridge.h"
 
 namespace sk::cli {

@@ -12,7 +12,7 @@
 
 #include "app/gui/gl_matrix.h"
 #include "core/base/error.h"
-#include "core/io/gltf.h"
+#include "core/io/gltf/gltf.h"
 #include "core/samples/procedural_arm.h"
 #include "core/mesh/primitives.h"
 

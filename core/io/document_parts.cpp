@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "core/io/gltf.h"
+#include "core/io/gltf/gltf.h"
 
 namespace sk {
 

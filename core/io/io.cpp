@@ -7,7 +7,7 @@
 
 #include "core/base/atomic_file.h"
 #include "core/base/error.h"
-#include "core/io/gltf.h"
+#include "core/io/gltf/gltf.h"
 #include "core/io/obj.h"
 #include "core/io/usd_bridge.h"
 

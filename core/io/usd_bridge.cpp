@@ -14,7 +14,7 @@
 
 #include "core/base/atomic_file.h"
 #include "core/base/error.h"
-#include "core/io/gltf.h"
+#include "core/io/gltf/gltf.h"
 
 #ifndef SK_USD_PYTHON
 #define SK_USD_PYTHON "python3"

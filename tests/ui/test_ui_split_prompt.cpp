@@ -8,7 +8,7 @@
 
 #include "app/ui/split_prompt.h"
 #include "core/base/atomic_file.h"
-#include "core/io/gltf.h"
+#include "core/io/gltf/gltf.h"
 #include "core/io/gltf/json_keep.h"
 #include "tests/io/gltf/scene_fixture.h"
 #include "tests/support/test_support.h"

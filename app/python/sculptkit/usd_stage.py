@@ -242,7 +242,7 @@ def _changed_rows(a, b):
 
 def _stored_offsets(part, sculpt, rest):
     """float32 offsets of world rows `sculpt` over `rest` in the part's space, by the glTF
-    writer's rule (stored_delta in core/io/gltf_write.cpp): over a float rest the displacement
+    writer's rule (stored_delta in core/io/gltf/write.cpp): over a float rest the displacement
     itself, so offsets read from a file go back bit for bit; over a double rest (from OBJ) the
     step between the float sculpt and the float rest."""
     sculpt, rest = part.to_local(sculpt), part.to_local(rest)

@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "core/base/error.h"
-#include "core/io/gltf.h"
+#include "core/io/gltf/gltf.h"
 #include "core/io/gltf/scene.h"
 #include "core/io/gltf/source.h"
 #include "core/io/io.h"

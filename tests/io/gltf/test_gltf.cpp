@@ -9,11 +9,11 @@
 #include "core/base/atomic_file.h"
 #include "core/base/error.h"
 #include "core/io/gltf/accessor.h"
+#include "core/io/gltf/gltf.h"
 #include "core/io/gltf/quads.h"
+#include "core/io/gltf/source.h"
 #include "core/io/gltf/weld.h"
 #include "core/io/io.h"
-#include "core/io/gltf.h"
-#include "core/io/gltf/source.h"
 #include "core/mesh/primitives.h"
 #include "tests/support/test_support.h"
 

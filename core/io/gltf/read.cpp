@@ -1,4 +1,4 @@
-#include "core/io/gltf.h"
+#include "core/io/gltf/gltf.h"
 #include "core/io/gltf/source.h"
 
 #include <algorithm>

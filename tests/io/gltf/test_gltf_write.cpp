@@ -1,4 +1,4 @@
-// Writing a glTF scene back (core/io/gltf_write.cpp): world-space edits go back to each mesh's
+// Writing a glTF scene back (core/io/gltf/write.cpp): world-space edits go back to each mesh's
 // own space (mirrored nodes included), the rest of the scene stays as it was, a target goes only
 // on the meshes that had it or that a sculpt moves, shared meshes take the edited instance (the
 // first of two different edits, with a warning), transfer on a scene equals transfer on the same
@@ -13,8 +13,8 @@
 
 #include "core/base/atomic_file.h"
 #include "core/base/error.h"
-#include "core/io/gltf.h"
 #include "core/io/gltf/accessor.h"
+#include "core/io/gltf/gltf.h"
 #include "core/io/gltf/source.h"
 #include "core/io/io.h"
 #include "core/io/obj.h"

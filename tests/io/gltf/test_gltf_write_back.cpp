@@ -1,4 +1,4 @@
-// Lossless write-back of glTF files (core/io/gltf_write.cpp): a written file differs from its
+// Lossless write-back of glTF files (core/io/gltf/write.cpp): a written file differs from its
 // input only where the user edited. Targets keep their index (new ones are appended), `weights`
 // animations widen with the target list (CUBICSPLINE: three values per keyframe), unedited
 // accessors keep their data and encoding, nothing is added that was not there (no `zfar: 0`, no
@@ -16,8 +16,8 @@
 
 #include "core/base/atomic_file.h"
 #include "core/base/error.h"
-#include "core/io/gltf.h"
 #include "core/io/gltf/accessor.h"
+#include "core/io/gltf/gltf.h"
 #include "core/io/gltf/json_keep.h"
 #include "core/io/gltf/source.h"
 #include "core/io/io.h"

@@ -1,4 +1,4 @@
-#include "core/io/gltf.h"
+#include "core/io/gltf/gltf.h"
 #include "core/io/gltf/source.h"
 
 #include <algorithm>
@@ -17,7 +17,6 @@
 #include "core/io/gltf/meshopt.h"
 #include "core/io/gltf/quads.h"
 #include "core/io/obj.h"
-#include "core/io/gltf.h"
 
 namespace sk {
 namespace {
