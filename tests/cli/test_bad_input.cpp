@@ -1,9 +1,11 @@
-// Hostile and broken input through the CLI and the document loader.
+// Hostile and broken input through the CLI and the document loader (cases that need no CLI run
+// are in tests/io/test_io.cpp).
 //
 // Every rejected file must give: exit code 1, exactly one stderr line
 // "sculptkit-cli: error: <file>: <problem>", no crash, an existing output file left byte for byte
 // as it was and no new (partial or temporary) file in the output folder. The glTF/GLB and OBJ
-// corpus is generated here from a small valid quad-with-morph-target file, so it is reproducible;
+// corpus is generated here from a small valid quad-with-morph-target file
+// (tests/support/quad_gltf.h), so it is reproducible;
 // Debian's assimp-testmodels files are read from /usr/share/assimp/models; files that have to be
 // fixed bytes (fuzzer reproducers) live in tests/data/bad/.
 #include <gtest/gtest.h>
@@ -17,13 +19,13 @@
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <random>
 #include <set>
 #include <sstream>
 
 #include "core/base/atomic_file.h"
 #include "core/base/error.h"
 #include "core/io/io.h"
+#include "tests/support/quad_gltf.h"
 #include "tests/support/test_support.h"
 
 namespace sk {
@@ -31,104 +33,16 @@ namespace {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
+using test::append;
 using test::folder_listing;
+using test::glb_bytes;
+using test::Gltf;
+using test::gltf_text;
+using test::quad_gltf;
 using test::quoted;
 using test::write_file;
 
 const std::string kAssimp = "/usr/share/assimp/models";
-
-// ---------------------------------------------------------------------------------------------
-// Generated glTF: a unit quad (two triangles over four vertices) with one morph target "lift".
-// Buffer layout: [0,12) u16 indices, [12,16) padding, [16,64) POSITION, [64,112) target deltas.
-
-struct Gltf {
-  json doc;
-  std::string bin;
-};
-
-template <typename T>
-void append(std::string& bytes, std::initializer_list<T> values) {
-  for (T v : values) bytes.append(reinterpret_cast<const char*>(&v), sizeof(T));
-}
-
-Gltf quad_gltf() {
-  Gltf g;
-  append<uint16_t>(g.bin, {0, 1, 2, 0, 2, 3, 0, 0});
-  append<float>(g.bin, {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0});
-  append<float>(g.bin, {0, 0, 0.5f, 0, 0, 0, 0, 0, 0, 0, 0, 0});
-  g.doc = {
-      {"asset", {{"version", "2.0"}}},
-      {"scene", 0},
-      {"scenes", {{{"nodes", {0}}}}},
-      {"nodes", {{{"mesh", 0}}}},
-      {"meshes",
-       {{{"primitives",
-          {{{"attributes", {{"POSITION", 1}}},
-            {"indices", 0},
-            {"mode", 4},
-            {"targets", {{{"POSITION", 2}}}}}}},
-         {"weights", {0}},
-         {"extras", {{"targetNames", {"lift"}}}}}}},
-      {"accessors",
-       {{{"bufferView", 0}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}},
-        {{"bufferView", 1},
-         {"componentType", 5126},
-         {"count", 4},
-         {"type", "VEC3"},
-         {"min", {0, 0, 0}},
-         {"max", {1, 1, 0}}},
-        {{"bufferView", 2},
-         {"componentType", 5126},
-         {"count", 4},
-         {"type", "VEC3"},
-         {"min", {0, 0, 0}},
-         {"max", {0, 0, 0.5}}}}},
-      {"bufferViews",
-       {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 12}},
-        {{"buffer", 0}, {"byteOffset", 16}, {"byteLength", 48}},
-        {{"buffer", 0}, {"byteOffset", 64}, {"byteLength", 48}}}},
-      {"buffers", {{{"byteLength", 112}}}},
-  };
-  return g;
-}
-
-std::string base64(const std::string& bytes) {
-  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (size_t i = 0; i < bytes.size(); i += 3) {
-    uint32_t chunk = static_cast<uint8_t>(bytes[i]) << 16;
-    if (i + 1 < bytes.size()) chunk |= static_cast<uint8_t>(bytes[i + 1]) << 8;
-    if (i + 2 < bytes.size()) chunk |= static_cast<uint8_t>(bytes[i + 2]);
-    out += alphabet[(chunk >> 18) & 63];
-    out += alphabet[(chunk >> 12) & 63];
-    out += i + 1 < bytes.size() ? alphabet[(chunk >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? alphabet[chunk & 63] : '=';
-  }
-  return out;
-}
-
-// .gltf with the buffer embedded as a data URI (unless the case already set a uri).
-std::string gltf_text(Gltf g) {
-  json& buffer = g.doc["buffers"][0];
-  if (!buffer.contains("uri"))
-    buffer["uri"] = "data:application/octet-stream;base64," + base64(g.bin);
-  return g.doc.dump();
-}
-
-// .glb: 12-byte header, JSON chunk, BIN chunk (both padded to 4 bytes).
-std::string glb_bytes(const Gltf& g) {
-  std::string json_chunk = g.doc.dump();
-  json_chunk.append((4 - json_chunk.size() % 4) % 4, ' ');
-  std::string bin = g.bin;
-  bin.append((4 - bin.size() % 4) % 4, '\0');
-  std::string out = "glTF";
-  append<uint32_t>(out, {2, static_cast<uint32_t>(12 + 8 + json_chunk.size() + 8 + bin.size())});
-  append<uint32_t>(out, {static_cast<uint32_t>(json_chunk.size()), 0x4E4F534Au});  // "JSON"
-  out += json_chunk;
-  append<uint32_t>(out, {static_cast<uint32_t>(bin.size()), 0x004E4942u});  // "BIN\0"
-  out += bin;
-  return out;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Assertions
@@ -383,26 +297,6 @@ TEST(BadGltf, BufferUrisEscapingTheFolderAreRefused) {
   EXPECT_EQ(load_document(write_file(dir + "/inside.gltf", gltf_text(g))).num_vertices(), 4);
 }
 
-// Strips and fans are converted; the quad comes back either way.
-TEST(BadGltf, TriangleStripsAndFansAreConverted) {
-  const std::string dir = test::make_temp_dir("bad-strip");
-  // Strip 1 0 2 3 and fan 0 1 2 3 both cover the quad with two triangles.
-  for (auto [mode, order] : {std::pair{5, std::array<uint16_t, 4>{1, 0, 2, 3}},
-                             std::pair{6, std::array<uint16_t, 4>{0, 1, 2, 3}}}) {
-    SCOPED_TRACE(mode);
-    Gltf g = quad_gltf();
-    std::memcpy(g.bin.data(), order.data(), 8);
-    g.doc["accessors"][0]["count"] = 4;
-    g.doc["meshes"][0]["primitives"][0]["mode"] = mode;
-    const Document doc =
-        load_document(write_file(dir + "/mode" + std::to_string(mode) + ".gltf", gltf_text(g)));
-    EXPECT_EQ(doc.num_vertices(), 4);
-    EXPECT_EQ(doc.topology->num_faces() * 2 - doc.topology->num_triangles(), 2)
-        << "one quad or two triangles expected";
-    EXPECT_TRUE(doc.topology->non_manifold_faces().empty());
-  }
-}
-
 // Every prefix of a valid GLB is rejected (the header declares the full length).
 TEST(BadGltf, TruncatedGlbIsRejectedAtEveryLength) {
   const std::string dir = test::make_temp_dir("bad-truncated");
@@ -416,39 +310,6 @@ TEST(BadGltf, TruncatedGlbIsRejectedAtEveryLength) {
       expect_cli_error("info " + quoted(path), path, "");
     }
   }
-}
-
-// Single bit flips anywhere in a valid GLB: either a clean sk::Error naming the file or a
-// consistent, finite document. (Under ASan/UBSan this also checks for memory errors.)
-TEST(BadGltf, BitFlippedGlbNeverCrashesOrYieldsNonFiniteGeometry) {
-  const std::string dir = test::make_temp_dir("bad-bitflip");
-  const std::string full = glb_bytes(quad_gltf());
-  std::mt19937 random(20201);
-  int rejected = 0, loaded = 0;
-  for (int trial = 0; trial < 400; ++trial) {
-    std::string bytes = full;
-    const size_t bit = random() % (bytes.size() * 8);
-    bytes[bit / 8] = static_cast<char>(bytes[bit / 8] ^ (1 << (bit % 8)));
-    const std::string path = write_file(dir + "/flip.glb", bytes);
-    try {
-      const Document doc = load_document(path);
-      ++loaded;
-      ASSERT_TRUE(doc.topology) << "bit " << bit;
-      EXPECT_EQ(doc.rest.rows(), doc.topology->num_vertices()) << "bit " << bit;
-      EXPECT_TRUE(doc.rest.allFinite()) << "bit " << bit;
-      for (const Sculpt& s : doc.sculpts) {
-        EXPECT_EQ(s.positions.rows(), doc.rest.rows()) << "bit " << bit;
-        EXPECT_TRUE(s.positions.allFinite()) << "bit " << bit;
-      }
-    } catch (const Error& e) {
-      ++rejected;
-      EXPECT_EQ(std::string(e.what()).rfind(path, 0), 0u) << "bit " << bit << ": " << e.what();
-    }
-  }
-  // Flips in float mantissas load fine, flips in the header or chunk lengths do not: both kinds
-  // must have been exercised.
-  EXPECT_GT(rejected, 20);
-  EXPECT_GT(loaded, 20);
 }
 
 TEST(BadGltf, GlbHeaderLies) {
@@ -684,21 +545,6 @@ TEST(BadObj, RejectedInputsLeaveOutputsUntouched) {
     EXPECT_EQ(read_file_bytes(existing), kOldOutput);
     EXPECT_EQ(folder_listing(out_dir), std::set<std::string>{"pose.obj"});
   }
-}
-
-// Negative (relative) indices refer back from the current end of the vertex list.
-TEST(BadObj, NegativeIndicesAreRelativeToTheVerticesSoFar) {
-  const std::string dir = test::make_temp_dir("obj-negative");
-  const std::string relative = write_file(
-      dir + "/relative.obj",
-      "v 0 0 0\nv 1 0 0\nv 1 1 0\nf -3 -2 -1\nv 0 1 0\nf -4 -2 -1\nv 2 0 0\nf 2 -1 3\n");
-  const std::string absolute = write_file(
-      dir + "/absolute.obj",
-      "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\nv 0 1 0\nf 1 3 4\nv 2 0 0\nf 2 5 3\n");
-  const Document a = load_document(relative), b = load_document(absolute);
-  ASSERT_EQ(a.topology->num_faces(), 3);
-  EXPECT_TRUE(a.topology->same_connectivity(*b.topology));
-  EXPECT_EQ(a.rest, b.rest);
 }
 
 TEST(BadObj, MissingMtllibWarnsAndLoads) {
