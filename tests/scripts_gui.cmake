@@ -20,14 +20,14 @@ if(SK_BUILD_GUI)
     if(SK_BLENDER)
       # Blender imports the app's export: shape-key names and displacements.
       add_test(NAME gui_blender_check
-               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/blender_check.sh ${SK_BLENDER}
+               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender_check.sh ${SK_BLENDER}
                        $<TARGET_FILE:sculptkit-cli> ${CMAKE_CURRENT_BINARY_DIR}/gui_paint_bandage_export/export.glb)
       set_tests_properties(gui_blender_check PROPERTIES LABELS gui TIMEOUT 300
                            FIXTURES_REQUIRED gui_export FAIL_REGULAR_EXPRESSION "FAIL:|Traceback")
       # A Blender-made character scene: framed box = Blender's world box, strokes at the parts'
       # Blender positions paint those parts.
       add_test(NAME gui_blender_scene
-               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/blender_scene.sh $<TARGET_FILE:sculptkit>
+               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender_scene.sh $<TARGET_FILE:sculptkit>
                        ${SK_BLENDER} ${CMAKE_CURRENT_BINARY_DIR}/gui_blender_scene)
       set_tests_properties(gui_blender_scene PROPERTIES LABELS gui TIMEOUT 180
                            RESOURCE_LOCK gui_window PASS_REGULAR_EXPRESSION "blender_scene: ok")

@@ -63,7 +63,7 @@ endif()
 set(SK_ADDON_TEST_DIR ${CMAKE_BINARY_DIR}/blender-addon)
 add_test(NAME blender_addon
   COMMAND ${CMAKE_COMMAND} -E env BLENDER_USER_SCRIPTS=${SK_ADDON_TEST_DIR}/scripts
-          ${SK_BLENDER_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/python/blender_addon_check.py --
+          ${SK_BLENDER_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender_addon_check.py --
           ${CMAKE_BINARY_DIR}/blender/sculptkit_blender.zip ${CMAKE_SOURCE_DIR}/assets
           $<TARGET_FILE:sculptkit-cli> ${SK_ADDON_TEST_DIR}/work)
 set_tests_properties(blender_addon PROPERTIES LABELS "python;blender" TIMEOUT 600

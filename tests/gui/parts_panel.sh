@@ -71,7 +71,7 @@ kill "$APP_PID"
 wait "$APP_PID" 2>/dev/null || true
 APP_PID=
 
-"$BLENDER" -b --factory-startup --python-exit-code 1 --python "$(dirname "$0")/parts_check.py" \
+"$BLENDER" -b --factory-startup --python-exit-code 1 --python "$(dirname "$0")/../blender/parts_check.py" \
   -- "$WORK/scene.glb" "$WORK/export.glb" >"$WORK/check.txt" 2>&1 || fail "Blender check: $(grep -E 'FAIL|Error' "$WORK/check.txt")"
 grep "Body Puff" "$WORK/check.txt"
 echo "parts_panel: ok"

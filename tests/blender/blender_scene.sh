@@ -4,13 +4,13 @@
 # world box is the one Blender reports, the screenshot shows the parts where Blender puts them,
 # and a stroke at the screen point of a part's Blender position paints that part.
 # Usage: blender_scene.sh SCULPTKIT BLENDER WORKDIR
-source "$(dirname "$0")/lib.sh"
+source "$(dirname "$0")/../gui/lib.sh"
 APP=$1
 BLENDER=$2
 WORK=$3
 start_session "$WORK"
 
-"$BLENDER" -b --factory-startup --python-exit-code 1 --python "$(dirname "$0")/../blender/export_scene.py" \
+"$BLENDER" -b --factory-startup --python-exit-code 1 --python "$(dirname "$0")/export_scene.py" \
   -- "$WORK/scene.glb" "$WORK/scene_target.glb" >"$WORK/blender.txt" 2>&1 ||
   fail "Blender export failed: $(tail -5 "$WORK/blender.txt")"
 read -r -a blender_box < <(awk '/^world box/ { print $4, $5, $6, $8, $9, $10 }' "$WORK/blender.txt")
