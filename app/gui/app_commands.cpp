@@ -28,30 +28,32 @@ void App::bind_commands() {
   on(C::shrink_selection, [this] { grow(false); });
   on(C::select_connected, [this] { select_connected_under_cursor(); });
 
+  ui::OrbitCamera& camera = viewport_->camera();
+  render::DrawOptions& draw = viewport_->draw_options();
   on(C::frame, [this] { frame_view(); });
-  on(C::view_front, [this] { camera_.set_preset(ui::ViewPreset::front); });
-  on(C::view_side, [this] { camera_.set_preset(ui::ViewPreset::right); });
-  on(C::view_top, [this] { camera_.set_preset(ui::ViewPreset::top); });
-  toggle(C::wireframe, draw_.wireframe);
-  toggle(C::flat_shading, draw_.flat_shading);
-  toggle(C::selection_overlay, draw_.show_selection);
-  toggle(C::heat_map, heat_map_);
+  on(C::view_front, [&camera] { camera.set_preset(ui::ViewPreset::front); });
+  on(C::view_side, [&camera] { camera.set_preset(ui::ViewPreset::right); });
+  on(C::view_top, [&camera] { camera.set_preset(ui::ViewPreset::top); });
+  toggle(C::wireframe, draw.wireframe);
+  toggle(C::flat_shading, draw.flat_shading);
+  toggle(C::selection_overlay, draw.show_selection);
+  toggle(C::heat_map, viewport_->heat_map());
 
   on(C::bandage, [this] { start_tool(ui::ToolKind::bandage); });
   on(C::relax, [this] { start_tool(ui::ToolKind::relax); });
   on(C::apply_tool, [this] { apply_tool(); }, tool_running);
   on(C::cancel_tool, [this] { cancel_tool(); }, tool_running);
-  toggle(C::live_mode, settings_.live);
-  toggle(C::symmetry, brush_.symmetry);
-  on(C::brush_smaller, [this] { brush_.smaller(); });
-  on(C::brush_larger, [this] { brush_.larger(); });
+  toggle(C::live_mode, tool_panel_.settings().live);
+  toggle(C::symmetry, stroke_.brush().symmetry);
+  on(C::brush_smaller, [this] { stroke_.brush().smaller(); });
+  on(C::brush_larger, [this] { stroke_.brush().larger(); });
 
-  const auto has_part = [this] { return picked_part_ < static_cast<int>(session_->parts().size()); };
+  const auto has_part = [this] { return parts_panel_.has_pick(*session_); };
   auto part_command = [&](C id, auto change) {
     on(id, [this, change] {
-         pick_part_under_cursor();
-         session_->set_parts_state(change(session_->parts(), session_->parts_state(), picked_part_));
-         report_parts();
+         parts_panel_.pick_under_cursor(*session_, stroke_.hover());
+         session_->set_parts_state(change(session_->parts(), session_->parts_state(), parts_panel_.picked()));
+         status(PartsPanel::report(*session_));
        }, has_part);
   };
   part_command(C::hide_part, [](const auto&, ui::PartsState s, int p) { return ui::toggle_hidden(std::move(s), p); });

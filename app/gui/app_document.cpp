@@ -9,35 +9,22 @@
 
 namespace sk::gui {
 
-void App::status(const std::string& message) {
-  status_ = message;
-  std::printf("sculptkit: %s\n", message.c_str());
-  std::fflush(stdout);
-}
-
-void App::show_error(const std::string& message) {
-  error_message_ = message;
-  error_popup_pending_ = true;
-  std::fprintf(stderr, "sculptkit: error: %s\n", message.c_str());
-}
-
 void App::set_document(Document doc, const std::string& note) {
   tool_.cancel();
   tool_.set_document(doc.topology, doc.rest);
   for (const std::string& w : doc.warnings) status("warning: " + w);
   session_ = std::make_unique<ui::DocumentSession>(std::move(doc));
-  picker_.reset();
-  picked_part_ = 0;
-  brush_.forget_mesh();
-  symmetry_.reset();
+  stroke_.forget_mesh();
+  parts_panel_.reset();
+  sculpt_list_.reset();
   pose_.reset(session_->document());
-  view_->sync = {};
-  ++preview_version_;
-  camera_.set_preset(ui::ViewPreset::front);
+  viewport_->forget_mesh();
+  viewport_->shown_changed();
+  viewport_->camera().set_preset(ui::ViewPreset::front);
   frame_view();
-  autosave_.mark_clean(now_s(), session_->recovery_state_id());
+  recovery_.mark_clean(*session_, stats_.seconds());
   const Topology& t = *session_->document().topology;
-  num_quads_ = t.num_quads();
+  status_.set_document(t);
   char line[256];
   std::snprintf(line, sizeof line, "%s%s: %d vertices, %d polygons, %zu sculpts", note.c_str(),
                 session_->document().path.empty() ? "sample" : session_->document().path.c_str(),
@@ -57,20 +44,19 @@ void App::open_file(const std::string& path) {
 }
 
 // The app's edits come from a painted selection: instances of a shared mesh edited differently
-// are not written as one of them; split_ asks first (draw_split_prompt).
+// are not written as one of them; the split prompt asks first (on_split_answer).
 bool App::save_to(const std::string& path, bool overwrite_ok) {
   std::optional<std::vector<std::string>> warnings;
   try {
     SaveOptions options = files_.export_options();
     options.allow_overwrite_input = overwrite_ok;
-    warnings = split_.save(session_->document(), path, options);
+    warnings = dialogs_.save(session_->document(), path, options);
   } catch (const std::exception& e) {
     show_error(e.what());
     return false;
   }
   if (!warnings) {
-    status(split_.pending()->question);  // the log keeps what the modal asks
-    split_popup_pending_ = true;
+    status(dialogs_.split().pending()->question);  // the log keeps what the modal asks
     return false;
   }
   saved(path, *warnings);
@@ -80,9 +66,8 @@ bool App::save_to(const std::string& path, bool overwrite_ok) {
 void App::saved(const std::string& path, const std::vector<std::string>& warnings) {
   session_->mark_saved(path);
   recent_.add(path);
-  autosave_.mark_clean(now_s(), session_->recovery_state_id());
-  std::error_code ec;
-  std::filesystem::remove(recovery_path_, ec);
+  recovery_.mark_clean(*session_, stats_.seconds());
+  recovery_.remove();
   status("saved " + path);
   for (const std::string& w : warnings) status("warning: " + w);  // the status bar keeps the last
 }
@@ -103,8 +88,7 @@ void App::save() {
 }
 
 void App::request(const ui::PendingAction& action) {
-  if (unsaved_.request(action, session_ && session_->modified())) perform(action);
-  else prompt_popup_pending_ = true;
+  if (dialogs_.request(action, session_ && session_->modified())) perform(action);
 }
 
 void App::perform(const ui::PendingAction& action) {
@@ -118,9 +102,9 @@ void App::perform(const ui::PendingAction& action) {
       }
       break;
     case ui::PendingAction::new_document:
-      if (accepted_transfer_) {
-        auto [target, sculpts] = std::move(*accepted_transfer_);
-        accepted_transfer_.reset();
+      if (auto& accepted = dialogs_.accepted_transfer()) {
+        auto [target, sculpts] = std::move(*accepted);
+        accepted.reset();
         set_document(std::move(target), "transfer target ");
         const std::string m = session_->add_sculpts(std::move(sculpts), "Transfer sculpts");
         if (!m.empty()) show_error(m);
@@ -129,7 +113,7 @@ void App::perform(const ui::PendingAction& action) {
       break;
     case ui::PendingAction::restore_recovery:
       try {
-        RecoveryState r = read_recovery(recovery_path_);
+        RecoveryState r = read_recovery(recovery_.path());
         const std::string origin = r.document.path;
         set_document(std::move(r.document), "restored ");
         session_->restore_parts(std::move(r.parts));
@@ -141,6 +125,28 @@ void App::perform(const ui::PendingAction& action) {
         show_error(e.what());
       }
       break;
+  }
+}
+
+void App::on_unsaved_answer(const ui::PromptOutcome& outcome) {
+  if (outcome.action) {
+    const Document& doc = session_->document();
+    const bool in_place = can_save_in_place();
+    if (!outcome.save_first) perform(*outcome.action);
+    else if (in_place && save_to(doc.path, true)) perform(*outcome.action);
+    else if (!in_place) save();  // Save As; the user repeats the action afterwards
+  }
+  if (!outcome.action) dialogs_.accepted_transfer().reset();
+}
+
+void App::on_split_answer(ui::SplitChoice choice) {
+  ui::SplitPrompt& split = dialogs_.split();
+  const std::string path = split.pending() ? split.pending()->path : "";
+  try {
+    if (auto warnings = split.resolve(choice, session_->document())) saved(path, *warnings);
+    else status("not saved: the instances stay shared, the edit is kept");
+  } catch (const std::exception& e) {
+    show_error(e.what());
   }
 }
 
@@ -158,7 +164,7 @@ void App::on_transfer_accepted(TransferWindow::Accepted accepted) {
     if (auto m = session_->add_sculpts(std::move(accepted.second), "Transfer sculpts"); !m.empty()) show_error(m);
     else autosave_tick(true);
   } else {
-    accepted_transfer_ = std::move(accepted);
+    dialogs_.accepted_transfer() = std::move(accepted);
     request({ui::PendingAction::new_document, ""});
   }
 }
@@ -177,22 +183,18 @@ void App::start_tool(ui::ToolKind kind) {
   }
   if (tool_.kind() != kind) tool_.cancel();
   if (pose_.playing()) pose_.toggle_play();  // the tool edits the pose it started on
-  tool_.request(kind, pose_.posed() ? *pose_.posed() : session_->active_positions(), selection, settings_);
-  live_resolve_.requested(*session_);
+  tool_.request(kind, pose_.posed() ? *pose_.posed() : session_->active_positions(), selection,
+                tool_panel_.settings());
+  tool_panel_.requested(*session_);
   note_solve_request();
   status(std::string(ui::tool_name(kind)) + " solving…");
-}
-
-void App::note_solve_request() {
-  last_request_time_ = std::chrono::steady_clock::now();
-  request_pending_latency_ = true;
 }
 
 void App::apply_tool() {
   if (tool_.kind() == ui::ToolKind::none) return;
   // Commit the newest result: wait for the solve of the last dab if it is still running.
   tool_.wait();
-  if (tool_.poll()) ++preview_version_;
+  if (tool_.poll()) viewport_->shown_changed();
   if (!tool_.preview()) {
     tool_.cancel();
     return;
@@ -201,7 +203,7 @@ void App::apply_tool() {
   const std::string label = std::string(ui::tool_name(tool_.kind()));
   const std::string m = session_->set_sculpt_positions(session_->active_sculpt(), *tool_.preview(), label);
   tool_.cancel();
-  ++preview_version_;
+  viewport_->shown_changed();
   if (!m.empty()) {
     show_error(m);
     return;
@@ -215,7 +217,7 @@ void App::apply_in_pose() {
   std::string report;
   const std::string m = pose_.apply(*session_, *tool_.preview(), report);
   tool_.cancel();
-  ++preview_version_;
+  viewport_->shown_changed();
   if (!m.empty()) {
     show_error(m);
     return;
@@ -227,7 +229,7 @@ void App::apply_in_pose() {
 void App::cancel_tool() {
   if (tool_.kind() == ui::ToolKind::none) return;
   tool_.cancel();
-  ++preview_version_;
+  viewport_->shown_changed();
   status("tool cancelled");
 }
 
@@ -265,12 +267,12 @@ void App::invert() {
 }
 
 void App::select_connected_under_cursor() {
-  if (!hover_hit_) {
+  if (!stroke_.hover()) {
     status("select connected: hover over the part first");
     return;
   }
   VertexWeights w = session_->selection();
-  select_connected(w, *session_->document().topology, hover_hit_->vertex);
+  select_connected(w, *session_->document().topology, stroke_.hover()->vertex);
   session_->set_selection(std::move(w), "Select connected");
 }
 

@@ -23,4 +23,26 @@ std::string default_recovery_path() {
   return base + "/sculptkit/recovery.skr";
 }
 
+bool RecoveryFile::exists() const { return std::filesystem::exists(path_); }
+
+std::string RecoveryFile::tick(const DocumentSession& session, double now_s, bool force) {
+  const std::uint64_t state = session.recovery_state_id();
+  if (!force && !clock_.due(now_s, state)) return "";
+  if (!session.modified()) return "";
+  std::string failure;
+  try {
+    write_autosave(path_, session.document(), session.selection(), session.active_sculpt(),
+                   session.recovery_parts());
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+  clock_.mark_written(now_s, state);
+  return failure;
+}
+
+void RecoveryFile::remove() const {
+  std::error_code ec;
+  std::filesystem::remove(path_, ec);
+}
+
 }  // namespace sk::ui

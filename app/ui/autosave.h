@@ -4,7 +4,9 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <utility>
 
+#include "app/ui/document_session.h"
 #include "core/io/recovery.h"
 #include "core/mesh/document.h"
 #include "core/mesh/selection.h"
@@ -37,6 +39,25 @@ class AutosaveClock {
   double interval_s_;
   double written_at_s_ = 0;
   std::uint64_t written_state_ = 0;
+};
+
+// The running app's recovery file: where it is and when the session is written to it.
+class RecoveryFile {
+ public:
+  RecoveryFile(std::string path, double interval_s) : path_(std::move(path)), clock_(interval_s) {}
+  const std::string& path() const { return path_; }
+  bool exists() const;
+  // At `now_s`: writes the session when it is modified and the clock is due (or `force`).
+  // Returns "" or what failed (the next try waits a whole interval either way).
+  std::string tick(const DocumentSession& session, double now_s, bool force);
+  // The session was saved or loaded: that state needs no recovery copy.
+  void mark_clean(const DocumentSession& session, double now_s) { clock_.mark_clean(now_s, session.recovery_state_id()); }
+  // A clean exit or a save: nothing to recover.
+  void remove() const;
+
+ private:
+  std::string path_;
+  AutosaveClock clock_;
 };
 
 }  // namespace sk::ui

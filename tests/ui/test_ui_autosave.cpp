@@ -194,4 +194,29 @@ TEST(UiAutosave, ClockFiresOncePerIntervalAndOnlyWhenChanged) {
   EXPECT_TRUE(clock.due(121.0, 9));
 }
 
+TEST(UiAutosave, RecoveryFileWritesAModifiedSessionWhenDueAndRemovesIt) {
+  const std::string dir = sk::test::make_temp_dir("ui_autosave_recovery_file");
+  sk::ui::RecoveryFile file(dir + "/recovery.skr", 60.0);
+  sk::ui::DocumentSession clean(sphere_document());
+  file.mark_clean(clean, 0.0);
+  EXPECT_EQ(file.tick(clean, 0.0, true), "");
+  EXPECT_FALSE(file.exists());  // unmodified: nothing to recover, even when forced
+
+  const sk::ui::DocumentSession edited = session_with_applied_edit();
+  EXPECT_EQ(file.tick(edited, 30.0, false), "");
+  EXPECT_FALSE(file.exists());  // the interval is not over
+  EXPECT_EQ(file.tick(edited, 61.0, false), "");
+  ASSERT_TRUE(file.exists());
+  EXPECT_EQ(sk::read_recovery(file.path()).active_sculpt, 1);
+  file.remove();
+  EXPECT_FALSE(file.exists());
+  EXPECT_EQ(file.tick(edited, 200.0, false), "");  // that state was written already
+  EXPECT_FALSE(file.exists());
+  EXPECT_EQ(file.tick(edited, 200.0, true), "");  // an Apply writes at once
+  EXPECT_TRUE(file.exists());
+
+  sk::ui::RecoveryFile blocked(dir + "/recovery.skr/inside", 60.0);  // a file where the folder goes
+  EXPECT_NE(blocked.tick(edited, 0.0, true), "");
+}
+
 }  // namespace
