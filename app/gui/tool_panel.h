@@ -15,7 +15,6 @@ class ToolPanel {
   // Call inside the Tools window every frame.
   void draw(ui::BrushController& brush, ui::CommandSet& commands, const ui::LiveTool& tool);
   ui::ToolSettings& settings() { return settings_; }
-  const ui::ToolSettings& settings() const { return settings_; }
 
   // The tool was just asked to solve the session's selection (Start / Re-solve).
   void requested(const ui::DocumentSession& session) { live_resolve_.requested(session); }

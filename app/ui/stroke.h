@@ -39,7 +39,6 @@ using PartOfVertex = std::function<std::string(int vertex)>;
 class Stroke {
  public:
   BrushController& brush() { return brush_; }
-  const BrushController& brush() const { return brush_; }
 
   // A new document: the picker and the brush's mirror map are rebuilt on first use.
   void forget_mesh();
