@@ -69,14 +69,16 @@ class App {
   const Positions& shown_positions(Positions& scratch) const;
   // The tool preview or the posed mesh the viewport shows instead of the session's shape.
   const Positions* shown_preview() const;
-  void render();
   void frame_view();
   // The glTF node showing document vertex `v` ("" unless the document is a scene of several parts).
   std::string part_of_vertex(int v) const;
   void report_stroke();
   void autosave_tick(bool force);
   bool working() const;  // a solve, transfer, stroke or capture needs frames without input
-  bool key_tapped(int key) const { return keys_.tapped(key); }
+  // For the panels and dialogs: whether a key was pressed this frame (even if released).
+  KeyTapped key_tapped() const {
+    return [this](int key) { return keys_.tapped(key); };
+  }
 
   // app_commands.cpp: the command table's actions
   void bind_commands();

@@ -17,7 +17,7 @@ void App::draw_ui() {
   status_.draw(*session_, tool_, stroke_.brush().symmetry, stats_.last_work_ms(), kStatusHeight);
   draw_brush_cursor();
   draw_dialogs();
-  TransferWindow::Events events = transfer_.draw(*session_, [this](int key) { return key_tapped(key); });
+  TransferWindow::Events events = transfer_.draw(*session_, key_tapped());
   if (events.browse) files_.open(*events.browse);
   if (events.accepted) on_transfer_accepted(std::move(*events.accepted));
 }
@@ -76,7 +76,7 @@ void App::draw_tools_window() {
                    ImGuiWindowFlags_NoTitleBar);
   tool_panel_.draw(stroke_.brush(), commands_, tool_);
   sculpt_list_.draw(*session_, [this] { cancel_tool(); }, [this](const std::string& m) { show_error(m); },
-                    [this](const std::string& m) { status(m); }, [this](int key) { return key_tapped(key); });
+                    [this](const std::string& m) { status(m); }, key_tapped());
   ImGui::End();
 }
 
@@ -95,7 +95,7 @@ void App::draw_brush_cursor() {
 }
 
 void App::draw_dialogs() {
-  const KeyTapped tapped = [this](int key) { return key_tapped(key); };
+  const KeyTapped tapped = key_tapped();
   dialogs_.draw_error(tapped);
   if (const auto outcome = dialogs_.draw_unsaved(tapped)) on_unsaved_answer(*outcome);
   if (const auto choice = dialogs_.draw_split(tapped)) on_split_answer(*choice);

@@ -10,7 +10,8 @@ namespace {
 
 using sk::ui::PointerInput;
 
-struct Viewport {
+// A framed sphere under a camera, with the stroke over it.
+struct SphereView {
   sk::ui::DocumentSession session{sphere()};
   sk::ui::OrbitCamera camera;
   sk::ui::Stroke stroke;
@@ -23,7 +24,7 @@ struct Viewport {
     return std::string("arm");
   };
 
-  Viewport() {
+  SphereView() {
     camera.width = 400;
     camera.height = 400;
     camera.frame(Eigen::Vector3d::Zero(), 10.0);
@@ -62,7 +63,7 @@ PointerInput hold(PointerInput in, int button) {
 }
 
 TEST(UiStroke, APressOnTheMeshPaintsUntilRelease) {
-  Viewport v;
+  SphereView v;
   v.frame(at(200, 200));
   ASSERT_TRUE(v.stroke.hover());
   EXPECT_FALSE(v.frame(press(at(200, 200), 0)));
@@ -85,7 +86,7 @@ TEST(UiStroke, APressOnTheMeshPaintsUntilRelease) {
 }
 
 TEST(UiStroke, APressOnTheBackgroundOrbitsByTheDrag) {
-  Viewport v;
+  SphereView v;
   const sk::ui::OrbitCamera before = v.camera;
   v.frame(at(5, 5));
   EXPECT_FALSE(v.stroke.hover());
@@ -108,7 +109,7 @@ TEST(UiStroke, APressOnTheBackgroundOrbitsByTheDrag) {
 }
 
 TEST(UiStroke, AltOnTheMeshNavigatesInsteadOfPainting) {
-  Viewport v;
+  SphereView v;
   PointerInput in = press(at(200, 200), 0);
   in.alt = true;
   v.frame(at(200, 200));
@@ -123,7 +124,7 @@ TEST(UiStroke, AltOnTheMeshNavigatesInsteadOfPainting) {
 }
 
 TEST(UiStroke, OtherButtonsPanAndAltWithButtonTwoDollies) {
-  Viewport v;
+  SphereView v;
   const sk::ui::OrbitCamera before = v.camera;
   v.frame(at(200, 200));
   v.frame(press(at(200, 200), 1));
@@ -134,7 +135,7 @@ TEST(UiStroke, OtherButtonsPanAndAltWithButtonTwoDollies) {
   EXPECT_NE(v.camera.target, before.target);
   v.frame(at(210, 200));
 
-  Viewport w;
+  SphereView w;
   PointerInput in = press(at(200, 200), 2);
   in.alt = true;
   w.frame(at(200, 200));
@@ -146,7 +147,7 @@ TEST(UiStroke, OtherButtonsPanAndAltWithButtonTwoDollies) {
 }
 
 TEST(UiStroke, NoPaintingWhereTheViewportCannotPaint) {
-  Viewport v;
+  SphereView v;
   PointerInput in = press(at(200, 200), 0);
   in.can_paint = false;
   v.frame(in);
@@ -154,7 +155,7 @@ TEST(UiStroke, NoPaintingWhereTheViewportCannotPaint) {
   EXPECT_FALSE(v.stroke.painting());
   EXPECT_TRUE(v.stroke.navigating());
 
-  Viewport outside;
+  SphereView outside;
   in = press(at(200, 200), 0);
   in.in_viewport = false;
   outside.frame(in);
@@ -163,7 +164,7 @@ TEST(UiStroke, NoPaintingWhereTheViewportCannotPaint) {
 }
 
 TEST(UiStroke, TheWheelZoomsTowardsTheHoveredPoint) {
-  Viewport v;
+  SphereView v;
   PointerInput in = at(200, 200);
   in.wheel = 1;
   const double before = v.camera.distance;
@@ -173,7 +174,7 @@ TEST(UiStroke, TheWheelZoomsTowardsTheHoveredPoint) {
 }
 
 TEST(UiStroke, ThePickerFollowsTheShownShape) {
-  Viewport v;
+  SphereView v;
   v.frame(at(200, 200));
   ASSERT_TRUE(v.stroke.hover());
   const double depth = v.stroke.hover()->distance;
