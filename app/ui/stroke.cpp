@@ -77,7 +77,7 @@ void Stroke::navigate(const PointerInput& input, double dx, double dy, OrbitCame
     navigating_ = false;
   } else if (dx != 0 || dy != 0) {
     if (nav_button_ == 0) camera.orbit(dx, dy);
-    else if (nav_button_ == 2 && nav_alt_) camera.dolly(std::exp(-(dx + dy) * 0.005));
+    else if (nav_button_ == 1 && nav_alt_) camera.dolly(std::exp(-(dx + dy) * 0.005));
     else camera.pan(dx, dy);
   }
 }

@@ -1,8 +1,7 @@
 // The viewport's mouse gestures without a window: hover picking, painting the selection with the
 // brush (LMB on the mesh, Ctrl subtracts, Shift smooths) and navigation (a drag with button 0 on
-// the background or with Alt orbits, Alt+button 2 dollies, any other drag pans, the wheel zooms
-// to the point under the cursor). The
-// window layer passes one frame's mouse state as plain values; the stroke owns the brush and the
+// the background or with Alt orbits, Alt+RMB dollies, any other drag pans: Maya's Alt+LMB/MMB/RMB;
+// the wheel zooms to the point under the cursor). The window layer passes one frame's mouse state as plain values; the stroke owns the brush and the
 // ray caster over the shape the viewport shows.
 #pragma once
 #include <cstdint>

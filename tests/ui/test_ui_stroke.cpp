@@ -123,7 +123,7 @@ TEST(UiStroke, AltOnTheMeshNavigatesInsteadOfPainting) {
   EXPECT_FALSE(v.stroke.hover());  // no picking while navigating
 }
 
-TEST(UiStroke, OtherButtonsPanAndAltWithButtonTwoDollies) {
+TEST(UiStroke, OtherButtonsPanAndAltRightButtonDollies) {
   SphereView v;
   const sk::ui::OrbitCamera before = v.camera;
   v.frame(at(200, 200));
@@ -135,15 +135,25 @@ TEST(UiStroke, OtherButtonsPanAndAltWithButtonTwoDollies) {
   EXPECT_NE(v.camera.target, before.target);
   v.frame(at(210, 200));
 
-  SphereView w;
-  PointerInput in = press(at(200, 200), 2);
+  SphereView w;  // Alt+RMB dollies (Maya)
+  PointerInput in = press(at(200, 200), 1);
   in.alt = true;
   w.frame(at(200, 200));
   w.frame(in);
-  w.frame(hold(at(200, 220), 2));
+  w.frame(hold(at(200, 220), 1));
   sk::ui::OrbitCamera dollied = before;
   dollied.dolly(std::exp(-20 * 0.005));
   EXPECT_DOUBLE_EQ(w.camera.distance, dollied.distance);
+  EXPECT_EQ(w.camera.target, before.target);
+
+  SphereView m;  // Alt+MMB pans, as MMB does
+  in = press(at(200, 200), 2);
+  in.alt = true;
+  m.frame(at(200, 200));
+  m.frame(in);
+  m.frame(hold(at(210, 200), 2));
+  EXPECT_TRUE(m.camera.target.isApprox(panned.target));
+  EXPECT_DOUBLE_EQ(m.camera.distance, before.distance);
 }
 
 TEST(UiStroke, NoPaintingWhereTheViewportCannotPaint) {
