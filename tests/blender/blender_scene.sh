@@ -10,9 +10,7 @@ BLENDER=$2
 WORK=$3
 start_session "$WORK"
 
-"$BLENDER" -b --factory-startup --python-exit-code 1 --python "$(dirname "$0")/export_scene.py" \
-  -- "$WORK/scene.glb" "$WORK/scene_target.glb" >"$WORK/blender.txt" 2>&1 ||
-  fail "Blender export failed: $(tail -5 "$WORK/blender.txt")"
+export_blender_scene
 read -r -a blender_box < <(awk '/^world box/ { print $4, $5, $6, $8, $9, $10 }' "$WORK/blender.txt")
 [ "${#blender_box[@]}" = 6 ] || fail "Blender reported no world box: $(cat "$WORK/blender.txt")"
 

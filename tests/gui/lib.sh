@@ -200,6 +200,15 @@ screen_point() {
     printf "%d %d\n", ox + (nx + 1) * w / 2, oy + (1 - ny) * h / 2 }'
 }
 
+# Blender ($BLENDER) exports tests/blender/export_scene.py's character to $WORK/scene.glb (and the
+# transfer target scene_target.glb); its report, with each part's world box, is $WORK/blender.txt.
+export_blender_scene() {
+  "$BLENDER" -b --factory-startup --python-exit-code 1 \
+    --python "$(dirname "${BASH_SOURCE[0]}")/../blender/export_scene.py" \
+    -- "$WORK/scene.glb" "$WORK/scene_target.glb" >"$WORK/blender.txt" 2>&1 ||
+    fail "Blender export failed: $(tail -5 "$WORK/blender.txt")"
+}
+
 # Screen point of part NAME of tests/blender/export_scene.py's character, from its report REPORT:
 # the part's box centre, or for the eyes (which sit on the body) their front-most vertex unless
 # the third argument is "centre".

@@ -11,9 +11,7 @@ BLENDER=$2
 WORK=$3
 start_session "$WORK"
 
-"$BLENDER" -b --factory-startup --python-exit-code 1 --python "$(dirname "$0")/../blender/export_scene.py" \
-  -- "$WORK/scene.glb" "$WORK/scene_target.glb" >"$WORK/blender.txt" 2>&1 ||
-  fail "Blender export failed: $(tail -5 "$WORK/blender.txt")"
+export_blender_scene
 
 "$APP" "$WORK/scene.glb" --sculpt Puff --window 1280x800 >"$WORK/log.txt" 2>&1 &
 APP_PID=$!

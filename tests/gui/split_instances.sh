@@ -15,9 +15,7 @@ WORK=$4
 HERE=$(cd "$(dirname "$0")" && pwd)
 start_session "$WORK"
 
-"$BLENDER" -b --factory-startup --python-exit-code 1 --python "$HERE/../blender/export_scene.py" \
-  -- "$WORK/scene.glb" "$WORK/scene_target.glb" >"$WORK/blender.txt" 2>&1 ||
-  fail "Blender export failed: $(tail -5 "$WORK/blender.txt")"
+export_blender_scene
 cp "$WORK/scene.glb" "$WORK/input.glb"
 
 "$APP" "$WORK/scene.glb" --sculpt Blink --window 1280x800 >"$WORK/log.txt" 2>&1 &
