@@ -19,3 +19,4 @@ add_custom_command(OUTPUT ${SK_ADDON_ZIP}
   DEPENDS ${SK_ADDON_SOURCES} sculptkit_python ${SK_PYTHON_PACKAGE_COPIES}
   COMMENT "Packing the Blender add-on sculptkit_blender.zip")
 add_custom_target(blender_addon ALL DEPENDS ${SK_ADDON_ZIP})
+add_dependencies(blender_addon sculptkit_python_stub)

@@ -40,9 +40,8 @@ set_target_properties(sculptkit_python PROPERTIES
 target_link_libraries(sculptkit_python PRIVATE sculptkit_core sculptkit_common)
 
 file(GLOB SK_PYTHON_PACKAGE_FILES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/sculptkit/*.py ${CMAKE_CURRENT_SOURCE_DIR}/sculptkit/*.pyi
-  ${CMAKE_CURRENT_SOURCE_DIR}/sculptkit/py.typed)
-set(SK_PYTHON_PACKAGE_COPIES)
+  ${CMAKE_CURRENT_SOURCE_DIR}/sculptkit/*.py ${CMAKE_CURRENT_SOURCE_DIR}/sculptkit/py.typed)
+set(SK_PYTHON_PACKAGE_COPIES "")
 foreach(file ${SK_PYTHON_PACKAGE_FILES})
   get_filename_component(name ${file} NAME)
   add_custom_command(OUTPUT ${SK_PYTHON_PACKAGE_DIR}/${name}
@@ -50,15 +49,29 @@ foreach(file ${SK_PYTHON_PACKAGE_FILES})
     DEPENDS ${file})
   list(APPEND SK_PYTHON_PACKAGE_COPIES ${SK_PYTHON_PACKAGE_DIR}/${name})
 endforeach()
-set(SK_PYTHON_PACKAGE_COPIES ${SK_PYTHON_PACKAGE_COPIES} CACHE INTERNAL "The package's copied files")
 add_custom_target(sculptkit_python_package ALL DEPENDS ${SK_PYTHON_PACKAGE_COPIES})
 add_dependencies(sculptkit_python sculptkit_python_package)
+
+# The stub gets the tool keywords' defaults from the built module's settings tables
+# (stub_defaults.py), so they are written once, in core. -P: the source package beside the script
+# must not shadow the built one.
+set(SK_PYTHON_STUB ${SK_PYTHON_PACKAGE_DIR}/__init__.pyi)
+add_custom_command(OUTPUT ${SK_PYTHON_STUB}
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${SK_PYTHON_DIR} ${Python_EXECUTABLE} -B -P
+          ${CMAKE_CURRENT_SOURCE_DIR}/stub_defaults.py ${CMAKE_CURRENT_SOURCE_DIR}/sculptkit/__init__.pyi
+          ${SK_PYTHON_STUB}
+  DEPENDS sculptkit_python ${CMAKE_CURRENT_SOURCE_DIR}/stub_defaults.py
+          ${CMAKE_CURRENT_SOURCE_DIR}/sculptkit/__init__.pyi
+  COMMENT "Writing the sculptkit stub with the settings tables' defaults")
+add_custom_target(sculptkit_python_stub ALL DEPENDS ${SK_PYTHON_STUB})
+list(APPEND SK_PYTHON_PACKAGE_COPIES ${SK_PYTHON_STUB})
+set(SK_PYTHON_PACKAGE_COPIES ${SK_PYTHON_PACKAGE_COPIES} CACHE INTERNAL "The package's built files")
 
 set(SK_PYTHON_INSTALL_DIR
     lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages
     CACHE STRING "Install folder of the sculptkit module, relative to the prefix")
 install(TARGETS sculptkit_python LIBRARY DESTINATION ${SK_PYTHON_INSTALL_DIR}/sculptkit
         COMPONENT python)
-install(FILES ${SK_PYTHON_PACKAGE_FILES} DESTINATION ${SK_PYTHON_INSTALL_DIR}/sculptkit
+install(FILES ${SK_PYTHON_PACKAGE_FILES} ${SK_PYTHON_STUB} DESTINATION ${SK_PYTHON_INSTALL_DIR}/sculptkit
         COMPONENT python)
 install(PROGRAMS ${CMAKE_CURRENT_SOURCE_DIR}/sculptkit-farm DESTINATION bin COMPONENT python)

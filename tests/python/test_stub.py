@@ -8,9 +8,13 @@ import pydoc
 import sculptkit
 
 
-def stub_tree():
-    path = os.path.join(os.path.dirname(sculptkit.__file__), "__init__.pyi")
-    with open(path) as f:
+SOURCE_STUB = os.path.join(os.environ.get("SK_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", "..")),
+                           "app", "python", "sculptkit", "__init__.pyi")
+
+
+def stub_tree(path=None):
+    """The stub the build wrote beside the module, or the one at `path`."""
+    with open(path or os.path.join(os.path.dirname(sculptkit.__file__), "__init__.pyi")) as f:
         return ast.parse(f.read())
 
 
@@ -41,14 +45,15 @@ def keyword_defaults(function):
     return {a.arg: ast.literal_eval(d) for a, d in zip(args, defaults) if d is not None}
 
 
-def test_stub_defaults_are_the_core_settings_tables():
-    """Each tool keyword of the stub has the default (and type) of the core's settings table,
-    which the module's keywords are built from; every table setting the module takes is there."""
-    tables = {tool: {s["name"]: s["default"] for s in settings}
-              for tool, settings in sculptkit.tool_settings().items()}
-    classes = {node.name: node for node in stub_tree().body if isinstance(node, ast.ClassDef)}
-    checked = {"bandage": set(), "relax": set(), "transfer": set()}
-    not_keywords = {"mask", "sculpts_per_solve"}  # mask=None is the array; no per-pass keyword
+TABLES = {tool: {s["name"]: s["default"] for s in settings}
+          for tool, settings in sculptkit.tool_settings().items()}
+NOT_KEYWORDS = {"mask", "sculpts_per_solve"}  # mask=None is the array; no per-pass keyword
+
+
+def table_keyword_defaults(tree):
+    """{tool: {keyword: [default in each overload]}} of the stub functions built from a table."""
+    classes = {node.name: node for node in tree.body if isinstance(node, ast.ClassDef)}
+    found = {}
     for class_name, method, tool in (("Bandage", "__init__", "bandage"), ("Relax", "relax", "relax"),
                                      ("TransferTarget", "transfer", "transfer")):
         functions = [n for n in classes[class_name].body
@@ -56,13 +61,31 @@ def test_stub_defaults_are_the_core_settings_tables():
         assert functions, (class_name, method)
         for function in functions:  # every overload
             for name, value in keyword_defaults(function).items():
-                if name in tables[tool] and name not in not_keywords:
-                    expected = tables[tool][name]
-                    assert (value, type(value)) == (expected, type(expected)), (class_name, name)
-                    checked[tool].add(name)
-    assert checked["bandage"] == set(tables["bandage"])
-    assert checked["relax"] == set(tables["relax"])
-    assert checked["transfer"] == set(tables["transfer"]) - not_keywords
+                if name in TABLES[tool] and name not in NOT_KEYWORDS:
+                    found.setdefault(tool, {}).setdefault(name, []).append(value)
+    return found
+
+
+def test_stub_defaults_are_the_core_settings_tables():
+    """Each tool keyword of the built stub has the default (and type) of the core's settings
+    table, which the module's keywords are built from; every table setting the module takes is there."""
+    found = table_keyword_defaults(stub_tree())
+    for tool, keywords in found.items():
+        for name, values in keywords.items():
+            expected = TABLES[tool][name]
+            assert all((v, type(v)) == (expected, type(expected)) for v in values), (tool, name, values)
+    assert set(found["bandage"]) == set(TABLES["bandage"])
+    assert set(found["relax"]) == set(TABLES["relax"])
+    assert set(found["transfer"]) == set(TABLES["transfer"]) - NOT_KEYWORDS
+
+
+def test_source_stub_leaves_the_table_defaults_to_the_build():
+    """The stub in the source tree writes no table default (`= ...`), so each is written once."""
+    found = table_keyword_defaults(stub_tree(SOURCE_STUB))
+    assert {tool: set(k) for tool, k in found.items()} == {
+        "bandage": set(TABLES["bandage"]), "relax": set(TABLES["relax"]),
+        "transfer": set(TABLES["transfer"]) - NOT_KEYWORDS}
+    assert all(v is Ellipsis for keywords in found.values() for values in keywords.values() for v in values)
 
 
 def test_module_docstrings_show_the_table_defaults():

@@ -2,6 +2,8 @@
 
 Positions are float64 numpy arrays of shape (n, 3), weights float64 arrays of shape (n,).
 Bad input raises sculptkit.Error with the one-line message of sculptkit-cli.
+A tool keyword written `= ...` here takes its default from the core settings tables; the build
+writes the value into the installed stub (app/python/stub_defaults.py).
 """
 from typing import Dict, List, Optional, Sequence, Tuple, Union, overload
 
@@ -91,13 +93,13 @@ class TransferTarget:
     """Sculpt Transfer onto one target: factored once, then any number of sculpts."""
     def __init__(self, topology: Topology, target_rest: Positions, name: str = "target") -> None: ...
     @overload
-    def transfer(self, source_rest: Positions, sculpts: Dict[str, Positions], method: str = "pixar",
-                 mask: Optional[Weights] = None, hold_static_vertices: bool = True,
-                 static_tolerance: float = 1e-9, threads: int = 0) -> Dict[str, Positions]: ...
+    def transfer(self, source_rest: Positions, sculpts: Dict[str, Positions], method: str = ...,
+                 mask: Optional[Weights] = None, hold_static_vertices: bool = ...,
+                 static_tolerance: float = ..., threads: int = ...) -> Dict[str, Positions]: ...
     @overload
-    def transfer(self, source_rest: Positions, sculpts: Sequence[Positions], method: str = "pixar",
-                 mask: Optional[Weights] = None, hold_static_vertices: bool = True,
-                 static_tolerance: float = 1e-9, threads: int = 0) -> List[Positions]: ...
+    def transfer(self, source_rest: Positions, sculpts: Sequence[Positions], method: str = ...,
+                 mask: Optional[Weights] = None, hold_static_vertices: bool = ...,
+                 static_tolerance: float = ..., threads: int = ...) -> List[Positions]: ...
     @property
     def degenerate_target_faces(self) -> int: ...
     @property
@@ -124,8 +126,8 @@ class BandageStats:
 
 class Bandage:
     """Bandage: smooth fill of a selected region; keeps its factor between solves."""
-    def __init__(self, topology: Topology, rest: Positions, power: int = 2,
-                 laplacian: str = "polygon", keep_volume: bool = False) -> None: ...
+    def __init__(self, topology: Topology, rest: Positions, power: int = ...,
+                 laplacian: str = ..., keep_volume: bool = ...) -> None: ...
     def solve(self, shape: Positions, weights: Weights) -> Positions: ...
     def reconfigure(self, power: int, laplacian: str, keep_volume: bool) -> bool: ...
     keep_volume: bool
@@ -145,9 +147,9 @@ class RelaxStats:
 class Relax:
     """Rest-aware Relax inside a selection."""
     def __init__(self, topology: Topology, rest: Positions) -> None: ...
-    def relax(self, shape: Positions, weights: Weights, iterations: int = 20, step: float = 0.5,
-              alpha: float = 1.0, volume: float = 0.0, pin_border: bool = True,
-              solver: str = "explicit", implicit_steps: int = 2, rotation_interval: int = 4,
-              threads: int = 0) -> Positions: ...
+    def relax(self, shape: Positions, weights: Weights, iterations: int = ..., step: float = ...,
+              alpha: float = ..., volume: float = ..., pin_border: bool = ...,
+              solver: str = ..., implicit_steps: int = ..., rotation_interval: int = ...,
+              threads: int = ...) -> Positions: ...
     @property
     def last_stats(self) -> RelaxStats: ...
