@@ -106,7 +106,9 @@ App::App(AppOptions options)
   bool loaded = false;
   if (!options_.file.empty()) {
     try {
+      const auto started = std::chrono::steady_clock::now();
       doc = load_document(options_.file);
+      stats_.opened(options_.file, started, std::chrono::steady_clock::now());
       recent_.add(options_.file);
       loaded = true;
     } catch (const std::exception& e) {
@@ -213,6 +215,7 @@ int App::run() {
     const auto t1 = std::chrono::steady_clock::now();
     glfwSwapBuffers(window_);
     stats_.frame_done(t0, t1, after_idle);
+    if (const std::string line = stats_.presented(); !line.empty()) status(line);
     // Let a few frames settle (fonts, layout) and wait for queued solves, then capture.
     if (!options_.screenshot.empty() && stats_.frame_index() >= 6 && !tool_.busy()) quit_ = true;
   }

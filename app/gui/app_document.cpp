@@ -1,5 +1,6 @@
 // Documents, files, tools and selection edits of the app. Selection edits only edit: the frame
 // re-solves a live tool once for whatever changed the selection (ui::LiveResolve).
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 
@@ -34,7 +35,9 @@ void App::set_document(Document doc, const std::string& note) {
 
 void App::open_file(const std::string& path) {
   try {
+    const auto started = std::chrono::steady_clock::now();
     Document doc = load_document(path);
+    stats_.opened(path, started, std::chrono::steady_clock::now());
     recent_.add(path);
     set_document(std::move(doc), "opened ");
   } catch (const std::exception& e) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <utility>
 
 namespace sk::ui {
 
@@ -59,6 +60,20 @@ std::string FrameStats::summary(int vertices) const {
                 median(frame_interval_history_), median({solve_ms_.begin(), solve_ms_.end()}),
                 median({latency_ms_.begin(), latency_ms_.end()}), latency_ms_.size());
   return line;
+}
+
+void FrameStats::opened(std::string name, Clock::time_point started, Clock::time_point read) {
+  opened_name_ = std::move(name);
+  open_started_ = started;
+  open_read_ = read;
+}
+
+std::string FrameStats::presented(Clock::time_point now) {
+  if (opened_name_.empty()) return "";
+  char line[64];
+  std::snprintf(line, sizeof line, ": read in %.2f s, first frame at %.2f s", ms(open_read_ - open_started_) / 1e3,
+                ms(now - open_started_) / 1e3);
+  return "opened " + std::exchange(opened_name_, std::string()) + line;
 }
 
 }  // namespace sk::ui

@@ -1,6 +1,7 @@
 // The window loop's clock and statistics without a window: when the loop may sleep until input,
 // the work and interval of every frame, the solve times and the live latency (from a solve
-// request to its result), and the summary `--stats` prints on exit.
+// request to its result), the summary `--stats` prints on exit, and how long an open took to
+// read its file and to show its first frame.
 #pragma once
 #include <chrono>
 #include <deque>
@@ -40,6 +41,12 @@ class FrameStats {
   // "stats: vertices …, frames …, median frame work …" ("" before the first frame).
   std::string summary(int vertices) const;
 
+  // Opening `name` started at `started`; its file was read (the document built) at `read`.
+  void opened(std::string name, Clock::time_point started, Clock::time_point read);
+  // A frame was presented at `now`. The first one after opened() gives the open's log line,
+  // "opened NAME: read in R s, first frame at F s" (both from the start of the open); else "".
+  std::string presented(Clock::time_point now = Clock::now());
+
  private:
   Clock::time_point start_;
   int input_events_ = 0, quiet_frames_ = 0, frame_index_ = 0;
@@ -49,6 +56,8 @@ class FrameStats {
   std::deque<double> solve_ms_, latency_ms_;
   Clock::time_point last_request_;
   bool request_pending_ = false;
+  std::string opened_name_;  // "" when no open waits for its first frame
+  Clock::time_point open_started_, open_read_;
 };
 
 }  // namespace sk::ui

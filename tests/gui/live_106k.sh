@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Bandage live on a production-size face in the real window: the ICT face subdivided to 106,117
 # vertices with jawOpen as its sculpt. Paint a stroke on the face, press B, paint 10 more dabs
-# (Bandage re-solves after each), then read the app's own log: the first preview and every dab
+# (Bandage re-solves after each), then read the app's own log: the open reports its read and
+# first-frame times, and the first preview and every dab
 # must come in under three times the live targets (first preview 150 ms, any dab 100 ms), a guard
 # against regressions; the benchmark Live/BandageStroke holds the targets themselves.
 # Usage: live_106k.sh SCULPTKIT SK_SUBDIVIDED_FACE ICT_DIR WORKDIR
@@ -21,6 +22,12 @@ grep -q "^106117 vertices" "$WORK/make_face.txt" || fail "unexpected face: $(cat
 "$APP" --window 1280x800 "$WORK/face106k.glb" >"$WORK/log.txt" 2>&1 &
 APP_PID=$!
 wait_for_log "$WORK/log.txt" "106117 vertices" 60 || fail "app did not open the face: $(cat "$WORK/log.txt")"
+# The open's one log line: the read and the first frame, the frame no sooner than the read.
+wait_for_log "$WORK/log.txt" "opened $WORK/face106k.glb: read in [0-9.]+ s, first frame at [0-9.]+ s" 30 ||
+  fail "no open-time line: $(cat "$WORK/log.txt")"
+read -r read_s frame_s < <(sed -nE 's/.*: read in ([0-9.]+) s, first frame at ([0-9.]+) s/\1 \2/p' "$WORK/log.txt")
+awk -v r="$read_s" -v f="$frame_s" 'BEGIN { exit !(r > 0 && f >= r) }' ||
+  fail "open times out of order: read $read_s s, first frame $frame_s s"
 # The rest-only solver setup runs in the background after loading; give it time to finish so the
 # first press measures the press, as a user who looks at the mesh first would see it.
 settle 8

@@ -1,5 +1,6 @@
 // FrameStats without a window: the loop sleeps only after kSettleFrames quiet frames, frame work
-// and intervals skip the frame after a sleep, and the live latency runs from request to result.
+// and intervals skip the frame after a sleep, the live latency runs from request to result, and
+// an open's log line comes once, with the first frame presented after it.
 #include <gtest/gtest.h>
 
 #include "app/ui/frame_stats.h"
@@ -40,6 +41,15 @@ TEST(UiFrameStats, SummarisesWorkIntervalsAndLatency) {
   EXPECT_EQ(stats.summary(10),
             "stats: vertices 10, frames 4, median frame work 4.00 ms, median frame interval 20.00 ms, "
             "median solve 5.00 ms, median live latency 12.00 ms (2 solves)");
+}
+
+TEST(UiFrameStats, AnOpenIsReportedOnceWithItsFirstFrame) {
+  const FrameStats::Clock::time_point t0{};
+  FrameStats stats(t0);
+  EXPECT_EQ(stats.presented(t0 + 1s), "");  // no open yet
+  stats.opened("face.glb", t0 + 2s, t0 + 2s + 1250ms);
+  EXPECT_EQ(stats.presented(t0 + 3s + 500ms), "opened face.glb: read in 1.25 s, first frame at 1.50 s");
+  EXPECT_EQ(stats.presented(t0 + 4s), "");  // once per open
 }
 
 }  // namespace
