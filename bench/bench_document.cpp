@@ -3,6 +3,8 @@
 // a smooth bump), written once per process as a .glb with dense float morph targets, then read
 // with load_document:
 //   Document/Open/<vertices>/<shapes>
+// and one 106k shape OBJ of a sculpt set read for its positions (Document/ReadShapeObj) against
+// the full OBJ reader and connectivity check (Document/ReadShapeObjFullReader, the baseline).
 // Counters: file_mb, the .glb's size; open_peak_mb, the peak resident memory the open adds to what
 // was resident before it (the document it returns included); document_mb, what the opened
 // document still holds resident afterwards. Freed memory is handed back to the system
@@ -17,6 +19,7 @@
 
 #include "bench/bench_meshes.h"
 #include "core/io/io.h"
+#include "core/io/obj.h"
 #include "tests/support/baselines/subdivide.h"
 
 namespace sk {
@@ -94,6 +97,50 @@ BENCHMARK(BM_Open)
     ->Args({422121, 3})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// A sculpt library's shape file: the 106k face's OBJ rest and one shape of it, written once.
+struct ShapeFiles {
+  std::string rest, shape;
+  Document rest_document;
+};
+
+const ShapeFiles& shape_files() {
+  static const ShapeFiles files = [] {
+    Document doc = subdivided_neutral(1);
+    const std::vector<int> head = bench::breadth_first_order(*doc.topology, 0);
+    const auto folder = std::filesystem::temp_directory_path() / "sculptkit-bench-document";
+    std::filesystem::create_directories(folder);
+    ShapeFiles f{(folder / "neutral_106117.obj").string(), (folder / "shape_106117.obj").string(), {}};
+    save_document(doc, f.rest);
+    write_obj_shape(doc, shape_moving_a_region(doc, head, 3), f.shape);
+    f.rest_document = load_document(f.rest);
+    return f;
+  }();
+  return files;
+}
+
+// One shape of a sculpt set as load_sculpt_set reads it (read_obj_shape) and, as the baseline, the
+// full reader plus the connectivity check it used before.
+void BM_ReadShape(benchmark::State& state) {
+  const ShapeFiles& f = shape_files();
+  for (auto _ : state) {
+    const Positions x = read_obj_shape(f.shape, f.rest_document.topology, f.rest);
+    benchmark::DoNotOptimize(x.data());
+  }
+  state.counters["file_mb"] = static_cast<double>(std::filesystem::file_size(f.shape)) / (1024.0 * 1024.0);
+}
+
+void BM_ReadShapeFullReader(benchmark::State& state) {
+  const ShapeFiles& f = shape_files();
+  for (auto _ : state) {
+    const Document shape = read_obj(f.shape, f.rest_document.topology);
+    check_same_connectivity(*shape.topology, f.shape, *f.rest_document.topology, f.rest);
+    benchmark::DoNotOptimize(shape.rest.data());
+  }
+}
+
+BENCHMARK(BM_ReadShape)->Name("Document/ReadShapeObj/106117")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ReadShapeFullReader)->Name("Document/ReadShapeObjFullReader/106117")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace sk

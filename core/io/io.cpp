@@ -66,16 +66,26 @@ Document load_document(const std::string& path) {
   return doc;
 }
 
+namespace {
+
+// The positions of a sculpt file of `rest` (its connectivity checked against the rest's).
+Positions sculpt_positions(const std::string& path, const Document& rest, const std::string& rest_path) {
+  if (format_from_extension(path) == FileFormat::obj) return read_obj_shape(path, rest.topology, rest_path);
+  const Document shape = load_document(path);
+  check_same_connectivity(*shape.topology, path, *rest.topology, rest_path);
+  return shape.rest;
+}
+
+}  // namespace
+
 Document load_sculpt_set(const std::string& rest_path, const std::vector<std::string>& sculpt_paths) {
   Document doc = load_document(rest_path);
   for (const std::string& path : sculpt_paths) {
-    const Document shape =
-        format_from_extension(path) == FileFormat::obj ? read_obj(path, doc.topology) : load_document(path);
-    check_same_connectivity(*shape.topology, path, *doc.topology, rest_path);
+    Positions shape = sculpt_positions(path, doc, rest_path);
     const std::string name = std::filesystem::path(path).stem().string();
     if (doc.find_sculpt(name) >= 0)
       throw Error(path, "another sculpt file has the same name '" + name + "'");
-    doc.sculpts.push_back({name, shape.rest});
+    doc.sculpts.push_back({name, std::move(shape)});
   }
   return doc;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string_view>
 
 #include "core/base/atomic_file.h"
@@ -171,7 +172,73 @@ std::shared_ptr<Topology> make_topology(long num_vertices, const std::vector<int
   return std::make_shared<Topology>(static_cast<int>(num_vertices), face_lists, path);
 }
 
+// Parses one `v` line's coordinates as the full parser does; false where that would throw.
+bool plain_coordinates(std::string_view line, std::vector<Token>& tokens, double* xyz) {
+  tokenize(line.substr(1), 0, tokens);
+  if (tokens.size() < 3) return false;
+  for (int k = 0; k < 3; ++k) {
+    std::string_view digits = tokens[static_cast<size_t>(k)].text;
+    if (!digits.empty() && digits[0] == '+') digits.remove_prefix(1);
+    auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), xyz[k]);
+    if (ec != std::errc() || end != digits.data() + digits.size() || !std::isfinite(xyz[k])) return false;
+  }
+  return true;
+}
+
+// Whether one `f` line's vertex indices are exactly `face` (1-based, in order, none relative).
+bool plain_face(std::string_view line, std::vector<Token>& tokens, std::span<const int> face) {
+  tokenize(line.substr(1), 0, tokens);
+  if (tokens.size() != face.size()) return false;
+  for (size_t k = 0; k < face.size(); ++k) {
+    const std::string_view index = tokens[k].text.substr(0, tokens[k].text.find('/'));
+    long value = 0;
+    auto [end, ec] = std::from_chars(index.data(), index.data() + index.size(), value);
+    if (ec != std::errc() || end != index.data() + index.size() || value != face[k] + 1L) return false;
+  }
+  return true;
+}
+
+// The positions of a shape file whose faces are exactly `rest`'s and whose every line the full
+// parser would take without a warning or an error; nullopt otherwise (the full parser then gives
+// the file's message). Side data (vt, vn, usemtl, mtllib) is skipped: a sculpt keeps positions only.
+std::optional<Positions> plain_shape_positions(std::string_view bytes, const Topology& rest) {
+  Positions x(rest.num_vertices(), 3);
+  Eigen::Index vertices = 0;
+  int faces = 0;
+  std::vector<Token> tokens;
+  size_t pos = bytes.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+  while (pos < bytes.size()) {
+    size_t end = bytes.find('\n', pos);
+    if (end == std::string_view::npos) end = bytes.size();
+    const std::string_view text = bytes.substr(pos, end - pos);
+    pos = end + 1;
+    if (text.size() < 2 || !is_space(text[1])) {
+      if (text == "v" || text == "f") return std::nullopt;
+      continue;  // comments, vt, vn, usemtl, mtllib and other keywords
+    }
+    if (text[0] == 'v') {
+      double xyz[3];
+      if (vertices == x.rows() || !plain_coordinates(text, tokens, xyz)) return std::nullopt;
+      x.row(vertices++) << xyz[0], xyz[1], xyz[2];
+    } else if (text[0] == 'f') {
+      if (faces == rest.num_faces() || !plain_face(text, tokens, rest.face(faces))) return std::nullopt;
+      ++faces;
+    }
+  }
+  if (vertices != x.rows() || faces != rest.num_faces()) return std::nullopt;
+  return x;
+}
+
 }  // namespace
+
+Positions read_obj_shape(const std::string& path, const TopologyPtr& rest, const std::string& rest_name) {
+  std::string bytes = read_file_bytes(path);
+  check_encoding(bytes, path);
+  if (std::optional<Positions> x = plain_shape_positions(bytes, *rest)) return std::move(*x);
+  const Document shape = parse_obj(std::move(bytes), path, rest);
+  check_same_connectivity(*shape.topology, path, *rest, rest_name);
+  return shape.rest;
+}
 
 Document parse_obj(std::string bytes, const std::string& path, TopologyPtr same_as) {
   check_encoding(bytes, path);

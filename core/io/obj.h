@@ -37,6 +37,12 @@ Document parse_obj(std::string bytes, const std::string& path, TopologyPtr same_
 // Reads the file at `path` and parses it.
 Document read_obj(const std::string& path, TopologyPtr same_as = nullptr);
 
+// Inputs: a shape OBJ and the rest it sculpts (its topology, and its name for messages). Output:
+// the file's positions (rows = the rest's vertices), exactly as read_obj gives them. A file with
+// the rest's faces and nothing the full reader would warn about is read positions-only; any other
+// goes through read_obj and check_same_connectivity and throws what they throw.
+Positions read_obj_shape(const std::string& path, const TopologyPtr& rest, const std::string& rest_name);
+
 // Inputs: positions (rows = the source's vertex count). Output: the source's bytes with the `v`
 // coordinates replaced; vertices equal to the parsed ones keep their original text. Numbers are
 // printed in shortest round-trip form, so parsing the result gives `positions` exactly.

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -168,6 +169,42 @@ TEST(ObjRead, SculptOfTheSameFacesSharesTheRestTopology) {
     EXPECT_EQ(e.where(), flipped);
     EXPECT_NE(e.problem().find("first differing face 1"), std::string::npos) << e.problem();
   }
+}
+
+// read_obj_shape gives a sculpt file's positions bit for bit as the full reader does, on the
+// positions-only path (comments, side data, CRLF, '+' signs, extra tokens) and on the files it
+// leaves to the full reader (relative indices), and refuses what the full reader refuses with the
+// full reader's message: other faces, a bad coordinate, fewer vertices.
+TEST(ObjRead, ShapeFileReadsAsTheFullReaderDoes) {
+  const std::string dir = test::make_temp_dir("obj-shape");
+  const std::string rest = test::write_file(dir + "/rest.obj",
+      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\nf 1 2 3 4\nf 2 5 6 3\n");
+  const Document set = load_sculpt_set(rest, {});
+  const std::string points = "v 0.1 0 0\r\nv +1 0 0.5 0.2 0.3 0.4\nv 1 1 1e-300 # comment\nv 0 1 0\nv 2 0 0\nv 2 1 0.3333333333333333\n";
+  const std::vector<std::string> readable = {
+      points + "vt 0 0\nvn 0 0 1\nusemtl skin\ng body\n# faces\nf 1/1/1 2/1/1 3/1/1 4/1/1\r\n\nf 2//1 5//1 6//1 3//1 # quad\n",
+      points + "f 1 2 3 4\nf -5 -2 -1 -4\n"};  // relative indices: the full reader's path
+  for (size_t k = 0; k < readable.size(); ++k) {
+    const std::string path = test::write_file(dir + "/shape" + std::to_string(k) + ".obj", readable[k]);
+    const Positions full = read_obj(path, set.topology).rest;
+    const Positions x = read_obj_shape(path, set.topology, rest);
+    ASSERT_EQ(x.rows(), full.rows()) << k;
+    EXPECT_EQ(std::memcmp(x.data(), full.data(), sizeof(double) * static_cast<size_t>(x.size())), 0) << k;
+  }
+  const auto expect_refused = [&](const std::string& name, const std::string& text, const std::string& problem) {
+    const std::string path = test::write_file(dir + "/" + name, text);
+    try {
+      read_obj_shape(path, set.topology, rest);
+      ADD_FAILURE() << name << " was accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.where(), path);
+      EXPECT_NE(e.problem().find(problem), std::string::npos) << e.problem();
+    }
+  };
+  expect_refused("flipped.obj", points + "f 1 2 3 4\nf 2 3 6 5\n", "first differing face 1");
+  expect_refused("bad.obj", "v 0 0 x\n" + points.substr(points.find('\n') + 1) + "f 1 2 3 4\nf 2 5 6 3\n",
+                 "line 1: bad vertex coordinate 'x'");
+  expect_refused("short.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n", "4 vertices / 1 faces vs 6 vertices / 2 faces");
 }
 
 // What a glTF writer takes from the faces: per corner its vt and vn (relative indices resolved),
