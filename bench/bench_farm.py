@@ -178,16 +178,17 @@ def main():
           f"2 / that = {2 * solve[1] / solve[2]:.2f}x is the speed-up bound of the solve)")
     print(f"per-task overhead: {1e3 * per_task:.2f} ms of worker time per task (round trip "
           f"{1e3 * trip:.1f} ms); mean chunk task {mean_chunk:.2f} s -> {100 * per_task / mean_chunk:.2f} %")
-    print(f"locality: {sum(t['cached'] for t in chunks)} of {len(chunks)} chunk tasks found their target "
-          f"factored on their worker")
+    reused = sum(t["cached"] for t in chunks)
+    print(f"locality: {reused} of {len(chunks)} chunk tasks found their target factored on their worker, "
+          f"{sum(not t['cached'] and t['factored_here'] for t in chunks)} were their target's only chunk "
+          f"and factored it themselves, {sum(not t['factored_here'] for t in chunks)} factored it again elsewhere")
     fractions, total = parts(report, w2, 2)
     print("time of the 2 workers: " + ", ".join(f"{k} {100 * v:.1f} %" for k, v in fractions.items()))
 
     # The 200 x 500 x 106k job from the measured parts (2 single-threaded workers per machine).
     targets, library = 200, 500
     per_shape = (total["solve"] + total["write"]) / n_shapes
-    per_target = (sum(t["seconds"]["factor"] + t["seconds"]["read"] for t in report.tasks if t["kind"] == "prepare")
-                  / 4)
+    per_target = sum(t["seconds"]["factor"] + t["seconds"]["read"] for t in report.tasks) / 4
     out_mb = statistics.mean(os.path.getsize(os.path.join(serial_out, "identity000", os.path.basename(s)))
                              for s in shapes) / 1e6
     tasks = targets * (1 + math.ceil(library / args.chunk))

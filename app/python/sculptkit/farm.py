@@ -165,8 +165,10 @@ def prepare_task(job: _Job, path: str) -> dict:
                         "write": 0.0, "task": task_seconds}}
 
 
-def chunk_task(prepared: dict, job: _Job, path: str, indices: Sequence[int], outputs: Sequence[str]) -> dict:
-    """OBJ route: transfers shapes `indices` onto the target and writes them to `outputs`."""
+def chunk_task(prepared: Optional[dict], job: _Job, path: str, indices: Sequence[int], outputs: Sequence[str]) -> dict:
+    """OBJ route: transfers shapes `indices` onto the target and writes them to `outputs`.
+    `prepared`: the target's prepare task result, or None when this chunk is the target's only
+    one and reads and factors it itself."""
     start = time.perf_counter()
     source = _source(job)
     read_seconds = time.perf_counter() - start
@@ -178,10 +180,11 @@ def chunk_task(prepared: dict, job: _Job, path: str, indices: Sequence[int], out
     _create_folder_of(outputs[0])
     for shape, output in zip(shapes, outputs):
         target.doc.write_obj_shape(shape, output)
-    for row in rows:  # the factorization of the target, wherever it ran
-        row["factor_seconds"] = prepared["factor_seconds"]
+    if prepared:
+        for row in rows:  # the factorization of the target, wherever it ran
+            row["factor_seconds"] = prepared["factor_seconds"]
     return {"kind": "chunk", "rows": rows, "worker": _worker_address(), "cached": cached,
-            "factored_here": prepared["worker"] == _worker_address(),
+            "factored_here": not prepared or prepared["worker"] == _worker_address(),
             "seconds": {"read": read_seconds, "factor": 0.0 if cached else target.factor_seconds,
                         "solve": solve_seconds, "write": time.perf_counter() - write_start,
                         "task": time.perf_counter() - start}}
@@ -517,9 +520,14 @@ def transfer_library(sources, targets: Sequence[str], out_dir: Optional[str], cl
             unit.shapes = len(names)
 
         def submit(unit: _Unit, priority: int):
-            task = document_task if job.route == "gltf" else prepare_task
-            args = (unit.outputs[0],) if job.route == "gltf" else ()
-            return [c.submit(task, job, unit.path, *args, priority=priority, pure=False)]
+            """A glTF target's one task; an OBJ target's prepare task, or its one chunk when all its
+            shapes fit in one (then nothing waits for a factor on another worker)."""
+            if job.route == "gltf":
+                return [c.submit(document_task, job, unit.path, unit.outputs[0], priority=priority, pure=False)]
+            if len(names) <= chunk:
+                return [c.submit(chunk_task, None, job, unit.path, list(range(len(names))), unit.outputs,
+                                 priority=priority, pure=False)]
+            return [c.submit(prepare_task, job, unit.path, priority=priority, pure=False)]
 
         def follow(unit: _Unit, result: dict, priority: int):
             """After a target's prepare task: its chunks, asked to run on the worker holding the
