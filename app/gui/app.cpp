@@ -12,7 +12,6 @@
 #include <filesystem>
 
 #include "core/base/error.h"
-#include "core/io/gltf/gltf.h"
 #include "core/samples/procedural_arm.h"
 #include "core/mesh/primitives.h"
 
@@ -312,9 +311,9 @@ void App::frame_view() {
 }
 
 std::string App::part_of_vertex(int v) const {
-  const std::vector<GltfPartInfo> parts = gltf_parts(session_->document());
+  const std::vector<Part>& parts = session_->parts();
   if (parts.size() < 2) return "";  // one mesh: nothing to tell apart
-  for (const GltfPartInfo& part : parts)
+  for (const Part& part : parts)
     if (v >= part.first_vertex && v < part.first_vertex + part.vertex_count) return part.node;
   return "";
 }

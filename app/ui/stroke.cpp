@@ -85,16 +85,18 @@ void Stroke::navigate(const PointerInput& input, double dx, double dy, OrbitCame
 void Stroke::paint(const PointerInput& input, bool first, const OrbitCamera& camera, DocumentSession& session,
                    const ShownPositions& shown) {
   const BrushMode mode = BrushController::mode_for(input.ctrl, input.shift);
+  // The dabs measure distances on the shape the user sees, the same for every dab of the frame:
+  // computed once, at the first that lands (no copy unless a partial weight blends).
+  Positions scratch;
+  const Positions* shape = nullptr;
   for (const Eigen::Vector2d& point : brush_.dab_points(input.x, input.y, first)) {
     const Ray ray = camera.ray_through(point.x(), point.y());
     const auto hit = picker_ ? picker_->cast(ray.origin, ray.direction) : std::nullopt;
     if (!hit) continue;
     brush_.landed(point.x(), point.y());
     const BrushDab dab = brush_.dab(hit->point, camera.world_per_pixel(camera.project(hit->point).z()), mode);
-    // The dab measures distances on the shape the user sees (no copy unless a partial weight blends).
-    Positions scratch;
-    const Positions& shape = shown(scratch);
-    apply_dab(session.selection_for_stroke(), *session.document().topology, shape, dab,
+    if (!shape) shape = &shown(scratch);
+    apply_dab(session.selection_for_stroke(), *session.document().topology, *shape, dab,
               brush_.mirror(session.document().rest));
     session.keep_selection_editable();
   }
