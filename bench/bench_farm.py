@@ -2,7 +2,9 @@
 """sculptkit-farm against serial sculptkit-cli transfer on the same 106k-vertex job, in one run.
 
 The job: the ICT face linearly subdivided once (106,117 vertices), its 11 expressions plus their
-half-strength versions (22 shapes), onto the 4 ICT identities (OBJ route). Runs, in order:
+half-strength versions (22 shapes), onto 8 characters: the 4 ICT identities and the 4 halfway blends of
+neighbouring ones (OBJ route; a farm job has many characters per worker, and each worker's one read of
+the library is amortised over its characters as in production). Runs, in order:
   serial   sculptkit-cli transfer (its default threads: every core)
   farm 1   transfer_library on a LocalCluster of 1 single-threaded worker
   farm 2   the same on 2 workers (outputs checked byte-equal to the serial run)
@@ -73,7 +75,7 @@ def make_job(work):
     rest_path = os.path.join(work, "neutral.obj")
     identities = os.path.join(work, "identities")
     shapes = [os.path.join(work, "shapes", f"{name}{suffix}.obj") for name in EXPRESSIONS for suffix in ("", "_half")]
-    if os.path.exists(os.path.join(work, "done")):
+    if os.path.exists(os.path.join(work, "done-8")):
         return rest_path, shapes, identities
     os.makedirs(identities, exist_ok=True)
     os.makedirs(os.path.join(work, "shapes"), exist_ok=True)
@@ -85,10 +87,12 @@ def make_job(work):
         write_obj(os.path.join(work, "shapes", name + ".obj"), sub.positions(shape), sub.faces)
         half = neutral.rest + 0.5 * (shape - neutral.rest)
         write_obj(os.path.join(work, "shapes", name + "_half.obj"), sub.positions(half), sub.faces)
-    for i in range(4):
-        identity = sculptkit.load(os.path.join(ICT, f"identity00{i}.obj")).rest
+    ids = [sculptkit.load(os.path.join(ICT, f"identity00{i}.obj")).rest for i in range(4)]
+    for i, identity in enumerate(ids):
         write_obj(os.path.join(identities, f"identity00{i}.obj"), sub.positions(identity), sub.faces)
-    open(os.path.join(work, "done"), "w").close()
+        blend = 0.5 * (identity + ids[(i + 1) % 4])
+        write_obj(os.path.join(identities, f"blend00{i}.obj"), sub.positions(blend), sub.faces)
+    open(os.path.join(work, "done-8"), "w").close()
     return rest_path, shapes, identities
 
 
@@ -143,7 +147,8 @@ def main():
 
     job = make_job(args.work)
     rest, shapes, identities = job
-    print(f"cpu: {cpu_model()}, {os.cpu_count()} cores; 106k job: 4 targets x {len(shapes)} shapes; "
+    job_targets = len(os.listdir(identities))
+    print(f"cpu: {cpu_model()}, {os.cpu_count()} cores; 106k job: {job_targets} targets x {len(shapes)} shapes; "
           f"chunk {args.chunk}")
     cli_args = ["transfer", "--source-rest", rest, "--target-rest", identities]
     for s in shapes:
@@ -152,7 +157,7 @@ def main():
     start = time.perf_counter()
     subprocess.run([args.cli, *cli_args, "--out-dir", serial_out], check=True, capture_output=True)
     serial = time.perf_counter() - start
-    n_shapes = 4 * len(shapes)
+    n_shapes = job_targets * len(shapes)
     print(f"serial sculptkit-cli     {serial:7.2f} s  {n_shapes / serial:6.2f} shapes/s")
 
     results = {}
@@ -188,7 +193,7 @@ def main():
     # The 200 x 500 x 106k job from the measured parts (2 single-threaded workers per machine).
     targets, library = 200, 500
     per_shape = (total["solve"] + total["write"]) / n_shapes
-    per_target = sum(t["seconds"]["factor"] + t["seconds"]["read"] for t in report.tasks) / 4
+    per_target = sum(t["seconds"]["factor"] + t["seconds"]["read"] for t in report.tasks) / job_targets
     out_mb = statistics.mean(os.path.getsize(os.path.join(serial_out, "identity000", os.path.basename(s)))
                              for s in shapes) / 1e6
     tasks = targets * (1 + math.ceil(library / args.chunk))
