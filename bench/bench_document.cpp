@@ -60,7 +60,7 @@ const std::string& rig_file(int vertices, int shapes) {
   if (doc.num_vertices() != vertices) throw std::runtime_error("unexpected ICT face size");
   const std::vector<int> head = bench::breadth_first_order(*doc.topology, 0);
   if (head.size() * 4 < static_cast<size_t>(vertices)) throw std::runtime_error("vertex 0 is not on the head");
-  for (int k = 0; k < shapes; ++k) doc.sculpts.push_back({"shape" + std::to_string(k), shape_moving_a_region(doc, head, k)});
+  for (int k = 0; k < shapes; ++k) doc.add_sculpt("shape" + std::to_string(k), shape_moving_a_region(doc, head, k));
   const auto folder = std::filesystem::temp_directory_path() / "sculptkit-bench-document";
   std::filesystem::create_directories(folder);
   const std::string path = (folder / ("face_" + std::to_string(vertices) + "_" + std::to_string(shapes) + ".glb")).string();

@@ -73,7 +73,7 @@ sk::Document face_document(int vertices) {
   }
   if (doc.num_vertices() != vertices) throw std::runtime_error("unexpected ICT face size");
   doc.obj.reset();
-  doc.sculpts.push_back(sk::Sculpt{"jawOpen", jaw});
+  doc.add_sculpt("jawOpen", jaw);
   return doc;
 }
 
@@ -86,8 +86,9 @@ int chin_vertex(const sk::Document& doc) {
                                     part_size.begin());
   int chin = -1;
   double largest = -1;
+  const sk::Positions jaw = doc.sculpt_positions(0);
   for (int v = 0; v < t.num_vertices(); ++v) {
-    const double moved = (doc.sculpts[0].positions.row(v) - doc.rest.row(v)).norm();
+    const double moved = (jaw.row(v) - doc.rest.row(v)).norm();
     if (t.component()[static_cast<size_t>(v)] == skin && moved > largest) {
       largest = moved;
       chin = v;
@@ -99,7 +100,7 @@ int chin_vertex(const sk::Document& doc) {
 // The app's framing (the rest bounding sphere, front view), the brush's screen-space radius and
 // spacing turned into world units at the hit, aimed at the vertex jawOpen moves most (the chin).
 std::vector<sk::BrushDab> chin_stroke(const sk::Document& doc) {
-  const sk::Positions& shape = doc.sculpts[0].positions;
+  const sk::Positions shape = doc.sculpt_positions(0);
   const Eigen::Vector3d lo = doc.rest.colwise().minCoeff(), hi = doc.rest.colwise().maxCoeff();
   sk::ui::OrbitCamera camera;
   camera.frame(0.5 * (lo + hi), std::max(0.5 * (hi - lo).norm(), 1e-3));

@@ -34,12 +34,12 @@ const std::map<std::string, std::string>& character_files() {
     doc.topology = sub.topology;
     doc.rest = subdivide_positions(sub, face.rest);
     std::vector<Positions> shapes;
-    for (const Sculpt& s : face.sculpts) shapes.push_back(subdivide_positions(sub, s.positions));
+    for (const Positions& s : sculpt_shapes(face)) shapes.push_back(subdivide_positions(sub, s));
     if (doc.num_vertices() != kVertices) throw std::runtime_error("unexpected ICT face size");
     for (int k = 0; k < 50; ++k) {
       const auto a = static_cast<size_t>(k % 11), b = static_cast<size_t>((7 * k + 3) % 11);
       Positions mix = k < 11 ? shapes[a] : Positions(shapes[a] + 0.5 * (shapes[b] - doc.rest));
-      doc.sculpts.push_back({"shape" + std::to_string(k), mix});
+      doc.add_sculpt("shape" + std::to_string(k), mix);
     }
     const std::string out = (std::filesystem::temp_directory_path() / "sculptkit-bench-usd").string();
     std::filesystem::create_directories(out);

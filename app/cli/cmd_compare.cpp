@@ -29,8 +29,8 @@ int run_compare(Args& args) {
   if (a.num_vertices() != b.num_vertices())
     throw Error(files[0], "has " + std::to_string(a.num_vertices()) + " vertices but " + files[1] +
                               " has " + std::to_string(b.num_vertices()));
-  const ShapeDistance d = measure_shape_distance(chosen_shape(a, sculpt, files[0]),
-                                                 chosen_shape(b, sculpt, files[1]), alignment);
+  const ShapeDistance d = measure_shape_distance(chosen_shape(a, sculpt, files[0]).positions,
+                                                 chosen_shape(b, sculpt, files[1]).positions, alignment);
   std::printf("vertices: %d\nalign: %s\n", a.num_vertices(), align.value_or("none").c_str());
   std::printf("bbox diagonal (B): %.9g\n", d.diagonal);
   std::printf("rms: %.9g (relative %.3e)\n", d.rms, d.rms_relative());

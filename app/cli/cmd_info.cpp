@@ -101,7 +101,7 @@ int run_info(Args& args) {
   out << "sculpts:         " << doc.sculpts.size() << '\n';
   for (size_t s = 0; s < doc.sculpts.size(); ++s) {
     const Sculpt& sculpt = doc.sculpts[s];
-    const double max_move = (sculpt.positions - doc.rest).rowwise().norm().maxCoeff();
+    const double max_move = (doc.sculpt_positions(static_cast<int>(s)) - doc.rest).rowwise().norm().maxCoeff();
     out << "  " << sculpt.name << "  max displacement " << number(max_move);
     if (doc.gltf) out << "  on: " << joined(gltf_meshes_with_sculpt(doc, static_cast<int>(s)));
     out << '\n';

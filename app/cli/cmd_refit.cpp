@@ -41,11 +41,12 @@ int run_refit(Args& args) {
   check_same_connectivity(*edited.topology, new_rest_path, *doc.topology, document_path);
   if (doc.sculpts.empty()) throw Error(document_path, "has no sculpts (morph targets) to refit");
   const TransferTarget target = precompute_transfer_target(doc.topology, edited.rest, new_rest_path);
+  const std::vector<Positions> shapes = sculpt_shapes(doc);
   std::vector<const Positions*> sculpts;
-  for (const Sculpt& s : doc.sculpts) sculpts.push_back(&s.positions);
+  for (const Positions& s : shapes) sculpts.push_back(&s);
   TransferResult result = transfer_sculpts(target, doc.rest, sculpts, options);
-  for (size_t i = 0; i < doc.sculpts.size(); ++i) doc.sculpts[i].positions = std::move(result.sculpts[i]);
   doc.rest = edited.rest;
+  for (size_t i = 0; i < doc.sculpts.size(); ++i) doc.set_sculpt_positions(static_cast<int>(i), result.sculpts[i]);
   save_and_warn(doc, output);
   std::printf("refitted %zu sculpts (%s) of %s onto %s\n", doc.sculpts.size(),
               transfer_method_name(options.method), document_path.c_str(), new_rest_path.c_str());

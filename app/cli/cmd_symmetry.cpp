@@ -116,10 +116,10 @@ Document load_input(const Request& r) {
   return doc;
 }
 
-const Positions& sculpt_of(const Document& doc, const std::string& name, const std::string& path) {
+Positions sculpt_of(const Document& doc, const std::string& name, const std::string& path) {
   const int index = doc.find_sculpt(name);
   if (index < 0) throw Error(path, "has no sculpt named '" + name + "'");
-  return doc.sculpts[static_cast<size_t>(index)].positions;
+  return doc.sculpt_positions(index);
 }
 
 // What a symmetry operation on `source` may change: the parts carrying it and their partners.
@@ -141,13 +141,12 @@ Scope symmetry_scope(const Document& doc, const std::string& source, const Symme
 // Adds a sculpt, or replaces the one of that name, changing only the scope's parts; says which.
 void put_sculpt(Document& doc, const Scope& scope, const std::string& name, Positions positions) {
   const int index = doc.find_sculpt(name);
-  keep_outside(scope.parts, scope.mask, index < 0 ? doc.rest : doc.sculpts[static_cast<size_t>(index)].positions,
-               positions);
+  keep_outside(scope.parts, scope.mask, index < 0 ? doc.rest : doc.sculpt_positions(index), positions);
   std::printf("%s sculpt '%s'\n", index < 0 ? "added" : "replaced", name.c_str());
   if (index < 0)
-    doc.sculpts.push_back({name, std::move(positions)});
+    doc.add_sculpt(name, positions);
   else
-    doc.sculpts[static_cast<size_t>(index)].positions = std::move(positions);
+    doc.set_sculpt_positions(index, positions);
 }
 
 void print_map(const SymmetryMap& map, const std::string& path) {
@@ -218,8 +217,10 @@ void run_split(const Request& r, Document& doc, const Scope& scope, const Symmet
 }
 
 void run_combine(const Request& r, Document& doc) {
+  std::vector<Positions> shapes;
+  for (const auto& s : r.sculpts) shapes.push_back(sculpt_of(doc, s, r.mesh));
   std::vector<const Positions*> parts;
-  for (const auto& s : r.sculpts) parts.push_back(&sculpt_of(doc, s, r.mesh));
+  for (const Positions& s : shapes) parts.push_back(&s);
   // The default name: the first sculpt's (an OBJ shape's file stem) without its side, e.g.
   // smile_L → smile.
   const std::string first = is_obj(r.mesh) ? std::filesystem::path(r.sculpts[0]).stem().string() : r.sculpts[0];
@@ -251,7 +252,7 @@ int run_symmetry(Args& args) {
     return 0;
   }
   const SymmetryOps ops(*doc.topology, doc.rest, map, r.map.plane, r.mesh);
-  const Positions& sculpt = sculpt_of(doc, r.sculpts[0], r.mesh);
+  const Positions sculpt = sculpt_of(doc, r.sculpts[0], r.mesh);
   const Scope scope = symmetry_scope(doc, r.sculpts[0], map);
   if (r.action == "split")
     run_split(r, doc, scope, ops, r.map.plane);

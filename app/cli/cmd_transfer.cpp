@@ -270,9 +270,14 @@ int run_gltf_route(const TransferArgs& a) {
     for (const auto& s : source.sculpts) chosen.push_back(&s);
   }
   if (chosen.empty()) throw Error(source_path, "has no sculpts (morph targets) to transfer");
-  std::vector<const Positions*> positions;
+  std::vector<Positions> shapes;
   std::vector<std::string> names;
-  for (const Sculpt* s : chosen) positions.push_back(&s->positions), names.push_back(s->name);
+  for (const Sculpt* s : chosen) {
+    shapes.push_back(source.sculpt_positions(static_cast<int>(s - source.sculpts.data())));
+    names.push_back(s->name);
+  }
+  std::vector<const Positions*> positions;
+  for (const Positions& s : shapes) positions.push_back(&s);
 
   return run_jobs(jobs, a, static_cast<int>(chosen.size()),
                   [&](const TargetJob& job, BatchProgress& progress, BatchRecord& record) {
@@ -282,8 +287,8 @@ int run_gltf_route(const TransferArgs& a) {
                                                 a.mask, progress, record);
     for (size_t i = 0; i < chosen.size(); ++i) {
       const int existing = target.find_sculpt(chosen[i]->name);
-      if (existing >= 0) target.sculpts[existing].positions = result.sculpts[i];
-      else target.sculpts.push_back({chosen[i]->name, result.sculpts[i]});
+      if (existing >= 0) target.set_sculpt_positions(existing, result.sculpts[i]);
+      else target.add_sculpt(chosen[i]->name, result.sculpts[i]);
     }
     const std::string& output = job.outputs[0];
     create_folder_of(output);
@@ -345,8 +350,9 @@ int run_obj_route(const TransferArgs& a) {
   check_outputs(jobs, inputs);
 
   const Document source = load_sculpt_set(source_rest_path, sculpt_paths);
+  const std::vector<Positions> shapes = sculpt_shapes(source);
   std::vector<const Positions*> positions;
-  for (const auto& s : source.sculpts) positions.push_back(&s.positions);
+  for (const Positions& s : shapes) positions.push_back(&s);
 
   return run_jobs(jobs, a, static_cast<int>(positions.size()),
                   [&](const TargetJob& job, BatchProgress& progress, BatchRecord& record) {

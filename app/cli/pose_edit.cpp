@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "app/cli/shape_output.h"
 #include "core/io/io.h"
 
 namespace sk::cli {
@@ -33,8 +32,12 @@ PoseEdit::PoseEdit(Args& args) : name_(args.value("--as")), weights_(read_shape_
   if ((name_ || !weights_.empty()) && !spec_) throw UsageError("--as and --shape-weight need --pose");
 }
 
-Positions& PoseEdit::shape(Document& doc, const std::optional<std::string>& sculpt_name, const std::string& path) {
-  if (!spec_) return chosen_shape(doc, sculpt_name, path);
+Positions& PoseEdit::shape(const Document& doc, const std::optional<std::string>& sculpt_name,
+                           const std::string& path) {
+  if (!spec_) {
+    chosen_ = chosen_shape(doc, sculpt_name, path);
+    return chosen_.positions;
+  }
   if (sculpt_name) throw UsageError("--pose edits the posed character: it takes no --sculpt");
   rig_ = read_rig(doc);
   pose_ = evaluate_pose_with_weights(doc, rig_, *spec_, weights_);
@@ -43,7 +46,8 @@ Positions& PoseEdit::shape(Document& doc, const std::optional<std::string>& scul
 }
 
 void PoseEdit::store(Document& doc, const std::string& out_path) {
-  if (!spec_ || lower_extension(out_path) == ".obj") return;
+  if (!spec_) return put_back(doc, chosen_);
+  if (lower_extension(out_path) == ".obj") return;
   if (!name_) throw UsageError("--pose with a .gltf/.glb output needs --as NAME (the corrective's name)");
   CorrectiveStats stats;
   const Positions sculpt = corrective_sculpt(doc, rig_, pose_, posed_, {}, &stats);

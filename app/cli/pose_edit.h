@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/cli/shape_output.h"
 #include "app/common/args.h"
 #include "core/mesh/document.h"
 #include "core/rig/pose.h"
@@ -27,13 +28,14 @@ class PoseEdit {
   // Reads --pose, --as and --shape-weight (call before args.finish()).
   explicit PoseEdit(Args& args);
 
-  // The shape to edit: chosen_shape(doc, sculpt_name, path) without --pose, else the document
-  // posed (morph targets at their weights, then skinned). Throws sk::Error for a bad pose or a
-  // document without a skin, UsageError for --pose with --sculpt.
-  Positions& shape(Document& doc, const std::optional<std::string>& sculpt_name, const std::string& path);
+  // The shape to edit (a copy): chosen_shape(doc, sculpt_name, path) without --pose, else the
+  // document posed (morph targets at their weights, then skinned). Throws sk::Error for a bad pose
+  // or a document without a skin, UsageError for --pose with --sculpt.
+  Positions& shape(const Document& doc, const std::optional<std::string>& sculpt_name, const std::string& path);
 
-  // With --pose and a glTF output: turns the edited posed mesh into corrective --as appended to
-  // the document and prints the inversion's report (an .obj output just gets the posed mesh).
+  // Without --pose: puts the edited shape back into the document. With --pose and a glTF output:
+  // turns the edited posed mesh into corrective --as appended to the document and prints the
+  // inversion's report (an .obj output just gets the posed mesh).
   void store(Document& doc, const std::string& out_path);
 
  private:
@@ -42,6 +44,7 @@ class PoseEdit {
   std::vector<std::pair<std::string, double>> weights_;
   Rig rig_;
   Pose pose_;
+  ChosenShape chosen_;  // without --pose
   Positions posed_;
 };
 

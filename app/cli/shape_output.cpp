@@ -9,12 +9,17 @@
 
 namespace sk::cli {
 
-Positions& chosen_shape(Document& doc, const std::optional<std::string>& sculpt_name,
-                        const std::string& path) {
-  if (!sculpt_name) return doc.rest;
+ChosenShape chosen_shape(const Document& doc, const std::optional<std::string>& sculpt_name,
+                         const std::string& path) {
+  if (!sculpt_name) return {-1, doc.rest};
   const int index = doc.find_sculpt(*sculpt_name);
   if (index < 0) throw Error(path, "has no sculpt named '" + *sculpt_name + "'");
-  return doc.sculpts[static_cast<size_t>(index)].positions;
+  return {index, doc.sculpt_positions(index)};
+}
+
+void put_back(Document& doc, const ChosenShape& chosen) {
+  if (chosen.sculpt < 0) doc.set_rest(chosen.positions);
+  else doc.set_sculpt_positions(chosen.sculpt, chosen.positions);
 }
 
 VertexWeights scoped_selection(const Document& doc, const std::optional<std::string>& sculpt_name,

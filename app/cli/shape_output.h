@@ -12,9 +12,17 @@
 
 namespace sk::cli {
 
+// A copy of the base mesh of a document (sculpt −1) or of one of its sculpts.
+struct ChosenShape {
+  int sculpt = -1;
+  Positions positions;
+};
+
 // The base mesh of `doc`, or its sculpt `sculpt_name`. Throws sk::Error(path, …) if there is none.
-Positions& chosen_shape(Document& doc, const std::optional<std::string>& sculpt_name,
-                        const std::string& path);
+ChosenShape chosen_shape(const Document& doc, const std::optional<std::string>& sculpt_name,
+                         const std::string& path);
+// Puts an edited chosen shape back: the sculpt's shape, or the rest (the sculpts keep theirs).
+void put_back(Document& doc, const ChosenShape& chosen);
 
 // Usage lines of --parts, shared by the tools that take it (a literal, to join their usage text).
 #define SK_CLI_PARTS_USAGE                                                                      \

@@ -84,7 +84,7 @@ Document sample_document(const std::string& sample) {
     Positions squashed = m.positions;
     for (int i = 0; i < squashed.rows(); ++i)
       if (squashed(i, 1) > 3) squashed(i, 1) = 3 + 0.3 * (squashed(i, 1) - 3);  // a dent to fix
-    doc.sculpts.push_back({"squashed", squashed});
+    doc.add_sculpt("squashed", squashed);
     return doc;
   }
   return make_sample_document(ArmParams{});

@@ -38,9 +38,10 @@ ui::TransferRunner transfer_runner() {
           request.target->path.empty() ? "target" : request.target->path));
     });
     cache->document = request.target;
+    std::vector<Positions> chosen;
+    for (int i : request.sculpts) chosen.push_back(request.source->sculpt_positions(i));
     std::vector<const Positions*> shapes;
-    for (int i : request.sculpts)
-      shapes.push_back(&request.source->sculpts[static_cast<std::size_t>(i)].positions);
+    for (const Positions& shape : chosen) shapes.push_back(&shape);
     TransferResult result = transfer_sculpts(target, request.source->rest, shapes, options, progress);
     if (result.cancelled) return std::vector<Positions>{};
     return std::move(result.sculpts);
@@ -244,8 +245,8 @@ void TransferWindow::sync_preview(ui::OrbitCamera& camera, double half_width, do
     view_step_ = -1;
   }
   if (view_step_ == d.step && view_heat_ == d.show_difference) return;
-  const Positions& source_shape = d.source()->sculpts[static_cast<std::size_t>(d.source_index_of_step())].positions;
-  const Positions& target_shape = d.results()[static_cast<std::size_t>(d.step)].positions;
+  const Positions source_shape = d.source()->sculpt_positions(d.source_index_of_step());
+  const Positions target_shape = d.results()[static_cast<std::size_t>(d.step)].shape.positions(d.target()->rest);
   source_view_->update_positions(into_target_frame(source_shape, align_));
   target_view_->update_positions(target_shape);
   if (d.show_difference) {

@@ -36,13 +36,14 @@ DocumentHandle load_set(const std::string& rest_path, const std::vector<std::str
 
 py::dict sculpt_dict(const Document& doc) {
   py::dict out;  // insertion-ordered: the file's order
-  for (const auto& s : doc.sculpts) out[py::str(s.name)] = copy_to_numpy(s.positions);
+  for (size_t s = 0; s < doc.sculpts.size(); ++s)
+    out[py::str(doc.sculpts[s].name)] = to_numpy(doc.sculpt_positions(static_cast<int>(s)));
   return out;
 }
 
 Sculpt to_sculpt(const Document& doc, const std::string& name, const py::handle& shape) {
   if (name.empty()) throw Error("sculpts", "a sculpt needs a non-empty name");
-  return {name, to_positions(shape, doc.rest.rows(), "sculpt '" + name + "'")};
+  return {name, SculptShape(doc.rest, to_positions(shape, doc.rest.rows(), "sculpt '" + name + "'"))};
 }
 
 // Replaces every sculpt; the document is unchanged when any entry is invalid.
@@ -131,7 +132,7 @@ void bind_document(py::module_& m) {
                              "Faces as a list of lists of vertex indices (a copy), in the file's order.")
       .def_property(
           "rest", [](const DocumentHandle& d) { return copy_to_numpy(d.doc.rest); },
-          [](DocumentHandle& d, const py::handle& rest) { d.doc.rest = to_positions(rest, d.doc.rest.rows(), "rest"); },
+          [](DocumentHandle& d, const py::handle& rest) { d.doc.set_rest(to_positions(rest, d.doc.rest.rows(), "rest")); },
           "Rest positions, float64 (n, 3). Reading returns a copy; assigning validates.")
       .def_property("sculpts", [](const DocumentHandle& d) { return sculpt_dict(d.doc); },
                     [](DocumentHandle& d, const py::dict& s) { set_sculpts(d.doc, s); },
@@ -149,7 +150,7 @@ void bind_document(py::module_& m) {
       .def("sculpt", [](const DocumentHandle& d, const std::string& name) {
              const int index = d.doc.find_sculpt(name);
              if (index < 0) throw Error(d.doc.path, "has no sculpt named '" + name + "'");
-             return copy_to_numpy(d.doc.sculpts[static_cast<size_t>(index)].positions);
+             return to_numpy(d.doc.sculpt_positions(index));
            }, py::arg("name"), "The named sculpt's positions (a copy).")
       .def("set_sculpt", [](DocumentHandle& d, const std::string& name, const py::handle& shape) { set_sculpt(d.doc, name, shape); },
            py::arg("name"), py::arg("positions"),

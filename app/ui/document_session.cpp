@@ -51,6 +51,12 @@ RowDiff diff_rows(const Positions& before, const Positions& after) {
 
 std::size_t shape_bytes(const Positions& p) { return static_cast<std::size_t>(p.size()) * 8; }
 
+std::size_t sculpts_bytes(const std::vector<Sculpt>& sculpts) {
+  std::size_t bytes = 0;
+  for (const Sculpt& s : sculpts) bytes += s.shape.bytes();
+  return bytes;
+}
+
 // base_k (built by appending: GCC 12 misreports "lit" + std::string&& under -Wrestrict).
 std::string suffixed(const std::string& base, int k) {
   std::string s = base;
@@ -135,12 +141,18 @@ void DocumentSession::set_active_sculpt(int index) {
 }
 
 const Positions& DocumentSession::active_positions() const {
-  return active_ < 0 ? doc_.rest : doc_.sculpts[active_].positions;
+  if (active_ < 0) return doc_.rest;
+  if (active_shape_.sculpt != active_ || active_shape_.version != shape_version_) {
+    active_shape_.positions = doc_.sculpt_positions(active_);
+    active_shape_.sculpt = active_;
+    active_shape_.version = shape_version_;
+  }
+  return active_shape_.positions;
 }
 
 Positions DocumentSession::display_positions() const {
   if (active_ < 0 || preview_weight_ == 1.0) return active_positions();
-  return doc_.rest + preview_weight_ * (doc_.sculpts[active_].positions - doc_.rest);
+  return doc_.rest + preview_weight_ * (active_positions() - doc_.rest);
 }
 
 const Positions& DocumentSession::display_positions(Positions& scratch) const {
@@ -193,11 +205,10 @@ std::string DocumentSession::set_sculpt_positions(int index, const Positions& po
                                                   const std::string& label) {
   if (index < 0 || index >= static_cast<int>(doc_.sculpts.size())) return "no sculpt is active";
   if (positions.rows() != doc_.rest.rows()) return "shape has the wrong number of vertices";
-  auto d = std::make_shared<RowDiff>(diff_rows(doc_.sculpts[index].positions, positions));
+  auto d = std::make_shared<RowDiff>(diff_rows(doc_.sculpt_positions(index), positions));
   if (d->row.empty()) return "";
   auto apply = [this, d, index](const Positions& rows) {
-    Positions& p = doc_.sculpts[index].positions;
-    for (std::size_t k = 0; k < d->row.size(); ++k) p.row(d->row[k]) = rows.row(static_cast<int>(k));
+    doc_.sculpts[index].shape.set_rows(doc_.rest, d->row, rows);
     touch_sculpts();
   };
   apply(d->after);
@@ -231,8 +242,8 @@ std::string DocumentSession::add_sculpt(Sculpt sculpt, const std::string& label)
 std::string DocumentSession::add_sculpts(std::vector<Sculpt> sculpts, const std::string& label) {
   if (sculpts.empty()) return "nothing to add";
   for (Sculpt& s : sculpts) {
-    if (s.positions.rows() != doc_.rest.rows())
-      return "sculpt \"" + s.name + "\" has " + std::to_string(s.positions.rows()) +
+    if (s.shape.vertex_count() != doc_.rest.rows())
+      return "sculpt \"" + s.name + "\" has " + std::to_string(s.shape.vertex_count()) +
              " vertices, the document has " + std::to_string(doc_.rest.rows());
   }
   // Names must stay unique: rename clashes in order (the later ones see the earlier additions).
@@ -261,9 +272,7 @@ std::string DocumentSession::add_sculpts(std::vector<Sculpt> sculpts, const std:
     for (std::size_t k = added->size(); k-- > 0;) erase_sculpt_at(first + static_cast<int>(k));
   };
   redo();
-  std::size_t bytes = 0;
-  for (const Sculpt& s : *added) bytes += shape_bytes(s.positions);
-  history_.push({label, undo, redo, bytes});
+  history_.push({label, undo, redo, sculpts_bytes(*added)});
   return "";
 }
 
@@ -290,7 +299,7 @@ std::string DocumentSession::add_corrective(const std::string& name, const Posit
   doc_.gltf = before;
   doc_.sculpts.pop_back();
   redo();
-  history_.push({"Corrective " + name, undo, redo, shape_bytes(added->positions)});
+  history_.push({"Corrective " + name, undo, redo, added->shape.bytes()});
   return "";
 }
 
@@ -311,7 +320,7 @@ std::string DocumentSession::delete_sculpt(int index) {
     active_ = previous_active;
   };
   redo();
-  history_.push({"Delete " + removed->name, undo, redo, shape_bytes(removed->positions)});
+  history_.push({"Delete " + removed->name, undo, redo, removed->shape.bytes()});
   return "";
 }
 
@@ -342,7 +351,7 @@ std::string DocumentSession::add_sculpt_from_rest(const PartMask& scope) {
     if (scope[p]) meshes.insert(parts()[p].mesh);
   if (meshes.empty()) return "choose at least one part for the new sculpt";
   const std::string name = unique_name("sculpt");
-  if (std::string m = add_sculpt({name, doc_.rest}, "New sculpt"); !m.empty()) return m;
+  if (std::string m = add_sculpt({name, SculptShape(doc_.rest, doc_.rest)}, "New sculpt"); !m.empty()) return m;
   declared_meshes_[name] = std::move(meshes);
   ++sculpts_version_;
   return "";

@@ -27,7 +27,8 @@ class DocumentSession {
   // -1 means the rest shape.
   int active_sculpt() const { return active_; }
   void set_active_sculpt(int index);  // clamps to [-1, sculpts-1]; not an edit
-  // Shape the tools work on: the active sculpt at full strength, or rest.
+  // Shape the tools work on: the active sculpt at full strength (a dense copy kept until the shape
+  // changes), or rest.
   const Positions& active_positions() const;
   // What the viewport shows: rest + preview_weight · (active − rest).
   Positions display_positions() const;
@@ -110,6 +111,13 @@ class DocumentSession {
   std::string active_name() const;
 
   Document doc_;
+  // The active sculpt's dense copy, valid for that sculpt at that shape_version_.
+  struct ActiveShape {
+    int sculpt = -1;
+    std::uint64_t version = 0;
+    Positions positions;
+  };
+  mutable ActiveShape active_shape_;
   // Per sculpt name: the meshes a sculpt from the rest was made for (add_sculpt_from_rest).
   std::map<std::string, std::set<std::string>> declared_meshes_;
   std::vector<Part> recorded_parts_;  // restored from a recovery file; empty: from the document

@@ -44,13 +44,14 @@ std::string SymmetryActions::flip(DocumentSession& session, int index) {
   std::string error;
   const SymmetryOps* o = ops(session, error);
   if (!o) return error;
-  const Sculpt& sculpt = session.document().sculpts[index];
-  Positions flipped = o->flip(sculpt.positions);
+  const Document& doc = session.document();
+  const Sculpt& sculpt = doc.sculpts[index];
+  const Positions flipped = o->flip(doc.sculpt_positions(index));
   const std::string swapped = flipped_sculpt_name(sculpt.name);
   const std::string label = "Flip " + sculpt.name;
   const int existing = swapped.empty() ? -1 : session.document().find_sculpt(swapped);
   if (existing >= 0) return session.set_sculpt_positions(existing, flipped, label);
-  return session.add_sculpt({swapped.empty() ? sculpt.name + "_flipped" : swapped, std::move(flipped)}, label);
+  return session.add_sculpt({swapped.empty() ? sculpt.name + "_flipped" : swapped, SculptShape(doc.rest, flipped)}, label);
 }
 
 std::string SymmetryActions::mirror(DocumentSession& session, int index, MirrorSide keep) {
@@ -58,8 +59,8 @@ std::string SymmetryActions::mirror(DocumentSession& session, int index, MirrorS
   std::string error;
   const SymmetryOps* o = ops(session, error);
   if (!o) return error;
-  const Sculpt& sculpt = session.document().sculpts[index];
-  return session.set_sculpt_positions(index, o->mirror(sculpt.positions, keep), "Mirror " + sculpt.name);
+  const Document& doc = session.document();
+  return session.set_sculpt_positions(index, o->mirror(doc.sculpt_positions(index), keep), "Mirror " + doc.sculpts[index].name);
 }
 
 std::string SymmetryActions::split(DocumentSession& session, int index, double width) {
@@ -68,24 +69,28 @@ std::string SymmetryActions::split(DocumentSession& session, int index, double w
   std::string error;
   const SymmetryOps* o = ops(session, error);
   if (!o) return error;
-  const Sculpt& sculpt = session.document().sculpts[index];
-  SplitSculpt halves = o->split(sculpt.positions, width);
-  const auto names = split_sculpt_names(sculpt.name);
+  const Document& doc = session.document();
+  const SplitSculpt halves = o->split(doc.sculpt_positions(index), width);
+  const std::string name = doc.sculpts[index].name;
+  const auto names = split_sculpt_names(name);
   std::vector<Sculpt> added;
-  added.push_back({names[0], std::move(halves.left)});
-  added.push_back({names[1], std::move(halves.right)});
-  return session.add_sculpts(std::move(added), "Split " + sculpt.name);
+  added.push_back({names[0], SculptShape(doc.rest, halves.left)});
+  added.push_back({names[1], SculptShape(doc.rest, halves.right)});
+  return session.add_sculpts(std::move(added), "Split " + name);
 }
 
 std::string SymmetryActions::combine(DocumentSession& session, const std::vector<int>& indices,
                                      const std::string& name) {
   if (indices.empty()) return "no sculpts to combine";
-  std::vector<const Positions*> parts;
+  const Document& doc = session.document();
+  std::vector<Positions> shapes;
   for (int i : indices) {
     if (!valid_sculpt(session, i)) return "no sculpt " + std::to_string(i);
-    parts.push_back(&session.document().sculpts[i].positions);
+    shapes.push_back(doc.sculpt_positions(i));
   }
-  return session.add_sculpt({name, combine_sculpts(session.document().rest, parts)}, "Combine into " + name);
+  std::vector<const Positions*> parts;
+  for (const Positions& shape : shapes) parts.push_back(&shape);
+  return session.add_sculpt({name, SculptShape(doc.rest, combine_sculpts(doc.rest, parts))}, "Combine into " + name);
 }
 
 }  // namespace sk::ui

@@ -105,7 +105,7 @@ void TransferDialog::poll() {
     return;
   }
   for (std::size_t k = 0; k < output.size(); ++k)
-    results_.push_back({source_->sculpts[run_sculpts_[k]].name, std::move(output[k])});
+    results_.push_back({source_->sculpts[run_sculpts_[k]].name, SculptShape(target_->rest, output[k])});
   step = 0;
   state_ = State::preview;
 }

@@ -27,13 +27,15 @@ std::vector<Part> document_parts(const Document& doc) {
 std::vector<Part> recorded_parts(const Document& doc, const std::vector<Part>& recorded) {
   std::vector<Part> parts = recorded;
   for (Part& part : parts) part.sculpts.clear();
-  for (const Sculpt& sculpt : doc.sculpts) {
+  for (size_t s = 0; s < doc.sculpts.size(); ++s) {
+    const Sculpt& sculpt = doc.sculpts[s];
+    const Positions positions = doc.sculpt_positions(static_cast<int>(s));
     PartMask carries(recorded.size());
     for (size_t p = 0; p < recorded.size(); ++p) {
       const Part& part = recorded[p];
       const auto& had = part.sculpts;
       carries[p] = std::find(had.begin(), had.end(), sculpt.name) != had.end() ||
-                   sculpt.positions.middleRows(part.first_vertex, part.vertex_count) !=
+                   positions.middleRows(part.first_vertex, part.vertex_count) !=
                        doc.rest.middleRows(part.first_vertex, part.vertex_count);
     }
     carries = whole_meshes(recorded, std::move(carries));

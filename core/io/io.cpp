@@ -85,7 +85,7 @@ Document load_sculpt_set(const std::string& rest_path, const std::vector<std::st
     const std::string name = std::filesystem::path(path).stem().string();
     if (doc.find_sculpt(name) >= 0)
       throw Error(path, "another sculpt file has the same name '" + name + "'");
-    doc.sculpts.push_back({name, std::move(shape)});
+    doc.add_sculpt(name, shape);
   }
   return doc;
 }
@@ -96,9 +96,9 @@ std::vector<std::string> save_document(const Document& doc, const std::string& p
   if (!doc.topology) throw Error(path, "document has no mesh");
   check_rows(doc, doc.rest, path);
   for (const Sculpt& sculpt : doc.sculpts)
-    if (sculpt.positions.rows() != doc.rest.rows())
+    if (sculpt.shape.vertex_count() != doc.rest.rows())
       throw Error(path, "sculpt '" + sculpt.name + "' has " +
-                            std::to_string(sculpt.positions.rows()) + " vertices, the rest has " +
+                            std::to_string(sculpt.shape.vertex_count()) + " vertices, the rest has " +
                             std::to_string(doc.rest.rows()));
   std::vector<std::string> warnings;
   if (format == FileFormat::obj) {

@@ -221,11 +221,11 @@ std::string encode_recovery(const Document& doc, const VertexWeights& selection,
                            " vertices, the mesh " + std::to_string(n));
   check_finite(doc.rest, where, "rest");
   for (const Sculpt& sculpt : doc.sculpts) {
-    if (sculpt.positions.rows() != n)
+    if (sculpt.shape.vertex_count() != n)
       throw Error(where, "cannot write recovery: sculpt '" + sculpt.name + "' has " +
-                             std::to_string(sculpt.positions.rows()) + " vertices, the mesh " +
+                             std::to_string(sculpt.shape.vertex_count()) + " vertices, the mesh " +
                              std::to_string(n));
-    check_finite(sculpt.positions, where, ("sculpt '" + sculpt.name + "'").c_str());
+    check_finite(sculpt.shape.moved_positions(), where, ("sculpt '" + sculpt.name + "'").c_str());
   }
   if (selection.size() != 0 && selection.size() != n)
     throw Error(where, "cannot write recovery: the selection has " + std::to_string(selection.size()) +
@@ -254,16 +254,13 @@ std::string encode_recovery(const Document& doc, const VertexWeights& selection,
   out.put_bytes(doc.rest.data(), n * kXyz);
   out.end();
   for (const Sculpt& sculpt : doc.sculpts) {
-    std::vector<int> moved;
-    for (int v = 0; v < n; ++v)
-      if (std::memcmp(sculpt.positions.row(v).data(), doc.rest.row(v).data(), kXyz) != 0)
-        moved.push_back(v);
+    const std::vector<int>& moved = sculpt.shape.moved_rows();
     out.begin("SCLP");
     out.put(static_cast<std::uint32_t>(sculpt.name.size()));
     out.put_bytes(sculpt.name.data(), sculpt.name.size());
     out.put(static_cast<std::uint32_t>(moved.size()));
     for (int v : moved) out.put(static_cast<std::uint32_t>(v));
-    for (int v : moved) out.put_row(sculpt.positions, v);
+    for (size_t k = 0; k < moved.size(); ++k) out.put_row(sculpt.shape.moved_positions(), static_cast<int>(k));
     out.end();
   }
   const std::vector<int> selected = selection.size() ? selected_vertices(selection) : std::vector<int>{};
@@ -343,14 +340,15 @@ RecoveryState decode_recovery(const std::string& bytes, const std::string& where
   }
   while (chunks[next].tag == "SCLP") {
     ChunkReader sculpt = expect("SCLP");
-    Sculpt s;
-    s.name = std::string(sculpt.take(sculpt.count(1)));
+    std::string name(sculpt.take(sculpt.count(1)));
     const auto moved = sculpt.ascending_indices(sculpt.count(sizeof(std::uint32_t) + kXyz), n);
-    s.positions = doc.rest;
-    for (int v : moved) sculpt.read_rows(s.positions, v, 1);
+    Positions rows(static_cast<Eigen::Index>(moved.size()), 3);
+    if (!moved.empty()) sculpt.read_rows(rows, 0, moved.size());
     sculpt.finish();
-    if (!s.positions.allFinite()) sculpt.fail("'" + s.name + "' has non-finite positions");
-    doc.sculpts.push_back(std::move(s));
+    if (!rows.allFinite()) sculpt.fail("'" + name + "' has non-finite positions");
+    SculptShape shape(doc.rest, doc.rest);
+    shape.set_rows(doc.rest, moved, rows);
+    doc.sculpts.push_back({std::move(name), std::move(shape)});
   }
   {
     ChunkReader selection = expect("SELW");

@@ -195,18 +195,17 @@ Document document_from_payload(const std::string& path, PayloadReader& in) {
   if (doc.rest.rows() != first) throw Error(path, "USD helper: rest rows do not match the parts");
   doc.topology = std::make_shared<const Topology>(first, faces, path);
   for (uint32_t s = in.u32(); s > 0; --s) {
-    Sculpt sculpt;
-    sculpt.name = in.text();
-    sculpt.positions = doc.rest;
+    std::string name = in.text();
+    Positions shape = doc.rest;
     const std::vector<int> rows = in.ints();
     const Positions moved = in.positions();
     if (moved.rows() != static_cast<Eigen::Index>(rows.size()))
       throw Error(path, "USD helper: sculpt rows do not match its positions");
     for (size_t i = 0; i < rows.size(); ++i) {
       if (rows[i] < 0 || rows[i] >= first) throw Error(path, "USD helper: sculpt row out of range");
-      sculpt.positions.row(rows[i]) = moved.row(static_cast<Eigen::Index>(i));
+      shape.row(rows[i]) = moved.row(static_cast<Eigen::Index>(i));
     }
-    doc.sculpts.push_back(std::move(sculpt));
+    doc.add_sculpt(std::move(name), shape);
   }
   for (uint32_t n = in.u32(); n > 0; --n) source->notes.push_back(in.text());
   doc.usd = std::move(source);
@@ -254,9 +253,9 @@ void write_usd(const Document& doc, const std::string& path, bool layer) {
   out.text(path);
   out.positions(doc.rest);
   out.u32(doc.sculpts.size());
-  for (const Sculpt& sculpt : doc.sculpts) {
-    out.text(sculpt.name);
-    out.positions(sculpt.positions);
+  for (size_t s = 0; s < doc.sculpts.size(); ++s) {
+    out.text(doc.sculpts[s].name);
+    out.positions(doc.sculpt_positions(static_cast<int>(s)));
   }
   write_new_parts(doc, out);
   std::vector<int> counts;

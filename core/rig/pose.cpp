@@ -99,14 +99,18 @@ void set_shape_weight(const Document& doc, Pose& pose, const std::string& name, 
 Positions morphed_shape(const Document& doc, const Pose& pose) {
   Positions shape = doc.rest;
   const GltfSource& source = *doc.gltf;
-  for (size_t s = 0; s < doc.sculpts.size(); ++s)
+  for (size_t s = 0; s < doc.sculpts.size(); ++s) {
+    const auto& weights = pose.weights[s];
+    if (std::all_of(weights.begin(), weights.end(), [](double w) { return w == 0; })) continue;
+    const Positions sculpt = doc.sculpt_positions(static_cast<int>(s));
     for (size_t p = 0; p < source.parts.size(); ++p) {
-      const double w = pose.weights[s][p];
+      const double w = weights[p];
       if (w == 0) continue;
       const GltfPart& part = source.parts[p];
       const auto rows = [&](const Positions& x) { return x.middleRows(part.first_vertex, part.vertex_count); };
-      shape.middleRows(part.first_vertex, part.vertex_count) += w * (rows(doc.sculpts[s].positions) - rows(doc.rest));
+      shape.middleRows(part.first_vertex, part.vertex_count) += w * (rows(sculpt) - rows(doc.rest));
     }
+  }
   return shape;
 }
 

@@ -129,12 +129,10 @@ Document make_sample_document(const ArmParams& params) {
   Document doc;
   doc.topology = arm.rest.topology;
   doc.rest = arm.rest.positions;
-  doc.sculpts = {
-      {"elbow_bend_90", pose_arm(arm, 90, 0)},
-      {"elbow_bend_135", pose_arm(arm, 135, 0)},
-      {"shoulder_raise_60", pose_arm(arm, 0, 60)},
-      {"elbow_bend_90_shoulder_45", pose_arm(arm, 90, 45)},
-  };
+  doc.add_sculpt("elbow_bend_90", pose_arm(arm, 90, 0));
+  doc.add_sculpt("elbow_bend_135", pose_arm(arm, 135, 0));
+  doc.add_sculpt("shoulder_raise_60", pose_arm(arm, 0, 60));
+  doc.add_sculpt("elbow_bend_90_shoulder_45", pose_arm(arm, 90, 45));
   return doc;
 }
 

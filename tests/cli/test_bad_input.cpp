@@ -231,7 +231,7 @@ TEST(BadInputControl, GeneratedQuadLoadsAsGltfAndGlb) {
     EXPECT_EQ(doc.topology->num_quads(), 1);
     ASSERT_EQ(doc.sculpts.size(), 1u);
     EXPECT_EQ(doc.sculpts[0].name, "lift");
-    EXPECT_EQ(doc.sculpts[0].positions(0, 2), 0.5);
+    EXPECT_EQ(doc.sculpt_positions(0)(0, 2), 0.5);
     const test::CommandResult r = test::run_cli("info " + quoted(path));
     EXPECT_EQ(r.exit_code, 0) << r.err;
   }

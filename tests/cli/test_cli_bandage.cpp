@@ -74,8 +74,8 @@ TEST(CliBandage, FixesOneSculptOfAGltfAndKeepsEverythingElse) {
   ASSERT_EQ(after.sculpts.size(), before.sculpts.size());
   int changed = 0;
   for (size_t s = 0; s < before.sculpts.size(); ++s) {
-    const Positions& a = after.sculpts[s].positions;
-    const Positions& b = before.sculpts[s].positions;
+    const Positions& a = after.sculpt_positions(s);
+    const Positions& b = before.sculpt_positions(s);
     if (before.sculpts[s].name != "elbow_bend_90") {
       EXPECT_LE((a - b).cwiseAbs().maxCoeff(), 1e-6) << before.sculpts[s].name;
       continue;
@@ -105,7 +105,7 @@ TEST(CliBandage, KeepVolumeGivesTheSculptItsRestVolumeBack) {
   for (const char* name : {"/plain.glb", "/kept.glb"}) test::expect_valid_gltf(dir + name, in);
   auto sculpt_volume = [](const Document& doc) {
     for (const auto& sculpt : doc.sculpts)
-      if (sculpt.name == "elbow_bend_90") return enclosed_volume(*doc.topology, sculpt.positions);
+      if (sculpt.name == "elbow_bend_90") return enclosed_volume(*doc.topology, sculpt.shape.positions(doc.rest));
     return 0.0;
   };
   const Document plain = load_document(dir + "/plain.glb"), kept = load_document(dir + "/kept.glb");

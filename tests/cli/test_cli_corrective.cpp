@@ -80,7 +80,7 @@ TEST(CliCorrective, RelaxInPoseStoresACorrectiveThatSkinsBackToTheRelaxedPose) {
   ASSERT_EQ(c.exit_code, 0) << c.err;
   test::expect_valid_gltf(f.dir + "/from_obj.glb", f.tube);
   const Document from_obj = load_document(f.dir + "/from_obj.glb");
-  EXPECT_EQ(from_obj.sculpts.back().positions, out.sculpts.back().positions);
+  EXPECT_EQ(from_obj.sculpts.back().shape.positions(from_obj.rest), out.sculpts.back().shape.positions(out.rest));
 }
 
 // A selection that reaches no vertex in pose moves nothing: the file is written back with its own
@@ -95,7 +95,7 @@ TEST(CliCorrective, AnEditThatMovesNothingAddsNoCorrective) {
   const Document in = load_document(f.tube), out = load_document(f.dir + "/out.glb");
   ASSERT_EQ(out.sculpts.size(), in.sculpts.size());
   EXPECT_EQ(out.find_sculpt("nothing"), -1);
-  for (size_t i = 0; i < in.sculpts.size(); ++i) EXPECT_EQ(out.sculpts[i].positions, in.sculpts[i].positions);
+  for (size_t i = 0; i < in.sculpts.size(); ++i) EXPECT_EQ(out.sculpt_positions(i), in.sculpt_positions(i));
   EXPECT_EQ(out.rest, in.rest);
   test::expect_valid_gltf(f.dir + "/out.glb", f.tube);
 }

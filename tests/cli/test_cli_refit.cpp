@@ -57,11 +57,11 @@ TEST(CliRefit, ThickerForearmFollowsTheSkinnedBendOfTheEditedArm) {
     const int index = refit.find_sculpt(pose.name);
     ASSERT_GE(index, 0) << pose.name;
     const Positions expected = pose_arm(edited_arm, pose.elbow, pose.shoulder);
-    const Positions& got = refit.sculpts[index].positions;
+    const Positions& got = refit.sculpt_positions(index);
     // The naive refit: the old sculpt's offsets added to the new rest (the thickening does not
     // turn with the forearm).
     const Positions offsets =
-        edited_arm.rest.positions + (character.sculpts[character.find_sculpt(pose.name)].positions - old_rest);
+        edited_arm.rest.positions + (character.sculpt_positions(character.find_sculpt(pose.name)) - old_rest);
     const double error = rms(got, expected), naive = rms(offsets, expected);
     const double motion = rms(expected, edited_arm.rest.positions);
     std::printf("%-26s refit %.4f, offsets %.4f, motion %.3f\n", pose.name, error, naive, motion);

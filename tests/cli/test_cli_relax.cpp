@@ -94,8 +94,8 @@ TEST(CliRelax, RelaxesANamedSculptOfAGltfDocument) {
   Document doc;
   doc.topology = load_document(f.rest).topology;
   doc.rest = f.rest_positions;
-  doc.sculpts.push_back({"other", f.rest_positions});
-  doc.sculpts.push_back({"noisy", f.noisy_positions});
+  doc.add_sculpt("other", f.rest_positions);
+  doc.add_sculpt("noisy", f.noisy_positions);
   const std::string in = f.dir + "/in.gltf", out = f.dir + "/out.gltf";
   save_document(doc, in);
   const Document written = load_document(in);
@@ -109,8 +109,8 @@ TEST(CliRelax, RelaxesANamedSculptOfAGltfDocument) {
   ASSERT_GE(noisy, 0);
   ASSERT_GE(other, 0);
   EXPECT_LT((result.rest - written.rest).cwiseAbs().maxCoeff(), 1e-6);
-  EXPECT_LT((result.sculpts[other].positions - written.sculpts[other].positions).cwiseAbs().maxCoeff(), 1e-6);
-  const Positions& before = written.sculpts[written.find_sculpt("noisy")].positions;
+  EXPECT_LT((result.sculpt_positions(other) - written.sculpt_positions(other)).cwiseAbs().maxCoeff(), 1e-6);
+  const Positions& before = written.sculpt_positions(written.find_sculpt("noisy"));
   // Relaxing every vertex of a closed sphere leaves a free rigid motion; compare shapes through
   // the edge lengths, which relax must bring back towards the rest's.
   auto edge_error = [&](const Positions& x) {
@@ -121,7 +121,7 @@ TEST(CliRelax, RelaxesANamedSculptOfAGltfDocument) {
     }
     return std::sqrt(sum);
   };
-  EXPECT_LT(edge_error(result.sculpts[noisy].positions), 0.5 * edge_error(before));
+  EXPECT_LT(edge_error(result.sculpt_positions(noisy)), 0.5 * edge_error(before));
 }
 
 TEST(CliRelax, UsageErrorsExitTwo) {

@@ -54,9 +54,9 @@ TEST(CliSymmetry, ObjFlipMatchesTheArtistsOtherSide) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Document doc = test::ict_document({"eyeBlink_L", "eyeBlink_R"});
   const Positions flipped = load_document(out).rest;
-  EXPECT_LT(relative_rms(flipped, doc.sculpts[1].positions, doc.rest), 0.05);
+  EXPECT_LT(relative_rms(flipped, doc.sculpt_positions(1), doc.rest), 0.05);
   const SymmetryOps ops(*doc.topology, doc.rest, compute_symmetry_map(*doc.topology, doc.rest, {}), {}, "ict");
-  EXPECT_TRUE((flipped.array() == ops.flip(doc.sculpts[0].positions).array()).all());
+  EXPECT_TRUE((flipped.array() == ops.flip(doc.sculpt_positions(0)).array()).all());
 }
 
 TEST(CliSymmetry, GltfFlipAddsTheOtherSideAndMirrorReplacesInPlace) {
@@ -69,7 +69,7 @@ TEST(CliSymmetry, GltfFlipAddsTheOtherSideAndMirrorReplacesInPlace) {
   const Document out = load_document(flipped);
   const Document artist = test::ict_document({"mouthSmile_R"});
   ASSERT_GE(out.find_sculpt("mouthSmile_R"), 0);
-  EXPECT_LT(relative_rms(out.sculpts[out.find_sculpt("mouthSmile_R")].positions, artist.sculpts[0].positions,
+  EXPECT_LT(relative_rms(out.sculpt_positions(out.find_sculpt("mouthSmile_R")), artist.sculpt_positions(0),
                          artist.rest), 0.05);
   r = test::run_cli("symmetry mirror --mesh " + quoted(flipped) + " --sculpt mouthSmile_R --keep - -o " +
                     quoted(mirrored));
@@ -77,11 +77,11 @@ TEST(CliSymmetry, GltfFlipAddsTheOtherSideAndMirrorReplacesInPlace) {
   test::expect_valid_gltf(mirrored, flipped);
   const Document m = load_document(mirrored);
   ASSERT_EQ(m.sculpts.size(), out.sculpts.size());
-  const Positions& symmetric = m.sculpts[m.find_sculpt("mouthSmile_R")].positions;
+  const Positions& symmetric = m.sculpt_positions(m.find_sculpt("mouthSmile_R"));
   const SymmetryOps ops(*m.topology, m.rest, compute_symmetry_map(*m.topology, m.rest, {}), {}, "m");
   // The result is symmetric: its flip is itself (to the glTF's float precision).
   EXPECT_LT(test::max_distance(ops.flip(symmetric), symmetric), 1e-5);
-  EXPECT_GT(test::rms_distance(symmetric, m.rest), 1.3 * test::rms_distance(artist.sculpts[0].positions, artist.rest));
+  EXPECT_GT(test::rms_distance(symmetric, m.rest), 1.3 * test::rms_distance(artist.sculpt_positions(0), artist.rest));
 }
 
 TEST(CliSymmetry, ObjSplitThenCombineGivesTheSculptBack) {
@@ -92,15 +92,15 @@ TEST(CliSymmetry, ObjSplitThenCombineGivesTheSculptBack) {
   EXPECT_EQ(test::folder_listing(dir), (std::set<std::string>{"smile_L.obj", "smile_R.obj"}));
   const Document doc = test::ict_document({"mouthSmile_L"});
   const SymmetryOps ops(*doc.topology, doc.rest, compute_symmetry_map(*doc.topology, doc.rest, {}), {}, "ict");
-  const SplitSculpt halves = ops.split(doc.sculpts[0].positions, 2);
+  const SplitSculpt halves = ops.split(doc.sculpt_positions(0), 2);
   EXPECT_TRUE((load_document(dir + "/smile_L.obj").rest.array() == halves.left.array()).all());
   EXPECT_TRUE((load_document(dir + "/smile_R.obj").rest.array() == halves.right.array()).all());
   r = test::run_cli("symmetry combine --mesh " + neutral() + " --sculpt " + quoted(dir + "/smile_L.obj") +
                     " --sculpt " + quoted(dir + "/smile_R.obj") + " -o " + quoted(dir + "/smile.obj"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Positions combined = load_document(dir + "/smile.obj").rest;
-  EXPECT_EQ(((combined.array() != doc.sculpts[0].positions.array()).count()), halves.num_inexact);
-  EXPECT_LT(test::max_distance(combined, doc.sculpts[0].positions), 1e-14);
+  EXPECT_EQ(((combined.array() != doc.sculpt_positions(0).array()).count()), halves.num_inexact);
+  EXPECT_LT(test::max_distance(combined, doc.sculpt_positions(0)), 1e-14);
 }
 
 // Through files: the glTF's float deltas split into float shares, written and read back, and
@@ -114,9 +114,9 @@ TEST(CliSymmetry, GltfSplitThenCombineGivesTheSculptBackBitForBit) {
   test::expect_valid_gltf(out, in);
   const Document original = load_document(in), split = load_document(out);
   ASSERT_GE(split.find_sculpt("mouthSmile_L_L"), 0);
-  const Positions& left = split.sculpts[split.find_sculpt("mouthSmile_L_L")].positions;
-  const Positions& right = split.sculpts[split.find_sculpt("mouthSmile_L_R")].positions;
-  const Positions& whole = original.sculpts[original.find_sculpt("mouthSmile_L")].positions;
+  const Positions& left = split.sculpt_positions(split.find_sculpt("mouthSmile_L_L"));
+  const Positions& right = split.sculpt_positions(split.find_sculpt("mouthSmile_L_R"));
+  const Positions& whole = original.sculpt_positions(original.find_sculpt("mouthSmile_L"));
   EXPECT_TRUE((split.rest.array() == original.rest.array()).all());
   // The halves as written are what the core makes of the document's sculpt.
   const SymmetryOps ops(*original.topology, original.rest,
@@ -142,10 +142,10 @@ TEST(CliSymmetry, GltfSplitThenCombineGivesTheSculptBackBitForBit) {
   test::expect_valid_gltf(back, out);
   const Document combined = load_document(back);
   ASSERT_GE(combined.find_sculpt("smile"), 0);
-  const Positions& sum = combined.sculpts[combined.find_sculpt("smile")].positions;
+  const Positions& sum = combined.sculpt_positions(combined.find_sculpt("smile"));
   EXPECT_EQ((sum.array() != whole.array()).count(), 0);
   // The original sculpt, carried through two writes, is unchanged as well.
-  const Positions& whole_again = combined.sculpts[combined.find_sculpt("mouthSmile_L")].positions;
+  const Positions& whole_again = combined.sculpt_positions(combined.find_sculpt("mouthSmile_L"));
   EXPECT_TRUE((whole_again.array() == whole.array()).all());
 }
 
@@ -168,7 +168,7 @@ std::string write_asymmetric_topology(const std::string& dir) {
   plain.rest = doc.rest;
   const std::string path = dir + "/lopsided.obj";
   save_document(plain, path);
-  plain.rest = doc.sculpts[0].positions;
+  plain.rest = doc.sculpt_positions(0);
   save_document(plain, dir + "/lopsided_smile.obj");
   return path;
 }
@@ -248,9 +248,9 @@ TEST(CliSymmetry, FlipChangesOnlyTheSourcesPartsAndTheirPartners) {
   const std::vector<Part> parts = document_parts(after);
   ASSERT_EQ(parts.size(), 3u);
   const auto rows = [](const Positions& x, const Part& p) { return x.middleRows(p.first_vertex, p.vertex_count); };
-  const Positions& old_right = before.sculpts[static_cast<size_t>(before.find_sculpt("blink_R"))].positions;
-  const Positions& new_right = after.sculpts[static_cast<size_t>(after.find_sculpt("blink_R"))].positions;
-  const Positions& left = before.sculpts[static_cast<size_t>(before.find_sculpt("blink_L"))].positions;
+  const Positions& old_right = before.sculpt_positions(static_cast<size_t>(before.find_sculpt("blink_R")));
+  const Positions& new_right = after.sculpt_positions(static_cast<size_t>(after.find_sculpt("blink_R")));
+  const Positions& left = before.sculpt_positions(static_cast<size_t>(before.find_sculpt("blink_L")));
   // The body, which does not carry blink_L, keeps its own blink_R.
   EXPECT_EQ(rows(new_right, parts[0]), rows(old_right, parts[0]));
   EXPECT_GT((rows(old_right, parts[0]) - rows(before.rest, parts[0])).cwiseAbs().maxCoeff(), 0.05);

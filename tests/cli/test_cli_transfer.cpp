@@ -64,7 +64,7 @@ TEST(CliTransfer, GltfRouteKeepsNamesAndStaticParts) {
   source.topology = neutral.topology;
   source.rest = neutral.rest;
   for (const char* name : {"jawOpen", "eyeBlink_L", "mouthSmile_R"})
-    source.sculpts.push_back({name, load_document(ict(name)).rest});
+    source.add_sculpt(name, load_document(ict(name)).rest);
   save_document(source, dir + "/source.gltf");
   // Target: a new identity, rotated 90° about Y and moved.
   Positions identity = neutral.rest + 0.9 * (load_document(ict("identity003")).rest - neutral.rest);
@@ -74,7 +74,7 @@ TEST(CliTransfer, GltfRouteKeepsNamesAndStaticParts) {
   target.format = FileFormat::gltf;
   target.topology = neutral.topology;
   target.rest = identity;
-  target.sculpts.push_back({"jawOpen", identity});  // replaced by the transfer
+  target.add_sculpt("jawOpen", identity);  // replaced by the transfer
   save_document(target, dir + "/target.gltf");
 
   const auto r = test::run_cli("transfer --source " + quoted(dir + "/source.gltf") + " --target " +
@@ -90,15 +90,16 @@ TEST(CliTransfer, GltfRouteKeepsNamesAndStaticParts) {
   const Topology& topo = *out.topology;
   const double diag = bounding_box_diagonal(out.rest);
   for (const Sculpt& s : out.sculpts) {
-    EXPECT_TRUE(s.positions.allFinite());
-    const Sculpt& src = source.sculpts[source.find_sculpt(s.name)];
+    const Positions s_positions = s.shape.positions(out.rest);
+    EXPECT_TRUE(s_positions.allFinite());
+    const Positions src_positions = source.sculpt_positions(source.find_sculpt(s.name));
     // Parts the source sculpt does not touch are unchanged in the written target.
     std::vector<char> touched(topo.num_components(), 0);
     for (int v = 0; v < topo.num_vertices(); ++v)
-      if ((src.positions.row(v) - neutral.rest.row(v)).norm() > 1e-5) touched[topo.component()[v]] = 1;
+      if ((src_positions.row(v) - neutral.rest.row(v)).norm() > 1e-5) touched[topo.component()[v]] = 1;
     double untouched_drift = 0, moved = 0;
     for (int v = 0; v < topo.num_vertices(); ++v) {
-      const double d = (s.positions.row(v) - target_loaded.rest.row(v)).norm();
+      const double d = (s_positions.row(v) - target_loaded.rest.row(v)).norm();
       if (!touched[topo.component()[v]]) untouched_drift = std::max(untouched_drift, d);
       else moved = std::max(moved, d);
     }

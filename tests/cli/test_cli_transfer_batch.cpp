@@ -51,7 +51,7 @@ TEST(CliTransferBatch, GltfBatchEqualsOneTargetAtATime) {
   source.format = FileFormat::gltf;
   source.topology = neutral.topology;
   source.rest = neutral.rest;
-  for (const char* name : {"jawOpen", "mouthSmile_R"}) source.sculpts.push_back({name, load_document(ict(name)).rest});
+  for (const char* name : {"jawOpen", "mouthSmile_R"}) source.add_sculpt(name, load_document(ict(name)).rest);
   save_document(source, dir + "/source.glb");
   std::string targets;
   for (const char* id : {"identity000", "identity003"}) {

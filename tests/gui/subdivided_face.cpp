@@ -20,8 +20,10 @@ int main(int argc, char** argv) {
     for (int level = 0; level < std::stoi(argv[3]); ++level) {
       const sk::Subdivision sub = sk::subdivide_polygons(*doc.topology);
       doc.topology = sub.topology;
+      const std::vector<sk::Positions> shapes = sk::sculpt_shapes(doc);
       doc.rest = sk::subdivide_positions(sub, doc.rest);
-      for (sk::Sculpt& s : doc.sculpts) s.positions = sk::subdivide_positions(sub, s.positions);
+      for (size_t s = 0; s < shapes.size(); ++s)
+        doc.sculpts[s].shape = sk::SculptShape(doc.rest, sk::subdivide_positions(sub, shapes[s]));
     }
     doc.obj.reset();
     sk::save_document(doc, argv[4]);

@@ -64,8 +64,8 @@ TEST(BadGltf, BitFlippedGlbNeverCrashesOrYieldsNonFiniteGeometry) {
       EXPECT_EQ(doc.rest.rows(), doc.topology->num_vertices()) << "bit " << bit;
       EXPECT_TRUE(doc.rest.allFinite()) << "bit " << bit;
       for (const Sculpt& s : doc.sculpts) {
-        EXPECT_EQ(s.positions.rows(), doc.rest.rows()) << "bit " << bit;
-        EXPECT_TRUE(s.positions.allFinite()) << "bit " << bit;
+        EXPECT_EQ(s.shape.vertex_count(), doc.rest.rows()) << "bit " << bit;
+        EXPECT_TRUE(s.shape.positions(doc.rest).allFinite()) << "bit " << bit;
       }
     } catch (const Error& e) {
       ++rejected;

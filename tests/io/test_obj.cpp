@@ -153,7 +153,7 @@ TEST(ObjRead, SculptOfTheSameFacesSharesTheRestTopology) {
   const std::string flipped = test::write_file(dir + "/flipped.obj", points + "f 1 2 3 4\nf 2 3 6 5\n");
   const Document set = load_sculpt_set(rest, {raised});
   ASSERT_EQ(set.sculpts.size(), 1u);
-  EXPECT_EQ(set.sculpts[0].positions(1, 2), 0.5);
+  EXPECT_EQ(set.sculpt_positions(0)(1, 2), 0.5);
   const Document alone = read_obj(raised);
   const Document shared = read_obj(raised, set.topology);
   EXPECT_EQ(shared.topology, set.topology);

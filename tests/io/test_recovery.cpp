@@ -47,12 +47,12 @@ Sample make_sample() {
   s.doc.rest(1, 1) = std::numeric_limits<double>::denorm_min();
   s.doc.rest(2, 2) = 1e300;
   s.doc.rest(3, 0) = 0.1;  // not representable exactly in decimal round trips
-  Sculpt sparse{"jawOpen", s.doc.rest};
-  sparse.positions(4, 1) += 1e-13;
-  sparse.positions(16, 2) = -7.25;
-  Sculpt dense{"smile_L \xc3\xbc", s.doc.rest * 1.5};
-  Sculpt unchanged{"", s.doc.rest};
-  s.doc.sculpts = {sparse, dense, unchanged};
+  Positions sparse = s.doc.rest;
+  sparse(4, 1) += 1e-13;
+  sparse(16, 2) = -7.25;
+  s.doc.add_sculpt("jawOpen", sparse);
+  s.doc.add_sculpt("smile_L \xc3\xbc", s.doc.rest * 1.5);
+  s.doc.add_sculpt("", s.doc.rest);
   s.selection = VertexWeights::Zero(17);
   s.selection[0] = 1;
   s.selection[5] = 0.3;
@@ -69,7 +69,7 @@ void expect_same(const RecoveryState& r, const Sample& s) {
   ASSERT_EQ(r.document.sculpts.size(), s.doc.sculpts.size());
   for (size_t i = 0; i < s.doc.sculpts.size(); ++i) {
     EXPECT_EQ(r.document.sculpts[i].name, s.doc.sculpts[i].name);
-    EXPECT_TRUE(same_bits(r.document.sculpts[i].positions, s.doc.sculpts[i].positions)) << i;
+    EXPECT_TRUE(same_bits(r.document.sculpt_positions(i), s.doc.sculpt_positions(i))) << i;
   }
   EXPECT_EQ(r.selection, s.selection);
   EXPECT_EQ(r.active_sculpt, s.active);
@@ -88,7 +88,7 @@ TEST(Recovery, RoundTripOfTheIctFaceWithSculpts) {
   Sample s;
   s.doc = load_document(test::ict_dir() + "/generic_neutral_mesh.obj");
   for (const char* name : {"jawOpen", "eyeBlink_L"})
-    s.doc.sculpts.push_back({name, load_document(test::ict_dir() + "/" + name + ".obj").rest});
+    s.doc.add_sculpt(name, load_document(test::ict_dir() + "/" + name + ".obj").rest);
   s.selection = VertexWeights::Zero(s.doc.num_vertices());
   s.selection.segment(1000, 500).setConstant(0.75);
   s.active = 0;
@@ -299,7 +299,7 @@ TEST(Recovery, InconsistentInputIsRefusedAndTheOldFileKept) {
   const std::string path = test::make_temp_dir("recovery-refused") + "/autosave.skr";
   write_recovery(path, s.doc, s.selection, s.active);
   Sample bad = make_sample();
-  bad.doc.sculpts[1].positions.conservativeResize(10, 3);
+  bad.doc.sculpts[1].shape = SculptShape(bad.doc.rest.topRows(10), bad.doc.sculpt_positions(1).topRows(10));
   EXPECT_THROW(write_recovery(path, bad.doc, s.selection, s.active), Error);
   EXPECT_THROW(write_recovery(path, s.doc, VertexWeights::Zero(3), s.active), Error);
   EXPECT_THROW(write_recovery(path, s.doc, VertexWeights::Constant(17, 1.5), s.active), Error);

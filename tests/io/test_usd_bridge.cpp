@@ -35,7 +35,7 @@ TEST(UsdBridge, NewStageRoundTripsExactly) {
   ASSERT_EQ(back.sculpts.size(), arm.sculpts.size());
   for (size_t s = 0; s < arm.sculpts.size(); ++s) {
     EXPECT_EQ(back.sculpts[s].name, arm.sculpts[s].name);
-    EXPECT_EQ(Positions(back.sculpts[s].positions - back.rest), Positions(arm.sculpts[s].positions - arm.rest));
+    EXPECT_EQ(Positions(back.sculpt_positions(s) - back.rest), Positions(arm.sculpt_positions(s) - arm.rest));
   }
   ASSERT_EQ(usd_parts(back).size(), 1u);
   EXPECT_EQ(usd_parts(back)[0].vertex_count, arm.num_vertices());
@@ -50,16 +50,16 @@ TEST(UsdBridge, EditWritesOnlyTheChange) {
   save_document(load_document(test::source_dir() + "/assets/sample_arm.glb"), path);
   Document doc = load_document(path);
   const Document before = doc;
-  doc.sculpts[1].positions(7, 2) += 0.25;
+  test::edit_sculpt(doc, 1, [&](Positions& p) { p(7, 2) += 0.25; });
   const std::string out = dir + "/edited.usdc";
   save_document(doc, out);
   const Document back = load_document(out);
   EXPECT_EQ(back.rest, before.rest);
-  EXPECT_EQ(back.sculpts[0].positions, before.sculpts[0].positions);
-  EXPECT_NEAR(back.sculpts[1].positions(7, 2), before.sculpts[1].positions(7, 2) + 0.25, 1e-6);
-  Positions others = back.sculpts[1].positions;
-  others.row(7) = before.sculpts[1].positions.row(7);
-  EXPECT_EQ(others, before.sculpts[1].positions);
+  EXPECT_EQ(back.sculpt_positions(0), before.sculpt_positions(0));
+  EXPECT_NEAR(back.sculpt_positions(1)(7, 2), before.sculpt_positions(1)(7, 2) + 0.25, 1e-6);
+  Positions others = back.sculpt_positions(1);
+  others.row(7) = before.sculpt_positions(1).row(7);
+  EXPECT_EQ(others, before.sculpt_positions(1));
   EXPECT_THROW(save_document(doc, path), Error);  // never the input
 }
 

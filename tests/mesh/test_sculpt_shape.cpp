@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/base/error.h"
+#include "core/mesh/document.h"
 #include "core/mesh/primitives.h"
 #include "core/mesh/sculpt_shape.h"
 
@@ -88,6 +89,19 @@ TEST(SculptShape, ARestOfAnotherSizeIsRefused) {
   const SculptShape shape(rest, rest);
   EXPECT_THROW(shape.positions(rest.topRows(10)), Error);
   EXPECT_THROW(SculptShape(rest, rest.topRows(10)), Error);
+}
+
+TEST(SculptShape, TheDocumentSetsRestKeepingItsSculpts) {
+  Document doc;
+  doc.rest = grid_rest();
+  Positions full = doc.rest;
+  full.row(4) *= 2.0;
+  doc.add_sculpt("double", full);
+  Positions moved_rest = doc.rest;
+  moved_rest.col(2).array() += 1.0;
+  doc.set_rest(moved_rest);
+  EXPECT_TRUE(same_bits(doc.sculpt_positions(0), full));
+  EXPECT_TRUE(same_bits(doc.rest, moved_rest));
 }
 
 }  // namespace

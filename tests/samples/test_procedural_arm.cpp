@@ -77,8 +77,8 @@ TEST(ProceduralArm, SampleDocumentHasNamedLbsSculpts) {
   ASSERT_EQ(doc.sculpts.size(), 4u);
   EXPECT_EQ(doc.sculpts[0].name, "elbow_bend_90");
   for (const auto& s : doc.sculpts) {
-    EXPECT_EQ(s.positions.rows(), doc.rest.rows());
-    EXPECT_GT((s.positions - doc.rest).rowwise().norm().maxCoeff(), 1.0);
+    EXPECT_EQ(s.shape.vertex_count(), doc.rest.rows());
+    EXPECT_GT((s.shape.positions(doc.rest) - doc.rest).rowwise().norm().maxCoeff(), 1.0);
   }
 }
 

@@ -24,7 +24,7 @@ TEST(SampleAssets, SourceMatchesGenerator) {
   ASSERT_EQ(loaded.sculpts.size(), generated.sculpts.size());
   for (size_t i = 0; i < loaded.sculpts.size(); ++i) {
     EXPECT_EQ(loaded.sculpts[i].name, generated.sculpts[i].name);
-    expect_same_shape(loaded.sculpts[i].positions, generated.sculpts[i].positions);
+    expect_same_shape(loaded.sculpt_positions(i), generated.sculpt_positions(i));
   }
 }
 

@@ -3,7 +3,17 @@
 #include <set>
 #include <string>
 
+#include "core/mesh/document.h"
+
 namespace sk::test {
+
+// Applies `edit` to a dense copy of the document's sculpt `index` and stores the result.
+template <class Edit>
+void edit_sculpt(Document& doc, int index, const Edit& edit) {
+  Positions shape = doc.sculpt_positions(index);
+  edit(shape);
+  doc.set_sculpt_positions(index, shape);
+}
 
 // Root of the repository and of ../shared/data (compile-time paths).
 std::string source_dir();

@@ -25,8 +25,8 @@ sk::Document sphere_document() {
   d.format = sk::FileFormat::glb;
   d.topology = m.topology;
   d.rest = m.positions;
-  d.sculpts.push_back({"inflate", m.positions * 1.1});
-  d.sculpts.push_back({"flat", m.positions.array() * 0.5});
+  d.add_sculpt("inflate", m.positions * 1.1);
+  d.add_sculpt("flat", m.positions.array() * 0.5);
   return d;
 }
 
@@ -39,7 +39,7 @@ sk::ui::DocumentSession session_with_applied_edit() {
   sel[5] = 0.75;
   sel[9] = 1.0 / 3.0;
   session.set_selection(sel, "Paint selection");
-  sk::Positions edited = session.document().sculpts[1].positions;
+  sk::Positions edited = session.document().sculpt_positions(1);
   for (int v : {5, 9, 17}) edited.row(v) += Eigen::RowVector3d(std::sqrt(2.0), -1e-13, std::nextafter(0.1, 1.0));
   EXPECT_EQ(session.set_sculpt_positions(1, edited, "Bandage"), "");
   return session;
@@ -61,9 +61,9 @@ TEST(UiAutosave, RestoreGivesBackTheLastAppliedEditExactly) {
   ASSERT_EQ(r.document.sculpts.size(), doc.sculpts.size());
   for (size_t k = 0; k < doc.sculpts.size(); ++k) {
     EXPECT_EQ(r.document.sculpts[k].name, doc.sculpts[k].name);
-    EXPECT_EQ(r.document.sculpts[k].positions, doc.sculpts[k].positions) << doc.sculpts[k].name;
+    EXPECT_EQ(r.document.sculpt_positions(k), doc.sculpt_positions(k)) << doc.sculpts[k].name;
   }
-  EXPECT_NE(r.document.sculpts[1].positions, sphere_document().sculpts[1].positions);  // the edit is in
+  EXPECT_NE(r.document.sculpt_positions(1), sphere_document().sculpt_positions(1));  // the edit is in
   EXPECT_EQ(r.selection, session.selection());
   EXPECT_EQ(r.active_sculpt, 1);
 }
@@ -75,7 +75,7 @@ TEST(UiAutosave, LaterAutosaveReplacesTheEarlierOne) {
   sk::ui::write_autosave(path, session.document(), session.selection(), session.active_sculpt());
   session.undo();  // back to the loaded sculpt; the next autosave must say so
   sk::ui::write_autosave(path, session.document(), session.selection(), session.active_sculpt());
-  EXPECT_EQ(sk::read_recovery(path).document.sculpts[1].positions, sphere_document().sculpts[1].positions);
+  EXPECT_EQ(sk::read_recovery(path).document.sculpt_positions(1), sphere_document().sculpt_positions(1));
 }
 
 TEST(UiAutosave, CorruptRecoveryFileIsOneClearErrorNamingIt) {
@@ -115,7 +115,7 @@ TEST(UiAutosave, FailedAutosaveKeepsThePreviousRecoveryFile) {
   sk::ui::write_autosave(path, session.document(), session.selection(), session.active_sculpt());
   const std::string before = sk::read_file_bytes(path);
   sk::Document bad = session.document();
-  bad.sculpts[0].positions(3, 1) = std::numeric_limits<double>::quiet_NaN();
+  sk::test::edit_sculpt(bad, 0, [&](sk::Positions& p) { p(3, 1) = std::numeric_limits<double>::quiet_NaN(); });
   EXPECT_THROW(sk::ui::write_autosave(path, bad, session.selection(), 0), sk::Error);
   EXPECT_EQ(sk::read_file_bytes(path), before);
 }
@@ -160,9 +160,9 @@ TEST(UiAutosave, RestoredDocumentKeepsItsPartsHiddenAndLocked) {
         << part.node;
   }
   // A sculpt made after the restore that moves the hat is carried by the hat's mesh only.
-  sk::Sculpt lift{"lift", restored.document().rest};
-  lift.positions.row(restored.parts()[kHat].first_vertex).y() += 0.25;
-  EXPECT_EQ(restored.add_sculpt(lift), "");
+  sk::Positions lift = restored.document().rest;
+  lift.row(restored.parts()[kHat].first_vertex).y() += 0.25;
+  EXPECT_EQ(restored.add_sculpt({"lift", sk::SculptShape(restored.document().rest, lift)}), "");
   EXPECT_EQ(sk::ui::parts_carrying_text(restored.parts(), "lift"), "HatNode");
 }
 

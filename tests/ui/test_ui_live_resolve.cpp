@@ -30,7 +30,7 @@ sk::Document two_spheres() {
   sk::Positions squashed = doc.rest;
   for (int i = 0; i < 2 * n; ++i)
     if (squashed(i, 1) > 0.5) squashed(i, 1) = 0.5 + 0.2 * (squashed(i, 1) - 0.5);
-  doc.sculpts.push_back({"squashed", squashed});
+  doc.add_sculpt("squashed", squashed);
   return doc;
 }
 

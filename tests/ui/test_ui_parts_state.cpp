@@ -131,7 +131,7 @@ TEST(UiPartsState, NewSculptFromRestCoversThePartsUnderTheSelection) {
   s.set_selection(grazing, "Paint selection");
   ASSERT_EQ(s.add_sculpt_from_rest(ui::new_sculpt_parts(s.parts(), s.selection())), "");
   ASSERT_EQ(s.document().sculpts[static_cast<size_t>(s.active_sculpt())].name, "sculpt");
-  EXPECT_EQ(s.document().sculpts.back().positions, s.document().rest);
+  EXPECT_EQ(s.document().sculpts.back().shape.positions(s.document().rest), s.document().rest);
   EXPECT_EQ(ui::parts_carrying_text(s.parts(), "sculpt"), "EyeL, EyeR");
   EXPECT_EQ(ui::greyed_parts(s.parts(), "sculpt"), (PartMask{true, false, false, true}));
   // Select all: the tools get the eyes only.

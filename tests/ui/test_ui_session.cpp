@@ -1,10 +1,14 @@
 // DocumentSession: undo/redo of every edit, selection surviving sculpt switches, unsaved state.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <memory>
 
 #include "app/ui/document_session.h"
+#include "core/io/io.h"
 #include "core/mesh/primitives.h"
+#include "core/tools/bandage/bandage.h"
+#include "tests/support/test_support.h"
 
 namespace {
 
@@ -20,7 +24,7 @@ sk::Document grid_document(int sculpts) {
     p.col(2).array() += 0.5 * (k + 1);
     std::string name = "s";
     name += std::to_string(k);
-    doc.sculpts.push_back({name, p});
+    doc.add_sculpt(name, p);
   }
   return doc;
 }
@@ -62,26 +66,26 @@ TEST(UiSession, StrokeThatChangesNothingRecordsNothing) {
 
 TEST(UiSession, ShapeEditUndoRedoAndOnlyChangedRowsStored) {
   DocumentSession s(grid_document(2));
-  const sk::Positions original = s.document().sculpts[1].positions;
+  const sk::Positions original = s.document().sculpt_positions(1);
   sk::Positions edited = original;
   edited.row(4) += Eigen::RowVector3d(1, 2, 3);
   ASSERT_EQ(s.set_sculpt_positions(1, edited, "Bandage"), "");
-  EXPECT_EQ(s.document().sculpts[1].positions, edited);
+  EXPECT_EQ(s.document().sculpt_positions(1), edited);
   EXPECT_EQ(s.history().undo_label(), "Bandage");
   s.undo();
-  EXPECT_EQ(s.document().sculpts[1].positions, original);
-  EXPECT_EQ(s.document().sculpts[0].positions, grid_document(2).sculpts[0].positions);
+  EXPECT_EQ(s.document().sculpt_positions(1), original);
+  EXPECT_EQ(s.document().sculpt_positions(0), grid_document(2).sculpt_positions(0));
   s.redo();
-  EXPECT_EQ(s.document().sculpts[1].positions, edited);
+  EXPECT_EQ(s.document().sculpt_positions(1), edited);
 }
 
 TEST(UiSession, ResetToRestIsUndoable) {
   DocumentSession s(grid_document(1));
-  const sk::Positions sculpted = s.document().sculpts[0].positions;
+  const sk::Positions sculpted = s.document().sculpt_positions(0);
   ASSERT_EQ(s.reset_sculpt_to_rest(0), "");
-  EXPECT_EQ(s.document().sculpts[0].positions, s.document().rest);
+  EXPECT_EQ(s.document().sculpt_positions(0), s.document().rest);
   s.undo();
-  EXPECT_EQ(s.document().sculpts[0].positions, sculpted);
+  EXPECT_EQ(s.document().sculpt_positions(0), sculpted);
 }
 
 TEST(UiSession, AddCopyDeleteRenameUndoRestoreTheList) {
@@ -94,7 +98,7 @@ TEST(UiSession, AddCopyDeleteRenameUndoRestoreTheList) {
   ASSERT_EQ(s.copy_sculpt(0), "");
   EXPECT_EQ(names(), (std::vector<std::string>{"s0", "s1", "s0_copy"}));
   EXPECT_EQ(s.active_sculpt(), 2);
-  EXPECT_EQ(s.document().sculpts[2].positions, s.document().sculpts[0].positions);
+  EXPECT_EQ(s.document().sculpt_positions(2), s.document().sculpt_positions(0));
   ASSERT_EQ(s.rename_sculpt(2, "smile"), "");
   EXPECT_NE(s.rename_sculpt(2, "s1"), "");  // duplicate refused
   EXPECT_NE(s.rename_sculpt(2, ""), "");
@@ -102,7 +106,7 @@ TEST(UiSession, AddCopyDeleteRenameUndoRestoreTheList) {
   EXPECT_EQ(names(), (std::vector<std::string>{"s1", "smile"}));
   s.undo();
   EXPECT_EQ(names(), (std::vector<std::string>{"s0", "s1", "smile"}));
-  EXPECT_EQ(s.document().sculpts[0].positions, grid_document(2).sculpts[0].positions);
+  EXPECT_EQ(s.document().sculpt_positions(0), grid_document(2).sculpt_positions(0));
   s.undo();
   EXPECT_EQ(names(), (std::vector<std::string>{"s0", "s1", "s0_copy"}));
   s.undo();
@@ -117,14 +121,15 @@ TEST(UiSession, AddCopyDeleteRenameUndoRestoreTheList) {
 TEST(UiSession, AddedSculptsGetUniqueNamesAndWrongSizeIsRefused) {
   DocumentSession s(grid_document(1));
   sk::Positions p = s.document().rest;
-  std::vector<sk::Sculpt> batch{{"s0", p}, {"s0", p}, {"new", p}};
+  const sk::SculptShape at_rest(p, p);
+  std::vector<sk::Sculpt> batch{{"s0", at_rest}, {"s0", at_rest}, {"new", at_rest}};
   ASSERT_EQ(s.add_sculpts(batch, "Transfer"), "");
   ASSERT_EQ(s.document().sculpts.size(), 4u);
   EXPECT_EQ(s.document().sculpts[1].name, "s0_2");
   EXPECT_EQ(s.document().sculpts[2].name, "s0_3");
   EXPECT_EQ(s.document().sculpts[3].name, "new");
   sk::Positions wrong(3, 3);
-  EXPECT_NE(s.add_sculpt({"bad", wrong}), "");
+  EXPECT_NE(s.add_sculpt({"bad", sk::SculptShape(wrong, wrong)}), "");
   EXPECT_EQ(s.document().sculpts.size(), 4u);
   s.undo();  // the whole transfer batch is one step
   EXPECT_EQ(s.document().sculpts.size(), 1u);
@@ -152,7 +157,7 @@ TEST(UiSession, PreviewWeightBlendsTowardsRest) {
   s.set_preview_weight(0.5);
   const sk::Positions shown = s.display_positions();
   const sk::Positions expected =
-      0.5 * (s.document().rest + s.document().sculpts[0].positions);
+      0.5 * (s.document().rest + s.document().sculpt_positions(0));
   EXPECT_LT((shown - expected).cwiseAbs().maxCoeff(), 1e-12);
   s.set_active_sculpt(-1);
   EXPECT_EQ(s.display_positions(), s.document().rest);
@@ -170,6 +175,67 @@ TEST(UiSession, UndoBudgetDropsOldestButKeepsNewest) {
   stack.undo();
   EXPECT_EQ(value, 3);
   EXPECT_FALSE(stack.can_undo());
+}
+
+// A 300-shape rig, each shape moving a contiguous band of a grid (as facial shapes move a region).
+sk::Document rig_of_300_shapes() {
+  const sk::Mesh m = sk::make_quad_grid(40, 40, 0.1);
+  sk::Document doc;
+  doc.topology = m.topology;
+  doc.rest = m.positions;
+  const int n = doc.num_vertices();
+  for (int k = 0; k < 300; ++k) {
+    sk::Positions p = m.positions;
+    const int first = (k * 37) % n, count = n / 20 + (k * 13) % (n / 5);
+    for (int v = first; v < std::min(n, first + count); ++v)
+      p(v, 2) += 0.01 * (1 + k % 7) * std::sin(0.05 * v + k);
+    doc.add_sculpt("shape" + std::to_string(k), p);
+  }
+  return doc;
+}
+
+bool same_bits(const sk::Positions& a, const sk::Positions& b) {
+  return a.rows() == b.rows() && std::memcmp(a.data(), b.data(), static_cast<size_t>(a.size()) * sizeof(double)) == 0;
+}
+
+TEST(UiSession, A300ShapeRigOpensEditsUndoesSavesAndReopens) {
+  const std::string dir = sk::test::make_temp_dir("ui-session-300");
+  sk::save_document(rig_of_300_shapes(), dir + "/rig.glb");
+  const sk::Document opened = sk::load_document(dir + "/rig.glb");
+  ASSERT_EQ(opened.sculpts.size(), 300u);
+  std::size_t kept = 0;
+  for (const sk::Sculpt& s : opened.sculpts) kept += s.shape.bytes();
+  EXPECT_LT(kept, 300 * static_cast<std::size_t>(opened.rest.size()) * sizeof(double) / 3);  // moved rows only
+
+  DocumentSession s(opened);
+  const int edited = 150;
+  s.set_active_sculpt(edited);
+  sk::VertexWeights selection = sk::VertexWeights::Zero(s.num_vertices());
+  for (int v = 200; v < 400; ++v) selection[v] = 1;
+  const sk::Positions before = s.active_positions();
+  const sk::Positions bandaged = sk::BandageSolver(opened.topology, opened.rest).solve(before, selection);
+  ASSERT_FALSE(same_bits(bandaged, before));
+  ASSERT_EQ(s.set_sculpt_positions(edited, bandaged, "Bandage"), "");
+  EXPECT_TRUE(same_bits(s.document().sculpt_positions(edited), bandaged));
+  EXPECT_TRUE(same_bits(s.active_positions(), bandaged));
+  s.undo();
+  EXPECT_TRUE(same_bits(s.document().sculpt_positions(edited), before));
+  EXPECT_TRUE(same_bits(s.active_positions(), before));
+  s.redo();
+  EXPECT_TRUE(same_bits(s.document().sculpt_positions(edited), bandaged));
+
+  sk::save_document(s.document(), dir + "/edited.glb");
+  const sk::Document back = sk::load_document(dir + "/edited.glb");
+  ASSERT_EQ(back.sculpts.size(), 300u);
+  EXPECT_TRUE(same_bits(back.rest, opened.rest));
+  for (int k = 0; k < 300; ++k) {
+    ASSERT_EQ(back.sculpts[k].name, opened.sculpts[k].name);
+    if (k != edited) {
+      EXPECT_TRUE(same_bits(back.sculpt_positions(k), opened.sculpt_positions(k))) << k;  // written back bit for bit
+      EXPECT_EQ(back.sculpts[k].shape.moved_rows(), opened.sculpts[k].shape.moved_rows()) << k;
+    }
+  }
+  EXPECT_LT((back.sculpt_positions(edited) - bandaged).cwiseAbs().maxCoeff(), 1e-6);  // float deltas in the file
 }
 
 }  // namespace

@@ -26,11 +26,12 @@ nlohmann::json file_json(const std::string& path) {
 // The character's eyes (one mesh "Eye", nodes EyeL and EyeR) blink differently.
 sk::Document eyes_blinking_differently(const std::string& input) {
   sk::Document doc = sk::load_document(input);
-  sk::Positions& blink = doc.sculpts[doc.find_sculpt("blink")].positions;
+  sk::Positions blink = doc.sculpt_positions(doc.find_sculpt("blink"));
   for (const sk::GltfPartInfo& part : sk::gltf_parts(doc)) {
     if (part.node == "EyeL") blink.middleRows(part.first_vertex, part.vertex_count).col(1).array() += 0.02;
     if (part.node == "EyeR") blink.middleRows(part.first_vertex, part.vertex_count).col(0).array() += 0.01;
   }
+  doc.set_sculpt_positions(doc.find_sculpt("blink"), blink);
   return doc;
 }
 
@@ -67,17 +68,18 @@ TEST(UiSplitPrompt, SplitWritesTheEditedInstanceAsItsOwnMeshKeepingBothEdits) {
   sk::test::expect_valid_gltf(out, input);
   EXPECT_EQ(file_json(out)["meshes"].size(), file_json(input)["meshes"].size() + 1);
   const sk::Document back = sk::load_document(out);
-  const sk::Positions& want = doc.sculpts[doc.find_sculpt("blink")].positions;
-  EXPECT_LT((back.sculpts[back.find_sculpt("blink")].positions - want).cwiseAbs().maxCoeff(), 1e-6);
+  const sk::Positions& want = doc.sculpt_positions(doc.find_sculpt("blink"));
+  EXPECT_LT((back.sculpt_positions(back.find_sculpt("blink")) - want).cwiseAbs().maxCoeff(), 1e-6);
 }
 
 TEST(UiSplitPrompt, InstancesEditedAlikeAreWrittenWithoutAsking) {
   const std::string dir = sk::test::make_temp_dir("ui-split-alike");
   const std::string input = sk::test::character_scene().write(dir + "/in.gltf");
   sk::Document doc = sk::load_document(input);
-  sk::Positions& blink = doc.sculpts[doc.find_sculpt("blink")].positions;
+  sk::Positions blink = doc.sculpt_positions(doc.find_sculpt("blink"));
   for (const sk::GltfPartInfo& part : sk::gltf_parts(doc))
     if (part.node == "EyeL") blink.middleRows(part.first_vertex, part.vertex_count).col(1).array() += 0.02;
+  doc.set_sculpt_positions(doc.find_sculpt("blink"), blink);
   SplitPrompt prompt;
   const std::string out = dir + "/out.gltf";
   const auto warnings = prompt.save(doc, out, {});

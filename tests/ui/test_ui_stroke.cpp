@@ -35,7 +35,7 @@ struct SphereView {
     sk::Document doc;
     doc.topology = m.topology;
     doc.rest = m.positions;
-    doc.sculpts.push_back({"copy", m.positions});
+    doc.add_sculpt("copy", m.positions);
     return doc;
   }
   bool frame(const PointerInput& input) { return stroke.handle(input, camera, session, shown, part_of); }

@@ -12,10 +12,10 @@ namespace {
 
 using test::quoted;
 
-const Positions& named(const ui::DocumentSession& s, const std::string& name) {
+Positions named(const ui::DocumentSession& s, const std::string& name) {
   const int i = s.document().find_sculpt(name);
   EXPECT_GE(i, 0) << name;
-  return s.document().sculpts[static_cast<size_t>(std::max(i, 0))].positions;
+  return s.document().sculpt_positions(static_cast<size_t>(std::max(i, 0)));
 }
 
 bool same_bits(const Positions& a, const Positions& b) { return (a.array() == b.array()).all(); }
@@ -70,7 +70,8 @@ TEST(UiSymmetry, FlipReplacesTheOtherSideAndMirrorAndCombineAreUndoable) {
   EXPECT_EQ(session.history().undo_label(), "Mirror eyeBlink_L");
 
   ASSERT_EQ(actions.combine(session, {0, 1}, "eyeBlink"), "");
-  const Positions sum = combine_sculpts(doc.rest, {&doc.sculpts[0].positions, &doc.sculpts[1].positions});
+  const Positions first = doc.sculpt_positions(0), second = doc.sculpt_positions(1);
+  const Positions sum = combine_sculpts(doc.rest, {&first, &second});
   EXPECT_TRUE(same_bits(named(session, "eyeBlink"), sum));
   EXPECT_EQ(actions.flip(session, 7), "no sculpt is active");
 }

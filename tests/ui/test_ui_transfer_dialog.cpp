@@ -23,7 +23,7 @@ sk::Document grid(int nx, int sculpts, double lift) {
     p.col(2).array() += lift * (k + 1);
     std::string name = "shape";
     name += std::to_string(k);
-    d.sculpts.push_back({name, p});
+    d.add_sculpt(name, p);
   }
   return d;
 }
@@ -35,7 +35,7 @@ std::vector<sk::Positions> delta_runner(const sk::ui::TransferRequest& r,
   std::vector<sk::Positions> out;
   for (std::size_t k = 0; k < r.sculpts.size(); ++k) {
     if (!progress(double(k) / r.sculpts.size())) return {};
-    out.push_back(r.target->rest + (r.source->sculpts[r.sculpts[k]].positions - r.source->rest));
+    out.push_back(r.target->rest + (r.source->sculpt_positions(r.sculpts[k]) - r.source->rest));
   }
   progress(1.0);
   return out;
@@ -82,7 +82,7 @@ TEST(UiTransferDialog, HappyPathReachesPreviewAndAccept) {
   ASSERT_TRUE(accepted);
   EXPECT_EQ(d.state(), State::done);
   EXPECT_EQ(accepted->second.size(), 2u);
-  EXPECT_EQ(accepted->first.rest.rows(), accepted->second[0].positions.rows());
+  EXPECT_EQ(accepted->first.rest.rows(), accepted->second[0].shape.vertex_count());
 }
 
 TEST(UiTransferDialog, ConnectivityMismatchStaysInChoosingWithMessage) {

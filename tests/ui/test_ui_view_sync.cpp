@@ -29,7 +29,7 @@ sk::Document doc() {
   d.rest = m.positions;
   sk::Positions p = m.positions;
   p(5, 2) = 2.0;
-  d.sculpts.push_back({"bump", p});
+  d.add_sculpt("bump", p);
   return d;
 }
 

@@ -425,6 +425,19 @@ void for_each_index(int count, const Body& body) {
     if (error) std::rethrow_exception(error);
 }
 
+// Target k's POSITION deltas of a primitive with `count` vertices, as float.
+FloatRows target_deltas(const tinygltf::Model& model, const tinygltf::Primitive& prim, int k, Eigen::Index count,
+                        const std::string& path, const std::string& what) {
+  auto t = prim.targets[k].find("POSITION");
+  if (t == prim.targets[k].end()) return FloatRows::Zero(count, 3);  // the target leaves positions alone
+  FloatRows deltas = as_positions<FloatRows>(read_accessor(model, t->second, path), path, what + "target POSITION");
+  check_position_type(model, t->second, path, what + "target POSITION");
+  if (deltas.rows() != count)
+    throw Error(path, what + "a morph target has " + std::to_string(deltas.rows()) + " vertices, POSITION has " +
+                          std::to_string(count));
+  return deltas;
+}
+
 ReadPrimitive read_primitive(const tinygltf::Model& model, int m, int p, const std::string& path) {
   const tinygltf::Primitive& prim = model.meshes[m].primitives[p];
   const std::string what = "mesh " + std::to_string(m) + " primitive " + std::to_string(p) + ": ";
@@ -440,18 +453,8 @@ ReadPrimitive read_primitive(const tinygltf::Model& model, int m, int p, const s
   check_position_type(model, position->second, path, what + "POSITION");
   const Eigen::Index count = read.layout.file_positions.rows();
   read.deltas.resize(prim.targets.size());
-  for_each_index(static_cast<int>(prim.targets.size()), [&](int k) {
-    auto t = prim.targets[k].find("POSITION");
-    if (t == prim.targets[k].end()) {
-      read.deltas[k] = FloatRows::Zero(count, 3);  // the target leaves positions alone
-      return;
-    }
-    read.deltas[k] = as_positions<FloatRows>(read_accessor(model, t->second, path), path, what + "target POSITION");
-    check_position_type(model, t->second, path, what + "target POSITION");
-    if (read.deltas[k].rows() != count)
-      throw Error(path, what + "a morph target has " + std::to_string(read.deltas[k].rows()) +
-                            " vertices, POSITION has " + std::to_string(count));
-  });
+  for_each_index(static_cast<int>(prim.targets.size()),
+                 [&](int k) { read.deltas[k] = target_deltas(model, prim, k, count, path, what); });
   if (auto id = prim.attributes.find(kDocumentVertexAttribute); id != prim.attributes.end()) {
     AccessorValues values = read_accessor(model, id->second, path);
     if (values.components == 1 && values.count == count) read.document_vertex = std::move(values.values);
@@ -556,11 +559,17 @@ WeldMap weld_mesh(const MeshPrimitives& mesh, bool document_layout, int& file_ve
   return weld;
 }
 
+// A mesh's welded shapes as read, in mesh space. Deltas stay float, as the accessors hold them.
+struct WeldedShapes {
+  Positions rest;
+  std::vector<FloatRows> deltas;  // per target
+};
+
 // One mesh read once and welded in its own space; every instance of it copies this.
 struct LocalMesh {
   MeshPrimitives read;                     // layouts and triangles; the deltas are freed once welded
   WeldMap weld;                            // over the primitives' vertices, concatenated
-  GltfMeshShapes shapes;                   // per welded vertex, mesh space (then GltfSource's)
+  WeldedShapes shapes;                     // per welded vertex, mesh space; a target freed once placed
   std::vector<std::vector<int>> polygons;  // over welded vertices
   std::vector<std::string> target_names;
 };
@@ -641,12 +650,11 @@ LocalMesh read_local_mesh(const tinygltf::Model& model, int m, const std::string
   return local;
 }
 
-// One mesh instance placed in the document: its mesh as read and welded, its shapes (the
-// source's), its first document vertex, and per document sculpt the mesh's target (−1: none).
+// One mesh instance placed in the document: its mesh as read and welded, its first document
+// vertex, and per document sculpt the mesh's target (−1: none).
 struct Placement {
   const MeshInstance* instance = nullptr;
-  const LocalMesh* local = nullptr;
-  const GltfMeshShapes* shapes = nullptr;
+  LocalMesh* local = nullptr;
   int first_vertex = 0;
   std::vector<int> target_of_sculpt;
 };
@@ -658,7 +666,7 @@ int place_instances(std::vector<Placement>& placements, std::vector<std::string>
   std::vector<std::vector<int>> sculpt_of_target(placements.size());
   for (size_t k = 0; k < placements.size(); ++k) {
     placements[k].first_vertex = vertices;
-    vertices += static_cast<int>(placements[k].shapes->rest.rows());
+    vertices += static_cast<int>(placements[k].local->shapes.rest.rows());
     for (const std::string& name : placements[k].local->target_names) {
       auto it = std::find(sculpt_names.begin(), sculpt_names.end(), name);
       if (it == sculpt_names.end()) it = sculpt_names.insert(sculpt_names.end(), name);
@@ -673,25 +681,41 @@ int place_instances(std::vector<Placement>& placements, std::vector<std::string>
   return vertices;
 }
 
-// Writes one instance's rows into the document: positions by the world matrix, deltas by its
-// linear part (a sculpt its mesh does not carry is its rest there).
-void place_rows(Document& doc, const Placement& p) {
+// Writes one instance's rest rows into the document, by its world matrix.
+void place_rest_rows(Document& doc, const Placement& p) {
   const Eigen::Matrix3d linear = p.instance->world.topLeftCorner<3, 3>();
   const Eigen::Vector3d shift = p.instance->world.topRightCorner<3, 1>();
-  const Eigen::Index count = p.shapes->rest.rows();
-  for (Eigen::Index w = 0; w < count; ++w)
-    doc.rest.row(p.first_vertex + w) = (linear * p.shapes->rest.row(w).transpose() + shift).transpose();
+  const Positions& rest = p.local->shapes.rest;
+  for (Eigen::Index w = 0; w < rest.rows(); ++w)
+    doc.rest.row(p.first_vertex + w) = (linear * rest.row(w).transpose() + shift).transpose();
+}
+
+// Writes one instance's rows of sculpt s into `x` (the document's rest where its mesh does not
+// carry the sculpt), the target's deltas taken by the instance's linear part.
+void place_sculpt_rows(const Document& doc, const Placement& p, int s, Positions& x) {
+  const Eigen::Matrix3d linear = p.instance->world.topLeftCorner<3, 3>();
+  const int t = p.target_of_sculpt[s];
+  const Eigen::Index count = p.local->shapes.rest.rows();
+  if (t < 0) {
+    x.middleRows(p.first_vertex, count) = doc.rest.middleRows(p.first_vertex, count);
+    return;
+  }
+  const FloatRows& deltas = p.local->shapes.deltas[t];
+  for (Eigen::Index w = 0, v = p.first_vertex; w < count; ++w, ++v) {
+    const Eigen::Vector3d d = linear * deltas.row(w).transpose().cast<double>();
+    x.row(v) = doc.rest.row(v) + d.transpose();
+  }
+}
+
+// Each sculpt's rows from every instance, stored as what moves; each target's float deltas are
+// freed once its sculpt is placed (a target belongs to one sculpt).
+void place_sculpts(Document& doc, const std::vector<Placement>& placements) {
   for_each_index(static_cast<int>(doc.sculpts.size()), [&](int s) {
-    Positions& x = doc.sculpts[s].positions;
-    const int t = p.target_of_sculpt[s];
-    for (Eigen::Index w = 0, v = p.first_vertex; w < count; ++w, ++v) {
-      if (t < 0) {
-        x.row(v) = doc.rest.row(v);
-        continue;
-      }
-      const Eigen::Vector3d d = linear * p.shapes->deltas[t].row(w).transpose().cast<double>();
-      x.row(v) = doc.rest.row(v) + d.transpose();
-    }
+    Positions x(doc.rest.rows(), 3);
+    for (const Placement& p : placements) place_sculpt_rows(doc, p, s, x);
+    doc.sculpts[s].shape.set(doc.rest, x);
+    for (const Placement& p : placements)
+      if (const int t = p.target_of_sculpt[s]; t >= 0) p.local->shapes.deltas[t] = FloatRows();
   });
 }
 
@@ -725,15 +749,16 @@ std::vector<std::vector<int>> assemble(Document& doc, GltfSource& source, std::v
   std::vector<std::string> names;
   const int n = place_instances(placements, names);
   doc.rest.resize(n, 3);
-  for (const std::string& name : names) doc.sculpts.push_back({name, Positions(n, 3)});
+  for (const std::string& name : names) doc.sculpts.push_back({name, SculptShape()});
   std::vector<std::vector<int>> faces;
   for (const Placement& p : placements) {
-    place_rows(doc, p);
+    place_rest_rows(doc, p);
     const int part = static_cast<int>(source.parts.size());
     source.parts.push_back({p.instance->node, p.instance->mesh, p.instance->world, p.first_vertex,
-                            static_cast<int>(p.shapes->rest.rows())});
+                            static_cast<int>(p.local->shapes.rest.rows())});
     place_faces(p, part, faces, source.primitives);
   }
+  place_sculpts(doc, placements);
   return faces;
 }
 
@@ -772,7 +797,6 @@ Document read_gltf(const std::string& path) {
   source->folder = fs::absolute(path).parent_path().string();
   const tinygltf::Model& model = source->model;
   source->target_names.resize(model.meshes.size());
-  source->mesh_shapes.resize(model.meshes.size());
 
   ReadCounts counts;
   std::map<int, LocalMesh> meshes;  // each mesh read once, whatever its instance count
@@ -783,10 +807,8 @@ Document read_gltf(const std::string& path) {
     if (it == meshes.end()) {
       it = meshes.emplace(instance.mesh, read_local_mesh(model, instance.mesh, path, doc.warnings, counts)).first;
       source->target_names[instance.mesh] = it->second.target_names;
-      source->mesh_shapes[instance.mesh] = std::move(it->second.shapes);
     }
-    if (!it->second.read.prims.empty())
-      placements.push_back({&instance, &it->second, &source->mesh_shapes[instance.mesh], 0, {}});
+    if (!it->second.read.prims.empty()) placements.push_back({&instance, &it->second, 0, {}});
   }
   source->file_vertex_count = counts.file_vertices;
   const std::vector<std::vector<int>> faces = assemble(doc, *source, placements);
@@ -839,6 +861,7 @@ std::vector<std::string> gltf_meshes_with_sculpt(const Document& doc, int sculpt
   if (!doc.gltf || sculpt < 0 || sculpt >= static_cast<int>(doc.sculpts.size())) return meshes;
   const GltfSource& source = *doc.gltf;
   const Sculpt& s = doc.sculpts[sculpt];
+  const Positions positions = doc.sculpt_positions(sculpt);
   std::vector<int> listed;
   for (const GltfPart& part : source.parts) {
     if (std::count(listed.begin(), listed.end(), part.mesh)) continue;
@@ -846,7 +869,7 @@ std::vector<std::string> gltf_meshes_with_sculpt(const Document& doc, int sculpt
     bool carries = std::count(had.begin(), had.end(), s.name) > 0;
     for (const GltfPart& instance : source.parts)
       carries = carries || (instance.mesh == part.mesh &&
-                            (s.positions.middleRows(instance.first_vertex, instance.vertex_count) -
+                            (positions.middleRows(instance.first_vertex, instance.vertex_count) -
                              doc.rest.middleRows(instance.first_vertex, instance.vertex_count))
                                     .cwiseAbs().maxCoeff() > 0);
     if (!carries) continue;
@@ -858,6 +881,49 @@ std::vector<std::string> gltf_meshes_with_sculpt(const Document& doc, int sculpt
 
 int gltf_file_vertex_count(const Document& doc) {
   return doc.gltf ? doc.gltf->file_vertex_count : 0;
+}
+
+namespace {
+
+// The first instance (part) of a mesh: every instance of a mesh shares its welding.
+const GltfPart& first_instance(const GltfSource& source, int mesh, int& part) {
+  const auto it = std::find_if(source.parts.begin(), source.parts.end(), [&](const GltfPart& p) { return p.mesh == mesh; });
+  if (it == source.parts.end()) throw Error("glTF write", "mesh " + std::to_string(mesh) + " has no instance");
+  part = static_cast<int>(it - source.parts.begin());
+  return *it;
+}
+
+// Rows per welded vertex of a mesh: each of its first instance's primitives gives rows_of(layout)
+// per file vertex.
+template <class Rows, class RowsOf>
+Rows gather_welded(const GltfSource& source, int mesh, const RowsOf& rows_of) {
+  int part = -1;
+  const GltfPart& instance = first_instance(source, mesh, part);
+  Rows out = Rows::Zero(instance.vertex_count, 3);
+  for (const GltfPrimitiveLayout& layout : source.primitives) {
+    if (layout.part != part) continue;
+    std::vector<int> to_welded = layout.to_document;
+    for (int& v : to_welded)
+      if (v >= 0) v -= instance.first_vertex;
+    gather_rows(to_welded, 0, rows_of(layout), out);
+  }
+  return out;
+}
+
+}  // namespace
+
+Positions file_welded_rest(const GltfSource& source, int mesh) {
+  return gather_welded<Positions>(source, mesh, [](const GltfPrimitiveLayout& layout) -> const Positions& {
+    return layout.file_positions;
+  });
+}
+
+FloatRows file_welded_deltas(const GltfSource& source, int mesh, int target, const std::string& path) {
+  return gather_welded<FloatRows>(source, mesh, [&](const GltfPrimitiveLayout& layout) {
+    const std::string what = "mesh " + std::to_string(mesh) + " primitive " + std::to_string(layout.primitive) + ": ";
+    return target_deltas(source.model, source.model.meshes[mesh].primitives[layout.primitive], target,
+                         layout.file_positions.rows(), path, what);
+  });
 }
 
 }  // namespace sk

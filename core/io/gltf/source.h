@@ -31,14 +31,6 @@ struct GltfPart {
 // Rows of float xyz, as glTF stores morph target deltas.
 using FloatRows = Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
-// A mesh's welded shapes as read, in mesh space: what its instances are compared with on write.
-// Deltas stay float, as the accessors hold them (a quantized target's dequantized values are
-// rounded to float, the precision any write gives them).
-struct GltfMeshShapes {
-  Positions rest;
-  std::vector<FloatRows> deltas;  // per target, in the order of GltfSource::target_names
-};
-
 struct GltfSource {
   tinygltf::Model model;
   std::string json;                          // the input file's JSON, as it was
@@ -51,9 +43,15 @@ struct GltfSource {
   std::vector<GltfPrimitiveLayout> primitives;  // per part, per triangle primitive
   std::vector<GltfPart> parts;                  // scene order (depth first)
   std::vector<std::vector<std::string>> target_names;  // per model mesh, as read
-  std::vector<GltfMeshShapes> mesh_shapes;             // per model mesh (empty if not read)
   int file_vertex_count = 0;  // vertices over all triangle primitives before welding
 };
+
+// A mesh's welded shapes as the file holds them, in mesh space, decoded again from the model's
+// buffers (as the read decoded them), so that a write can tell what changed: the rest and target
+// `target`'s deltas (float, as the accessors hold them; a quantized target's dequantized values
+// are rounded to float, the precision any write gives them). Errors name `path`.
+Positions file_welded_rest(const GltfSource& source, int mesh);
+FloatRows file_welded_deltas(const GltfSource& source, int mesh, int target, const std::string& path);
 
 // Call before changing source.model: keeps the model as read (without buffer data) unless kept.
 inline void keep_model_as_read(GltfSource& source) {

@@ -240,10 +240,10 @@ struct ShapeDeltas {
 ShapeDeltas shape_deltas(const Document& doc, bool normals) {
   ShapeDeltas deltas;
   if (normals) deltas.rest_normals = vertex_normals(*doc.topology, doc.rest);
-  for (const Sculpt& sculpt : doc.sculpts) {
-    deltas.position.push_back(stored_deltas(doc.rest, sculpt.positions - doc.rest));
-    if (normals)
-      deltas.normal.push_back(vertex_normals(*doc.topology, sculpt.positions) - deltas.rest_normals);
+  for (size_t s = 0; s < doc.sculpts.size(); ++s) {
+    const Positions sculpt = doc.sculpt_positions(static_cast<int>(s));
+    deltas.position.push_back(stored_deltas(doc.rest, sculpt - doc.rest));
+    if (normals) deltas.normal.push_back(vertex_normals(*doc.topology, sculpt) - deltas.rest_normals);
   }
   return deltas;
 }
@@ -591,21 +591,23 @@ std::map<int, std::vector<int>> parts_by_mesh(const GltfSource& source) {
 // `conflict` the shapes the instances disagree on.
 MeshWrite mesh_write(const Document& doc, int mesh, const std::vector<int>& parts, InstanceConflict& conflict) {
   const GltfSource& source = *doc.gltf;
-  const GltfMeshShapes& original = source.mesh_shapes[mesh];
+  const Positions original_rest = file_welded_rest(source, mesh);
   const std::vector<std::string>& had = source.target_names[mesh];
   MeshWrite out;
   std::vector<Positions> candidates;
   for (int p : parts) candidates.push_back(points_to_mesh(part_rows(doc.rest, source.parts[p]), source.parts[p].world));
-  out.rest = choose_instance_shape(candidates, parts, original.rest, "basis", conflict);
+  out.rest = choose_instance_shape(candidates, parts, original_rest, "basis", conflict);
   for (size_t s = 0; s < doc.sculpts.size(); ++s) {
     const auto it = std::find(had.begin(), had.end(), doc.sculpts[s].name);
     const bool carried = it != had.end();
-    const Positions before = carried ? Positions(original.deltas[it - had.begin()].cast<double>())
-                                     : Positions::Zero(original.rest.rows(), 3);
+    const int target = static_cast<int>(it - had.begin());
+    const Positions before = carried ? Positions(file_welded_deltas(source, mesh, target, doc.path).cast<double>())
+                                     : Positions::Zero(original_rest.rows(), 3);
+    const Positions moved = doc.sculpt_positions(static_cast<int>(s)) - doc.rest;
     candidates.clear();
     for (int p : parts) {
       const GltfPart& part = source.parts[p];
-      candidates.push_back(vectors_to_mesh(part_rows(doc.sculpts[s].positions - doc.rest, part), part.world));
+      candidates.push_back(vectors_to_mesh(part_rows(moved, part), part.world));
     }
     MeshShape delta = choose_instance_shape(candidates, parts, before, doc.sculpts[s].name, conflict);
     if (!carried && !delta.changed) continue;  // a sculpt that leaves this mesh alone
@@ -691,7 +693,8 @@ struct WorldNormals {
 WorldNormals world_normals(const Document& doc) {
   WorldNormals normals;
   normals.rest = vertex_normals(*doc.topology, doc.rest);
-  for (const Sculpt& s : doc.sculpts) normals.sculpts.push_back(vertex_normals(*doc.topology, s.positions));
+  for (size_t s = 0; s < doc.sculpts.size(); ++s)
+    normals.sculpts.push_back(vertex_normals(*doc.topology, doc.sculpt_positions(static_cast<int>(s))));
   return normals;
 }
 

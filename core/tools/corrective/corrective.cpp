@@ -149,7 +149,7 @@ void add_corrective(Document& doc, const std::string& name, const Positions& scu
     extras = tinygltf::Value(object);
   }
   doc.gltf = std::move(source);
-  doc.sculpts.push_back({name, sculpt});
+  doc.add_sculpt(name, sculpt);
 }
 
 }  // namespace sk

@@ -40,16 +40,16 @@ TEST(GltfRead, AnimatedMorphCubeNamesWeldAndQuads) {
   EXPECT_EQ(doc.topology->num_quads(), 6);
   EXPECT_EQ(doc.topology->num_boundary_loops(), 0);
   EXPECT_TRUE(doc.topology->non_manifold_faces().empty());
-  EXPECT_GT(max_difference(doc.sculpts[0].positions, doc.rest), 1e-3);
+  EXPECT_GT(max_difference(doc.sculpt_positions(0), doc.rest), 1e-3);
 }
 
 // read → write → read keeps the file's vertex layout, names and deltas (glb and gltf).
 TEST(GltfRoundTrip, KeepsLayoutNamesAndDeltas) {
   const std::string dir = test::make_temp_dir("gltf-roundtrip");
   Document doc = load_document(kMorphCube);
-  doc.sculpts[1].positions.row(3) += Eigen::RowVector3d(0.001, -0.002, 0.003);
-  doc.sculpts.push_back({"added", doc.rest});
-  doc.sculpts.back().positions.col(2).array() += 0.01;
+  test::edit_sculpt(doc, 1, [&](Positions& p) { p.row(3) += Eigen::RowVector3d(0.001, -0.002, 0.003); });
+  doc.add_sculpt("added", doc.rest);
+  test::edit_sculpt(doc, static_cast<int>(doc.sculpts.size()) - 1, [&](Positions& p) { p.col(2).array() += 0.01; });
   for (const std::string ext : {".glb", ".gltf"}) {
     SCOPED_TRACE(ext);
     const std::string out = dir + "/cube" + ext;
@@ -66,8 +66,8 @@ TEST(GltfRoundTrip, KeepsLayoutNamesAndDeltas) {
     ASSERT_EQ(back.sculpts.size(), 3u);
     for (size_t s = 0; s < 3; ++s) {
       EXPECT_EQ(back.sculpts[s].name, doc.sculpts[s].name);
-      EXPECT_LT(max_difference(back.sculpts[s].positions - back.rest,
-                               doc.sculpts[s].positions - doc.rest), 1e-6);
+      EXPECT_LT(max_difference(back.sculpt_positions(s) - back.rest,
+                               doc.sculpt_positions(s) - doc.rest), 1e-6);
     }
     // Materials, nodes and the scene survive; mode and min/max are written.
     const tinygltf::Model& m = back.gltf->model;
@@ -87,7 +87,7 @@ TEST(GltfWrite, KeepsAnimationWhenTargetsMatchAndDropsUnusedData) {
   const std::string dir = test::make_temp_dir("gltf-anim");
   Document doc = load_document(kMorphCube);
   const size_t input_bytes = doc.gltf->model.buffers[0].data.size();
-  doc.sculpts[0].positions.row(0) *= 1.5;  // same names: the weight animation still fits
+  test::edit_sculpt(doc, 0, [&](Positions& p) { p.row(0) *= 1.5; });  // same names: the weight animation still fits
   save_document(doc, dir + "/same.glb");
   test::expect_valid_gltf(dir + "/same.glb");
   Document same = load_document(dir + "/same.glb");
@@ -105,7 +105,7 @@ TEST(GltfWrite, KeepsAnimationWhenTargetsMatchAndDropsUnusedData) {
   for (const auto& animation : m.animations)
     for (const auto& sampler : animation.samplers) used[sampler.input] = used[sampler.output] = 1;
   EXPECT_EQ(std::count(used.begin(), used.end(), 0), 0);
-  EXPECT_LT(max_difference(same.sculpts[0].positions, doc.sculpts[0].positions), 1e-7);
+  EXPECT_LT(max_difference(same.sculpt_positions(0), doc.sculpt_positions(0)), 1e-7);
 
   doc.sculpts.pop_back();  // one target fewer: the weight animation keeps the other target's values
   save_document(doc, dir + "/fewer.gltf");
@@ -124,7 +124,7 @@ TEST(GltfWrite, KeepsAnimationWhenTargetsMatchAndDropsUnusedData) {
 TEST(GltfWrite, SkinnedSceneKeepsSkinNodesAndJoints) {
   const std::string dir = test::make_temp_dir("gltf-skin");
   Document doc = load_document(kAssimp + "/simple_skin/simple_skin.gltf");
-  doc.sculpts.push_back({"bulge", doc.rest * 1.1});
+  doc.add_sculpt("bulge", doc.rest * 1.1);
   save_document(doc, dir + "/skin.glb");
   test::expect_valid_gltf(dir + "/skin.glb");
   Document back = load_document(dir + "/skin.glb");
@@ -137,7 +137,7 @@ TEST(GltfWrite, SkinnedSceneKeepsSkinNodesAndJoints) {
   EXPECT_TRUE(b.meshes[0].primitives[0].attributes.count("JOINTS_0"));
   EXPECT_TRUE(back.topology->same_connectivity(*doc.topology));
   ASSERT_EQ(back.sculpts.size(), 1u);
-  EXPECT_LT(max_difference(back.sculpts[0].positions, doc.rest * 1.1), 1e-6);
+  EXPECT_LT(max_difference(back.sculpt_positions(0), doc.rest * 1.1), 1e-6);
 }
 
 TEST(GltfWrite, NormalDeltasWhereTheBaseHasNormals) {
@@ -163,14 +163,14 @@ TEST(GltfWrite, NormalDeltasWhereTheBaseHasNormals) {
   plain.rest = grid.positions;
   Positions bent = plain.rest;
   bent(5, 2) += 0.5;
-  plain.sculpts = {{"bend", bent}};
+  plain.add_sculpt("bend", bent);
   save_document(plain, dir + "/grid.gltf", normals);
   test::expect_valid_gltf(dir + "/grid.gltf");
   Document grid_back = load_document(dir + "/grid.gltf");
   const auto& gp = grid_back.gltf->model.meshes[0].primitives[0];
   EXPECT_TRUE(gp.attributes.count("NORMAL"));
   EXPECT_TRUE(gp.targets[0].count("NORMAL"));
-  EXPECT_LT(max_difference(grid_back.sculpts[0].positions, bent), 1e-7);
+  EXPECT_LT(max_difference(grid_back.sculpt_positions(0), bent), 1e-7);
 }
 
 // External textures stay where they are: the written file points at them from its own folder.
@@ -192,7 +192,7 @@ TEST(GltfWrite, ExternalImageUrisFollowTheOutputFolder) {
 Document ict_with_sculpts(const std::vector<std::string>& names) {
   Document doc = load_document(test::ict_dir() + "/generic_neutral_mesh.obj");
   for (const std::string& name : names)
-    doc.sculpts.push_back({name, load_document(test::ict_dir() + "/" + name + ".obj").rest});
+    doc.add_sculpt(name, load_document(test::ict_dir() + "/" + name + ".obj").rest);
   return doc;
 }
 
@@ -200,8 +200,8 @@ Document ict_with_sculpts(const std::vector<std::string>& names) {
 TEST(GltfWrite, ObjDocumentRoundTripsQuadsExactly) {
   const std::string dir = test::make_temp_dir("gltf-ict");
   Document doc = ict_with_sculpts({"jawOpen", "eyeBlink_L"});
-  doc.sculpts.push_back({"nudge", doc.rest});
-  doc.sculpts.back().positions.row(100) += Eigen::RowVector3d(0.1, 0.2, 0.3);
+  doc.add_sculpt("nudge", doc.rest);
+  test::edit_sculpt(doc, static_cast<int>(doc.sculpts.size()) - 1, [&](Positions& p) { p.row(100) += Eigen::RowVector3d(0.1, 0.2, 0.3); });
   SaveOptions sparse;
   sparse.sparse = true;
   for (const std::string ext : {".glb", ".gltf"}) {
@@ -223,22 +223,23 @@ TEST(GltfWrite, ObjDocumentRoundTripsQuadsExactly) {
     EXPECT_FALSE(m.accessors[targets[0].at("POSITION")].sparse.isSparse);
     EXPECT_TRUE(m.accessors[targets[2].at("POSITION")].sparse.isSparse);
     EXPECT_EQ(m.accessors[targets[2].at("POSITION")].sparse.count, 1);
+    const Positions nudge = back.sculpt_positions(2);
     for (int v = 0; v < doc.num_vertices(); ++v) {
       if (v != 100) {
-        ASSERT_TRUE(back.sculpts[2].positions.row(v) == back.rest.row(v)) << v;
+        ASSERT_TRUE(nudge.row(v) == back.rest.row(v)) << v;
       }
     }
     for (size_t s = 0; s < 3; ++s)
-      EXPECT_LT(max_difference(back.sculpts[s].positions - back.rest,
-                               doc.sculpts[s].positions - doc.rest), 1e-5);
+      EXPECT_LT(max_difference(back.sculpt_positions(s) - back.rest,
+                               doc.sculpt_positions(s) - doc.rest), 1e-5);
     // Second generation: exact to 1e-6 since everything is float already.
     save_document(back, dir + "/ict2" + ext);
     test::expect_valid_gltf(dir + "/ict2" + ext);
     Document again = load_document(dir + "/ict2" + ext);
     EXPECT_TRUE(again.topology->same_connectivity(*doc.topology));
     for (size_t s = 0; s < 3; ++s)
-      EXPECT_LT(max_difference(again.sculpts[s].positions - again.rest,
-                               back.sculpts[s].positions - back.rest), 1e-6);
+      EXPECT_LT(max_difference(again.sculpt_positions(s) - again.rest,
+                               back.sculpt_positions(s) - back.rest), 1e-6);
   }
 }
 
@@ -248,11 +249,11 @@ TEST(GltfWrite, ObjDocumentRoundTripsQuadsExactly) {
 TEST(GltfRoundTrip, UneditedDeltasAreWrittenBackBitForBit) {
   const std::string dir = test::make_temp_dir("gltf-delta-bits");
   Document doc = ict_with_sculpts({"jawOpen", "eyeBlink_L"});
-  doc.sculpts.push_back({"nudge", doc.rest});
-  doc.sculpts.back().positions.row(100) += Eigen::RowVector3d(0.1234567, -2.0 / 3.0, 1e-3 / 7.0);
+  doc.add_sculpt("nudge", doc.rest);
+  test::edit_sculpt(doc, static_cast<int>(doc.sculpts.size()) - 1, [&](Positions& p) { p.row(100) += Eigen::RowVector3d(0.1234567, -2.0 / 3.0, 1e-3 / 7.0); });
   save_document(doc, dir + "/dense.glb");
   Document first = load_document(dir + "/dense.glb");
-  first.sculpts[1].positions.row(7) += Eigen::RowVector3d(0.01, 0, 0);
+  test::edit_sculpt(first, 1, [&](Positions& p) { p.row(7) += Eigen::RowVector3d(0.01, 0, 0); });
   SaveOptions sparse;
   sparse.sparse = true;
   save_document(first, dir + "/sparse.glb", sparse);
@@ -266,7 +267,7 @@ TEST(GltfRoundTrip, UneditedDeltasAreWrittenBackBitForBit) {
     SCOPED_TRACE(first.sculpts[k].name);
     EXPECT_EQ(read_accessor(back.gltf->model, target(back, k), "back").values,
               read_accessor(first.gltf->model, target(first, k), "first").values);
-    EXPECT_TRUE(back.sculpts[k].positions == first.sculpts[k].positions);
+    EXPECT_TRUE(back.sculpt_positions(k) == first.sculpt_positions(k));
   }
 }
 
@@ -284,7 +285,7 @@ TEST(GltfRoundTrip, ThreeHundredShapesKeepOrderNamesAndEveryBit) {
     Positions x = doc.rest;
     for (int v = k % 50; v < doc.num_vertices(); v += 50)
       x.row(v) += Eigen::RowVector3f(0.01f * static_cast<float>(k % 7 + 1), -1e-3f * static_cast<float>(k), 0.5f / static_cast<float>(k + 1)).cast<double>();
-    doc.sculpts.push_back({"shape" + std::to_string(k), x});
+    doc.add_sculpt("shape" + std::to_string(k), x);
   }
   save_document(doc, dir + "/rig.glb");
   Document first = load_document(dir + "/rig.glb");
@@ -293,15 +294,15 @@ TEST(GltfRoundTrip, ThreeHundredShapesKeepOrderNamesAndEveryBit) {
   ASSERT_EQ(first.sculpts.size(), doc.sculpts.size());
   for (size_t k = 0; k < doc.sculpts.size(); ++k) {
     ASSERT_EQ(first.sculpts[k].name, doc.sculpts[k].name);
-    ASSERT_TRUE(first.sculpts[k].positions == doc.sculpts[k].positions) << k;
+    ASSERT_TRUE(first.sculpt_positions(k) == doc.sculpt_positions(k)) << k;
   }
-  first.sculpts[150].positions.row(3) += Eigen::RowVector3d(0.25, 0, 0);
+  test::edit_sculpt(first, 150, [&](Positions& p) { p.row(3) += Eigen::RowVector3d(0.25, 0, 0); });
   save_document(first, dir + "/edited.glb");
   const Document back = load_document(dir + "/edited.glb");
   ASSERT_EQ(back.sculpts.size(), first.sculpts.size());
   for (size_t k = 0; k < first.sculpts.size(); ++k) {
     ASSERT_EQ(back.sculpts[k].name, first.sculpts[k].name);
-    ASSERT_TRUE(back.sculpts[k].positions == first.sculpts[k].positions) << k;
+    ASSERT_TRUE(back.sculpt_positions(k) == first.sculpt_positions(k)) << k;
   }
 }
 
@@ -484,7 +485,7 @@ TEST(GltfRead, InterleavedSparseAndNodeTransform) {
   EXPECT_EQ(doc.sculpts[0].name, "lift");  // accessor name
   Positions expected = doc.rest;
   expected.row(2) += Eigen::RowVector3d(0.5, 0.25, -1.0);
-  EXPECT_TRUE(doc.sculpts[0].positions == expected);
+  EXPECT_TRUE(doc.sculpt_positions(0) == expected);
 
   // Sparse output reads back the same.
   SaveOptions sparse;
@@ -494,7 +495,7 @@ TEST(GltfRead, InterleavedSparseAndNodeTransform) {
   Document back = load_document(dir + "/sparse.glb");
   EXPECT_TRUE(back.gltf->model.accessors[back.gltf->model.meshes[0].primitives[0].targets[0].at("POSITION")]
                   .sparse.isSparse);
-  EXPECT_TRUE(back.sculpts[0].positions == expected);
+  EXPECT_TRUE(back.sculpt_positions(0) == expected);
 }
 
 // Two primitives (a strip and a fan) with their own POSITION accessors meet along x = 1. Each
@@ -584,7 +585,7 @@ TEST(GltfWrite, SkippedLinePrimitivesGetMatchingZeroTargets) {
   Document doc = load_document(write_model(model, dir + "/lines.gltf"));
   ASSERT_EQ(doc.warnings.size(), 1u);
   EXPECT_NE(doc.warnings[0].find("skipped 1 point/line primitive"), std::string::npos);
-  doc.sculpts.push_back({"second", doc.rest * 2.0});
+  doc.add_sculpt("second", doc.rest * 2.0);
   save_document(doc, dir + "/out.glb");
   test::expect_valid_gltf(dir + "/out.glb");
   Document back = load_document(dir + "/out.glb");
@@ -593,7 +594,7 @@ TEST(GltfWrite, SkippedLinePrimitivesGetMatchingZeroTargets) {
   EXPECT_EQ(prims[0].targets.size(), 2u);
   EXPECT_EQ(prims[1].targets.size(), 2u);
   EXPECT_EQ(prims[1].mode, TINYGLTF_MODE_LINE_LOOP);
-  EXPECT_LT(max_difference(back.sculpts[1].positions, doc.rest * 2.0), 1e-6);
+  EXPECT_LT(max_difference(back.sculpt_positions(1), doc.rest * 2.0), 1e-6);
 }
 
 void expect_model_error(const tinygltf::Model& model, const std::string& fragment) {
@@ -715,11 +716,12 @@ TEST(Blender, ExportedQuadGridLoadsWithQuadsAndShapeKeys) {
   ASSERT_EQ(doc.sculpts.size(), 2u);
   EXPECT_EQ(doc.sculpts[0].name, "Smile");
   EXPECT_EQ(doc.sculpts[1].name, "Frown");
+  const Positions smiles = doc.sculpt_positions(0), frowns = doc.sculpt_positions(1);
   for (int v = 0; v < doc.num_vertices(); ++v) {
     const double bx = doc.rest(v, 0), by = -doc.rest(v, 2);
     EXPECT_NEAR(doc.rest(v, 1), 0.0, 1e-7);
-    const Eigen::RowVector3d smile = doc.sculpts[0].positions.row(v) - doc.rest.row(v);
-    const Eigen::RowVector3d frown = doc.sculpts[1].positions.row(v) - doc.rest.row(v);
+    const Eigen::RowVector3d smile = smiles.row(v) - doc.rest.row(v);
+    const Eigen::RowVector3d frown = frowns.row(v) - doc.rest.row(v);
     EXPECT_LT((smile - Eigen::RowVector3d(0, bx * by, 0)).norm(), 1e-6) << v;
     EXPECT_LT((frown - Eigen::RowVector3d(0.5 * by, 0, 0)).norm(), 1e-6) << v;
   }
@@ -741,7 +743,9 @@ TEST(Blender, WriteMorphTargetFilesForImport) {
     twist(v, 1) += 0.3 * doc.rest(v, 0) * doc.rest(v, 2) + 0.02 * doc.rest(v, 0);
   }
   corner.row(0) += Eigen::RowVector3d(0.01, 0.02, 0.03);  // one vertex: a real sparse target
-  doc.sculpts = {{"lift", lift}, {"twist", twist}, {"corner", corner}};
+  doc.add_sculpt("lift", lift);
+  doc.add_sculpt("twist", twist);
+  doc.add_sculpt("corner", corner);
   auto expected = [&](const std::string& path) {
     std::ostringstream out;
     out.precision(9);
@@ -750,7 +754,7 @@ TEST(Blender, WriteMorphTargetFilesForImport) {
         out << name << ' ' << x(v, 0) << ' ' << x(v, 1) << ' ' << x(v, 2) << '\n';
     };
     put_shape("rest", doc.rest);
-    for (const Sculpt& s : doc.sculpts) put_shape(s.name, s.positions);
+    for (const Sculpt& s : doc.sculpts) put_shape(s.name, s.shape.positions(doc.rest));
     write_file_atomic(path + ".expected", out.str());
   };
   SaveOptions dense;
@@ -766,7 +770,7 @@ TEST(Blender, WriteMorphTargetFilesForImport) {
   // Our own reader agrees before Blender is asked.
   Document back = load_document(std::string(dir) + "/sparse.gltf");
   EXPECT_TRUE(back.topology->same_connectivity(*doc.topology));
-  EXPECT_LT(max_difference(back.sculpts[2].positions, corner), 1e-7);
+  EXPECT_LT(max_difference(back.sculpt_positions(2), corner), 1e-7);
 
   // Blender's own export, edited: written in Blender's split layout (one primitive), so the
   // expected positions are listed per file vertex.
@@ -774,11 +778,12 @@ TEST(Blender, WriteMorphTargetFilesForImport) {
   ASSERT_TRUE(grid_path) << "SK_BLENDER_GRID must name test (a)'s export";
   Document blender = load_document(grid_path);
   ASSERT_EQ(blender.gltf->primitives.size(), 1u);
-  Positions& smile = blender.sculpts[0].positions;
+  Positions smile = blender.sculpt_positions(0);
   smile = blender.rest + 2.0 * (smile - blender.rest);
+  blender.set_sculpt_positions(0, smile);
   Positions raised = blender.rest;
   raised.col(1).array() += 0.05;
-  blender.sculpts.push_back({"Raise", raised});
+  blender.add_sculpt("Raise", raised);
   const std::string edited = std::string(dir) + "/edited.glb";
   save_document(blender, edited);
   test::expect_valid_gltf(edited);
@@ -789,7 +794,7 @@ TEST(Blender, WriteMorphTargetFilesForImport) {
     for (int v : map) out << name << ' ' << x(v, 0) << ' ' << x(v, 1) << ' ' << x(v, 2) << '\n';
   };
   put_shape("rest", blender.rest);
-  for (const Sculpt& sculpt : blender.sculpts) put_shape(sculpt.name, sculpt.positions);
+  for (const Sculpt& sculpt : blender.sculpts) put_shape(sculpt.name, sculpt.shape.positions(blender.rest));
   write_file_atomic(edited + ".expected", out.str());
 }
 

@@ -75,8 +75,7 @@ TEST(GltfWriteScene, WorldSpaceEditsGoBackToMeshSpaceAndTheSceneStays) {
   const GltfPartInfo body = part_named(doc, "BodyNode");
   // An edit in world space on the body (rotated, non-uniformly scaled) and on the mirrored eye.
   const Eigen::RowVector3d push(0.01, -0.02, 0.03);
-  Positions& smile = doc.sculpts[0].positions;
-  smile.row(body.first_vertex + 2) += push;
+  test::edit_sculpt(doc, 0, [&](Positions& smile) { smile.row(body.first_vertex + 2) += push; });
   const std::string out = l.dir + "/edited.glb";
   save_document(doc, out);
   test::expect_valid_gltf(out, l.dir + "/character.gltf");
@@ -85,13 +84,13 @@ TEST(GltfWriteScene, WorldSpaceEditsGoBackToMeshSpaceAndTheSceneStays) {
   EXPECT_LT(max_difference(back.rest, doc.rest), 1e-6);
   ASSERT_EQ(back.sculpts.size(), doc.sculpts.size());
   for (size_t s = 0; s < doc.sculpts.size(); ++s)
-    EXPECT_LT(max_difference(back.sculpts[s].positions, doc.sculpts[s].positions), 1e-6) << doc.sculpts[s].name;
+    EXPECT_LT(max_difference(back.sculpt_positions(s), doc.sculpt_positions(s)), 1e-6) << doc.sculpts[s].name;
   // In the file: the body's smile delta is the world push through the inverse of the body's
   // linear part (scale (2, 1, 0.5), then 90° about z): world (a, b, c) → mesh (b/2, −a, 2c).
   const tinygltf::Model& m = back.gltf->model;
   const int body_mesh = mesh_index(m, "Body");
-  const Positions local = back.gltf->mesh_shapes[body_mesh].deltas[0].cast<double>();
-  const Positions before = doc.gltf->mesh_shapes[body_mesh].deltas[0].cast<double>();
+  const Positions local = file_welded_deltas(*back.gltf, body_mesh, 0, out).cast<double>();
+  const Positions before = file_welded_deltas(*doc.gltf, body_mesh, 0, doc.path).cast<double>();
   const Positions change = local - before;
   int changed_rows = 0;
   for (int v = 0; v < change.rows(); ++v)
@@ -111,7 +110,7 @@ TEST(GltfWriteScene, WorldSpaceEditsGoBackToMeshSpaceAndTheSceneStays) {
   }
   for (const std::string name : {"Body", "Eye", "Hat"}) {
     const int k = mesh_index(m, name);
-    EXPECT_TRUE(back.gltf->mesh_shapes[k].rest == doc.gltf->mesh_shapes[k].rest) << name;
+    EXPECT_TRUE(file_welded_rest(*back.gltf, k) == file_welded_rest(*doc.gltf, k)) << name;
   }
   EXPECT_TRUE(m.meshes[mesh_index(m, "Hat")].primitives[0].targets.empty());
 }
@@ -122,8 +121,8 @@ TEST(GltfWriteScene, TargetsOnlyWhereTheyWereOrWhereTheSculptMoves) {
   const GltfPartInfo hat = part_named(doc, "HatNode");
   Positions lift = doc.rest;
   lift.middleRows(hat.first_vertex, hat.vertex_count).col(2).array() += 0.5;
-  doc.sculpts.push_back({"hat_lift", lift});
-  doc.sculpts.push_back({"untouched", doc.rest});  // moves nothing: kept on the first mesh
+  doc.add_sculpt("hat_lift", lift);
+  doc.add_sculpt("untouched", doc.rest);  // moves nothing: kept on the first mesh
   EXPECT_EQ(gltf_meshes_with_sculpt(doc, 3), std::vector<std::string>{"Hat"});
   const std::string out = l.dir + "/targets.gltf";
   save_document(doc, out);
@@ -147,7 +146,7 @@ TEST(GltfWriteScene, TargetsOnlyWhereTheyWereOrWhereTheSculptMoves) {
   for (const Sculpt& s : doc.sculpts) {
     const int k = back.find_sculpt(s.name);
     ASSERT_GE(k, 0) << s.name;
-    EXPECT_LT(max_difference(back.sculpts[k].positions, s.positions), 1e-6) << s.name;
+    EXPECT_LT(max_difference(back.sculpt_positions(k), s.shape.positions(doc.rest)), 1e-6) << s.name;
   }
 }
 
@@ -161,7 +160,7 @@ TEST(GltfWriteScene, KeptTargetsKeepTheirWeights) {
   const GltfPartInfo body = part_named(doc, "BodyNode");
   Positions grow = doc.rest;
   part_rows(grow, body) *= 1.1;
-  doc.sculpts.push_back({"grow", grow});
+  doc.add_sculpt("grow", grow);
   save_document(doc, dir + "/out.glb");
   test::expect_valid_gltf(dir + "/out.glb", dir + "/weights.gltf");
   const Document back = load_document(dir + "/out.glb");
@@ -181,21 +180,23 @@ TEST(GltfWriteScene, SharedMeshTakesTheEditedInstanceAndTheFirstOfTwoEdits) {
   const GltfPartInfo left = part_named(doc, "EyeL"), right = part_named(doc, "EyeR");
   ASSERT_TRUE(right.mirrored);
   ASSERT_LT(left.first_vertex, right.first_vertex);  // EyeL is the first instance
-  Positions& blink = doc.sculpts[2].positions;
+  Positions blink = doc.sculpt_positions(2);
   const Positions left_before = part_rows(blink, left) - part_rows(doc.rest, left);
   part_rows(blink, right).col(0).array() += 0.01;  // the mirrored eye, in world x
+  doc.set_sculpt_positions(2, blink);
   const std::string out = l.dir + "/one_eye.glb";
   EXPECT_TRUE(save_document(doc, out).empty());
   test::expect_valid_gltf(out, l.dir + "/character.gltf");
   const Document back = load_document(out);
-  EXPECT_LT(max_difference(part_rows(back.sculpts[2].positions, right), part_rows(blink, right)), 1e-6);
+  EXPECT_LT(max_difference(part_rows(back.sculpt_positions(2), right), part_rows(blink, right)), 1e-6);
   // The left eye follows: its change is the same mesh-space change through its own transform.
-  const Positions left_after = part_rows(back.sculpts[2].positions, left) - part_rows(back.rest, left);
+  const Positions left_after = part_rows(back.sculpt_positions(2), left) - part_rows(back.rest, left);
   EXPECT_GT(max_difference(left_after, left_before), 1e-4);
-  const Positions right_change = part_rows(back.sculpts[2].positions, right) - part_rows(doc.sculpts[2].positions, right);
+  const Positions right_change = part_rows(back.sculpt_positions(2), right) - part_rows(doc.sculpt_positions(2), right);
   EXPECT_LT(right_change.cwiseAbs().maxCoeff(), 1e-6);
 
   part_rows(blink, left).col(1).array() += 0.02;  // now both eyes, differently
+  doc.set_sculpt_positions(2, blink);
   const std::string both = l.dir + "/two_eyes.glb";
   const std::vector<std::string> warnings = save_document(doc, both);
   test::expect_valid_gltf(both, l.dir + "/character.gltf");
@@ -206,8 +207,8 @@ TEST(GltfWriteScene, SharedMeshTakesTheEditedInstanceAndTheFirstOfTwoEdits) {
   EXPECT_EQ(warning.find('\n'), std::string::npos);
   // The left eye's edit is in the file; the right eye shows it through its own transform.
   const Document first_wins = load_document(both);
-  EXPECT_LT(max_difference(part_rows(first_wins.sculpts[2].positions, left), part_rows(blink, left)), 1e-6);
-  const Positions right_written = part_rows(first_wins.sculpts[2].positions, right) - part_rows(first_wins.rest, right);
+  EXPECT_LT(max_difference(part_rows(first_wins.sculpt_positions(2), left), part_rows(blink, left)), 1e-6);
+  const Positions right_written = part_rows(first_wins.sculpt_positions(2), right) - part_rows(first_wins.rest, right);
   EXPECT_GT(max_difference(right_written, part_rows(blink, right) - part_rows(doc.rest, right)), 1e-3);
   // Only the shape the instances disagree on is named.
   EXPECT_EQ(warning.find("'smile'"), std::string::npos) << warning;
@@ -224,7 +225,7 @@ TEST(GltfWriteScene, TransferOntoSharedMeshWarnsAndWrites) {
   Positions wink = l.doc.rest;
   part_rows(wink, part_named(l.doc, "EyeL")).col(2).array() += 0.05;  // world z
   part_rows(wink, part_named(l.doc, "EyeR")).col(0).array() += 0.05;  // world x
-  flat.sculpts.push_back({"wink", wink});
+  flat.add_sculpt("wink", wink);
   const std::string source = l.dir + "/source.glb";
   save_document(flat, source);
   test::expect_valid_gltf(source, l.dir + "/character.gltf");
@@ -243,7 +244,7 @@ TEST(GltfWriteScene, TransferOntoSharedMeshWarnsAndWrites) {
   ASSERT_GE(wink_index, 0);
   // The first instance (EyeL) wins: it moves as in the source; EyeR shows the same mesh-space
   // edit through its own (mirrored) transform, not the source's EyeR edit.
-  const Positions& written = back.sculpts[wink_index].positions;
+  const Positions& written = back.sculpt_positions(wink_index);
   const GltfPartInfo left = part_named(back, "EyeL"), right = part_named(back, "EyeR");
   EXPECT_LT(max_difference(part_rows(written, left), part_rows(wink, left)), 1e-3);
   EXPECT_GT(max_difference(part_rows(written, right), part_rows(wink, right)), 1e-2);
@@ -304,8 +305,8 @@ TEST(GltfWriteScene, TransferOnScenesEqualsTransferOnFlattenedCharacters) {
   double moved = 0;
   for (size_t s = 0; s < 2; ++s) {
     EXPECT_EQ(scene.sculpts[s].name, flat.sculpts[s].name);
-    EXPECT_LT(max_difference(scene.sculpts[s].positions, flat.sculpts[s].positions), 1e-5) << scene.sculpts[s].name;
-    moved = std::max(moved, max_difference(scene.sculpts[s].positions, scene.rest));
+    EXPECT_LT(max_difference(scene.sculpt_positions(s), flat.sculpt_positions(s)), 1e-5) << scene.sculpts[s].name;
+    moved = std::max(moved, max_difference(scene.sculpt_positions(s), scene.rest));
   }
   EXPECT_GT(moved, 0.05);
   // Per-mesh targets on the target scene: smile on the body only, blink on the eyes only.
@@ -364,7 +365,7 @@ TEST(GltfWriteObj, UvSeamsSplitOnWriteAndWeldBackOnRead) {
   Document doc = load_document(dir + "/rest.obj");
   Positions lifted = doc.rest;
   lifted(6, 2) = 0.5;  // vertex 7 up, on a seam-free edge shared by B and the second A
-  doc.sculpts.push_back({"lift", lifted});
+  doc.add_sculpt("lift", lifted);
   save_document(doc, dir + "/out.glb");
   test::expect_valid_gltf(dir + "/out.glb");
 
@@ -373,7 +374,7 @@ TEST(GltfWriteObj, UvSeamsSplitOnWriteAndWeldBackOnRead) {
   expect_same_faces(*back.topology, *doc.topology);  // the A, B, A order comes back
   EXPECT_LT(max_difference(back.rest, doc.rest), 1e-7);
   ASSERT_EQ(back.sculpts.size(), 1u);
-  EXPECT_LT(max_difference(back.sculpts[0].positions, lifted), 1e-7);
+  EXPECT_LT(max_difference(back.sculpt_positions(0), lifted), 1e-7);
 
   const tinygltf::Model& model = back.gltf->model;
   ASSERT_EQ(model.meshes.size(), 1u);
@@ -414,7 +415,7 @@ TEST(GltfWriteObj, UvSeamsSplitOnWriteAndWeldBackOnRead) {
   EXPECT_EQ(again.num_vertices(), 9);
   expect_same_faces(*again.topology, *doc.topology);
   EXPECT_EQ(gltf_file_vertex_count(again), 13);
-  EXPECT_LT(max_difference(again.sculpts[0].positions, lifted), 1e-7);
+  EXPECT_LT(max_difference(again.sculpt_positions(0), lifted), 1e-7);
 }
 
 // ---- pack: a rest OBJ and sculpt OBJs as one glTF ----
@@ -455,12 +456,12 @@ TEST(GltfWritePack, SculptObjsBecomeNamedTargetsAndComeBackExactly) {
     EXPECT_EQ(packed.sculpts[s].name, names[s]);
     // Written back as an OBJ in the rest's layout, each sculpt matches its input file.
     const std::string back = dir + "/" + names[s] + ".obj";
-    write_obj_shape(rest_doc, packed.sculpts[s].positions, back);
+    write_obj_shape(rest_doc, packed.sculpt_positions(s), back);
     const Document input = load_document(ict + "/" + names[s] + ".obj");
     EXPECT_LT(max_difference(load_document(back).rest, input.rest), 1e-5);
     // Exported from the packed document itself (a plain OBJ), too.
     const std::string exported = dir + "/exported_" + names[s] + ".obj";
-    write_obj_shape(packed, packed.sculpts[s].positions, exported);
+    write_obj_shape(packed, packed.sculpt_positions(s), exported);
     const Document exported_doc = load_document(exported);
     EXPECT_LT(max_difference(exported_doc.rest, input.rest), 1e-5);
     expect_same_faces(*exported_doc.topology, *input.topology);

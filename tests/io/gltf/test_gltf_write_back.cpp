@@ -136,7 +136,7 @@ TEST(GltfWriteBack, MorphCubeGainsATargetAtTheEndAndItsWeightAnimationWidens) {
   Document doc = load_document(kMorphCube);
   Positions puff = doc.rest;
   puff.row(0) *= 1.25;
-  doc.sculpts.insert(doc.sculpts.begin(), {"puff", puff});  // first in the document, last in the file
+  doc.sculpts.insert(doc.sculpts.begin(), {"puff", SculptShape(doc.rest, puff)});  // first in the document, last in the file
   for (const std::string ext : {".gltf", ".glb"}) {
     SCOPED_TRACE(ext);
     const std::string out = dir + "/cube" + ext;
@@ -144,7 +144,7 @@ TEST(GltfWriteBack, MorphCubeGainsATargetAtTheEndAndItsWeightAnimationWidens) {
     test::expect_valid_gltf(out, kMorphCube);
     const Document back = load_document(out);
     EXPECT_EQ(target_names(back), (std::vector<std::string>{"thin", "angle", "puff"}));
-    EXPECT_LT((back.sculpts[2].positions - puff).cwiseAbs().maxCoeff(), 1e-6);
+    EXPECT_LT((back.sculpt_positions(2) - puff).cwiseAbs().maxCoeff(), 1e-6);
 
     const json in = as_numbers(kMorphCube), written = as_numbers(out);
     const auto& sampler = doc.gltf->model.animations[0].samplers[0];
@@ -208,7 +208,7 @@ TEST(GltfWriteBack, CubicSplineWeightsGetAZeroPerTangentAndValue) {
   add_cubic_weights_animation(scene);
   const std::string input = scene.write(dir + "/cubic.gltf");
   Document doc = load_document(input);
-  doc.sculpts.push_back({"grow", part_moved(doc, "BodyNode", 0.5)});
+  doc.add_sculpt("grow", part_moved(doc, "BodyNode", 0.5));
   const std::string out = dir + "/out.gltf";
   save_document(doc, out);
   const json written = as_numbers(out);
@@ -245,8 +245,9 @@ TEST(GltfWriteBack, TenEditsKeepTheSizeAndTheJsonOutsideTheEdit) {
     uintmax_t first_size = 0;
     for (int round = 1; round <= 10; ++round) {
       Document doc = load_document(previous);
-      Positions& x = doc.sculpts[doc.find_sculpt("smile")].positions;
-      x.row(round % 3).array() += 0.01 * round;  // a body vertex (the body's are the first)
+      test::edit_sculpt(doc, doc.find_sculpt("smile"), [&](Positions& x) {
+        x.row(round % 3).array() += 0.01 * round;  // a body vertex (the body's are the first)
+      });
       const std::string out = dir + "/round" + std::to_string(round) + ext;
       save_document(doc, out);
       if (round == 1) first_size = fs::file_size(out);
@@ -271,7 +272,7 @@ TEST(GltfWriteBack, TenEditsKeepTheSizeAndTheJsonOutsideTheEdit) {
 TEST(GltfWriteBack, SparseTargetsStaySparseAndDenseStayDense) {
   const std::string dir = test::make_temp_dir("gltf-back-sparse");
   Document doc = load_document(test::character_scene().write(dir + "/in.gltf"));
-  doc.sculpts.push_back({"lift", part_moved(doc, "HatNode", 0.25)});
+  doc.add_sculpt("lift", part_moved(doc, "HatNode", 0.25));
   SaveOptions sparse;
   sparse.sparse = true;
   const std::string first = dir + "/sparse.gltf";
@@ -284,10 +285,12 @@ TEST(GltfWriteBack, SparseTargetsStaySparseAndDenseStayDense) {
   ASSERT_FALSE(accessor_of(in, 0, 0).contains("sparse"));  // smile moves half of them
 
   Document again = load_document(first);
-  Positions& frown = again.sculpts[again.find_sculpt("frown")].positions;
-  Positions& smile = again.sculpts[again.find_sculpt("smile")].positions;
+  Positions frown = again.sculpt_positions(again.find_sculpt("frown"));
+  Positions smile = again.sculpt_positions(again.find_sculpt("smile"));
   for (const GltfPartInfo& part : gltf_parts(again))
     if (part.node == "BodyNode") frown(part.first_vertex + 1, 0) += 0.1, smile(part.first_vertex, 1) -= 0.1;
+  again.set_sculpt_positions(again.find_sculpt("frown"), frown);
+  again.set_sculpt_positions(again.find_sculpt("smile"), smile);
   const std::string second = dir + "/edited.gltf";
   save_document(again, second);
   test::expect_valid_gltf(second, first);
@@ -296,18 +299,19 @@ TEST(GltfWriteBack, SparseTargetsStaySparseAndDenseStayDense) {
   EXPECT_FALSE(accessor_of(out, 0, 0).contains("sparse"));
   EXPECT_EQ(accessor_of(out, 0, 0)["bufferView"], accessor_of(in, 0, 0)["bufferView"]);
   const Document back = load_document(second);
-  EXPECT_LT((back.sculpts[back.find_sculpt("frown")].positions - frown).cwiseAbs().maxCoeff(), 1e-6);
-  EXPECT_LT((back.sculpts[back.find_sculpt("smile")].positions - smile).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((back.sculpt_positions(back.find_sculpt("frown")) - frown).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((back.sculpt_positions(back.find_sculpt("smile")) - smile).cwiseAbs().maxCoeff(), 1e-6);
 }
 
 // Both eyes of the character (one mesh "Eye", nodes EyeL and EyeR) blink differently.
 Document eyes_blinking_differently(const std::string& input) {
   Document doc = load_document(input);
-  Positions& blink = doc.sculpts[doc.find_sculpt("blink")].positions;
-  for (const GltfPartInfo& part : gltf_parts(doc)) {
-    if (part.node == "EyeL") blink.middleRows(part.first_vertex, part.vertex_count).col(1).array() += 0.02;
-    if (part.node == "EyeR") blink.middleRows(part.first_vertex, part.vertex_count).col(0).array() += 0.01;
-  }
+  test::edit_sculpt(doc, doc.find_sculpt("blink"), [&](Positions& blink) {
+    for (const GltfPartInfo& part : gltf_parts(doc)) {
+      if (part.node == "EyeL") blink.middleRows(part.first_vertex, part.vertex_count).col(1).array() += 0.02;
+      if (part.node == "EyeR") blink.middleRows(part.first_vertex, part.vertex_count).col(0).array() += 0.01;
+    }
+  });
   return doc;
 }
 
@@ -357,7 +361,7 @@ TEST(GltfWriteBack, SplitInstancesGetAMeshOfTheirOwnAndKeepTheirEdits) {
   test::expect_valid_gltf(out, input);
   const Document back = load_document(out);
   const int blink = doc.find_sculpt("blink");
-  EXPECT_LT((back.sculpts[back.find_sculpt("blink")].positions - doc.sculpts[blink].positions).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((back.sculpt_positions(back.find_sculpt("blink")) - doc.sculpt_positions(blink)).cwiseAbs().maxCoeff(), 1e-6);
   const json in = as_numbers(input), written = as_numbers(out);
   ASSERT_EQ(written["meshes"].size(), in["meshes"].size() + 1);
   EXPECT_EQ(written["meshes"].back()["name"], "Eye.EyeR");
@@ -418,7 +422,7 @@ TEST(GltfWriteBack, DracoInputIsDecodedAndWrittenBackUncompressed) {
   const GltfPartInfo first = gltf_parts(doc)[0];
   Positions lift = doc.rest;
   lift.middleRows(first.first_vertex, first.vertex_count).col(2).array() += 1.0;
-  doc.sculpts.push_back({"lift", lift});
+  doc.add_sculpt("lift", lift);
   const std::string dir = test::make_temp_dir("gltf-back-draco");
   const std::string out = dir + "/engine.glb";
   save_document(doc, out);
@@ -430,7 +434,7 @@ TEST(GltfWriteBack, DracoInputIsDecodedAndWrittenBackUncompressed) {
     for (const json& prim : mesh["primitives"]) EXPECT_FALSE(prim.contains("extensions"));
   const Document back = load_document(out);
   EXPECT_LT((back.rest - doc.rest).cwiseAbs().maxCoeff(), 1e-9 * diagonal);
-  const Positions lifted = back.sculpts[back.find_sculpt("lift")].positions;  // other instances of its mesh follow
+  const Positions lifted = back.sculpt_positions(back.find_sculpt("lift"));  // other instances of its mesh follow
   EXPECT_LT((lifted.middleRows(first.first_vertex, first.vertex_count) -
              lift.middleRows(first.first_vertex, first.vertex_count)).cwiseAbs().maxCoeff(), 1e-6 * diagonal);
   // The compressed streams left with the compression: the file holds the decoded data only.
@@ -468,7 +472,7 @@ TEST(GltfWriteBack, MeshoptInputIsDecodedAndWrittenBackUncompressed) {
   const auto stacked = [](const Document& d) {
     Eigen::MatrixXd all(d.rest.rows(), 3 * (1 + d.sculpts.size()));
     all.leftCols(3) = d.rest;
-    for (size_t t = 0; t < d.sculpts.size(); ++t) all.middleCols(3 * (t + 1), 3) = d.sculpts[t].positions;
+    for (size_t t = 0; t < d.sculpts.size(); ++t) all.middleCols(3 * (t + 1), 3) = d.sculpt_positions(t);
     return all;
   };
   const Eigen::MatrixXd decoded = stacked(doc), original = stacked(plain);
@@ -480,7 +484,7 @@ TEST(GltfWriteBack, MeshoptInputIsDecodedAndWrittenBackUncompressed) {
   }
   EXPECT_EQ(doc.topology->num_faces(), plain.topology->num_faces());
 
-  doc.sculpts[0].positions.row(0).array() += 0.1;
+  test::edit_sculpt(doc, 0, [&](Positions& p) { p.row(0).array() += 0.1; });
   const std::string out = dir + "/out.glb";
   save_document(doc, out);
   test::expect_valid_gltf(out, kMorphCube);
@@ -492,7 +496,7 @@ TEST(GltfWriteBack, MeshoptInputIsDecodedAndWrittenBackUncompressed) {
   EXPECT_EQ(written["animations"], in["animations"]);
   const Document back = load_document(out);
   EXPECT_LT((back.rest - doc.rest).cwiseAbs().maxCoeff(), 1e-9);
-  EXPECT_LT((back.sculpts[0].positions - doc.sculpts[0].positions).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((back.sculpt_positions(0) - doc.sculpt_positions(0)).cwiseAbs().maxCoeff(), 1e-6);
 }
 
 // The skinned simple_skin compressed by glTF-Transform: its rotation track (QUATERNION filter)
@@ -518,7 +522,7 @@ TEST(GltfWriteBack, MeshoptRotationTrackIsDecoded) {
     }
     EXPECT_LT(std::min(same, flipped), 1e-3) << "keyframe " << k;
   }
-  doc.sculpts.push_back({"bulge", doc.rest * 1.1});
+  doc.add_sculpt("bulge", doc.rest * 1.1);
   const std::string out = dir + "/out.glb";
   save_document(doc, out);
   test::expect_valid_gltf(out, plain_path);
@@ -568,8 +572,8 @@ TEST(GltfWriteBack, TwoUvSetsAndVertexColoursStay) {
   body["COLOR_0"] = add(colour, TINYGLTF_TYPE_VEC4);
   const std::string input = scene.write(dir + "/uvs.gltf");
   Document doc = load_document(input);
-  doc.sculpts[doc.find_sculpt("smile")].positions.row(1).array() += 0.02;  // a body vertex
-  doc.sculpts.push_back({"grow", part_moved(doc, "BodyNode", 0.1)});
+  test::edit_sculpt(doc, doc.find_sculpt("smile"), [&](Positions& p) { p.row(1).array() += 0.02; });  // a body vertex
+  doc.add_sculpt("grow", part_moved(doc, "BodyNode", 0.1));
   const std::string out = dir + "/out.glb";
   save_document(doc, out);
   test::expect_valid_gltf(out, input);
@@ -592,7 +596,7 @@ TEST(GltfWriteBack, QuantizedFileKeepsItsEncodingOutsideTheEdit) {
   Document doc = load_document(input);
   const int smile_target = doc.find_sculpt("smile");
   for (const GltfPartInfo& part : gltf_parts(doc))
-    if (part.mesh == "Body") doc.sculpts[smile_target].positions.row(part.first_vertex).array() += 0.05;
+    if (part.mesh == "Body") test::edit_sculpt(doc, smile_target, [&](Positions& p) { p.row(part.first_vertex).array() += 0.05; });
   const std::string out = dir + "/out.glb";
   save_document(doc, out);
   test::expect_valid_gltf(out, input);
@@ -610,7 +614,7 @@ TEST(GltfWriteBack, QuantizedFileKeepsItsEncodingOutsideTheEdit) {
   const int rest = raw["meshes"][body]["primitives"][0]["attributes"]["POSITION"];
   EXPECT_NE(written["accessors"][rest]["componentType"], TINYGLTF_COMPONENT_TYPE_FLOAT);  // still quantized
   const Document back = load_document(out);
-  EXPECT_LT((back.sculpts[back.find_sculpt("smile")].positions - doc.sculpts[smile_target].positions)
+  EXPECT_LT((back.sculpt_positions(back.find_sculpt("smile")) - doc.sculpt_positions(smile_target))
                 .cwiseAbs().maxCoeff(), 1e-5);
 }
 
@@ -638,14 +642,14 @@ TEST(Blender, RiggedCharacterWriteBackChangesOnlyTheEdit) {
 
   Document edited = load_document(input);
   ASSERT_EQ(target_names(edited), (std::vector<std::string>{"Bulge", "Flat"}));
-  edited.sculpts[edited.find_sculpt("Bulge")].positions.row(0).array() += 0.05;
+  test::edit_sculpt(edited, edited.find_sculpt("Bulge"), [&](Positions& p) { p.row(0).array() += 0.05; });
   const std::string edited_out = dir + "/edited.glb";
   save_document(edited, edited_out);
   test::expect_valid_gltf(edited_out, input);
   expect_changes_only_in(in, as_numbers(edited_out), {accessor_path(bulge)});
 
   Document added = load_document(input);
-  added.sculpts.push_back({"Grow", added.rest * 1.05});
+  added.add_sculpt("Grow", added.rest * 1.05);
   const std::string added_out = dir + "/added.glb";
   save_document(added, added_out);
   test::expect_valid_gltf(added_out, input);
@@ -667,20 +671,21 @@ TEST(Blender, WriteBackFilesForImport) {
   Document cube = load_document(kMorphCube);
   Positions puff = cube.rest;
   puff.row(0) *= 1.25;
-  cube.sculpts.push_back({"puff", puff});
+  cube.add_sculpt("puff", puff);
   save_document(cube, std::string(dir) + "/writeback_cube.glb");
 
   Document skin = load_document(kAssimp + "/simple_skin/simple_skin.gltf");
-  skin.sculpts.push_back({"bulge", skin.rest * 1.1});
+  skin.add_sculpt("bulge", skin.rest * 1.1);
   save_document(skin, std::string(dir) + "/writeback_skin.glb");
 
   Document character = load_document(scene);
   const GltfPartInfo body = gltf_parts(character)[0];
-  Positions& first = character.sculpts[0].positions;
-  first.middleRows(body.first_vertex, body.vertex_count).col(1).array() += 0.01;
+  test::edit_sculpt(character, 0, [&](Positions& first) {
+    first.middleRows(body.first_vertex, body.vertex_count).col(1).array() += 0.01;
+  });
   Positions grow = character.rest;
   grow.middleRows(body.first_vertex, body.vertex_count) *= 1.05;
-  character.sculpts.insert(character.sculpts.begin(), {"Grow", grow});
+  character.sculpts.insert(character.sculpts.begin(), {"Grow", SculptShape(character.rest, grow)});
   save_document(character, std::string(dir) + "/writeback_scene.glb");
   for (const std::string name : {"cube", "skin", "scene"})
     test::expect_valid_gltf(std::string(dir) + "/writeback_" + name + ".glb",

@@ -109,8 +109,8 @@ TEST(GltfScene, SculptsAreDocumentWideAndCarriedPerMesh) {
   EXPECT_EQ(gltf_meshes_with_sculpt(doc, 2), std::vector<std::string>{"Eye"});
   const auto parts = gltf_parts(doc);
   // Meshes without a target keep their rest in that sculpt; deltas are in world space.
-  auto part_delta = [&](int sculpt, int part) {
-    return (doc.sculpts[sculpt].positions - doc.rest).middleRows(parts[part].first_vertex, 8);
+  auto part_delta = [&](int sculpt, int part) -> Positions {
+    return (doc.sculpt_positions(sculpt) - doc.rest).middleRows(parts[part].first_vertex, 8);
   };
   EXPECT_EQ(part_delta(0, 3).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(part_delta(2, 0).cwiseAbs().maxCoeff(), 0.0);

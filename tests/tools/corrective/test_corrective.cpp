@@ -115,7 +115,7 @@ TEST(Corrective, AppendedAfterTheFileTargetsWithThePoseInTheExtras) {
   EXPECT_EQ(back.gltf->target_names[0], (std::vector<std::string>{"Swell", "elbow_fix"}));
   const int s = back.find_sculpt("elbow_fix");
   ASSERT_GE(s, 0);
-  EXPECT_LT((back.sculpts[s].positions - sculpt).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((back.sculpt_positions(s) - sculpt).cwiseAbs().maxCoeff(), 1e-6);
   const tinygltf::Value& recorded = back.gltf->model.meshes[0].extras.Get(kCorrectivePosesKey).Get("elbow_fix");
   EXPECT_EQ(recorded.Get("animation").Get<std::string>(), "Bend");
   EXPECT_EQ(recorded.Get("time").GetNumberAsDouble(), 0.75);

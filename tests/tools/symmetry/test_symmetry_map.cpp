@@ -269,7 +269,7 @@ TEST(SymmetryMap, LeaningNoisyRestMapsCompletelyAndFlipsBack) {
   }
   std::printf("same partner as on the upright neutral: %d of %d\n", same, map.num_vertices());
   // Flip a sculpt on the leaning rest twice: the sculpt again; once: its support on the partners.
-  const Positions sculpt = rest + (doc.sculpts[0].positions - doc.rest);
+  const Positions sculpt = rest + (doc.sculpt_positions(0) - doc.rest);
   const SymmetryOps ops(*doc.topology, rest, map, {}, "leaning");
   const Positions flipped = ops.flip(sculpt);
   const double scale = (sculpt - rest).cwiseAbs().maxCoeff();

@@ -17,8 +17,8 @@ double rms_displacement(const Positions& sculpt, const Positions& rest) {
 
 struct Ict {
   Document doc = test::ict_document({"mouthSmile_L", "mouthSmile_R", "eyeBlink_L", "eyeBlink_R"});
-  const Positions& sculpt(const std::string& name) const {
-    return doc.sculpts[static_cast<size_t>(doc.find_sculpt(name))].positions;
+  Positions sculpt(const std::string& name) const {
+    return doc.sculpt_positions(static_cast<size_t>(doc.find_sculpt(name)));
   }
 };
 
@@ -119,7 +119,7 @@ void expect_split_combines(const Document& doc, double width, bool float_rest) {
   const Positions& rest = doc.rest;
   const SymmetryOps ops(*doc.topology, rest, compute_symmetry_map(*doc.topology, rest, {}), {}, "ict");
   for (const char* name : {"mouthSmile_L", "mouthSmile_R", "eyeBlink_L"}) {
-    const Positions& sculpt = doc.sculpts[static_cast<size_t>(doc.find_sculpt(name))].positions;
+    const Positions& sculpt = doc.sculpt_positions(static_cast<size_t>(doc.find_sculpt(name)));
     const SplitSculpt halves = ops.split(sculpt, width);
     const Positions combined = combine_sculpts(rest, {&halves.left, &halves.right});
     int moving = 0, inexact = 0;
