@@ -511,6 +511,23 @@ void number_by_document_vertex(WeldMap& weld, const MeshPrimitives& mesh) {
     if (w >= 0) w = id_of[w];
 }
 
+// The weld on positions split where any morph target moves the welded copies differently, one
+// target at a time (the primitives' rows concatenated in the weld's order).
+void split_welds_by_target_deltas(WeldMap& weld, const MeshPrimitives& mesh) {
+  std::vector<float> rows;
+  for (size_t t = 0; t < mesh.target_count; ++t) {
+    if (mesh.prims.size() == 1) {
+      const FloatRows& deltas = mesh.prims[0].deltas[t];
+      split_welds_by_rows(weld, {deltas.data(), static_cast<size_t>(deltas.size())});
+      continue;
+    }
+    rows.clear();
+    for (const ReadPrimitive& read : mesh.prims)
+      rows.insert(rows.end(), read.deltas[t].data(), read.deltas[t].data() + read.deltas[t].size());
+    split_welds_by_rows(weld, rows);
+  }
+}
+
 // Welds a mesh's vertices on position + every target delta, except where that would make the
 // mesh non-manifold (coincident vertices of separate parts). A mesh marked as being in document
 // layout (our own fresh scenes) keeps every vertex, used or not, and welds only the copies its
@@ -518,7 +535,7 @@ void number_by_document_vertex(WeldMap& weld, const MeshPrimitives& mesh) {
 WeldMap weld_mesh(const MeshPrimitives& mesh, bool document_layout, int& file_vertex_count,
                   int& undone_welds) {
   const bool by_document_vertex = document_layout && has_document_vertices(mesh);
-  const int key_size = 3 * static_cast<int>(1 + mesh.target_count) + (document_layout ? 1 : 0);
+  const int key_size = 3 + (document_layout ? 1 : 0);
   size_t total = 0;
   for (const ReadPrimitive& read : mesh.prims) total += static_cast<size_t>(read.layout.file_positions.rows());
   std::vector<double> keys(total * static_cast<size_t>(key_size));
@@ -537,14 +554,11 @@ WeldMap weld_mesh(const MeshPrimitives& mesh, bool document_layout, int& file_ve
         key(i)[key_size - 1] = by_document_vertex ? read.document_vertex[static_cast<size_t>(i)]
                                                   : static_cast<double>(base + static_cast<size_t>(i));
     }
-    for_each_index(static_cast<int>(read.deltas.size()), [&](int t) {
-      for (Eigen::Index i = 0; i < x.rows(); ++i)
-        for (int c = 0; c < 3; ++c) key(i)[3 + 3 * t + c] = read.deltas[t](i, c);
-    });
     use.insert(use.end(), used.begin(), used.end());
     file_vertex_count += static_cast<int>(std::count(used.begin(), used.end(), 1));
   }
   WeldMap weld = weld_equal_keys(keys, key_size, use);
+  split_welds_by_target_deltas(weld, mesh);
   if (by_document_vertex) {
     number_by_document_vertex(weld, mesh);
     return weld;

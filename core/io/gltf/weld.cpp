@@ -101,6 +101,38 @@ WeldMap weld_equal_keys(const std::vector<double>& keys, int key_size, const std
   return map;
 }
 
+void split_welds_by_rows(WeldMap& map, std::span<const float> rows) {
+  const auto same_row = [&](size_t a, size_t b) {
+    for (size_t c = 0; c < 3; ++c)
+      if (bits(rows[3 * a + c]) != bits(rows[3 * b + c])) return false;
+    return true;
+  };
+  // Per welded vertex: its first input vertex, and the vertex split off it for the next distinct
+  // row (−1: none yet). Welds are mostly pairs at seams, so the chains are short.
+  std::vector<int> first(static_cast<size_t>(map.num_welded), -1), split(first);
+  for (size_t i = 0; i < map.welded.size(); ++i) {
+    int w = map.welded[i];
+    if (w < 0) continue;
+    if (first[w] < 0) first[w] = static_cast<int>(i);
+    while (!same_row(i, static_cast<size_t>(first[w]))) {
+      if (split[w] < 0) {
+        split[w] = map.num_welded++;
+        first.push_back(static_cast<int>(i));
+        split.push_back(-1);
+      }
+      w = split[w];
+    }
+    map.welded[i] = w;
+  }
+  std::vector<int> renumbered(first.size(), -1);
+  int next = 0;
+  for (int& w : map.welded)
+    if (w >= 0) {
+      if (renumbered[w] < 0) renumbered[w] = next++;
+      w = renumbered[w];
+    }
+}
+
 int undo_nonmanifold_welds(WeldMap& map, const std::vector<std::array<int, 3>>& triangles) {
   std::vector<int> group_size(static_cast<size_t>(map.num_welded), 0);
   for (int w : map.welded)

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "core/base/atomic_file.h"
@@ -325,6 +326,36 @@ TEST(GltfWeld, MergesOnlyEqualPositionAndDeltas) {
   EXPECT_EQ(map.welded, (std::vector<int>{0, 0, 1, -1}));
   WeldMap signed_zero = weld_equal_keys(keys, 6, {1, 0, 0, 1});
   EXPECT_EQ(signed_zero.welded, (std::vector<int>{0, -1, -1, 0}));
+}
+
+// Welding on positions and then splitting by each target's rows gives the weld of the whole key
+// table (position + every delta), numbering included, on keys drawn from a few values so that
+// equal positions with different deltas, and −0 against +0, are common.
+TEST(GltfWeld, SplittingByEachTargetEqualsWeldingTheWholeKey) {
+  std::mt19937 random(7);
+  const float values[] = {0.0f, -0.0f, 1.0f, 0.5f};
+  const auto pick = [&] { return values[random() % 4]; };
+  for (int trial = 0; trial < 20; ++trial) {
+    const size_t count = 200, targets = 3, key_size = 3 * (1 + targets);
+    std::vector<double> keys(count * key_size);
+    std::vector<std::vector<float>> deltas(targets, std::vector<float>(3 * count));
+    std::vector<char> use(count);
+    for (size_t i = 0; i < count; ++i) {
+      use[i] = random() % 5 != 0;
+      for (size_t c = 0; c < 3; ++c) keys[i * key_size + c] = pick();
+      for (size_t t = 0; t < targets; ++t)
+        for (size_t c = 0; c < 3; ++c)
+          keys[i * key_size + 3 + 3 * t + c] = deltas[t][3 * i + c] = random() % 3 ? 0.0f : pick();
+    }
+    std::vector<double> positions(3 * count);
+    for (size_t i = 0; i < count; ++i)
+      for (size_t c = 0; c < 3; ++c) positions[3 * i + c] = keys[i * key_size + c];
+    WeldMap split = weld_equal_keys(positions, 3, use);
+    for (const auto& rows : deltas) split_welds_by_rows(split, rows);
+    const WeldMap whole = weld_equal_keys(keys, static_cast<int>(key_size), use);
+    EXPECT_EQ(split.num_welded, whole.num_welded);
+    EXPECT_EQ(split.welded, whole.welded);
+  }
 }
 
 TEST(GltfQuads, FanDecodingAndEncodingAreInverse) {
