@@ -552,5 +552,95 @@ TEST(Bandage, KeepVolumeOnAnOpenMeshSaysSoAndKeepsThePlainFill) {
   EXPECT_EQ(kept, plain);
 }
 
+// Cross-product matrix: cross_matrix(v) * w = v × w.
+Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+
+// The constrained optimum computed independently of the solver: Newton's method on the whole
+// optimality system (A X)_F = μ ∇V_F(X), V(X) = V_rest, with the exact Hessian of the volume,
+// assembled densely and solved by LU, from the plain fill until the step is at rounding level.
+Positions dense_keep_volume_optimum(const Topology& t, const Eigen::SparseMatrix<double>& A,
+                                    const Positions& filled, const std::vector<int>& free,
+                                    double rest_volume) {
+  const int f = static_cast<int>(free.size());
+  std::vector<int> index(static_cast<size_t>(filled.rows()), -1);
+  for (int i = 0; i < f; ++i) index[static_cast<size_t>(free[static_cast<size_t>(i)])] = i;
+  const Eigen::MatrixXd A_dense = Eigen::MatrixXd(A);
+  Positions x = filled;
+  double mu = 0;
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    Eigen::MatrixXd gradient = Eigen::MatrixXd::Zero(x.rows(), 3);
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(3 * f + 1, 3 * f + 1);
+    for (const auto& tri : fan_triangles(t)) {
+      for (size_t k = 0; k < 3; ++k) {
+        const int a = tri[k], b = tri[(k + 1) % 3], c = tri[(k + 2) % 3];
+        const Eigen::Vector3d xb = x.row(b).transpose(), xc = x.row(c).transpose();
+        gradient.row(a) += xb.cross(xc).transpose() / 6;
+        // ∂/∂b (b × c) = −[c]×, ∂/∂c (b × c) = [b]×.
+        const int a_index = index[static_cast<size_t>(a)], b_index = index[static_cast<size_t>(b)];
+        const int c_index = index[static_cast<size_t>(c)];
+        if (a_index < 0) continue;
+        if (b_index >= 0) J.block<3, 3>(3 * a_index, 3 * b_index) += mu * cross_matrix(xc) / 6;
+        if (c_index >= 0) J.block<3, 3>(3 * a_index, 3 * c_index) -= mu * cross_matrix(xb) / 6;
+      }
+    }
+    Eigen::VectorXd residual(3 * f + 1);
+    const Eigen::MatrixXd energy_gradient = A_dense * Eigen::MatrixXd(x);
+    for (int i = 0; i < f; ++i) {
+      const int v = free[static_cast<size_t>(i)];
+      for (int d = 0; d < 3; ++d) {
+        residual(3 * i + d) = energy_gradient(v, d) - mu * gradient(v, d);
+        J(3 * i + d, 3 * f) = -gradient(v, d);
+        J(3 * f, 3 * i + d) = gradient(v, d);
+        for (int j = 0; j < f; ++j)
+          J(3 * i + d, 3 * j + d) += A_dense(v, free[static_cast<size_t>(j)]);
+      }
+    }
+    residual(3 * f) = enclosed_volume(t, x) - rest_volume;
+    const Eigen::VectorXd step = J.partialPivLu().solve(-residual);
+    for (int i = 0; i < f; ++i)
+      x.row(free[static_cast<size_t>(i)]) += step.segment<3>(3 * i).transpose();
+    mu += step(3 * f);
+    if (step.head(3 * f).cwiseAbs().maxCoeff() <= 1e-15 * bounding_box_diagonal(x)) break;
+  }
+  return x;
+}
+
+// Keep volume against the dense Newton solve of its optimality system, on a dented sphere: the
+// solver's result is the constrained optimum to 1e-8 of the mesh size (it stops once a step moves
+// the shape by less than 1e-7 of it, and each step contracts the distance left).
+TEST(Bandage, KeepVolumeEqualsADenseNewtonSolveOfItsOptimalityConditions) {
+  const Mesh sphere = make_quad_sphere(8);
+  const Topology& t = *sphere.topology;
+  const VertexWeights sel = ball_selection(sphere.positions, {0, 0, 1}, 1.0);
+  Positions dented = sphere.positions;
+  for (int v = 0; v < dented.rows(); ++v)
+    if (sel(v) > 0)
+      dented(v, 2) -= 0.4 * (1 - (dented.row(v) - Eigen::RowVector3d(0, 0, 1)).norm());
+  const Positions filled = bandage(sphere.topology, sphere.positions, dented, sel, {});
+  BandageOptions options;
+  options.keep_volume = true;
+  BandageStats stats;
+  const Positions kept = bandage(sphere.topology, sphere.positions, dented, sel, options, &stats);
+  std::vector<int> free;
+  for (int v = 0; v < sel.size(); ++v)
+    if (sel(v) > 0) free.push_back(v);
+  const Eigen::SparseMatrix<double> A = bandage_energy_matrix(
+      build_laplacian(t, normalize_to_unit_diagonal(sphere.positions).positions,
+                      LaplacianKind::polygon), 2);
+  const double rest_volume = enclosed_volume(t, sphere.positions);
+  const Positions optimum = dense_keep_volume_optimum(t, A, filled, free, rest_volume);
+  const double size = bounding_box_diagonal(sphere.positions);
+  ASSERT_NEAR(enclosed_volume(t, optimum), rest_volume, 1e-13 * rest_volume);
+  EXPECT_GT(test::max_distance(optimum, filled), 1e-2 * size);  // keep volume moved the fill
+  std::cout << "keep volume against the dense Newton optimum: " << stats.volume_steps
+            << " steps, largest difference " << test::max_distance(kept, optimum) / size
+            << " of the mesh size\n";
+  EXPECT_LE(test::max_distance(kept, optimum), 1e-8 * size);
+}
+
 }  // namespace
 }  // namespace sk
