@@ -1,6 +1,7 @@
 #include "core/tools/bandage/bandage.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 
@@ -49,17 +50,23 @@ std::vector<int> checked_free_vertices(const Positions& current, const VertexWei
   return free;
 }
 
-// Derivative of face_six_volume() when every vertex v moves along direction.row(v).
-double six_volume_slope(std::span<const int> face, const Positions& x,
-                        const Positions& direction) {
+// Coefficients (constant first) of face_six_volume() as a cubic in λ when every vertex v moves to
+// x.row(v) + λ direction.row(v): each fan triangle's determinant expanded by multilinearity.
+std::array<double, 4> six_volume_cubic(std::span<const int> face, const Positions& x,
+                                       const Positions& direction) {
   const Eigen::RowVector3d a = x.row(face[0]), da = direction.row(face[0]);
-  double slope = 0;
+  std::array<double, 4> cubic{0, 0, 0, 0};
   for (size_t k = 1; k + 1 < face.size(); ++k) {
     const Eigen::RowVector3d b = x.row(face[k]), c = x.row(face[k + 1]);
-    slope += da.dot(b.cross(c)) + Eigen::RowVector3d(direction.row(face[k])).dot(c.cross(a)) +
-             Eigen::RowVector3d(direction.row(face[k + 1])).dot(a.cross(b));
+    const Eigen::RowVector3d db = direction.row(face[k]), dc = direction.row(face[k + 1]);
+    const Eigen::RowVector3d bc = b.cross(c), dbdc = db.cross(dc);
+    const Eigen::RowVector3d mixed = db.cross(c) + b.cross(dc);
+    cubic[0] += a.dot(bc);
+    cubic[1] += da.dot(bc) + a.dot(mixed);
+    cubic[2] += a.dot(dbdc) + da.dot(mixed);
+    cubic[3] += da.dot(dbdc);
   }
-  return slope;
+  return cubic;
 }
 
 // Adds ∂(6V)/∂x of a polygon's fan triangles to the rows of `gradient`.
@@ -128,39 +135,47 @@ struct VolumeFit {
                        amplitude[component_of(free[i])] * direction.row(free[i]);
   }
 
-  // Per component: 6 × the volume of `faces` at x, and its derivative along `direction`.
-  void touching_six_volumes(const Positions& x, const Positions* direction,
-                            std::vector<double>& six_volumes, std::vector<double>& slopes) const {
-    six_volumes.assign(restore.size(), 0.0);
-    slopes.assign(restore.size(), 0.0);
-    for (int f : faces) {
-      const size_t c = component_of(topology.face(f)[0]);
-      six_volumes[c] += face_six_volume(topology.face(f), x);
-      if (direction) slopes[c] += six_volume_slope(topology.face(f), x, *direction);
-    }
+  // Per component: 6 × the volume of `faces` at x.
+  std::vector<double> touching_six_volumes(const Positions& x) const {
+    std::vector<double> six_volumes(restore.size(), 0.0);
+    for (int f : faces)
+      six_volumes[component_of(topology.face(f)[0])] += face_six_volume(topology.face(f), x);
+    return six_volumes;
   }
 
-  // Newton on the amplitudes of x = filled + λ_c direction until every restored component has
-  // its target volume to 1e-12; false if that fails or needs a move longer than `reach`. Starts
-  // from the previous direction's amplitudes, which the next direction barely changes.
+  // Amplitudes of x = filled + λ_c direction that give every restored component its target
+  // volume to 1e-12, then x moved there; false if that fails or needs a move longer than `reach`.
+  // The volume along a direction is a cubic in λ_c (one pass over the faces for its
+  // coefficients); Newton on it starts from the previous direction's amplitudes, which the next
+  // direction barely changes.
   bool fit_amplitudes(const Positions& direction, const std::vector<double>& target, Positions& x,
                       double reach) {
     if (amplitude.size() != restore.size()) amplitude.assign(restore.size(), 0.0);
     volume = filled_volume;
-    std::vector<double> touching, slope;
+    put_back(x);
+    std::vector<std::array<double, 4>> cubic(restore.size(), {0, 0, 0, 0});
+    for (int f : faces) {
+      const auto face_cubic = six_volume_cubic(topology.face(f), x, direction);
+      auto& sum = cubic[component_of(topology.face(f)[0])];
+      for (int p = 0; p < 4; ++p) sum[p] += face_cubic[p];
+    }
+    for (size_t c = 0; c < restore.size(); ++c)
+      if (restore[c] && !fit_cubic(cubic[c], filled_volume[c] - filled_touching[c] / 6.0,
+                                   target[c], amplitude[c], volume[c]))
+        return false;
+    move(direction, x);
+    return largest_move(direction) <= reach;
+  }
+  // Newton on volume(λ) = base + cubic(λ) / 6 = target from λ; false if it does not converge.
+  static bool fit_cubic(const std::array<double, 4>& p, double base, double target, double& lambda,
+                        double& volume) {
     for (int step = 0; step < 30; ++step) {
-      move(direction, x);
-      touching_six_volumes(x, &direction, touching, slope);
-      bool converged = true;
-      for (size_t c = 0; c < restore.size(); ++c) {
-        if (!restore[c]) continue;
-        volume[c] = filled_volume[c] + (touching[c] - filled_touching[c]) / 6.0;
-        const double residual = volume[c] - target[c];
-        if (std::abs(residual) <= 1e-12 * std::abs(target[c])) continue;
-        converged = false;
-        amplitude[c] -= 6.0 * residual / slope[c];
-      }
-      if (converged) return largest_move(direction) <= reach;
+      volume = base + (p[0] + lambda * (p[1] + lambda * (p[2] + lambda * p[3]))) / 6.0;
+      const double residual = volume - target;
+      if (std::abs(residual) <= 1e-12 * std::abs(target)) return true;
+      const double slope = (p[1] + lambda * (2 * p[2] + lambda * 3 * p[3])) / 6.0;
+      lambda -= residual / slope;
+      if (!std::isfinite(lambda)) return false;
     }
     return false;
   }
@@ -289,8 +304,8 @@ void BandageSolver::solve(const Positions& current, const VertexWeights& selecti
 // Keep volume solves min ‖LX‖² subject to V_c(X) = rest V_c for every touched closed component c.
 // Its optimality condition says the correction from the plain fill is λ_c A_FF⁻¹ ∇V_F(X), so
 // each outer step recomputes that direction at the current X (one back-substitution) and finds
-// the amplitudes that give the exact rest volumes along it (Newton: V is cubic in λ_c). Only the
-// faces touching F change volume, so a Newton step costs O(those faces).
+// the amplitudes that give the exact rest volumes along it (V is cubic in λ_c). Only the faces
+// touching F change volume, so fitting a direction costs one pass over those faces.
 void BandageSolver::restore_rest_volume(std::span<const int> free, const VertexWeights& selection,
                                         Positions& result, BandageStats& s) {
   const Topology& t = *topology_;
@@ -298,8 +313,7 @@ void BandageSolver::restore_rest_volume(std::span<const int> free, const VertexW
   if (std::find(restore.begin(), restore.end(), 1) == restore.end()) return;
   VolumeFit fit{t, free, faces_touching(t, free), std::move(restore), fit_rows(free, result),
                 component_volumes(t, result), {}, {}, {}};
-  std::vector<double> unused_slopes;
-  fit.touching_six_volumes(result, nullptr, fit.filled_touching, unused_slopes);
+  fit.filled_touching = fit.touching_six_volumes(result);
   const double reach = rest_diagonal_;
   // Reused n×3 buffers, zero outside the rows this call touches (reset below before returning),
   // so a call costs O(|F|) there instead of two fresh 4.8 MB pages-faulting allocations at 200k.
