@@ -13,12 +13,14 @@ time in scheduling/idle, reading, factorization, solving and writing, and the mo
 200 targets x 500 shapes job on 1, 10 and 100 such machines from those measured parts.
 
 Usage: PYTHONPATH=build/python /usr/bin/python3 bench/bench_farm.py [--cli build/bin/sculptkit-cli]
-       [--work /tmp/sculptkit-bench-farm] [--storage-mb-s 500]
+       [--work /tmp/sculptkit-bench-farm] [--characters 8] [--storage-mb-s 500]
+(--characters 4: the job of the earlier runs, the identities alone)
 """
 import argparse
 import filecmp
 import math
 import os
+import shutil
 import statistics
 import subprocess
 import sys
@@ -120,10 +122,10 @@ def task_overhead(client, workers, count=400):
     return statistics.median(walls) * workers / count, statistics.median(trips)
 
 
-def run_farm(client, job, out, chunk):
-    rest, shapes, identities = job
+def run_farm(client, job, targets, out, chunk):
+    rest, shapes, _ = job
     start = time.perf_counter()
-    report = farm.transfer_library((rest, shapes), [identities], out, client=client, chunk=chunk)
+    report = farm.transfer_library((rest, shapes), targets, out, client=client, chunk=chunk)
     return time.perf_counter() - start, report
 
 
@@ -139,6 +141,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--cli", default=os.path.join(HERE, "..", "build", "bin", "sculptkit-cli"))
     parser.add_argument("--work", default="/tmp/sculptkit-bench-farm")
+    parser.add_argument("--characters", type=int, default=8, choices=range(2, 9), metavar="2..8",
+                        help="targets of the job: the identities first, then the blends")
     parser.add_argument("--chunk", type=int, default=farm.DEFAULT_CHUNK)
     parser.add_argument("--storage-mb-s", type=float, default=500.0,
                         help="assumed aggregate write bandwidth of the farm's shared storage")
@@ -147,13 +151,19 @@ def main():
 
     job = make_job(args.work)
     rest, shapes, identities = job
-    job_targets = len(os.listdir(identities))
+    characters = [os.path.join(identities, f"{kind}00{i}.obj") for kind in ("identity", "blend") for i in range(4)]
+    characters = characters[:args.characters]
+    job_targets = len(characters)
     print(f"cpu: {cpu_model()}, {os.cpu_count()} cores; 106k job: {job_targets} targets x {len(shapes)} shapes; "
           f"chunk {args.chunk}")
-    cli_args = ["transfer", "--source-rest", rest, "--target-rest", identities]
+    cli_args = ["transfer", "--source-rest", rest]
+    for c in characters:
+        cli_args += ["--target-rest", c]
     for s in shapes:
         cli_args += ["--sculpt", s]
     serial_out = os.path.join(args.work, "out_serial")
+    for folder in ["out_serial", "out_farm1", "out_farm2"]:
+        shutil.rmtree(os.path.join(args.work, folder), ignore_errors=True)
     start = time.perf_counter()
     subprocess.run([args.cli, *cli_args, "--out-dir", serial_out], check=True, capture_output=True)
     serial = time.perf_counter() - start
@@ -165,7 +175,7 @@ def main():
         with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
                 Client(cluster) as client:
             out = os.path.join(args.work, f"out_farm{workers}")
-            wall, report = run_farm(client, job, out, args.chunk)
+            wall, report = run_farm(client, job, characters, out, args.chunk)
             identical = same_tree(out, serial_out)
             results[workers] = (wall, report)
             print(f"farm {workers} worker(s)       {wall:7.2f} s  {n_shapes / wall:6.2f} shapes/s  "

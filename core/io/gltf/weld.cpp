@@ -139,24 +139,30 @@ int undo_nonmanifold_welds(WeldMap& map, const std::vector<std::array<int, 3>>& 
     if (w >= 0) ++group_size[w];
   // Groups on a non-manifold edge or a collapsed triangle are undone entirely.
   std::vector<char> undo(group_size.size(), 0);
-  std::map<std::pair<int, int>, int> directed;  // welded edge → triangles using it that way
+  // An edge used twice in one direction (by two triangles, or with a third triangle on it): the
+  // directed welded edges sorted, so equal ones are neighbours.
+  std::vector<uint64_t> directed;
+  directed.reserve(3 * triangles.size());
   for (const auto& t : triangles) {
     const int a = map.welded[t[0]], b = map.welded[t[1]], c = map.welded[t[2]];
     if (a == b || b == c || a == c) {
       undo[a] = undo[b] = undo[c] = 1;
       continue;
     }
-    for (auto [u, v] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) ++directed[{u, v}];
+    for (auto [u, v] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}})
+      directed.push_back(static_cast<uint64_t>(u) << 32 | static_cast<uint32_t>(v));
   }
-  for (const auto& [edge, count] : directed) {
-    auto reverse = directed.find({edge.second, edge.first});
-    const int total = count + (reverse == directed.end() ? 0 : reverse->second);
-    if (count > 1 || total > 2) undo[edge.first] = undo[edge.second] = 1;
-  }
+  std::sort(directed.begin(), directed.end());
+  for (size_t k = 1; k < directed.size(); ++k)
+    if (directed[k] == directed[k - 1]) undo[directed[k] >> 32] = undo[directed[k] & 0xffffffffu] = 1;
   // Groups whose triangles form several fans split into one vertex per fan.
   const std::vector<int> fan = fan_of_input_vertex(map.welded, group_size, triangles, undo);
 
-  std::map<std::pair<int, int>, int> renumber;  // (old welded vertex, part) → new vertex
+  // New vertices in first-use order: one per old welded vertex, or one per (old vertex, part)
+  // where a weld is undone or split into fans.
+  std::vector<int> whole(group_size.size(), -1);
+  std::map<std::pair<int, int>, int> parted;
+  int next = 0;
   std::vector<char> split(group_size.size(), 0);
   for (size_t i = 0; i < map.welded.size(); ++i) {
     int& w = map.welded[i];
@@ -164,10 +170,17 @@ int undo_nonmanifold_welds(WeldMap& map, const std::vector<std::array<int, 3>>& 
     int part = -1;
     if (group_size[w] > 1 && undo[w]) part = static_cast<int>(i);
     else if (fan[i] >= 0) part = fan[i];
-    if (part >= 0) split[w] = 1;
-    w = renumber.try_emplace({w, part}, static_cast<int>(renumber.size())).first->second;
+    if (part < 0) {
+      if (whole[w] < 0) whole[w] = next++;
+      w = whole[w];
+      continue;
+    }
+    split[w] = 1;
+    const auto [it, added] = parted.try_emplace({w, part}, next);
+    next += added;
+    w = it->second;
   }
-  map.num_welded = static_cast<int>(renumber.size());
+  map.num_welded = next;
   return static_cast<int>(std::count(split.begin(), split.end(), 1));
 }
 
