@@ -100,8 +100,9 @@ ByteRange check_view(const tinygltf::Model& model, int view_index, size_t offset
   return {data.data() + view.byteOffset + offset, stride};
 }
 
+template <class Scalar>
 void apply_sparse(const tinygltf::Model& model, const tinygltf::Accessor& accessor, int components,
-                  size_t element_size, AccessorValues& out, const std::string& what,
+                  size_t element_size, AccessorData<Scalar>& out, const std::string& what,
                   const std::string& where) {
   const auto& sparse = accessor.sparse;
   if (sparse.count <= 0 || static_cast<size_t>(sparse.count) > accessor.count)
@@ -125,15 +126,14 @@ void apply_sparse(const tinygltf::Model& model, const tinygltf::Accessor& access
                              " is out of range or not increasing");
     previous = index;
     for (int c = 0; c < components; ++c)
-      out.values[index * components + c] =
+      out.values[index * components + c] = static_cast<Scalar>(
           decode(values.first + k * element_size + c * component_bytes, accessor.componentType,
-                 accessor.normalized);
+                 accessor.normalized));
   }
 }
 
-}  // namespace
-
-AccessorValues read_accessor(const tinygltf::Model& model, int index, const std::string& where) {
+template <class Scalar>
+AccessorData<Scalar> read_accessor_as(const tinygltf::Model& model, int index, const std::string& where) {
   if (index < 0 || index >= static_cast<int>(model.accessors.size()))
     throw Error(where, "missing accessor " + std::to_string(index));
   const tinygltf::Accessor& accessor = model.accessors[index];
@@ -147,25 +147,35 @@ AccessorValues read_accessor(const tinygltf::Model& model, int index, const std:
                            std::to_string(accessor.count));
   const size_t element_size = static_cast<size_t>(bytes) * components;
 
-  AccessorValues out;
+  AccessorData<Scalar> out;
   out.count = static_cast<int>(accessor.count);
   out.components = components;
-  out.values.assign(static_cast<size_t>(accessor.count) * components, 0.0);
+  out.values.assign(static_cast<size_t>(accessor.count) * components, Scalar{0});
   if (accessor.bufferView >= 0) {
     ByteRange range = check_view(model, accessor.bufferView, accessor.byteOffset, accessor.count,
                                  element_size, true, what, where);
     for (size_t i = 0; i < accessor.count; ++i)
       for (int c = 0; c < components; ++c)
-        out.values[i * components + c] = decode(range.first + i * range.stride + c * bytes,
-                                                accessor.componentType, accessor.normalized);
+        out.values[i * components + c] = static_cast<Scalar>(
+            decode(range.first + i * range.stride + c * bytes, accessor.componentType, accessor.normalized));
   } else if (!accessor.sparse.isSparse) {
     throw Error(where, what + "has neither a bufferView nor sparse data");
   }
   if (accessor.sparse.isSparse)
     apply_sparse(model, accessor, components, element_size, out, what, where);
-  for (double v : out.values)
+  for (Scalar v : out.values)
     if (!std::isfinite(v)) throw Error(where, what + "contains a non-finite value");
   return out;
+}
+
+}  // namespace
+
+AccessorValues read_accessor(const tinygltf::Model& model, int index, const std::string& where) {
+  return read_accessor_as<double>(model, index, where);
+}
+
+FloatAccessorValues read_float_accessor(const tinygltf::Model& model, int index, const std::string& where) {
+  return read_accessor_as<float>(model, index, where);
 }
 
 std::vector<uint32_t> read_indices(const tinygltf::Model& model, int accessor, int vertex_count,

@@ -323,12 +323,12 @@ void check_position_type(const tinygltf::Model& model, int accessor, const std::
                           ") and the file does not use KHR_mesh_quantization");
 }
 
-template <class Rows = Positions>
-Rows as_positions(const AccessorValues& values, const std::string& path, const std::string& what) {
+template <class Rows = Positions, class Values>
+Rows as_positions(const Values& values, const std::string& path, const std::string& what) {
   if (values.components != 3) throw Error(path, what + " is not VEC3");
   Rows p(values.count, 3);
   std::transform(values.values.begin(), values.values.end(), p.data(),
-                 [](double v) { return static_cast<typename Rows::Scalar>(v); });
+                 [](auto v) { return static_cast<typename Rows::Scalar>(v); });
   return p;
 }
 
@@ -430,7 +430,7 @@ FloatRows target_deltas(const tinygltf::Model& model, const tinygltf::Primitive&
                         const std::string& path, const std::string& what) {
   auto t = prim.targets[k].find("POSITION");
   if (t == prim.targets[k].end()) return FloatRows::Zero(count, 3);  // the target leaves positions alone
-  FloatRows deltas = as_positions<FloatRows>(read_accessor(model, t->second, path), path, what + "target POSITION");
+  FloatRows deltas = as_positions<FloatRows>(read_float_accessor(model, t->second, path), path, what + "target POSITION");
   check_position_type(model, t->second, path, what + "target POSITION");
   if (deltas.rows() != count)
     throw Error(path, what + "a morph target has " + std::to_string(deltas.rows()) + " vertices, POSITION has " +
@@ -514,6 +514,8 @@ void number_by_document_vertex(WeldMap& weld, const MeshPrimitives& mesh) {
 // The weld on positions split where any morph target moves the welded copies differently, one
 // target at a time (the primitives' rows concatenated in the weld's order).
 void split_welds_by_target_deltas(WeldMap& weld, const MeshPrimitives& mesh) {
+  const auto used = std::count_if(weld.welded.begin(), weld.welded.end(), [](int w) { return w >= 0; });
+  if (used == weld.num_welded) return;  // nothing welded on positions, nothing to split
   std::vector<float> rows;
   for (size_t t = 0; t < mesh.target_count; ++t) {
     if (mesh.prims.size() == 1) {
@@ -724,12 +726,14 @@ void place_sculpt_rows(const Document& doc, const Placement& p, int s, Positions
 // Each sculpt's rows from every instance, stored as what moves; each target's float deltas are
 // freed once its sculpt is placed (a target belongs to one sculpt).
 void place_sculpts(Document& doc, const std::vector<Placement>& placements) {
-  for_each_index(static_cast<int>(doc.sculpts.size()), [&](int s) {
-    Positions x(doc.rest.rows(), 3);
-    for (const Placement& p : placements) place_sculpt_rows(doc, p, s, x);
-    doc.sculpts[s].shape.set(doc.rest, x);
-    for (const Placement& p : placements)
-      if (const int t = p.target_of_sculpt[s]; t >= 0) p.local->shapes.deltas[t] = FloatRows();
+  parallel_for(static_cast<int>(doc.sculpts.size()), 0, 1, [&](int begin, int end) {
+    Positions x(doc.rest.rows(), 3);  // one scratch per thread, not a fresh page-faulting one per sculpt
+    for (int s = begin; s < end; ++s) {
+      for (const Placement& p : placements) place_sculpt_rows(doc, p, s, x);
+      doc.sculpts[s].shape.set(doc.rest, x);
+      for (const Placement& p : placements)
+        if (const int t = p.target_of_sculpt[s]; t >= 0) p.local->shapes.deltas[t] = FloatRows();
+    }
   });
 }
 
