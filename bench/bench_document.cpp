@@ -10,6 +10,8 @@
 // document still holds resident afterwards. Freed memory is handed back to the system
 // (malloc_trim) before each reading, so that neither counts what the C library merely kept.
 #include <benchmark/benchmark.h>
+#include <algorithm>
+#include <chrono>
 
 #include <filesystem>
 #include <malloc.h>
@@ -17,9 +19,12 @@
 #include <stdexcept>
 #include <utility>
 
+#include "app/ui/document_session.h"
 #include "bench/bench_meshes.h"
 #include "core/io/io.h"
 #include "core/io/obj.h"
+#include "core/io/recovery.h"
+#include "core/tools/bandage/bandage.h"
 #include "tests/support/baselines/subdivide.h"
 
 namespace sk {
@@ -88,6 +93,94 @@ void BM_Open(benchmark::State& state) {
   state.counters["open_peak_mb"] = open_peak;
   state.counters["document_mb"] = held;
 }
+
+double elapsed_ms(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
+}
+
+// The app's autosave (the recovery file: every sculpt's moved rows) against a full save of the
+// same opened rig (glTF write-back to a new file), both timed here; x_full_save is their ratio.
+void BM_Autosave(benchmark::State& state) {
+  const auto vertices = static_cast<int>(state.range(0)), shapes = static_cast<int>(state.range(1));
+  const Document doc = load_document(rig_file(vertices, shapes));
+  const auto folder = std::filesystem::temp_directory_path() / "sculptkit-bench-document";
+  const std::string saved = (folder / "saved.glb").string(), recovery = (folder / "autosave.skrecovery").string();
+  const auto save_start = std::chrono::steady_clock::now();
+  save_document(doc, saved);
+  const double save_ms = elapsed_ms(save_start);
+  std::filesystem::remove(saved);
+  double autosave_ms = 0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    write_recovery(recovery, doc, VertexWeights(), 0);
+    state.SetIterationTime(1e-3 * elapsed_ms(start));
+    autosave_ms += elapsed_ms(start);
+  }
+  autosave_ms /= static_cast<double>(state.iterations());
+  state.counters["full_save_ms"] = save_ms;
+  state.counters["x_full_save"] = autosave_ms / save_ms;
+  state.counters["recovery_mb"] = static_cast<double>(std::filesystem::file_size(recovery)) / (1024.0 * 1024.0);
+  std::filesystem::remove(recovery);
+}
+
+BENCHMARK(BM_Autosave)
+    ->Name("Document/Autosave")
+    ->Args({106117, 300})
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime();
+
+// The `size` vertices of `part` (ascending) nearest to `seed` at rest: what a sphere brush paints.
+VertexWeights region_around(const Positions& rest, const std::vector<int>& part, int seed, int size) {
+  std::vector<std::pair<double, int>> distance;
+  for (int v : part) distance.emplace_back((rest.row(v) - rest.row(seed)).squaredNorm(), v);
+  std::nth_element(distance.begin(), distance.begin() + size, distance.end());
+  VertexWeights weights = VertexWeights::Zero(rest.rows());
+  for (int k = 0; k < size; ++k) weights[distance[static_cast<size_t>(k)].second] = 1;
+  return weights;
+}
+
+// The app's undo after 100 Bandage applies of ~5k-vertex regions, each on another sculpt of the
+// 300-shape rig: undo_mb is what the session holds over the opened state (freed heap handed
+// back first); then every step is undone and the sculpts compared with the opened ones.
+void BM_UndoMemory(benchmark::State& state) {
+  const auto vertices = static_cast<int>(state.range(0)), shapes = static_cast<int>(state.range(1));
+  for (auto _ : state) {
+    ui::DocumentSession session(load_document(rig_file(vertices, shapes)));
+    const Document opened = session.document();
+    BandageSolver bandage(opened.topology, opened.rest);
+    std::vector<int> head;  // vertex 0's connected part, the head
+    for (int v = 0; v < vertices; ++v)
+      if (opened.topology->component()[static_cast<size_t>(v)] == opened.topology->component()[0]) head.push_back(v);
+    std::vector<VertexWeights> regions;
+    for (size_t k = 0; k < 5; ++k) regions.push_back(region_around(opened.rest, head, head[k * head.size() / 5], 5000));
+    malloc_trim(0);
+    const double before = bench::status_mb("VmRSS");
+    for (int apply = 0; apply < 100; ++apply) {
+      const int sculpt = apply * 3;
+      session.set_active_sculpt(sculpt);
+      const Positions result = bandage.solve(session.active_positions(), regions[apply % regions.size()]);
+      if (!session.set_sculpt_positions(sculpt, result, "Bandage").empty()) state.SkipWithError("apply failed");
+    }
+    session.set_active_sculpt(-1);  // the session's dense copy of the active sculpt is not undo
+    malloc_trim(0);
+    state.counters["undo_mb"] = bench::status_mb("VmRSS") - before;
+    int undone = 0;
+    for (; session.history().can_undo(); ++undone) session.undo();
+    bool restored = undone == 100;
+    for (int k = 0; k < shapes && restored; ++k)
+      restored = session.document().sculpts[k].shape.moved_rows() == opened.sculpts[k].shape.moved_rows() &&
+                 session.document().sculpts[k].shape.moved_positions() == opened.sculpts[k].shape.moved_positions();
+    if (!restored) state.SkipWithError("not every apply was undone back to the opened rig");
+    state.counters["undone"] = undone;
+  }
+}
+
+BENCHMARK(BM_UndoMemory)
+    ->Name("Document/UndoMemory")
+    ->Args({106117, 300})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_Open)
     ->Name("Document/Open")

@@ -30,22 +30,20 @@ WeightDiff diff_weights(const VertexWeights& before, const VertexWeights& after)
   return d;
 }
 
-// Changed rows of a shape edit.
-struct RowDiff {
+// Changed rows of a shape edit: their indices and the values the sculpt does not hold now (from
+// before the edit while it is applied, from after it once undone). Undo and redo both swap them
+// with the sculpt's, so an edit keeps one copy of its rows, not two.
+struct RowSwap {
   std::vector<int> row;
-  Positions before, after;
+  Positions other;
 };
 
-RowDiff diff_rows(const Positions& before, const Positions& after) {
-  RowDiff d;
+RowSwap diff_rows(const Positions& before, const Positions& after) {
+  RowSwap d;
   for (int i = 0; i < before.rows(); ++i)
     if (before.row(i) != after.row(i)) d.row.push_back(i);
-  d.before.resize(static_cast<int>(d.row.size()), 3);
-  d.after.resize(static_cast<int>(d.row.size()), 3);
-  for (int k = 0; k < static_cast<int>(d.row.size()); ++k) {
-    d.before.row(k) = before.row(d.row[k]);
-    d.after.row(k) = after.row(d.row[k]);
-  }
+  d.other.resize(static_cast<int>(d.row.size()), 3);
+  for (int k = 0; k < static_cast<int>(d.row.size()); ++k) d.other.row(k) = before.row(d.row[k]);
   return d;
 }
 
@@ -205,15 +203,17 @@ std::string DocumentSession::set_sculpt_positions(int index, const Positions& po
                                                   const std::string& label) {
   if (index < 0 || index >= static_cast<int>(doc_.sculpts.size())) return "no sculpt is active";
   if (positions.rows() != doc_.rest.rows()) return "shape has the wrong number of vertices";
-  auto d = std::make_shared<RowDiff>(diff_rows(doc_.sculpt_positions(index), positions));
+  auto d = std::make_shared<RowSwap>(diff_rows(doc_.sculpt_positions(index), positions));
   if (d->row.empty()) return "";
-  auto apply = [this, d, index](const Positions& rows) {
-    doc_.sculpts[index].shape.set_rows(doc_.rest, d->row, rows);
+  doc_.sculpts[index].shape.set_rows(doc_.rest, d->row, positions(d->row, Eigen::all));
+  touch_sculpts();
+  auto swap = [this, d, index] {
+    const Positions now = doc_.sculpt_positions(index)(d->row, Eigen::all);
+    doc_.sculpts[index].shape.set_rows(doc_.rest, d->row, d->other);
+    d->other = now;
     touch_sculpts();
   };
-  apply(d->after);
-  history_.push({label, [apply, d] { apply(d->before); }, [apply, d] { apply(d->after); },
-                 shape_bytes(d->before) * 2 + d->row.size() * 4});
+  history_.push({label, swap, swap, shape_bytes(d->other) + d->row.size() * 4});
   return "";
 }
 

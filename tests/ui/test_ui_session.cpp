@@ -79,6 +79,30 @@ TEST(UiSession, ShapeEditUndoRedoAndOnlyChangedRowsStored) {
   EXPECT_EQ(s.document().sculpt_positions(1), edited);
 }
 
+// Undo and redo swap an edit's rows with the sculpt's: any number of them alternate between the
+// two states, and two edits of one sculpt undo in order.
+TEST(UiSession, RepeatedUndoRedoOfTwoEditsAlternatesExactly) {
+  DocumentSession s(grid_document(2));
+  const sk::Positions original = s.document().sculpt_positions(1);
+  sk::Positions first = original, second;
+  first.row(4) += Eigen::RowVector3d(1, 2, 3);
+  second = first;
+  second.row(4) -= Eigen::RowVector3d(0.5, 0, 0);
+  second.row(7) += Eigen::RowVector3d(0, 0, 1);
+  ASSERT_EQ(s.set_sculpt_positions(1, first, "first"), "");
+  ASSERT_EQ(s.set_sculpt_positions(1, second, "second"), "");
+  for (int round = 0; round < 3; ++round) {
+    s.undo();
+    EXPECT_EQ(s.document().sculpt_positions(1), first);
+    s.undo();
+    EXPECT_EQ(s.document().sculpt_positions(1), original);
+    s.redo();
+    EXPECT_EQ(s.document().sculpt_positions(1), first);
+    s.redo();
+    EXPECT_EQ(s.document().sculpt_positions(1), second);
+  }
+}
+
 TEST(UiSession, ResetToRestIsUndoable) {
   DocumentSession s(grid_document(1));
   const sk::Positions sculpted = s.document().sculpt_positions(0);
