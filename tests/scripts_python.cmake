@@ -26,6 +26,9 @@ foreach(file ${SK_PYTEST_FILES})
   set_tests_properties(${name} PROPERTIES LABELS python TIMEOUT 600
     ENVIRONMENT "${SK_PYTHON_ENV}")
 endforeach()
+# It measures how long a watcher thread waits while two solver threads run (the GIL released):
+# another test sharing the cores would stretch those waits, so it runs alone.
+set_tests_properties(python_threads PROPERTIES RUN_SERIAL TRUE)
 
 # Document.parts on the character Blender exports (the blender_scene fixture of scripts_blender.cmake).
 if(TEST blender_c_scene_export)

@@ -489,6 +489,16 @@ TEST(Bandage, KeepVolumeBandagesTheElbowCloserToTheRestVolume) {
   EXPECT_GT(stats.volume_change, 0.02);  // the plain fill had lost about 3.4%
 }
 
+// The unit sphere's cap around (0, 0, 1) pushed in: each selected vertex moves down by `depth`
+// times one minus its distance from the pole over `radius`.
+Positions dent_cap(const Positions& sphere, const VertexWeights& selection, double radius, double depth) {
+  Positions dented = sphere;
+  for (int v = 0; v < dented.rows(); ++v)
+    if (selection(v) > 0)
+      dented(v, 2) -= depth * (1 - (dented.row(v) - Eigen::RowVector3d(0, 0, 1)).norm() / radius);
+  return dented;
+}
+
 // Keep volume on a sphere whose cap was pushed in: the rest volume comes back exactly, only the
 // painted vertices move, and the result satisfies the constrained optimality condition
 // (A X)_F = λ ∇V_F — the energy gradient is parallel to the volume gradient on the free set.
@@ -496,9 +506,7 @@ TEST(Bandage, KeepVolumeRestoresTheRestVolumeAtTheConstrainedOptimum) {
   const Mesh sphere = make_quad_sphere(10);
   const Topology& t = *sphere.topology;
   const VertexWeights sel = ball_selection(sphere.positions, {0, 0, 1}, 0.9);
-  Positions dented = sphere.positions;
-  for (int v = 0; v < dented.rows(); ++v)
-    if (sel(v) > 0) dented(v, 2) -= 0.3 * (1 - (dented.row(v) - Eigen::RowVector3d(0, 0, 1)).norm() / 0.9);
+  const Positions dented = dent_cap(sphere.positions, sel, 0.9, 0.3);
   BandageOptions options;
   options.keep_volume = true;
   const Positions out = bandage(sphere.topology, sphere.positions, dented, sel, options);
@@ -616,10 +624,7 @@ TEST(Bandage, KeepVolumeEqualsADenseNewtonSolveOfItsOptimalityConditions) {
   const Mesh sphere = make_quad_sphere(8);
   const Topology& t = *sphere.topology;
   const VertexWeights sel = ball_selection(sphere.positions, {0, 0, 1}, 1.0);
-  Positions dented = sphere.positions;
-  for (int v = 0; v < dented.rows(); ++v)
-    if (sel(v) > 0)
-      dented(v, 2) -= 0.4 * (1 - (dented.row(v) - Eigen::RowVector3d(0, 0, 1)).norm());
+  const Positions dented = dent_cap(sphere.positions, sel, 1.0, 0.4);
   const Positions filled = bandage(sphere.topology, sphere.positions, dented, sel, {});
   BandageOptions options;
   options.keep_volume = true;
