@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -49,8 +50,12 @@ void check_document(const Document& doc) {
   if (doc.rest.rows() != n) fail("rest rows differ from topology vertex count");
   if (!doc.rest.allFinite()) fail("rest shape has NaN/Inf coordinates");
   for (const Sculpt& sculpt : doc.sculpts) {
-    if (sculpt.positions.rows() != n) fail("sculpt '" + sculpt.name + "' has wrong row count");
-    if (!sculpt.positions.allFinite()) fail("sculpt '" + sculpt.name + "' has NaN/Inf");
+    const std::vector<int>& rows = sculpt.shape.moved_rows();
+    if (sculpt.shape.vertex_count() != n) fail("sculpt '" + sculpt.name + "' has wrong row count");
+    if (!std::is_sorted(rows.begin(), rows.end()) || std::adjacent_find(rows.begin(), rows.end()) != rows.end() ||
+        (!rows.empty() && (rows.front() < 0 || rows.back() >= n)))
+      fail("sculpt '" + sculpt.name + "' stores rows out of order or out of range");
+    if (!sculpt.shape.moved_positions().allFinite()) fail("sculpt '" + sculpt.name + "' has NaN/Inf");
   }
   for (int v : doc.topology->face_vertices())
     if (v < 0 || v >= n) fail("face index out of range");
