@@ -244,8 +244,8 @@ TEST(GltfWrite, ObjDocumentRoundTripsQuadsExactly) {
   }
 }
 
-// The float deltas a document keeps of its file (GltfSource::mesh_shapes) are what a write
-// re-encodes an unedited target from: a sparse write of dense targets, another sculpt edited,
+// The file's float deltas, decoded again from the model's buffers (file_welded_deltas), are what a
+// write re-encodes an unedited target from: a sparse write of dense targets, another sculpt edited,
 // gives back every delta of the file bit for bit, and the document reads back identical.
 TEST(GltfRoundTrip, UneditedDeltasAreWrittenBackBitForBit) {
   const std::string dir = test::make_temp_dir("gltf-delta-bits");
