@@ -66,35 +66,36 @@ nlohmann::json keep_input_json(const json& input, const json& before, const json
 }
 
 GltfChunks split_gltf(std::string_view bytes, const std::string& where) {
-  if (bytes.size() < 4 || bytes.compare(0, 4, "glTF") != 0) return {std::string(bytes), {}};
+  if (bytes.size() < 4 || bytes.compare(0, 4, "glTF") != 0) return {bytes, {}};
   if (bytes.size() < 20) throw Error(where, "GLB header truncated");
   const size_t json_length = read_u32(bytes, 12);
   if (json_length > bytes.size() - 20) throw Error(where, "GLB JSON chunk truncated");
-  GltfChunks chunks{std::string(bytes.substr(20, json_length)), {}};
+  GltfChunks chunks{bytes.substr(20, json_length), {}};
   const size_t bin = 20 + json_length;
   if (bytes.size() >= bin + 8) {
     const size_t length = read_u32(bytes, bin);
     if (length > bytes.size() - bin - 8) throw Error(where, "GLB binary chunk truncated");
-    chunks.binary = std::string(bytes.substr(bin + 8, length));
+    chunks.binary = bytes.substr(bin + 8, length);
   }
   return chunks;
 }
 
-std::string join_glb(const std::string& json_text, const std::string& binary) {
-  std::string json_chunk = json_text, bin_chunk = binary;
-  json_chunk.resize((json_chunk.size() + 3) / 4 * 4, ' ');
-  bin_chunk.resize((bin_chunk.size() + 3) / 4 * 4, '\0');
-  const size_t total = 12 + 8 + json_chunk.size() + (bin_chunk.empty() ? 0 : 8 + bin_chunk.size());
+std::string join_glb(std::string_view json, std::string_view binary) {
+  const auto padded = [](size_t size) { return (size + 3) / 4 * 4; };
+  const size_t total = 12 + 8 + padded(json.size()) + (binary.empty() ? 0 : 8 + padded(binary.size()));
   std::string out = "glTF";
+  out.reserve(total);
   append_u32(out, 2);
   append_u32(out, static_cast<uint32_t>(total));
-  append_u32(out, static_cast<uint32_t>(json_chunk.size()));
+  append_u32(out, static_cast<uint32_t>(padded(json.size())));
   append_u32(out, 0x4E4F534Au);  // "JSON"
-  out += json_chunk;
-  if (!bin_chunk.empty()) {
-    append_u32(out, static_cast<uint32_t>(bin_chunk.size()));
+  out += json;
+  out.append(padded(json.size()) - json.size(), ' ');
+  if (!binary.empty()) {
+    append_u32(out, static_cast<uint32_t>(padded(binary.size())));
     append_u32(out, 0x004E4942u);  // "BIN\0"
-    out += bin_chunk;
+    out += binary;
+    out.append(padded(binary.size()) - binary.size(), '\0');
   }
   return out;
 }

@@ -18,13 +18,13 @@ nlohmann::json keep_input_json(const nlohmann::json& input, const nlohmann::json
                                const nlohmann::json& after);
 
 // The JSON and binary chunks of GLB bytes (binary empty when there is none); the JSON of .gltf
-// bytes. Throws sk::Error(where, …) on a truncated GLB.
+// bytes. Views into `bytes`, which must outlive them. Throws sk::Error(where, …) on a truncated GLB.
 struct GltfChunks {
-  std::string json, binary;
+  std::string_view json, binary;
 };
 GltfChunks split_gltf(std::string_view bytes, const std::string& where);
 
 // GLB bytes of a JSON chunk and an optional binary chunk, each padded to 4 bytes.
-std::string join_glb(const std::string& json, const std::string& binary);
+std::string join_glb(std::string_view json, std::string_view binary);
 
 }  // namespace sk

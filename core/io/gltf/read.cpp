@@ -197,7 +197,7 @@ class MappedFile {
 // requiring an extension sculptkit cannot read. Inputs: the file's bytes. Output: its JSON.
 std::string checked_json(std::string_view bytes, const std::string& path) {
   if (bytes.empty()) throw Error(path, "file is empty");
-  const std::string json = split_gltf(bytes, path).json;
+  const std::string json(split_gltf(bytes, path).json);
   constexpr int kMaxDepth = 256;
   if (json_nesting_depth(json) > kMaxDepth)
     throw Error(path, "JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");

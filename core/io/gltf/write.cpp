@@ -925,13 +925,13 @@ std::string kept_json(const GltfSource& source, const GltfChunks& written, bool 
   tinygltf::Model before = source.as_read ? *source.as_read : source.model;  // as tinygltf read the file
   for (auto& buffer : before.buffers) buffer.data.clear();  // buffers are always the written ones
   with_modes(before);
-  const auto parse = [&](const std::string& text) {
+  const auto parse = [&](std::string_view text) {
     auto json = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
     if (json.is_discarded()) throw Error(path, "could not serialise the glTF scene");
     return json;
   };
   auto input = nlohmann::json::parse(source.json, nullptr, false);
-  if (input.is_discarded()) return written.json;
+  if (input.is_discarded()) return std::string(written.json);
   forget_view_compression(input);  // the written views hold the decoded data
   const auto out = keep_input_json(input, parse(split_gltf(serialise(before, binary, path), path).json), parse(written.json));
   return binary ? out.dump() : out.dump(2);
@@ -950,7 +950,8 @@ std::string format_gltf(const Document& doc, bool binary, const SaveOptions& opt
     return true;
   }();
   if (!keep_scene) return serialise(fresh_scene(doc, options), binary, path);
-  const GltfChunks written = split_gltf(serialise(edited_scene(doc, options, path, warnings), binary, path), path);
+  const std::string serialised = serialise(edited_scene(doc, options, path, warnings), binary, path);
+  const GltfChunks written = split_gltf(serialised, path);
   const std::string json = kept_json(*doc.gltf, written, binary, path);
   return binary ? join_glb(json, written.binary) : json;
 }

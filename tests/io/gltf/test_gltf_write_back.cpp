@@ -536,7 +536,8 @@ TEST(GltfWriteBack, TruncatedMeshoptStreamIsRefused) {
   const std::string dir = test::make_temp_dir("gltf-back-meshopt-bad");
   const std::string input = dir + "/cube.glb";
   gltf_transform("meshopt", kMorphCube, input);
-  const GltfChunks chunks = split_gltf(read_file_bytes(input), input);
+  const std::string bytes = read_file_bytes(input);
+  const GltfChunks chunks = split_gltf(bytes, input);
   json j = json::parse(chunks.json);
   size_t view = 0;
   while (view < j["bufferViews"].size() && !j["bufferViews"][view].contains("extensions")) ++view;
