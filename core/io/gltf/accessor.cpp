@@ -132,50 +132,84 @@ void apply_sparse(const tinygltf::Model& model, const tinygltf::Accessor& access
   }
 }
 
-template <class Scalar>
-AccessorData<Scalar> read_accessor_as(const tinygltf::Model& model, int index, const std::string& where) {
+// An accessor that passed the checks every read makes first, with its element layout.
+struct CheckedAccessor {
+  const tinygltf::Accessor& accessor;
+  std::string what;  // "accessor N ", for messages
+  int component_bytes = 0, components = 0;
+  size_t element_size = 0;
+};
+
+CheckedAccessor check_accessor(const tinygltf::Model& model, int index, const std::string& where) {
   if (index < 0 || index >= static_cast<int>(model.accessors.size()))
     throw Error(where, "missing accessor " + std::to_string(index));
-  const tinygltf::Accessor& accessor = model.accessors[index];
-  const std::string what = "accessor " + std::to_string(index) + " ";
-  const int bytes = component_size(accessor.componentType);
-  const int components = component_count(accessor.type);
-  if (bytes == 0) throw Error(where, what + "has an invalid component type");
-  if (components == 0) throw Error(where, what + "has an unsupported type for vertex data");
+  CheckedAccessor checked{model.accessors[index], "accessor " + std::to_string(index) + " "};
+  const tinygltf::Accessor& accessor = checked.accessor;
+  checked.component_bytes = component_size(accessor.componentType);
+  checked.components = component_count(accessor.type);
+  if (checked.component_bytes == 0) throw Error(where, checked.what + "has an invalid component type");
+  if (checked.components == 0) throw Error(where, checked.what + "has an unsupported type for vertex data");
   if (accessor.count == 0 || accessor.count > static_cast<size_t>(kMaxAccessorCount))
-    throw Error(where, what + "declares an invalid element count " +
-                           std::to_string(accessor.count));
-  const size_t element_size = static_cast<size_t>(bytes) * components;
+    throw Error(where, checked.what + "declares an invalid element count " + std::to_string(accessor.count));
+  checked.element_size = static_cast<size_t>(checked.component_bytes) * checked.components;
+  return checked;
+}
 
+ByteRange check_accessor_view(const tinygltf::Model& model, const CheckedAccessor& a, const std::string& where) {
+  return check_view(model, a.accessor.bufferView, a.accessor.byteOffset, a.accessor.count, a.element_size, true,
+                    a.what, where);
+}
+
+template <class Scalar>
+AccessorData<Scalar> decode_accessor(const tinygltf::Model& model, const CheckedAccessor& a, const std::string& where) {
+  const tinygltf::Accessor& accessor = a.accessor;
   AccessorData<Scalar> out;
   out.count = static_cast<int>(accessor.count);
-  out.components = components;
-  out.values.assign(static_cast<size_t>(accessor.count) * components, Scalar{0});
+  out.components = a.components;
+  out.values.assign(static_cast<size_t>(accessor.count) * a.components, Scalar{0});
   if (accessor.bufferView >= 0) {
-    ByteRange range = check_view(model, accessor.bufferView, accessor.byteOffset, accessor.count,
-                                 element_size, true, what, where);
+    const ByteRange range = check_accessor_view(model, a, where);
     for (size_t i = 0; i < accessor.count; ++i)
-      for (int c = 0; c < components; ++c)
-        out.values[i * components + c] = static_cast<Scalar>(
-            decode(range.first + i * range.stride + c * bytes, accessor.componentType, accessor.normalized));
+      for (int c = 0; c < a.components; ++c)
+        out.values[i * a.components + c] = static_cast<Scalar>(
+            decode(range.first + i * range.stride + c * a.component_bytes, accessor.componentType, accessor.normalized));
   } else if (!accessor.sparse.isSparse) {
-    throw Error(where, what + "has neither a bufferView nor sparse data");
+    throw Error(where, a.what + "has neither a bufferView nor sparse data");
   }
   if (accessor.sparse.isSparse)
-    apply_sparse(model, accessor, components, element_size, out, what, where);
+    apply_sparse(model, accessor, a.components, a.element_size, out, a.what, where);
   for (Scalar v : out.values)
-    if (!std::isfinite(v)) throw Error(where, what + "contains a non-finite value");
+    if (!std::isfinite(v)) throw Error(where, a.what + "contains a non-finite value");
   return out;
+}
+
+// True when every float of `count` elements of `components` floats, `stride` bytes apart, is finite
+// (a float is not when all its exponent bits are set).
+bool all_finite(const unsigned char* first, size_t stride, size_t count, int components) {
+  bool finite = true;
+  for (size_t i = 0; i < count; ++i)
+    for (int c = 0; c < components; ++c) {
+      uint32_t bits;
+      std::memcpy(&bits, first + i * stride + c * sizeof(float), sizeof bits);
+      finite &= (bits & 0x7f800000u) != 0x7f800000u;
+    }
+  return finite;
 }
 
 }  // namespace
 
 AccessorValues read_accessor(const tinygltf::Model& model, int index, const std::string& where) {
-  return read_accessor_as<double>(model, index, where);
+  return decode_accessor<double>(model, check_accessor(model, index, where), where);
 }
 
-FloatAccessorValues read_float_accessor(const tinygltf::Model& model, int index, const std::string& where) {
-  return read_accessor_as<float>(model, index, where);
+FloatElements read_float_accessor(const tinygltf::Model& model, int index, const std::string& where) {
+  const CheckedAccessor a = check_accessor(model, index, where);
+  if (a.accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.accessor.bufferView < 0 || a.accessor.sparse.isSparse)
+    return FloatElements(decode_accessor<float>(model, a, where));
+  const ByteRange range = check_accessor_view(model, a, where);
+  if (!all_finite(range.first, range.stride, a.accessor.count, a.components))
+    throw Error(where, a.what + "contains a non-finite value");
+  return FloatElements(static_cast<int>(a.accessor.count), a.components, range.first, range.stride);
 }
 
 std::vector<uint32_t> read_indices(const tinygltf::Model& model, int accessor, int vertex_count,

@@ -232,14 +232,70 @@ bool point_draco_indices_at_streams(nlohmann::json& json) {
   return patched;
 }
 
-// The JSON as tinygltf can load it when the file has compressed data (Draco index accessors,
-// meshopt fallback buffers); empty when it needs no change.
-std::string loadable_json(const std::string& json_text) {
+// True for GLB bytes laid out as the spec asks: the header's total length is the file's, a JSON
+// chunk and then a binary chunk, each padded to 4 bytes and within the file. Only such a file's
+// binary chunk is stood in for, so that tinygltf still judges every other header itself.
+bool plain_glb_layout(std::string_view bytes) {
+  const auto u32 = [&](size_t at) {
+    uint32_t v;
+    std::memcpy(&v, bytes.data() + at, 4);
+    return uint64_t{v};
+  };
+  if (bytes.size() < 20 || bytes.compare(0, 4, "glTF") != 0 || u32(8) != bytes.size()) return false;
+  const uint64_t json_end = 20 + u32(12);
+  if (u32(12) == 0 || u32(12) % 4 != 0 || u32(16) != 0x4E4F534Au || json_end + 12 > bytes.size()) return false;
+  const uint64_t binary_length = u32(json_end);
+  return binary_length >= 4 && binary_length % 4 == 0 && json_end + 8 + binary_length == bytes.size() &&
+         u32(json_end + 4) == 0x004E4942u;
+}
+
+// What the parse is given in place of a .glb's binary chunk (see stand_in_binary_chunk).
+constexpr std::string_view kStandInChunk("\0\0\0\0", 4);
+
+// The byte length of a .glb's first buffer when the parse can be given a stand-in for the binary
+// chunk (`json` then declares the stand-in's length), else 0. tinygltf zero-fills the buffer and
+// copies the chunk into it, faulting every page in twice over; put_binary_chunk copies it once.
+// That is only safe when nothing the parse reads lies in the chunk: the first buffer is the only
+// one without a URI, and no image lies in a buffer view.
+size_t stand_in_binary_chunk(nlohmann::json& json, size_t binary_size) {
+  if (binary_size == 0 || !json.contains("buffers") || !json["buffers"].is_array() || json["buffers"].empty())
+    return 0;
+  const auto& buffers = json["buffers"];
+  const auto embedded = [](const nlohmann::json& buffer) { return buffer.is_object() && !buffer.contains("uri"); };
+  if (!embedded(buffers[0]) || std::any_of(buffers.begin() + 1, buffers.end(), embedded)) return 0;
+  const auto length = buffers[0].value("byteLength", nlohmann::json());
+  if (!length.is_number_unsigned() || length.get<size_t>() == 0 || length.get<size_t>() > binary_size) return 0;
+  if (json.contains("images") && json["images"].is_array())
+    for (const auto& image : json["images"])
+      if (image.is_object() && image.contains("bufferView")) return 0;
+  json["buffers"][0]["byteLength"] = kStandInChunk.size();
+  return length.get<size_t>();
+}
+
+// Fills a buffer with `bytes` in one copy, on transparent huge pages where the system offers them
+// (one page fault per 2 MiB instead of per 4 KiB).
+void put_binary_chunk(std::vector<unsigned char>& data, std::string_view bytes) {
+  data = std::vector<unsigned char>();
+  data.reserve(bytes.size());  // allocated, not yet touched
+#ifdef MADV_HUGEPAGE
+  constexpr uintptr_t kHugePage = uintptr_t{2} << 20;
+  const uintptr_t first = (reinterpret_cast<uintptr_t>(data.data()) + kHugePage - 1) / kHugePage * kHugePage;
+  const uintptr_t last = (reinterpret_cast<uintptr_t>(data.data()) + bytes.size()) / kHugePage * kHugePage;
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // advice only
+#endif
+  data.assign(bytes.begin(), bytes.end());
+}
+
+// The JSON as tinygltf can load it: compressed data made loadable (Draco index accessors, meshopt
+// fallback buffers) and a .glb's binary chunk stood in for (stand_in_binary_chunk, its length in
+// `deferred`); empty when it needs no change.
+std::string loadable_json(const std::string& json_text, size_t binary_size, size_t& deferred) {
   auto json = nlohmann::json::parse(json_text, nullptr, /*allow_exceptions=*/false);
   if (!json.is_object()) return {};
   const bool draco = point_draco_indices_at_streams(json);
   const bool meshopt = stand_in_fallback_buffers(json);
-  return draco || meshopt ? json.dump() : std::string();
+  deferred = stand_in_binary_chunk(json, binary_size);
+  return draco || meshopt || deferred ? json.dump() : std::string();
 }
 
 // Inputs: path. Outputs: the parsed model, the file's JSON (`json`), tinygltf's warnings.
@@ -255,11 +311,13 @@ tinygltf::Model read_model(const std::string& path, std::string& json, std::vect
   tinygltf::Model model;
   std::string err, warn;
   bool ok = false;
-  const std::string patched = loadable_json(json);
   const bool binary = model_is_binary(path);
-  // The patched JSON (with the file's binary chunk) when there is one, else the file as it is;
-  // the folder as tinygltf's own file loaders would take it.
-  const std::string joined = binary && !patched.empty() ? join_glb(patched, split_gltf(file.bytes(), path).binary) : "";
+  const std::string_view binary_chunk = binary ? split_gltf(file.bytes(), path).binary : std::string_view();
+  size_t deferred = 0;
+  const std::string patched = loadable_json(json, plain_glb_layout(file.bytes()) ? binary_chunk.size() : 0, deferred);
+  // The patched JSON (with the file's binary chunk or its stand-in) when there is one, else the
+  // file as it is; the folder as tinygltf's own file loaders would take it.
+  const std::string joined = binary && !patched.empty() ? join_glb(patched, deferred ? kStandInChunk : binary_chunk) : "";
   const std::string_view bytes = patched.empty() ? file.bytes() : binary ? std::string_view(joined) : std::string_view(patched);
   const std::string folder = patched.empty() ? fs::path(path).parent_path().string() : fs::absolute(path).parent_path().string();
   try {
@@ -272,6 +330,7 @@ tinygltf::Model read_model(const std::string& path, std::string& json, std::vect
   if (!ok && !guard.refused.empty())
     throw Error(path, "refers to '" + guard.refused + "' outside the file's folder");
   if (!ok) throw Error(path, err.empty() ? "not a valid glTF file" : first_line(err));
+  if (deferred) put_binary_chunk(model.buffers[0].data, binary_chunk.substr(0, deferred));
   if (!guard.refused.empty())
     warnings.push_back("did not read '" + guard.refused + "' (outside the file's folder)");
   for (std::stringstream lines(warn); std::getline(lines, warn);)
@@ -323,12 +382,10 @@ void check_position_type(const tinygltf::Model& model, int accessor, const std::
                           ") and the file does not use KHR_mesh_quantization");
 }
 
-template <class Rows = Positions, class Values>
-Rows as_positions(const Values& values, const std::string& path, const std::string& what) {
+Positions as_positions(const AccessorValues& values, const std::string& path, const std::string& what) {
   if (values.components != 3) throw Error(path, what + " is not VEC3");
-  Rows p(values.count, 3);
-  std::transform(values.values.begin(), values.values.end(), p.data(),
-                 [](auto v) { return static_cast<typename Rows::Scalar>(v); });
+  Positions p(values.count, 3);
+  std::copy(values.values.begin(), values.values.end(), p.data());
   return p;
 }
 
@@ -391,10 +448,28 @@ void restore_face_order(const tinygltf::Mesh& mesh, std::vector<std::vector<int>
   polygons = std::move(placed);
 }
 
+// A primitive's morph target deltas, validated: the accessor's float rows, or none (all zero) when
+// the target leaves positions alone.
+class TargetDeltas {
+ public:
+  TargetDeltas() = default;
+  explicit TargetDeltas(FloatElements rows) : rows_(std::move(rows)), moves_(true) {}
+  // Row i's delta (zero for a target without POSITION).
+  Eigen::Vector3f row(int i) const {
+    Eigen::Vector3f d = Eigen::Vector3f::Zero();
+    if (moves_) rows_.get(i, d.data());
+    return d;
+  }
+
+ private:
+  FloatElements rows_;
+  bool moves_ = false;
+};
+
 struct ReadPrimitive {
   GltfPrimitiveLayout layout;
   std::vector<Triangle> triangles;  // file vertex indices
-  std::vector<FloatRows> deltas;    // per mesh target
+  std::vector<TargetDeltas> deltas;  // per mesh target; read in place, a decoded one freed once placed
   std::vector<double> document_vertex;  // kDocumentVertexAttribute per file vertex, when present
   bool ngon = false;
 };
@@ -425,17 +500,18 @@ void for_each_index(int count, const Body& body) {
     if (error) std::rethrow_exception(error);
 }
 
-// Target k's POSITION deltas of a primitive with `count` vertices, as float.
-FloatRows target_deltas(const tinygltf::Model& model, const tinygltf::Primitive& prim, int k, Eigen::Index count,
-                        const std::string& path, const std::string& what) {
+// Target k's POSITION deltas of a primitive with `count` vertices.
+TargetDeltas target_deltas(const tinygltf::Model& model, const tinygltf::Primitive& prim, int k, Eigen::Index count,
+                           const std::string& path, const std::string& what) {
   auto t = prim.targets[k].find("POSITION");
-  if (t == prim.targets[k].end()) return FloatRows::Zero(count, 3);  // the target leaves positions alone
-  FloatRows deltas = as_positions<FloatRows>(read_float_accessor(model, t->second, path), path, what + "target POSITION");
+  if (t == prim.targets[k].end()) return TargetDeltas();
+  FloatElements rows = read_float_accessor(model, t->second, path);
+  if (rows.components() != 3) throw Error(path, what + "target POSITION is not VEC3");
   check_position_type(model, t->second, path, what + "target POSITION");
-  if (deltas.rows() != count)
-    throw Error(path, what + "a morph target has " + std::to_string(deltas.rows()) + " vertices, POSITION has " +
+  if (rows.count() != count)
+    throw Error(path, what + "a morph target has " + std::to_string(rows.count()) + " vertices, POSITION has " +
                           std::to_string(count));
-  return deltas;
+  return TargetDeltas(std::move(rows));
 }
 
 ReadPrimitive read_primitive(const tinygltf::Model& model, int m, int p, const std::string& path) {
@@ -518,14 +594,12 @@ void split_welds_by_target_deltas(WeldMap& weld, const MeshPrimitives& mesh) {
   if (used == weld.num_welded) return;  // nothing welded on positions, nothing to split
   std::vector<float> rows;
   for (size_t t = 0; t < mesh.target_count; ++t) {
-    if (mesh.prims.size() == 1) {
-      const FloatRows& deltas = mesh.prims[0].deltas[t];
-      split_welds_by_rows(weld, {deltas.data(), static_cast<size_t>(deltas.size())});
-      continue;
-    }
     rows.clear();
     for (const ReadPrimitive& read : mesh.prims)
-      rows.insert(rows.end(), read.deltas[t].data(), read.deltas[t].data() + read.deltas[t].size());
+      for (int i = 0; i < read.layout.file_positions.rows(); ++i) {
+        const Eigen::Vector3f d = read.deltas[t].row(i);
+        rows.insert(rows.end(), d.data(), d.data() + 3);
+      }
     split_welds_by_rows(weld, rows);
   }
 }
@@ -575,17 +649,11 @@ WeldMap weld_mesh(const MeshPrimitives& mesh, bool document_layout, int& file_ve
   return weld;
 }
 
-// A mesh's welded shapes as read, in mesh space. Deltas stay float, as the accessors hold them.
-struct WeldedShapes {
-  Positions rest;
-  std::vector<FloatRows> deltas;  // per target
-};
-
 // One mesh read once and welded in its own space; every instance of it copies this.
 struct LocalMesh {
-  MeshPrimitives read;                     // layouts and triangles; the deltas are freed once welded
+  MeshPrimitives read;                     // layouts, triangles and the targets' deltas per file vertex
   WeldMap weld;                            // over the primitives' vertices, concatenated
-  WeldedShapes shapes;                     // per welded vertex, mesh space; a target freed once placed
+  Positions rest;                          // per welded vertex, mesh space
   std::vector<std::vector<int>> polygons;  // over welded vertices
   std::vector<std::string> target_names;
 };
@@ -607,7 +675,7 @@ void add_primitive_faces(LocalMesh& local, const ReadPrimitive& prim, const std:
     }
     welded.push_back(w);
   }
-  auto polygons = prim.ngon ? decode_ngon_fans(welded) : pair_consecutive_triangles(welded, local.shapes.rest);
+  auto polygons = prim.ngon ? decode_ngon_fans(welded) : pair_consecutive_triangles(welded, local.rest);
   local.polygons.insert(local.polygons.end(), std::make_move_iterator(polygons.begin()),
                         std::make_move_iterator(polygons.end()));
 }
@@ -620,26 +688,14 @@ void gather_rows(const std::vector<int>& welded, size_t base, const From& from, 
     if (const int w = welded[base + static_cast<size_t>(i)]; w >= 0) to.row(w) = from.row(i);
 }
 
-// The welded rest and deltas of a mesh; each primitive's copy of a target is freed once gathered,
-// so that a mesh's targets exist twice only one at a time.
-void gather_welded_shapes(LocalMesh& local) {
-  const int n = local.weld.num_welded;
-  local.shapes.rest = Positions::Zero(n, 3);
+// The welded rest of a mesh.
+void gather_welded_rest(LocalMesh& local) {
+  local.rest = Positions::Zero(local.weld.num_welded, 3);
   size_t base = 0;
   for (const ReadPrimitive& prim : local.read.prims) {
-    gather_rows(local.weld.welded, base, prim.layout.file_positions, local.shapes.rest);
+    gather_rows(local.weld.welded, base, prim.layout.file_positions, local.rest);
     base += static_cast<size_t>(prim.layout.file_positions.rows());
   }
-  local.shapes.deltas.resize(local.read.target_count);
-  for_each_index(static_cast<int>(local.read.target_count), [&](int t) {
-    local.shapes.deltas[t] = FloatRows::Zero(n, 3);
-    size_t first = 0;
-    for (ReadPrimitive& prim : local.read.prims) {
-      gather_rows(local.weld.welded, first, prim.deltas[t], local.shapes.deltas[t]);
-      first += static_cast<size_t>(prim.layout.file_positions.rows());
-      prim.deltas[t] = FloatRows();
-    }
-  });
 }
 
 LocalMesh read_local_mesh(const tinygltf::Model& model, int m, const std::string& path,
@@ -652,7 +708,7 @@ LocalMesh read_local_mesh(const tinygltf::Model& model, int m, const std::string
   local.target_names = target_names(model, mesh, local.read.target_count, warnings);
   const bool document_layout = mesh.extras.IsObject() && mesh.extras.Has(kDocumentLayoutKey);
   local.weld = weld_mesh(local.read, document_layout, counts.file_vertices, counts.undone_welds);
-  gather_welded_shapes(local);
+  gather_welded_rest(local);
   size_t base = 0;
   for (const ReadPrimitive& prim : local.read.prims) {
     const auto first = local.weld.welded.begin() + static_cast<std::ptrdiff_t>(base);
@@ -682,7 +738,7 @@ int place_instances(std::vector<Placement>& placements, std::vector<std::string>
   std::vector<std::vector<int>> sculpt_of_target(placements.size());
   for (size_t k = 0; k < placements.size(); ++k) {
     placements[k].first_vertex = vertices;
-    vertices += static_cast<int>(placements[k].local->shapes.rest.rows());
+    vertices += static_cast<int>(placements[k].local->rest.rows());
     for (const std::string& name : placements[k].local->target_names) {
       auto it = std::find(sculpt_names.begin(), sculpt_names.end(), name);
       if (it == sculpt_names.end()) it = sculpt_names.insert(sculpt_names.end(), name);
@@ -701,30 +757,37 @@ int place_instances(std::vector<Placement>& placements, std::vector<std::string>
 void place_rest_rows(Document& doc, const Placement& p) {
   const Eigen::Matrix3d linear = p.instance->world.topLeftCorner<3, 3>();
   const Eigen::Vector3d shift = p.instance->world.topRightCorner<3, 1>();
-  const Positions& rest = p.local->shapes.rest;
+  const Positions& rest = p.local->rest;
   for (Eigen::Index w = 0; w < rest.rows(); ++w)
     doc.rest.row(p.first_vertex + w) = (linear * rest.row(w).transpose() + shift).transpose();
 }
 
 // Writes one instance's rows of sculpt s into `x` (the document's rest where its mesh does not
-// carry the sculpt), the target's deltas taken by the instance's linear part.
+// carry the sculpt), the target's deltas taken by the instance's linear part. A welded vertex takes
+// the delta of its last file vertex (welded copies have equal deltas, up to the sign of zero).
 void place_sculpt_rows(const Document& doc, const Placement& p, int s, Positions& x) {
   const Eigen::Matrix3d linear = p.instance->world.topLeftCorner<3, 3>();
   const int t = p.target_of_sculpt[s];
-  const Eigen::Index count = p.local->shapes.rest.rows();
   if (t < 0) {
+    const Eigen::Index count = p.local->rest.rows();
     x.middleRows(p.first_vertex, count) = doc.rest.middleRows(p.first_vertex, count);
     return;
   }
-  const FloatRows& deltas = p.local->shapes.deltas[t];
-  for (Eigen::Index w = 0, v = p.first_vertex; w < count; ++w, ++v) {
-    const Eigen::Vector3d d = linear * deltas.row(w).transpose().cast<double>();
-    x.row(v) = doc.rest.row(v) + d.transpose();
+  const std::vector<int>& welded = p.local->weld.welded;
+  size_t base = 0;
+  for (const ReadPrimitive& prim : p.local->read.prims) {
+    const int rows = static_cast<int>(prim.layout.file_positions.rows());
+    for (int i = 0; i < rows; ++i)
+      if (const int w = welded[base + static_cast<size_t>(i)]; w >= 0) {
+        const Eigen::Vector3d d = linear * prim.deltas[t].row(i).cast<double>();
+        x.row(p.first_vertex + w) = doc.rest.row(p.first_vertex + w) + d.transpose();
+      }
+    base += static_cast<size_t>(rows);
   }
 }
 
-// Each sculpt's rows from every instance, stored as what moves; each target's float deltas are
-// freed once its sculpt is placed (a target belongs to one sculpt).
+// Each sculpt's rows from every instance, stored as what moves; each target's deltas are freed
+// once its sculpt is placed (a target belongs to one sculpt).
 void place_sculpts(Document& doc, const std::vector<Placement>& placements) {
   parallel_for(static_cast<int>(doc.sculpts.size()), 0, 1, [&](int begin, int end) {
     Positions x(doc.rest.rows(), 3);  // one scratch per thread, not a fresh page-faulting one per sculpt
@@ -732,7 +795,8 @@ void place_sculpts(Document& doc, const std::vector<Placement>& placements) {
       for (const Placement& p : placements) place_sculpt_rows(doc, p, s, x);
       doc.sculpts[s].shape.set(doc.rest, x);
       for (const Placement& p : placements)
-        if (const int t = p.target_of_sculpt[s]; t >= 0) p.local->shapes.deltas[t] = FloatRows();
+        if (const int t = p.target_of_sculpt[s]; t >= 0)
+          for (ReadPrimitive& prim : p.local->read.prims) prim.deltas[t] = TargetDeltas();
     }
   });
 }
@@ -773,7 +837,7 @@ std::vector<std::vector<int>> assemble(Document& doc, GltfSource& source, std::v
     place_rest_rows(doc, p);
     const int part = static_cast<int>(source.parts.size());
     source.parts.push_back({p.instance->node, p.instance->mesh, p.instance->world, p.first_vertex,
-                            static_cast<int>(p.local->shapes.rest.rows())});
+                            static_cast<int>(p.local->rest.rows())});
     place_faces(p, part, faces, source.primitives);
   }
   place_sculpts(doc, placements);
@@ -939,8 +1003,11 @@ Positions file_welded_rest(const GltfSource& source, int mesh) {
 FloatRows file_welded_deltas(const GltfSource& source, int mesh, int target, const std::string& path) {
   return gather_welded<FloatRows>(source, mesh, [&](const GltfPrimitiveLayout& layout) {
     const std::string what = "mesh " + std::to_string(mesh) + " primitive " + std::to_string(layout.primitive) + ": ";
-    return target_deltas(source.model, source.model.meshes[mesh].primitives[layout.primitive], target,
-                         layout.file_positions.rows(), path, what);
+    const TargetDeltas deltas = target_deltas(source.model, source.model.meshes[mesh].primitives[layout.primitive],
+                                              target, layout.file_positions.rows(), path, what);
+    FloatRows rows(layout.file_positions.rows(), 3);
+    for (int i = 0; i < rows.rows(); ++i) rows.row(i) = deltas.row(i).transpose();
+    return rows;
   });
 }
 

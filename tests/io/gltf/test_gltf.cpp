@@ -11,6 +11,7 @@
 #include "core/base/error.h"
 #include "core/io/gltf/accessor.h"
 #include "core/io/gltf/gltf.h"
+#include "core/io/gltf/json_keep.h"
 #include "core/io/gltf/quads.h"
 #include "core/io/gltf/source.h"
 #include "core/io/gltf/weld.h"
@@ -305,6 +306,37 @@ TEST(GltfRoundTrip, ThreeHundredShapesKeepOrderNamesAndEveryBit) {
     ASSERT_EQ(back.sculpts[k].name, first.sculpts[k].name);
     ASSERT_TRUE(back.sculpt_positions(k) == first.sculpt_positions(k)) << k;
   }
+}
+
+// A .glb's binary chunk reaches the model's first buffer whole, whether the parse was given a
+// stand-in for it (a plain GLB) or the chunk itself (an image in a buffer view, which the parse
+// reads), and both give the same document.
+TEST(GltfRead, GlbBinaryChunkIsTheFirstBufferWhetherOrNotItWasStoodIn) {
+  const std::string dir = test::make_temp_dir("gltf-stand-in");
+  const Mesh sphere = make_quad_sphere(4);
+  Document doc;
+  doc.topology = sphere.topology;
+  doc.rest = sphere.positions.cast<float>().cast<double>();
+  Positions x = doc.rest;
+  x.row(5) += Eigen::RowVector3d(0.125, -0.5, 0.25);
+  doc.add_sculpt("bulge", x);
+  save_document(doc, dir + "/plain.glb");
+  const std::string plain = read_file_bytes(dir + "/plain.glb");
+  nlohmann::json json = nlohmann::json::parse(split_gltf(plain, "plain.glb").json);
+  json["images"] = nlohmann::json::array({{{"bufferView", 0}, {"mimeType", "image/png"}}});
+  const std::string binary(split_gltf(plain, "plain.glb").binary);
+  write_file_atomic(dir + "/image.glb", join_glb(json.dump(), binary));
+  const size_t length = json["buffers"][0]["byteLength"].get<size_t>();
+  const Document stood_in = load_document(dir + "/plain.glb"), parsed = load_document(dir + "/image.glb");
+  for (const Document* read : {&stood_in, &parsed}) {
+    const std::vector<unsigned char>& buffer = read->gltf->model.buffers[0].data;
+    ASSERT_EQ(buffer.size(), length);
+    EXPECT_EQ(std::memcmp(buffer.data(), binary.data(), length), 0);
+    EXPECT_TRUE(read->rest == doc.rest);
+    ASSERT_EQ(read->sculpts.size(), 1u);
+    EXPECT_TRUE(read->sculpt_positions(0) == x);
+  }
+  EXPECT_EQ(parsed.gltf->model.images.size(), 1u);
 }
 
 TEST(GltfWrite, RefusesToOverwriteInput) {
