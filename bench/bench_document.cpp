@@ -188,6 +188,7 @@ BENCHMARK(BM_Open)
     ->Args({106117, 44})
     ->Args({106117, 300})
     ->Args({422121, 3})
+    ->Args({422121, 44})
     ->Args({422121, 300})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

@@ -1,7 +1,5 @@
 #include "core/mesh/sculpt_shape.h"
 
-#include <cstring>
-
 #include "core/base/error.h"
 
 namespace sk {
@@ -15,10 +13,6 @@ void check_rows(const Positions& rest, Eigen::Index rows, const char* what) {
 }
 
 }  // namespace
-
-bool same_row_bits(const Positions& a, int row_a, const Positions& b, int row_b) {
-  return std::memcmp(a.row(row_a).data(), b.row(row_b).data(), 3 * sizeof(double)) == 0;
-}
 
 void SculptShape::set(const Positions& rest, const Positions& full) {
   check_rows(rest, full.rows(), "the shape");

@@ -9,6 +9,7 @@
 // Rows compare by their bits, so a -0.0 against a rest's 0.0 or a NaN payload is kept as given.
 #pragma once
 #include <cstddef>
+#include <cstring>
 #include <span>
 #include <vector>
 
@@ -45,6 +46,8 @@ class SculptShape {
 };
 
 // True when the rows' bits are the same.
-bool same_row_bits(const Positions& a, int row_a, const Positions& b, int row_b);
+inline bool same_row_bits(const Positions& a, int row_a, const Positions& b, int row_b) {
+  return std::memcmp(a.row(row_a).data(), b.row(row_b).data(), 3 * sizeof(double)) == 0;
+}
 
 }  // namespace sk

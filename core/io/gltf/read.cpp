@@ -660,6 +660,14 @@ struct LocalMesh {
 
 struct ReadCounts {
   int file_vertices = 0, undone_welds = 0, degenerate = 0, skipped_primitives = 0;
+
+  ReadCounts& operator+=(const ReadCounts& other) {
+    file_vertices += other.file_vertices;
+    undone_welds += other.undone_welds;
+    degenerate += other.degenerate;
+    skipped_primitives += other.skipped_primitives;
+    return *this;
+  }
 };
 
 // Polygons of one primitive over welded vertices: triangles whose corners weld together dropped,
@@ -720,6 +728,28 @@ LocalMesh read_local_mesh(const tinygltf::Model& model, int m, const std::string
     restore_face_order(mesh, local.polygons);
   }
   return local;
+}
+
+// Each mesh an instance shows, read once whatever its instance count, the meshes in parallel.
+// Warnings and errors come in the order of the meshes' first instances, as a serial read gives them.
+std::map<int, LocalMesh> read_meshes(const tinygltf::Model& model, const std::vector<MeshInstance>& instances,
+                                     const std::string& path, std::vector<std::string>& warnings, ReadCounts& counts) {
+  std::vector<int> order;
+  for (const MeshInstance& instance : instances)
+    if (std::find(order.begin(), order.end(), instance.mesh) == order.end()) order.push_back(instance.mesh);
+  std::vector<LocalMesh> read(order.size());
+  std::vector<std::vector<std::string>> mesh_warnings(order.size());
+  std::vector<ReadCounts> mesh_counts(order.size());
+  for_each_index(static_cast<int>(order.size()), [&](int k) {
+    read[k] = read_local_mesh(model, order[k], path, mesh_warnings[k], mesh_counts[k]);
+  });
+  std::map<int, LocalMesh> meshes;
+  for (size_t k = 0; k < order.size(); ++k) {
+    meshes.emplace(order[k], std::move(read[k]));
+    warnings.insert(warnings.end(), mesh_warnings[k].begin(), mesh_warnings[k].end());
+    counts += mesh_counts[k];
+  }
+  return meshes;
 }
 
 // One mesh instance placed in the document: its mesh as read and welded, its first document
@@ -881,16 +911,13 @@ Document read_gltf(const std::string& path) {
   source->target_names.resize(model.meshes.size());
 
   ReadCounts counts;
-  std::map<int, LocalMesh> meshes;  // each mesh read once, whatever its instance count
   const std::vector<MeshInstance> instances = instances_to_read(model, path, doc.warnings);
+  std::map<int, LocalMesh> meshes = read_meshes(model, instances, path, doc.warnings, counts);
   std::vector<Placement> placements;
   for (const MeshInstance& instance : instances) {
-    auto it = meshes.find(instance.mesh);
-    if (it == meshes.end()) {
-      it = meshes.emplace(instance.mesh, read_local_mesh(model, instance.mesh, path, doc.warnings, counts)).first;
-      source->target_names[instance.mesh] = it->second.target_names;
-    }
-    if (!it->second.read.prims.empty()) placements.push_back({&instance, &it->second, 0, {}});
+    LocalMesh& local = meshes.at(instance.mesh);
+    source->target_names[instance.mesh] = local.target_names;
+    if (!local.read.prims.empty()) placements.push_back({&instance, &local, 0, {}});
   }
   source->file_vertex_count = counts.file_vertices;
   const std::vector<std::vector<int>> faces = assemble(doc, *source, placements);
