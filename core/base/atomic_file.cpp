@@ -68,6 +68,11 @@ void remove_stale_temps(const std::string& folder, const std::string& file) {
 }  // namespace
 
 void write_file_atomic(const std::string& path, const std::string& bytes) {
+  const std::string_view piece(bytes);
+  write_file_atomic(path, std::span<const std::string_view>(&piece, 1));
+}
+
+void write_file_atomic(const std::string& path, std::span<const std::string_view> pieces) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   // Hidden temp name in the same folder, so rename() is atomic (same file system).
@@ -83,7 +88,7 @@ void write_file_atomic(const std::string& path, const std::string& bytes) {
   if (fd < 0) throw Error(path, "cannot create a temporary file next to it: " + errno_text());
   const std::string temp(name.data());
   try {
-    write_all(fd, bytes.data(), bytes.size(), path);
+    for (const std::string_view piece : pieces) write_all(fd, piece.data(), piece.size(), path);
     struct stat existing {};
     // Keep the permissions of a file being replaced; new files get the usual 0644.
     ::fchmod(fd, ::stat(path.c_str(), &existing) == 0 ? (existing.st_mode & 07777) : 0644);

@@ -5,7 +5,9 @@
 #pragma once
 #include <functional>
 #include <ostream>
+#include <span>
 #include <string>
+#include <string_view>
 
 namespace sk {
 
@@ -15,6 +17,9 @@ void write_file_atomic(const std::string& path, const std::function<void(std::os
 
 // Same, for data already in memory.
 void write_file_atomic(const std::string& path, const std::string& bytes);
+
+// Same, for data in pieces written one after another (a big file is never joined in memory).
+void write_file_atomic(const std::string& path, std::span<const std::string_view> pieces);
 
 // Whole file as bytes; throws sk::Error naming `path` when it cannot be read.
 std::string read_file_bytes(const std::string& path);

@@ -109,7 +109,8 @@ std::vector<std::string> save_document(const Document& doc, const std::string& p
     write_usd(doc, path, options.usd_layer);
     return warnings;
   }
-  write_file_atomic(path, format_gltf(doc, format == FileFormat::glb, options, path, warnings));
+  const GltfFileBytes bytes = format_gltf(doc, format == FileFormat::glb, options, path, warnings);
+  write_file_atomic(path, bytes.pieces());
   return warnings;
 }
 

@@ -75,6 +75,18 @@ TEST(AtomicFile, CreatesAndReplacesWithFullContent) {
   EXPECT_EQ(read_file_bytes(path), "");
 }
 
+TEST(AtomicFile, PiecesAreWrittenOneAfterAnother) {
+  const std::string dir = test::make_temp_dir("atomic-pieces");
+  const std::string path = dir + "/out.bin";
+  write_file_atomic(path, std::string("old"));
+  const std::string big(1 << 20, 'x');
+  const std::vector<std::string_view> pieces = {"head", "", big, std::string_view("\0\0", 2)};
+  write_file_atomic(path, pieces);
+  EXPECT_EQ(read_file_bytes(path), "head" + big + std::string(2, '\0'));
+  EXPECT_EQ(folder_listing(dir), std::set<std::string>{"out.bin"});
+  EXPECT_THROW(write_file_atomic(dir + "/missing/out.bin", pieces), Error);
+}
+
 TEST(AtomicFile, ReplacingKeepsThePermissions) {
   const std::string dir = test::make_temp_dir("atomic-mode");
   const std::string path = dir + "/private.txt";

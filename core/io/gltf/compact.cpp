@@ -1,6 +1,7 @@
 #include "core/io/gltf/compact.h"
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 
 namespace sk {
@@ -101,6 +102,29 @@ void drop_replaced_objects(const tinygltf::Model& before, tinygltf::Model& model
   for_each_view_ref(model, [&](int& i) { i = view_map[i]; });
 }
 
+// A stretch of overlapping views of one buffer: its bytes [from, to) go to `at`.
+struct Run {
+  size_t from = 0, to = 0, at = 0;
+};
+
+// Moves each run's bytes to its place, zeros between runs; `size`: the packed size. Done in
+// place when no run moves up (runs are in order, so each reads bytes no earlier one wrote), else
+// into a new buffer of the packed size.
+void move_runs(std::vector<unsigned char>& data, const std::vector<Run>& runs, size_t size) {
+  const bool in_place = std::all_of(runs.begin(), runs.end(), [](const Run& r) { return r.at <= r.from; });
+  std::vector<unsigned char> packed;
+  if (!in_place) packed.resize(size, 0);
+  unsigned char* out = in_place ? data.data() : packed.data();
+  size_t end = 0;
+  for (const Run& run : runs) {
+    std::fill(out + end, out + run.at, 0);
+    std::memmove(out + run.at, data.data() + run.from, run.to - run.from);
+    end = run.at + (run.to - run.from);
+  }
+  if (in_place) data.resize(size);
+  else data = std::move(packed);
+}
+
 // Each buffer's bytes that views cover, in order; a view keeps its offset modulo 4.
 void pack_buffers(tinygltf::Model& model) {
   std::vector<std::vector<size_t>> views_of(model.buffers.size());
@@ -111,25 +135,23 @@ void pack_buffers(tinygltf::Model& model) {
     std::sort(views.begin(), views.end(), [&](size_t x, size_t y) {
       return model.bufferViews[x].byteOffset < model.bufferViews[y].byteOffset;
     });
-    const auto& in = model.buffers[b].data;
-    std::vector<unsigned char> out;
-    size_t run_start = 0, run_end = 0, run_new = 0;  // the current run of overlapping views
+    std::vector<Run> runs;
+    size_t size = 0;  // of the packed buffer so far
     for (size_t v : views) {
       auto& view = model.bufferViews[v];
-      if (out.empty() || view.byteOffset >= run_end) {
-        run_start = view.byteOffset;
-        run_new = (out.size() + 3) / 4 * 4 + run_start % 4;
-        out.resize(run_new, 0);
-        run_end = run_start;
+      if (size == 0 || view.byteOffset >= runs.back().to) {
+        runs.push_back({view.byteOffset, view.byteOffset, (size + 3) / 4 * 4 + view.byteOffset % 4});
+        size = runs.back().at;
       }
+      Run& run = runs.back();
       const size_t end = view.byteOffset + view.byteLength;
-      if (end > run_end) {
-        out.insert(out.end(), in.begin() + static_cast<std::ptrdiff_t>(run_end), in.begin() + static_cast<std::ptrdiff_t>(end));
-        run_end = end;
+      if (end > run.to) {
+        size += end - run.to;
+        run.to = end;
       }
-      view.byteOffset = run_new + (view.byteOffset - run_start);
+      view.byteOffset = run.at + (view.byteOffset - run.from);
     }
-    model.buffers[b].data = std::move(out);
+    move_runs(model.buffers[b].data, runs, size);
     buffer_used[b] = !views.empty();
   }
   const auto buffer_map = keep_only(model.buffers, buffer_used);

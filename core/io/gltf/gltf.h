@@ -2,6 +2,7 @@
 // and a writer that keeps the input scene and its vertex layout.
 #pragma once
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/io/io.h"
@@ -22,8 +23,18 @@ Document read_gltf(const std::string& path);
 // `warnings` per mesh naming the file). Documents read from OBJ with UVs, normals or material
 // groups keep them (one primitive per group). Others become a one-mesh scene in FB_ngon_encoding
 // fan order.
-std::string format_gltf(const Document& doc, bool binary, const SaveOptions& options,
-                        const std::string& path, std::vector<std::string>& warnings);
+//
+// The bytes come in pieces, so that a .glb's binary chunk is written from the written model's
+// buffer and never joined with the rest of the file in memory.
+struct GltfFileBytes {
+  std::string head;                   // .gltf: the whole file; .glb: header, JSON chunk, binary chunk header
+  std::vector<unsigned char> binary;  // .glb: the binary chunk's data
+  std::string tail;                   // .glb: the binary chunk's padding
+  // The pieces in file order, views into this object.
+  std::vector<std::string_view> pieces() const;
+};
+GltfFileBytes format_gltf(const Document& doc, bool binary, const SaveOptions& options, const std::string& path,
+                          std::vector<std::string>& warnings);
 
 // One mesh instance of a glTF document: which node shows which mesh, and its document vertices.
 struct GltfPartInfo {

@@ -80,23 +80,27 @@ GltfChunks split_gltf(std::string_view bytes, const std::string& where) {
   return chunks;
 }
 
-std::string join_glb(const std::string& json_text, const std::string& binary) {
-  std::string json_chunk = json_text, bin_chunk = binary;
-  json_chunk.resize((json_chunk.size() + 3) / 4 * 4, ' ');
-  bin_chunk.resize((bin_chunk.size() + 3) / 4 * 4, '\0');
-  const size_t total = 12 + 8 + json_chunk.size() + (bin_chunk.empty() ? 0 : 8 + bin_chunk.size());
-  std::string out = "glTF";
+GlbFrame glb_frame(const std::string& json_text, size_t binary_size) {
+  const size_t json_chunk = (json_text.size() + 3) / 4 * 4, bin_chunk = (binary_size + 3) / 4 * 4;
+  const size_t total = 12 + 8 + json_chunk + (bin_chunk == 0 ? 0 : 8 + bin_chunk);
+  GlbFrame frame{"glTF", std::string(bin_chunk - binary_size, '\0')};
+  std::string& out = frame.head;
   append_u32(out, 2);
   append_u32(out, static_cast<uint32_t>(total));
-  append_u32(out, static_cast<uint32_t>(json_chunk.size()));
+  append_u32(out, static_cast<uint32_t>(json_chunk));
   append_u32(out, 0x4E4F534Au);  // "JSON"
-  out += json_chunk;
-  if (!bin_chunk.empty()) {
-    append_u32(out, static_cast<uint32_t>(bin_chunk.size()));
+  out += json_text;
+  out.resize(20 + json_chunk, ' ');
+  if (bin_chunk > 0) {
+    append_u32(out, static_cast<uint32_t>(bin_chunk));
     append_u32(out, 0x004E4942u);  // "BIN\0"
-    out += bin_chunk;
   }
-  return out;
+  return frame;
+}
+
+std::string join_glb(const std::string& json_text, const std::string& binary) {
+  const GlbFrame frame = glb_frame(json_text, binary.size());
+  return frame.head + binary + frame.tail;
 }
 
 }  // namespace sk

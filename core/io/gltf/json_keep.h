@@ -24,7 +24,15 @@ struct GltfChunks {
 };
 GltfChunks split_gltf(std::string_view bytes, const std::string& where);
 
-// GLB bytes of a JSON chunk and an optional binary chunk, each padded to 4 bytes.
+// The GLB framing of a JSON chunk and a binary chunk of `binary_size` bytes (none when 0), each
+// padded to 4 bytes: the bytes before the binary chunk's data (header, JSON chunk padded with
+// spaces, binary chunk header) and the zeros after it.
+struct GlbFrame {
+  std::string head, tail;
+};
+GlbFrame glb_frame(const std::string& json, size_t binary_size);
+
+// GLB bytes of a JSON chunk and an optional binary chunk (glb_frame around `binary`).
 std::string join_glb(const std::string& json, const std::string& binary);
 
 }  // namespace sk

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -227,14 +228,39 @@ double stored_delta(double rest, double delta) {
   return static_cast<float>(rest + delta) - rest_f;
 }
 
-Positions stored_deltas(const Positions& rest, const Positions& delta) {
-  return rest.binaryExpr(delta, [](double r, double d) { return stored_delta(r, d); });
+// A target's float deltas as the file stores them (stored_delta of each value, cast to float), kept
+// as the rows that are not (+0, +0, +0), so that the targets of a big rig wait for the write at
+// the size of what they move.
+struct StoredDeltas {
+  int rows = 0;
+  std::vector<int> moved;  // rows with a bit set, ascending
+  std::vector<float> xyz;  // their deltas, 3 per row
+};
+
+StoredDeltas stored_deltas(const Positions& rest, const Positions& delta) {
+  StoredDeltas out{static_cast<int>(delta.rows()), {}, {}};
+  for (int i = 0; i < out.rows; ++i) {
+    std::array<float, 3> row{};
+    for (int c = 0; c < 3; ++c) row[c] = static_cast<float>(stored_delta(rest(i, c), delta(i, c)));
+    if (std::all_of(row.begin(), row.end(), [](float d) { return std::bit_cast<uint32_t>(d) == 0; })) continue;
+    out.moved.push_back(i);
+    out.xyz.insert(out.xyz.end(), row.begin(), row.end());
+  }
+  return out;
+}
+
+// The deltas per row.
+Positions dense(const StoredDeltas& deltas) {
+  Positions out = Positions::Zero(deltas.rows, 3);
+  for (size_t k = 0; k < deltas.moved.size(); ++k)
+    for (int c = 0; c < 3; ++c) out(deltas.moved[k], c) = deltas.xyz[3 * k + c];
+  return out;
 }
 
 struct ShapeDeltas {
-  std::vector<Positions> position;  // per sculpt: stored_delta of sculpt − rest
-  std::vector<Positions> normal;    // per sculpt, when normal deltas are asked for
-  Positions rest_normals;           // when normal deltas are asked for
+  std::vector<StoredDeltas> position;  // per sculpt: of sculpt − rest
+  std::vector<Positions> normal;       // per sculpt, when normal deltas are asked for
+  Positions rest_normals;              // when normal deltas are asked for
 };
 
 ShapeDeltas shape_deltas(const Document& doc, bool normals) {
@@ -262,7 +288,7 @@ std::vector<std::map<std::string, int>> add_targets(BufferBuilder& builder, cons
   std::vector<std::map<std::string, int>> targets;
   for (size_t s = 0; s < doc.sculpts.size(); ++s) {
     std::map<std::string, int> target;
-    target["POSITION"] = builder.add_vec3(in_layout(deltas.position[s], to_document, nullptr),
+    target["POSITION"] = builder.add_vec3(in_layout(dense(deltas.position[s]), to_document, nullptr),
                                           doc.sculpts[s].name, sparse);
     if (has_normals && !deltas.normal.empty())
       target["NORMAL"] = builder.add_vec3(in_layout(deltas.normal[s], to_document, nullptr),
@@ -551,12 +577,19 @@ std::string conflict_warning(const GltfSource& source, int mesh, const InstanceC
          "), the other instances follow it";
 }
 
+// One target of one mesh as the file will store it: its deltas over the written rest.
+struct TargetWrite {
+  StoredDeltas deltas;
+  bool changed = false;  // differs from the file
+  int part = -1;         // the instance it comes from
+};
+
 // What one mesh gets written: its rest and, per target, the document sculpt and its delta.
 struct MeshWrite {
   MeshShape rest;
-  std::vector<int> sculpts;        // document sculpt indices: the file's targets first, in its order
-  std::vector<MeshShape> deltas;   // parallel to `sculpts`
-  std::vector<int> from;           // parallel to `sculpts`: the target's index in the file, −1 if new
+  std::vector<int> sculpts;         // document sculpt indices: the file's targets first, in its order
+  std::vector<TargetWrite> deltas;  // parallel to `sculpts`
+  std::vector<int> from;            // parallel to `sculpts`: the target's index in the file, −1 if new
 };
 
 // Never reorder: the targets the mesh had keep their index, new ones follow in document order.
@@ -612,7 +645,7 @@ MeshWrite mesh_write(const Document& doc, int mesh, const std::vector<int>& part
     MeshShape delta = choose_instance_shape(candidates, parts, before, doc.sculpts[s].name, conflict);
     if (!carried && !delta.changed) continue;  // a sculpt that leaves this mesh alone
     out.sculpts.push_back(static_cast<int>(s));
-    out.deltas.push_back(std::move(delta));
+    out.deltas.push_back({stored_deltas(out.rest.values, delta.values), delta.changed, delta.part});
     out.from.push_back(carried ? static_cast<int>(it - had.begin()) : -1);
   }
   return out;
@@ -677,10 +710,6 @@ void add_split_meshes(tinygltf::Model& model, const GltfSource& source, const st
     model.meshes.push_back(std::move(mesh));
     model.nodes[node].mesh = p.model_mesh;
   }
-}
-
-Positions written_delta(const MeshShape& delta, const MeshShape& rest) {
-  return stored_deltas(rest.values, delta.values);
 }
 
 // NORMAL deltas of one mesh, from the document's world-space vertex normals taken to mesh space
@@ -826,7 +855,7 @@ void write_mesh(tinygltf::Model& model, BufferBuilder& builder, const Document& 
     for (size_t k = 0; k < write.sculpts.size(); ++k) {
       std::map<std::string, int> target = kept_target(layout.primitive, k);
       if (write.from[k] < 0 || write.deltas[k].changed || (options.sparse && !sparse_target(model, target))) {
-        const Positions delta = written_delta(write.deltas[k], write.rest);
+        const Positions delta = dense(write.deltas[k].deltas);
         builder.set_vec3(slot(target, "POSITION"), welded_in_layout(delta, layout, rest_part.first_vertex, nullptr),
                          names[k], options.sparse);
         if (with_normals) {
@@ -874,7 +903,7 @@ void keep_every_sculpt(const Document& doc, std::vector<PlannedMesh>& planned) {
       carried = carried || std::count(p.write.sculpts.begin(), p.write.sculpts.end(), static_cast<int>(s));
     if (carried) continue;
     first.sculpts.push_back(static_cast<int>(s));
-    first.deltas.push_back({Positions::Zero(first.rest.values.rows(), 3), false, first.rest.part});
+    first.deltas.push_back({{static_cast<int>(first.rest.values.rows()), {}, {}}, false, first.rest.part});
     first.from.push_back(-1);
   }
 }
@@ -886,12 +915,30 @@ void with_modes(tinygltf::Model& model) {
       if (prim.mode < 0) prim.mode = TINYGLTF_MODE_TRIANGLES;
 }
 
-tinygltf::Model edited_scene(const Document& doc, const SaveOptions& options, const std::string& path,
-                             std::vector<std::string>& warnings) {
+// A copy of `model` without its buffers' bytes (moved out for the copy and back, never copied).
+tinygltf::Model without_buffer_data(tinygltf::Model& model) {
+  std::vector<std::vector<unsigned char>> data(model.buffers.size());
+  for (size_t b = 0; b < data.size(); ++b) data[b].swap(model.buffers[b].data);
+  tinygltf::Model copy = model;
+  for (size_t b = 0; b < data.size(); ++b) data[b].swap(model.buffers[b].data);
+  return copy;
+}
+
+// The scene as written, and as tinygltf read the input (buffers left out: kept_json compares the
+// JSON, whose buffers are always the written ones).
+struct EditedScene {
+  tinygltf::Model model, before;
+};
+
+EditedScene edited_scene(const Document& doc, const SaveOptions& options, const std::string& path,
+                         std::vector<std::string>& warnings) {
   const GltfSource& source = *doc.gltf;
   std::vector<PlannedMesh> planned = plan_meshes(doc, options, path, warnings);
   keep_every_sculpt(doc, planned);
-  tinygltf::Model model = source.model;
+  EditedScene scene;
+  tinygltf::Model& model = scene.model;
+  model = source.model;
+  scene.before = source.as_read ? *source.as_read : without_buffer_data(model);
   add_split_meshes(model, source, planned);
   for (auto& buffer : model.buffers) buffer.uri.clear();  // every buffer is embedded
   if (model.buffers.empty()) model.buffers.emplace_back();
@@ -907,7 +954,7 @@ tinygltf::Model edited_scene(const Document& doc, const SaveOptions& options, co
   with_modes(model);
   rebase_image_uris(model, source.folder, path);
   drop_replaced_data(source.model, model, source.compressed_views);  // what the write replaced
-  return model;
+  return scene;
 }
 
 // tinygltf's serialisation of a model (.glb or .gltf bytes).
@@ -920,39 +967,76 @@ std::string serialise(const tinygltf::Model& model, bool binary, const std::stri
   return out.str();
 }
 
-// The written scene's JSON with everything the write did not change as the input file had it.
-std::string kept_json(const GltfSource& source, const GltfChunks& written, bool binary, const std::string& path) {
-  tinygltf::Model before = source.as_read ? *source.as_read : source.model;  // as tinygltf read the file
-  for (auto& buffer : before.buffers) buffer.data.clear();  // buffers are always the written ones
+nlohmann::json parse_json(std::string_view text, const std::string& path) {
+  auto json = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (json.is_discarded()) throw Error(path, "could not serialise the glTF scene");
+  return json;
+}
+
+// The JSON tinygltf writes for a .glb of `model` (parsed), and the binary chunk's data taken out
+// of the model's first buffer rather than copied: tinygltf serialises the model without it, and
+// the buffer's byteLength is put back.
+struct GlbParts {
+  nlohmann::json json;
+  std::vector<unsigned char> binary;
+};
+
+GlbParts serialise_glb(tinygltf::Model& model, const std::string& path) {
+  GlbParts parts;
+  const bool has_binary_chunk = !model.buffers.empty() && model.buffers[0].uri.empty();
+  if (has_binary_chunk) parts.binary.swap(model.buffers[0].data);
+  const std::string glb = serialise(model, true, path);
+  parts.json = parse_json(split_gltf(glb, path).json, path);
+  if (has_binary_chunk) parts.json["buffers"][0]["byteLength"] = parts.binary.size();
+  return parts;
+}
+
+// The written scene's JSON (`written`) with everything the write did not change as the input
+// file had it.
+std::string kept_json(const GltfSource& source, tinygltf::Model before, const nlohmann::json& written, bool binary,
+                      const std::string& path) {
   with_modes(before);
-  const auto parse = [&](const std::string& text) {
-    auto json = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-    if (json.is_discarded()) throw Error(path, "could not serialise the glTF scene");
-    return json;
-  };
   auto input = nlohmann::json::parse(source.json, nullptr, false);
-  if (input.is_discarded()) return written.json;
+  if (input.is_discarded()) return binary ? written.dump() : written.dump(2);
   forget_view_compression(input);  // the written views hold the decoded data
-  const auto out = keep_input_json(input, parse(split_gltf(serialise(before, binary, path), path).json), parse(written.json));
+  const std::string before_glb = serialise(before, binary, path);
+  const auto out = keep_input_json(input, parse_json(split_gltf(before_glb, path).json, path), written);
   return binary ? out.dump() : out.dump(2);
+}
+
+bool keeps_scene(const Document& doc) {
+  if (!doc.gltf || doc.gltf->primitives.empty()) return false;
+  for (const auto& layout : doc.gltf->primitives)
+    for (int v : layout.to_document)
+      if (v >= doc.num_vertices()) return false;
+  for (const auto& part : doc.gltf->parts)
+    if (part.first_vertex + part.vertex_count > doc.num_vertices()) return false;
+  return true;
 }
 
 }  // namespace
 
-std::string format_gltf(const Document& doc, bool binary, const SaveOptions& options,
-                        const std::string& path, std::vector<std::string>& warnings) {
-  const bool keep_scene = doc.gltf && !doc.gltf->primitives.empty() && [&] {
-    for (const auto& layout : doc.gltf->primitives)
-      for (int v : layout.to_document)
-        if (v >= doc.num_vertices()) return false;
-    for (const auto& part : doc.gltf->parts)
-      if (part.first_vertex + part.vertex_count > doc.num_vertices()) return false;
-    return true;
-  }();
-  if (!keep_scene) return serialise(fresh_scene(doc, options), binary, path);
-  const GltfChunks written = split_gltf(serialise(edited_scene(doc, options, path, warnings), binary, path), path);
-  const std::string json = kept_json(*doc.gltf, written, binary, path);
-  return binary ? join_glb(json, written.binary) : json;
+std::vector<std::string_view> GltfFileBytes::pieces() const {
+  return {head, {reinterpret_cast<const char*>(binary.data()), binary.size()}, tail};
+}
+
+GltfFileBytes format_gltf(const Document& doc, bool binary, const SaveOptions& options, const std::string& path,
+                          std::vector<std::string>& warnings) {
+  if (!keeps_scene(doc)) {
+    tinygltf::Model model = fresh_scene(doc, options);
+    if (!binary) return {serialise(model, false, path), {}, {}};
+    GlbParts glb = serialise_glb(model, path);
+    GlbFrame frame = glb_frame(glb.json.dump(), glb.binary.size());
+    return {std::move(frame.head), std::move(glb.binary), std::move(frame.tail)};
+  }
+  EditedScene scene = edited_scene(doc, options, path, warnings);
+  if (!binary) {
+    const std::string text = serialise(scene.model, false, path);
+    return {kept_json(*doc.gltf, std::move(scene.before), parse_json(text, path), false, path), {}, {}};
+  }
+  GlbParts glb = serialise_glb(scene.model, path);
+  GlbFrame frame = glb_frame(kept_json(*doc.gltf, std::move(scene.before), glb.json, true, path), glb.binary.size());
+  return {std::move(frame.head), std::move(glb.binary), std::move(frame.tail)};
 }
 
 }  // namespace sk

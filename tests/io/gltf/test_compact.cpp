@@ -66,6 +66,21 @@ TEST(GltfCompact, UnknownExtensionKeepsIndicesButBytesArePacked) {
   EXPECT_EQ(model.buffers[0].data[model.bufferViews[2].byteOffset], 16);
 }
 
+TEST(GltfCompact, AViewThatMovesUpForItsAlignmentKeepsItsBytes) {
+  tinygltf::Model before = four_views();
+  before.bufferViews[0].byteLength = 6;   // bytes 6 and 7 are no view's
+  before.bufferViews[1].byteOffset = 7;  // offset 3 modulo 4: goes to 11, past where it was
+  before.bufferViews[1].byteLength = 2;
+  before.bufferViews.resize(2);
+  before.accessors.resize(2);
+  before.meshes[0].primitives[0].attributes = {{"A0", 0}, {"A1", 1}};
+  tinygltf::Model model = before;
+  drop_replaced_data(before, model, {});
+  EXPECT_EQ(model.bufferViews[1].byteOffset, 11u);
+  EXPECT_EQ(model.buffers[0].data,
+            (std::vector<unsigned char>{0, 1, 2, 3, 4, 5, 0, 0, 0, 0, 0, 7, 8}));
+}
+
 TEST(GltfCompact, ReleasedViewsLeave) {
   tinygltf::Model before = four_views();
   before.meshes[0].primitives[0].attributes.erase("A2");  // view 2: a decoded compressed stream

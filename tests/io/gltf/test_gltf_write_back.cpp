@@ -546,6 +546,41 @@ TEST(GltfWriteBack, TruncatedMeshoptStreamIsRefused) {
                              "buffer view " + std::to_string(view) + ": EXT_meshopt_compression data does not decode");
 }
 
+// A .glb's binary chunk is written from the written model's buffer, apart from its JSON: it holds
+// the buffer the .gltf write of the same document embeds, and its JSON is that write's but for the
+// buffer's URI (an embedded image, extras, an added target).
+TEST(GltfWriteBack, GlbChunksAreTheGltfWritesBufferAndJson) {
+  const std::string dir = test::make_temp_dir("gltf-back-glb-pieces");
+  const std::string box = kAssimp + "/BoxTextured-glTF-Binary/BoxTextured.glb";
+  const GltfChunks chunks = split_gltf(read_file_bytes(box), box);
+  json j = json::parse(chunks.json);
+  j["asset"]["extras"] = {{"note", "kept"}};
+  j["nodes"][0]["extras"] = {{"weight", 1.5}};
+  Document doc = load_document(test::write_file(dir + "/box.glb", join_glb(j.dump(), std::string(chunks.binary))));
+  Positions lifted = doc.rest;
+  lifted(0, 1) += 0.25;
+  doc.add_sculpt("lift", lifted);
+  save_document(doc, dir + "/out.glb");
+  save_document(doc, dir + "/out.gltf");
+  const std::string glb = read_file_bytes(dir + "/out.glb");
+  const GltfChunks written = split_gltf(glb, dir + "/out.glb");
+  json glb_json = json::parse(written.json), gltf_json = json::parse(read_file_bytes(dir + "/out.gltf"));
+  const Document text = load_document(dir + "/out.gltf");
+  const std::vector<unsigned char>& embedded = text.gltf->model.buffers.at(0).data;
+  const size_t length = glb_json["buffers"][0]["byteLength"].get<size_t>();
+  ASSERT_EQ(length, embedded.size());
+  ASSERT_EQ(written.binary.size(), (length + 3) / 4 * 4);
+  EXPECT_TRUE(written.binary.substr(0, length) == std::string(embedded.begin(), embedded.end()));
+  EXPECT_EQ(std::string(written.binary.substr(length)), std::string(written.binary.size() - length, '\0'));
+  for (json& buffer : gltf_json["buffers"]) buffer.erase("uri");
+  EXPECT_EQ(glb_json, gltf_json);
+  EXPECT_EQ(glb_json["asset"]["extras"]["note"], "kept");
+  EXPECT_EQ(glb_json["images"][0]["mimeType"], "image/png");
+  uint32_t total = 0;
+  std::memcpy(&total, glb.data() + 8, 4);
+  EXPECT_EQ(total, glb.size());
+}
+
 // The body of the character with two UV sets and vertex colours: they come back as they were
 // when a target is edited and one is added.
 TEST(GltfWriteBack, TwoUvSetsAndVertexColoursStay) {

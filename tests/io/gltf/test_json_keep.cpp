@@ -63,5 +63,14 @@ TEST(JsonKeep, GlbChunksSplitAndJoin) {
   EXPECT_THROW(split_gltf(glb.substr(0, 24), "x.glb"), Error);
 }
 
+TEST(JsonKeep, GlbFrameAroundTheBinaryDataIsTheJoinedGlb) {
+  for (size_t size = 0; size < 6; ++size) {
+    const std::string binary(size, '\x07'), json_text = "{\"asset\":{\"version\":\"2.0\"}}";
+    const GlbFrame frame = glb_frame(json_text, size);
+    EXPECT_EQ(frame.head + binary + frame.tail, join_glb(json_text, binary)) << size;
+    EXPECT_EQ(frame.tail, std::string((4 - size % 4) % 4, '\0')) << size;
+  }
+}
+
 }  // namespace
 }  // namespace sk
