@@ -148,37 +148,61 @@ class BatchProgress {
   Clock::time_point start_ = Clock::now();
 };
 
-// Transfers onto one target document: factor, solve, report rows. `shape_names` follow `sculpts`.
-TransferResult transfer_onto(const Document& target, const Positions& source_rest,
-                             const std::vector<const Positions*>& sculpts,
-                             const std::vector<std::string>& shape_names, TransferOptions options,
-                             const std::optional<std::string>& mask, BatchProgress& progress,
-                             BatchRecord& record) {
+// Source sculpt `index` (full positions), and where a transferred one goes.
+using SourceSculpt = std::function<Positions(int index)>;
+using TakeSculpt = std::function<void(int index, Positions sculpt)>;
+
+// Transfers the source's `shape_names.size()` sculpts onto one target document: factor, solve,
+// one report row per sculpt. The sculpts are solved in the blocks of sculpts_per_solve the solve
+// takes anyway, one call per block, so that only one block's full positions are held; each
+// result goes to `take` as soon as its block is solved. Output: how many sculpts were transferred.
+int transfer_onto(const Document& target, const Positions& source_rest, const SourceSculpt& source_sculpt,
+                  const std::vector<std::string>& shape_names, TransferOptions options,
+                  const std::optional<std::string>& mask, BatchProgress& progress, BatchRecord& record,
+                  const TakeSculpt& take) {
   if (mask) options.mask = parse_selection_spec(*mask, target.rest);
   const auto start = Clock::now();
   const TransferTarget pre = precompute_transfer_target(target.topology, target.rest, target.path);
   const double factor_seconds = seconds_since(start);
-  const auto solve_start = Clock::now();
-  TransferResult result = transfer_sculpts(pre, source_rest, sculpts, options,
-                                           progress.for_target(static_cast<int>(sculpts.size())));
-  const double seconds = seconds_since(solve_start);
-  for (size_t i = 0; i < result.sculpts.size(); ++i) {
-    ReportRow row = measure_report_row(result.sculpts[i], target.rest);
-    row.target = target.path;
-    row.shape = shape_names[i];
+  const int count = static_cast<int>(shape_names.size()), block = std::max(1, options.sculpts_per_solve);
+  const TransferProgress whole = progress.for_target(count);
+  const size_t first_row = record.rows.size();
+  double seconds = 0;
+  TransferResult result;
+  for (int first = 0; first < count; first += block) {
+    std::vector<Positions> sources;
+    for (int k = first; k < std::min(first + block, count); ++k) sources.push_back(source_sculpt(k));
+    std::vector<const Positions*> pointers;
+    for (const Positions& s : sources) pointers.push_back(&s);
+    const double done = first, size = static_cast<double>(sources.size());
+    const TransferProgress part_progress =
+        whole ? TransferProgress([&](double f) { return whole((done + f * size) / count); }) : TransferProgress();
+    const auto solve_start = Clock::now();
+    result = transfer_sculpts(pre, source_rest, pointers, options, part_progress);
+    seconds += seconds_since(solve_start);
+    for (size_t i = 0; i < result.sculpts.size(); ++i) {
+      ReportRow row = measure_report_row(result.sculpts[i], target.rest);
+      row.target = target.path;
+      row.shape = shape_names[first + i];
+      record.rows.push_back(std::move(row));
+      take(first + static_cast<int>(i), std::move(result.sculpts[i]));
+    }
+  }
+  const size_t transferred = record.rows.size() - first_row;
+  for (size_t i = first_row; i < record.rows.size(); ++i) {
+    ReportRow& row = record.rows[i];
     row.degenerate_target_faces = result.degenerate_target_faces;
     row.degenerate_source_faces = result.degenerate_source_faces;
     row.factor_seconds = factor_seconds;
-    row.seconds = seconds / double(result.sculpts.size());
-    record.rows.push_back(std::move(row));
+    row.seconds = seconds / double(transferred);
   }
   std::printf("transferred %zu sculpts (%s) onto %s: %d vertices, %d faces, %d parts\n",
-              result.sculpts.size(), transfer_method_name(options.method), target.path.c_str(),
+              transferred, transfer_method_name(options.method), target.path.c_str(),
               target.num_vertices(), target.topology->num_faces(), pre.num_components());
   std::printf("degenerate faces: %d in the target (weight 0), %d in the source (neighbour transform)\n",
               result.degenerate_target_faces, result.degenerate_source_faces);
   std::printf("time: factor %.3f s, transfer %.3f s\n", factor_seconds, seconds);
-  return result;
+  return static_cast<int>(transferred);
 }
 
 // Runs `transfer_one` for every job: a job whose outputs all exist is skipped with
@@ -258,43 +282,39 @@ int run_gltf_route(const TransferArgs& a) {
   inputs.push_back(source_path);
   check_outputs(jobs, inputs);
 
-  const Document source = load_document(source_path);
-  std::vector<const Sculpt*> chosen;
+  Document source = load_document(source_path);
+  source.gltf.reset();  // the source is only read: its file's scene, kept for a write, can go
+  std::vector<int> chosen;
   if (a.only) {
     for (const auto& name : split_list(*a.only)) {
       const int index = source.find_sculpt(name);
       if (index < 0) throw Error(source_path, "has no sculpt named '" + name + "'");
-      chosen.push_back(&source.sculpts[index]);
+      chosen.push_back(index);
     }
   } else {
-    for (const auto& s : source.sculpts) chosen.push_back(&s);
+    for (size_t s = 0; s < source.sculpts.size(); ++s) chosen.push_back(static_cast<int>(s));
   }
   if (chosen.empty()) throw Error(source_path, "has no sculpts (morph targets) to transfer");
-  std::vector<Positions> shapes;
   std::vector<std::string> names;
-  for (const Sculpt* s : chosen) {
-    shapes.push_back(source.sculpt_positions(static_cast<int>(s - source.sculpts.data())));
-    names.push_back(s->name);
-  }
-  std::vector<const Positions*> positions;
-  for (const Positions& s : shapes) positions.push_back(&s);
+  for (int s : chosen) names.push_back(source.sculpts[s].name);
+  const SourceSculpt source_sculpt = [&](int k) { return source.sculpt_positions(chosen[k]); };
 
   return run_jobs(jobs, a, static_cast<int>(chosen.size()),
                   [&](const TargetJob& job, BatchProgress& progress, BatchRecord& record) {
     Document target = load_document(job.path);
     check_same_connectivity(*source.topology, source_path, *target.topology, job.path);
-    const TransferResult result = transfer_onto(target, source.rest, positions, names, a.options,
-                                                a.mask, progress, record);
-    for (size_t i = 0; i < chosen.size(); ++i) {
-      const int existing = target.find_sculpt(chosen[i]->name);
-      if (existing >= 0) target.set_sculpt_positions(existing, result.sculpts[i]);
-      else target.add_sculpt(chosen[i]->name, result.sculpts[i]);
-    }
+    // Each result is stored as the target's sculpt (its moved rows only) as soon as it is solved.
+    const int transferred = transfer_onto(target, source.rest, source_sculpt, names, a.options, a.mask, progress,
+                                          record, [&](int k, Positions sculpt) {
+      const int existing = target.find_sculpt(names[k]);
+      if (existing >= 0) target.set_sculpt_positions(existing, sculpt);
+      else target.add_sculpt(names[k], sculpt);
+    });
     const std::string& output = job.outputs[0];
     create_folder_of(output);
     save_and_warn(target, output);
     std::printf("wrote %s\n", output.c_str());
-    return static_cast<int>(result.sculpts.size());
+    return transferred;
   });
 }
 
@@ -350,21 +370,20 @@ int run_obj_route(const TransferArgs& a) {
   check_outputs(jobs, inputs);
 
   const Document source = load_sculpt_set(source_rest_path, sculpt_paths);
-  const std::vector<Positions> shapes = sculpt_shapes(source);
-  std::vector<const Positions*> positions;
-  for (const Positions& s : shapes) positions.push_back(&s);
+  const SourceSculpt source_sculpt = [&](int k) { return source.sculpt_positions(k); };
 
-  return run_jobs(jobs, a, static_cast<int>(positions.size()),
+  return run_jobs(jobs, a, static_cast<int>(names.size()),
                   [&](const TargetJob& job, BatchProgress& progress, BatchRecord& record) {
     const Document target = load_document(job.path);
     check_same_connectivity(*source.topology, source_rest_path, *target.topology, job.path);
-    const TransferResult result = transfer_onto(target, source.rest, positions, names, a.options,
-                                                a.mask, progress, record);
+    std::vector<Positions> results;
+    const int transferred = transfer_onto(target, source.rest, source_sculpt, names, a.options, a.mask, progress,
+                                          record, [&](int, Positions sculpt) { results.push_back(std::move(sculpt)); });
     create_folder_of(job.outputs[0]);
     const fs::path dir = fs::path(job.outputs[0]).parent_path();
-    for (size_t i = 0; i < job.outputs.size(); ++i) write_obj_shape(target, result.sculpts[i], job.outputs[i]);
+    for (size_t i = 0; i < job.outputs.size(); ++i) write_obj_shape(target, results[i], job.outputs[i]);
     std::printf("wrote %zu files to %s\n", job.outputs.size(), dir.string().c_str());
-    return static_cast<int>(result.sculpts.size());
+    return transferred;
   });
 }
 

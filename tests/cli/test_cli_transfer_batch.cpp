@@ -9,6 +9,7 @@
 
 #include "core/base/atomic_file.h"
 #include "core/io/io.h"
+#include "core/tools/transfer/transfer.h"
 #include "tests/support/test_support.h"
 
 namespace sk {
@@ -122,6 +123,33 @@ TEST(CliTransferBatch, ResumedBatchEqualsUninterruptedOne) {
       const std::string rel = std::string("/") + id + "/" + sculpt;
       EXPECT_EQ(read_file_bytes(dir + "/resumed" + rel), read_file_bytes(dir + "/full" + rel)) << rel;
     }
+}
+
+// The CLI solves one block of sculpts_per_solve sculpts at a time (only that block's full
+// positions held): more sculpts than one block give the files of one call for them all.
+TEST(CliTransferBatch, MoreSculptsThanOneSolveBlockGiveTheOneCallResults) {
+  const std::string dir = test::make_temp_dir("cli-transfer-batch-blocks");
+  const int count = transfer_settings::sculpts_per_solve.fallback + 2;
+  std::string cmd = "transfer --source-rest " + quoted(ict("generic_neutral_mesh"));
+  std::vector<std::string> names;
+  for (int k = 0; k < count; ++k) {
+    names.push_back(std::to_string(k) + ".obj");
+    fs::create_symlink(test::ict_dir() + "/" + kSculpts[k % 2], dir + "/" + names.back());
+    cmd += " --sculpt " + quoted(dir + "/" + names.back());
+  }
+  const auto r = test::run_cli(cmd + " --target-rest " + quoted(ict("identity001")) + " --out-dir " + quoted(dir + "/out"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Document source = load_document(ict("generic_neutral_mesh")), target = load_document(ict("identity001"));
+  std::vector<Positions> sculpts;
+  for (int k = 0; k < count; ++k) sculpts.push_back(load_document(dir + "/" + names[k]).rest);
+  std::vector<const Positions*> pointers;
+  for (const Positions& s : sculpts) pointers.push_back(&s);
+  const TransferResult all = transfer_sculpts(precompute_transfer_target(target.topology, target.rest), source.rest, pointers);
+  ASSERT_EQ(all.sculpts.size(), static_cast<size_t>(count));
+  for (int k = 0; k < count; ++k) {
+    write_obj_shape(target, all.sculpts[k], dir + "/expected_" + names[k]);
+    EXPECT_EQ(read_file_bytes(dir + "/out/" + names[k]), read_file_bytes(dir + "/expected_" + names[k])) << names[k];
+  }
 }
 
 TEST(CliTransferBatch, BadTargetInTheMiddleLeavesTheOthersComplete) {
