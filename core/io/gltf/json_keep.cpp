@@ -66,41 +66,46 @@ nlohmann::json keep_input_json(const json& input, const json& before, const json
 }
 
 GltfChunks split_gltf(std::string_view bytes, const std::string& where) {
-  if (bytes.size() < 4 || bytes.compare(0, 4, "glTF") != 0) return {std::string(bytes), {}};
+  if (bytes.size() < 4 || bytes.compare(0, 4, "glTF") != 0) return {bytes, {}};
   if (bytes.size() < 20) throw Error(where, "GLB header truncated");
   const size_t json_length = read_u32(bytes, 12);
   if (json_length > bytes.size() - 20) throw Error(where, "GLB JSON chunk truncated");
-  GltfChunks chunks{std::string(bytes.substr(20, json_length)), {}};
+  GltfChunks chunks{bytes.substr(20, json_length), {}};
   const size_t bin = 20 + json_length;
   if (bytes.size() >= bin + 8) {
     const size_t length = read_u32(bytes, bin);
     if (length > bytes.size() - bin - 8) throw Error(where, "GLB binary chunk truncated");
-    chunks.binary = std::string(bytes.substr(bin + 8, length));
+    chunks.binary = bytes.substr(bin + 8, length);
   }
   return chunks;
 }
 
-GlbFrame glb_frame(const std::string& json_text, size_t binary_size) {
-  const size_t json_chunk = (json_text.size() + 3) / 4 * 4, bin_chunk = (binary_size + 3) / 4 * 4;
-  const size_t total = 12 + 8 + json_chunk + (bin_chunk == 0 ? 0 : 8 + bin_chunk);
-  GlbFrame frame{"glTF", std::string(bin_chunk - binary_size, '\0')};
+GlbFrame glb_frame(std::string_view json, size_t binary_size) {
+  const auto padded = [](size_t size) { return (size + 3) / 4 * 4; };
+  const size_t total = 12 + 8 + padded(json.size()) + (binary_size == 0 ? 0 : 8 + padded(binary_size));
+  GlbFrame frame{"glTF", std::string(padded(binary_size) - binary_size, '\0')};
   std::string& out = frame.head;
   append_u32(out, 2);
   append_u32(out, static_cast<uint32_t>(total));
-  append_u32(out, static_cast<uint32_t>(json_chunk));
+  append_u32(out, static_cast<uint32_t>(padded(json.size())));
   append_u32(out, 0x4E4F534Au);  // "JSON"
-  out += json_text;
-  out.resize(20 + json_chunk, ' ');
-  if (bin_chunk > 0) {
-    append_u32(out, static_cast<uint32_t>(bin_chunk));
+  out += json;
+  out.append(padded(json.size()) - json.size(), ' ');
+  if (binary_size > 0) {
+    append_u32(out, static_cast<uint32_t>(padded(binary_size)));
     append_u32(out, 0x004E4942u);  // "BIN\0"
   }
   return frame;
 }
 
-std::string join_glb(const std::string& json_text, const std::string& binary) {
-  const GlbFrame frame = glb_frame(json_text, binary.size());
-  return frame.head + binary + frame.tail;
+std::string join_glb(std::string_view json, std::string_view binary) {
+  const GlbFrame frame = glb_frame(json, binary.size());
+  std::string out;
+  out.reserve(frame.head.size() + binary.size() + frame.tail.size());
+  out += frame.head;
+  out += binary;
+  out += frame.tail;
+  return out;
 }
 
 }  // namespace sk

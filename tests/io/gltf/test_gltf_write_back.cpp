@@ -536,7 +536,8 @@ TEST(GltfWriteBack, TruncatedMeshoptStreamIsRefused) {
   const std::string dir = test::make_temp_dir("gltf-back-meshopt-bad");
   const std::string input = dir + "/cube.glb";
   gltf_transform("meshopt", kMorphCube, input);
-  const GltfChunks chunks = split_gltf(read_file_bytes(input), input);
+  const std::string bytes = read_file_bytes(input);
+  const GltfChunks chunks = split_gltf(bytes, input);
   json j = json::parse(chunks.json);
   size_t view = 0;
   while (view < j["bufferViews"].size() && !j["bufferViews"][view].contains("extensions")) ++view;
@@ -552,11 +553,12 @@ TEST(GltfWriteBack, TruncatedMeshoptStreamIsRefused) {
 TEST(GltfWriteBack, GlbChunksAreTheGltfWritesBufferAndJson) {
   const std::string dir = test::make_temp_dir("gltf-back-glb-pieces");
   const std::string box = kAssimp + "/BoxTextured-glTF-Binary/BoxTextured.glb";
-  const GltfChunks chunks = split_gltf(read_file_bytes(box), box);
+  const std::string box_bytes = read_file_bytes(box);
+  const GltfChunks chunks = split_gltf(box_bytes, box);
   json j = json::parse(chunks.json);
   j["asset"]["extras"] = {{"note", "kept"}};
   j["nodes"][0]["extras"] = {{"weight", 1.5}};
-  Document doc = load_document(test::write_file(dir + "/box.glb", join_glb(j.dump(), std::string(chunks.binary))));
+  Document doc = load_document(test::write_file(dir + "/box.glb", join_glb(j.dump(), chunks.binary)));
   Positions lifted = doc.rest;
   lifted(0, 1) += 0.25;
   doc.add_sculpt("lift", lifted);
