@@ -80,23 +80,31 @@ GltfChunks split_gltf(std::string_view bytes, const std::string& where) {
   return chunks;
 }
 
-std::string join_glb(std::string_view json, std::string_view binary) {
+GlbFrame glb_frame(std::string_view json, size_t binary_size) {
   const auto padded = [](size_t size) { return (size + 3) / 4 * 4; };
-  const size_t total = 12 + 8 + padded(json.size()) + (binary.empty() ? 0 : 8 + padded(binary.size()));
-  std::string out = "glTF";
-  out.reserve(total);
+  const size_t total = 12 + 8 + padded(json.size()) + (binary_size == 0 ? 0 : 8 + padded(binary_size));
+  GlbFrame frame{"glTF", std::string(padded(binary_size) - binary_size, '\0')};
+  std::string& out = frame.head;
   append_u32(out, 2);
   append_u32(out, static_cast<uint32_t>(total));
   append_u32(out, static_cast<uint32_t>(padded(json.size())));
   append_u32(out, 0x4E4F534Au);  // "JSON"
   out += json;
   out.append(padded(json.size()) - json.size(), ' ');
-  if (!binary.empty()) {
-    append_u32(out, static_cast<uint32_t>(padded(binary.size())));
+  if (binary_size > 0) {
+    append_u32(out, static_cast<uint32_t>(padded(binary_size)));
     append_u32(out, 0x004E4942u);  // "BIN\0"
-    out += binary;
-    out.append(padded(binary.size()) - binary.size(), '\0');
   }
+  return frame;
+}
+
+std::string join_glb(std::string_view json, std::string_view binary) {
+  const GlbFrame frame = glb_frame(json, binary.size());
+  std::string out;
+  out.reserve(frame.head.size() + binary.size() + frame.tail.size());
+  out += frame.head;
+  out += binary;
+  out += frame.tail;
   return out;
 }
 
