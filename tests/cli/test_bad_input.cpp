@@ -312,6 +312,39 @@ TEST(BadGltf, TruncatedGlbIsRejectedAtEveryLength) {
   }
 }
 
+// The meshes are read in parallel, yet of several bad meshes the one reported is the one a serial
+// read meets first: the mesh of the scene's first instance, whatever the mesh indices.
+TEST(BadGltf, OfSeveralBadMeshesTheFirstInSceneOrderIsReported) {
+  const std::string dir = test::make_temp_dir("bad-several-meshes");
+  Gltf g = quad_gltf();
+  append<float>(g.bin, {0, 0, INFINITY, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+  g.doc["buffers"][0]["byteLength"] = g.bin.size();
+  g.doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 112}, {"byteLength", 48}});
+  json infinite = g.doc["accessors"][2], short_target = g.doc["accessors"][2];
+  infinite["bufferView"] = 3;
+  short_target["count"] = 3;
+  g.doc["accessors"].push_back(infinite);      // accessor 3
+  g.doc["accessors"].push_back(short_target);  // accessor 4
+  for (int accessor : {3, 4}) {
+    json mesh = g.doc["meshes"][0];
+    mesh["primitives"][0]["targets"][0]["POSITION"] = accessor;
+    g.doc["meshes"].push_back(mesh);  // mesh 1: a non-finite delta; mesh 2: 3 deltas for 4 vertices
+  }
+  const auto shown = [&](std::vector<int> meshes, const std::string& name) {
+    Gltf scene = g;
+    scene.doc["nodes"] = json::array();
+    scene.doc["scenes"][0]["nodes"] = json::array();
+    for (size_t k = 0; k < meshes.size(); ++k) {
+      scene.doc["nodes"].push_back({{"mesh", meshes[k]}, {"translation", {2.0 * k, 0, 0}}});
+      scene.doc["scenes"][0]["nodes"].push_back(k);
+    }
+    return write_file(dir + "/" + name + ".glb", glb_bytes(scene));
+  };
+  expect_load_error(shown({0, 2, 1}, "short_first"), "morph target has 3 vertices");
+  expect_load_error(shown({0, 1, 2, 1}, "infinite_first"), "finite");
+  EXPECT_EQ(load_document(shown({0, 0}, "good")).num_vertices(), 8);
+}
+
 TEST(BadGltf, GlbHeaderLies) {
   const std::string dir = test::make_temp_dir("bad-glb-header");
   const std::string full = glb_bytes(quad_gltf());
