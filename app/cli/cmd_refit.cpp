@@ -1,5 +1,8 @@
 // sculptkit-cli refit: move every sculpt of a character onto its edited neutral.
+#include <algorithm>
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 #include "app/cli/commands.h"
 #include "app/cli/shape_output.h"
@@ -23,6 +26,29 @@ const char* const kRefitUsage =
     "\n"
     "Transfer settings (see transfer --help):\n";
 
+namespace {
+
+// Makes `new_rest` the rest of `doc` and transfers every sculpt onto it (`target`, its precompute).
+// The sculpts go in the blocks of sculpts_per_solve that transfer_sculpts solves per pass, one call
+// per block, so only one block's full source and refitted positions are held and the results are
+// those of one call for all; each refitted sculpt is stored at once against the new rest.
+void refit_sculpts(Document& doc, const Positions& new_rest, const TransferTarget& target,
+                   const TransferOptions& options) {
+  const Positions source_rest = std::exchange(doc.rest, new_rest);
+  const int count = static_cast<int>(doc.sculpts.size()), block = std::max(1, options.sculpts_per_solve);
+  for (int first = 0; first < count; first += block) {
+    const int end = std::min(first + block, count);
+    std::vector<Positions> sources;
+    for (int s = first; s < end; ++s) sources.push_back(doc.sculpts[s].shape.positions(source_rest));
+    std::vector<const Positions*> pointers;
+    for (const Positions& s : sources) pointers.push_back(&s);
+    const TransferResult result = transfer_sculpts(target, source_rest, pointers, options);
+    for (int s = first; s < end; ++s) doc.set_sculpt_positions(s, result.sculpts[s - first]);
+  }
+}
+
+}  // namespace
+
 int run_refit(Args& args) {
   const std::string document_path = args.required("--document");
   const std::string new_rest_path = args.required("--new-rest");
@@ -40,13 +66,7 @@ int run_refit(Args& args) {
   const Document edited = load_document(new_rest_path);
   check_same_connectivity(*edited.topology, new_rest_path, *doc.topology, document_path);
   if (doc.sculpts.empty()) throw Error(document_path, "has no sculpts (morph targets) to refit");
-  const TransferTarget target = precompute_transfer_target(doc.topology, edited.rest, new_rest_path);
-  const std::vector<Positions> shapes = sculpt_shapes(doc);
-  std::vector<const Positions*> sculpts;
-  for (const Positions& s : shapes) sculpts.push_back(&s);
-  TransferResult result = transfer_sculpts(target, doc.rest, sculpts, options);
-  doc.rest = edited.rest;
-  for (size_t i = 0; i < doc.sculpts.size(); ++i) doc.set_sculpt_positions(static_cast<int>(i), result.sculpts[i]);
+  refit_sculpts(doc, edited.rest, precompute_transfer_target(doc.topology, edited.rest, new_rest_path), options);
   save_and_warn(doc, output);
   std::printf("refitted %zu sculpts (%s) of %s onto %s\n", doc.sculpts.size(),
               transfer_method_name(options.method), document_path.c_str(), new_rest_path.c_str());

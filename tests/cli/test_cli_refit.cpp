@@ -5,9 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
 
+#include "core/base/atomic_file.h"
 #include "core/io/io.h"
 #include "core/samples/procedural_arm.h"
+#include "core/tools/transfer/transfer.h"
 #include "tests/support/test_support.h"
 
 namespace sk {
@@ -67,6 +72,43 @@ TEST(CliRefit, ThickerForearmFollowsTheSkinnedBendOfTheEditedArm) {
     std::printf("%-26s refit %.4f, offsets %.4f, motion %.3f\n", pose.name, error, naive, motion);
     EXPECT_LT(error, 0.03 * motion) << pose.name;
     EXPECT_LT(error, 0.5 * naive) << pose.name;
+  }
+}
+
+// The CLI refits one block of sculpts_per_solve sculpts at a time (only that block's full positions
+// held): more sculpts than one block give the file of one transfer_sculpts call for them all.
+TEST(CliRefit, MoreSculptsThanOneSolveBlockGiveTheOneCallFile) {
+  const std::string dir = test::make_temp_dir("cli-refit-blocks");
+  const ArmParams params;
+  Document character = make_sample_document(params);
+  const int samples = static_cast<int>(character.sculpts.size());
+  const int count = transfer_settings::sculpts_per_solve.fallback + 2;
+  for (int k = samples; k < count; ++k) {  // the sample sculpts again, each by its own amount
+    const Positions sample = character.sculpt_positions(k % samples);
+    character.add_sculpt("scaled_" + std::to_string(k), character.rest + (sample - character.rest) * (0.5 + k / double(count)));
+  }
+  character.format = FileFormat::glb;
+  save_document(character, dir + "/arm.glb");
+  write_obj_shape(character, thicken_forearm(make_arm(params)), dir + "/edited.obj");
+
+  Document expected = load_document(dir + "/arm.glb");
+  const Document edited = load_document(dir + "/edited.obj");
+  const std::vector<Positions> sculpts = sculpt_shapes(expected);
+  std::vector<const Positions*> pointers;
+  for (const Positions& s : sculpts) pointers.push_back(&s);
+  const TransferResult all =
+      transfer_sculpts(precompute_transfer_target(expected.topology, edited.rest), expected.rest, pointers);
+  ASSERT_EQ(all.sculpts.size(), static_cast<size_t>(count));
+  expected.rest = edited.rest;
+  for (int k = 0; k < count; ++k) expected.set_sculpt_positions(k, all.sculpts[k]);
+  std::filesystem::create_directories(dir + "/out");
+  std::filesystem::create_directories(dir + "/expected");
+  for (const std::string file : {"refit.glb", "refit.gltf"}) {
+    const auto r = test::run_cli("refit --document " + quoted(dir + "/arm.glb") + " --new-rest " +
+                                 quoted(dir + "/edited.obj") + " -o " + quoted(dir + "/out/" + file));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    save_document(expected, dir + "/expected/" + file);
+    EXPECT_EQ(read_file_bytes(dir + "/out/" + file), read_file_bytes(dir + "/expected/" + file)) << file;
   }
 }
 
