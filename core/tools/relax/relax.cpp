@@ -142,7 +142,7 @@ const Relaxer::Region& Relaxer::region_for(const VertexWeights& selection, bool 
 void Relaxer::run_explicit(const Region& r, Buffers& x, const RelaxOptions& o,
                            RelaxStats& stats) {
   rotation_.resize(r.moving);
-  target_.assign(r.moving, Vector3d::Zero());
+  target_.assign(r.moving + 1, Vector3d::Zero());  // + the padding entry of load_point()
   const int threads = team_size(o.threads, r.moving, kMinVerticesPerThread);
   std::vector<int> steps(threads, 0);
   std::barrier sync(threads);
@@ -188,9 +188,10 @@ void Relaxer::relax_in_place(Positions& shape, const VertexWeights& selection,
   stats.pinned_border_vertices = region.pinned_border;
   const size_t local = region.vertices.size();
   for (auto& b : positions_) {
-    b.resize(3 * local);
+    b.resize(3 * local + 1);
     for (size_t li = 0; li < local; ++li)
       for (int c = 0; c < 3; ++c) b[3 * li + c] = shape(region.vertices[li], c);
+    b.back() = 0.0;
   }
   for (double x : positions_[0])
     if (!std::isfinite(x)) throw Error("relax mesh", "positions contain NaN or infinite values");

@@ -98,7 +98,8 @@ class Relaxer {
   struct ImplicitCache;  // factorization of the last region
 
  private:
-  // Positions in the region's local order (3 per vertex), double-buffered for Jacobi sweeps.
+  // Positions in the region's local order (3 per vertex, then one padding entry so that the
+  // sweeps load each vertex as one 4-wide vector), double-buffered for Jacobi sweeps.
   using Buffers = std::array<std::vector<double>, 2>;
   // The region of this selection; rebuilt only when the selection or pin_border changes.
   const Region& region_for(const VertexWeights& selection, bool pin_border);

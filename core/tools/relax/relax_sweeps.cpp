@@ -288,11 +288,15 @@ void fit_lanes(FitLanes& b, int lanes, double alpha, bool first) {
     }
 }
 
-// x, y, z and a zero in one vector.
-inline Lanes load_point(const double* p) { return Lanes{p[0], p[1], p[2], 0.0}; }
+// x, y, z of a point in lanes 0–2 (one load; lane 3 holds whatever follows, so the arrays read
+// this way keep one padding entry at their end, see Relaxer::Buffers).
+inline Lanes load_point(const double* p) { return load(p); }
 inline Lanes yzx(const Lanes& v) { return __builtin_shufflevector(v, v, 1, 2, 0, 3); }
-inline Lanes zxy(const Lanes& v) { return __builtin_shufflevector(v, v, 2, 0, 1, 3); }
-inline Lanes cross(const Lanes& a, const Lanes& b) { return yzx(a) * zxy(b) - zxy(a) * yzx(b); }
+// a × b with its components in the order z, x, y (yzx() puts them back), from a, b and their yzx()
+// turns: a chain of cross products turns each vector once instead of twice per product.
+inline Lanes turned_cross(const Lanes& a, const Lanes& a_yzx, const Lanes& b, const Lanes& b_yzx) {
+  return a * b_yzx - a_yzx * b;
+}
 
 // Gathers lane l of the block from vertex i: one pass over the ring for δ_i, C_i and the
 // (unnormalised) ring normal, each edge a vector; R_i from the previous sweep, or in the first
@@ -302,18 +306,20 @@ inline Lanes cross(const Lanes& a, const Lanes& b) { return yzx(a) * zxy(b) - zx
                                                FitLanes& b) {
   const Lanes xi = load_point(in + 3 * i);
   const Lanes zero = {0.0, 0.0, 0.0, 0.0};
-  Lanes d = zero, C[3] = {zero, zero, zero}, n = zero, previous = zero, e0 = zero;
+  Lanes d = zero, C[3] = {zero, zero, zero}, turned_n = zero;
+  Lanes previous = zero, previous_yzx = zero, e0 = zero, e0_yzx = zero;
   const int row = r.row_start[i], valence = r.row_start[i + 1] - row;
   for (int k = 0; k < valence; ++k) {
-    const Lanes e = load_point(in + 3 * r.col[row + k]) - xi;
+    const Lanes e = load_point(in + 3 * r.col[row + k]) - xi, e_yzx = yzx(e);
     const double* u = r.weighted_rest_edge[row + k].data();
     d += r.weight[row + k] * e;
     for (int c = 0; c < 3; ++c) C[c] += e * u[c];  // column c of Σ e ūᵀ
-    if (k == 0) e0 = e;
-    else n += cross(previous, e);
-    previous = e;
+    if (k == 0) e0 = e, e0_yzx = e_yzx;
+    else turned_n += turned_cross(previous, previous_yzx, e, e_yzx);
+    previous = e, previous_yzx = e_yzx;
   }
-  if (r.closed[i] && valence > 2) n += cross(previous, e0);
+  if (r.closed[i] && valence > 2) turned_n += turned_cross(previous, previous_yzx, e0, e0_yzx);
+  const Lanes n = yzx(turned_n);
   const double x0 = xi[0], x1 = xi[1], x2 = xi[2];
   for (int c = 0; c < 3; ++c)
     for (int q = 0; q < 3; ++q) b.C[3 * c + q][l] = C[c][q];

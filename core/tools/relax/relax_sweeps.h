@@ -1,5 +1,6 @@
 // Internal to core/tools/relax: one Jacobi sweep of explicit Relax over local rows [begin, end) of
-// a region, reading positions `in` (3 per local vertex) and writing `out`.
+// a region, reading positions `in` (3 per local vertex) and writing `out`. plain_sweep and
+// refit_sweep load 4 doubles per vertex: `in` and `target` end with one padding entry.
 #pragma once
 #include <Eigen/Core>
 
