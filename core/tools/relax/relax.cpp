@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <barrier>
 #include <cmath>
+#include <cstring>
 
 #include "core/base/enum_names.h"
 #include "core/base/error.h"
@@ -22,6 +23,11 @@ constexpr EnumName<RelaxSolver> kRelaxSolvers[] = {
     {RelaxSolver::explicit_sweeps, "explicit"}, {RelaxSolver::implicit_local_global, "implicit"}};
 
 constexpr int kMinVerticesPerThread = 2048;
+
+// Finite when x · 0 sums to 0 (NaN otherwise): one vectorised pass, unlike a test per value.
+bool all_finite(const double* x, Eigen::Index count) {
+  return (Eigen::Map<const Eigen::ArrayXd>(x, count) * 0.0).sum() == 0.0;
+}
 
 void check_finite(const Positions& x, const std::string& where) {
   if (!x.allFinite()) throw Error(where, "positions contain NaN or infinite values");
@@ -87,8 +93,10 @@ Relaxer::Relaxer(TopologyPtr topology, const Positions& rest) : topology_(std::m
 }
 
 const Relaxer::Region& Relaxer::region_for(const VertexWeights& selection, bool pin_border) {
+  // Bytewise: a weight that compares equal with other bits (−0) only rebuilds the same region.
   if (region_ && region_->pin_border == pin_border && region_->selection.size() == selection.size() &&
-      std::equal(selection.begin(), selection.end(), region_->selection.begin()))
+      std::memcmp(selection.data(), region_->selection.data(),
+                  sizeof(double) * static_cast<size_t>(selection.size())) == 0)
     return *region_;
   const Topology& t = *topology_;
   const int n = t.num_vertices();
@@ -180,29 +188,32 @@ void Relaxer::relax_in_place(Positions& shape, const VertexWeights& selection,
   if (selection.size() != n)
     throw Error("relax selection", "has " + std::to_string(selection.size()) +
                                        " weights for " + std::to_string(n) + " vertices");
-  if (!selection.allFinite()) throw Error("relax selection", "contains NaN or infinite weights");
+  if (!all_finite(selection.data(), selection.size()))
+    throw Error("relax selection", "contains NaN or infinite weights");
   check_relax_options(o);
   const Region& region = region_for(selection, o.pin_border);
   RelaxStats stats;
   stats.moving_vertices = region.moving;
   stats.pinned_border_vertices = region.pinned_border;
   const size_t local = region.vertices.size();
-  for (auto& b : positions_) {
+  // The second buffer's moving rows are written by the first sweep before they are read.
+  for (size_t buffer = 0; buffer < 2; ++buffer) {
+    std::vector<double>& b = positions_[buffer];
     b.resize(3 * local + 1);
-    for (size_t li = 0; li < local; ++li)
+    for (size_t li = buffer == 0 ? 0 : static_cast<size_t>(region.moving); li < local; ++li)
       for (int c = 0; c < 3; ++c) b[3 * li + c] = shape(region.vertices[li], c);
     b.back() = 0.0;
   }
-  for (double x : positions_[0])
-    if (!std::isfinite(x)) throw Error("relax mesh", "positions contain NaN or infinite values");
+  if (!all_finite(positions_[0].data(), static_cast<Eigen::Index>(3 * local)))
+    throw Error("relax mesh", "positions contain NaN or infinite values");
   if (region.moving > 0) {
     if (o.solver == RelaxSolver::implicit_local_global)
       run_implicit(region, positions_, o, stats);
     else
       run_explicit(region, positions_, o, stats);
     const std::vector<double>& x = positions_[0];
-    for (double xi : x)
-      if (!std::isfinite(xi)) throw Error("relax", "numerical failure (non-finite result)");
+    if (!all_finite(x.data(), 3 * region.moving))
+      throw Error("relax", "numerical failure (non-finite result)");
     for (int i = 0; i < region.moving; ++i)
       shape.row(region.vertices[i]) << x[3 * i], x[3 * i + 1], x[3 * i + 2];
   }
