@@ -1,7 +1,7 @@
 // Opening a big rig: the ICT face after 1 or 2 linear subdivisions (106,117 or 422,121 vertices)
 // with S shapes, each moving a contiguous 5–30 % of the head (a breadth-first disk around a seed,
 // a smooth bump), written once per process as a .glb with dense float morph targets, then read
-// with load_document:
+// with load_document, timed alone (not the memory trims around it nor the document's release):
 //   Document/Open/<vertices>/<shapes>
 // and one 106k shape OBJ of a sculpt set read for its positions (Document/ReadShapeObj) against
 // the full OBJ reader and connectivity check (Document/ReadShapeObjFullReader, the baseline).
@@ -73,6 +73,10 @@ const std::string& rig_file(int vertices, int shapes) {
   return files[{vertices, shapes}] = path;
 }
 
+double elapsed_ms(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
+}
+
 void BM_Open(benchmark::State& state) {
   const auto vertices = static_cast<int>(state.range(0)), shapes = static_cast<int>(state.range(1));
   const std::string& path = rig_file(vertices, shapes);
@@ -81,7 +85,9 @@ void BM_Open(benchmark::State& state) {
     malloc_trim(0);
     const double before = bench::status_mb("VmRSS");
     bench::reset_peak_rss();
+    const auto start = std::chrono::steady_clock::now();
     const Document doc = load_document(path);
+    state.SetIterationTime(elapsed_ms(start) / 1000.0);  // the open alone, not the trims and the document's release
     open_peak = bench::status_mb("VmHWM") - before;
     malloc_trim(0);
     held = bench::status_mb("VmRSS") - before;
@@ -92,10 +98,6 @@ void BM_Open(benchmark::State& state) {
   state.counters["file_mb"] = static_cast<double>(std::filesystem::file_size(path)) / (1024.0 * 1024.0);
   state.counters["open_peak_mb"] = open_peak;
   state.counters["document_mb"] = held;
-}
-
-double elapsed_ms(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
 }
 
 // The app's autosave (the recovery file: every sculpt's moved rows) against a full save of the
@@ -191,7 +193,7 @@ BENCHMARK(BM_Open)
     ->Args({422121, 44})
     ->Args({422121, 300})
     ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+    ->UseManualTime();
 
 // A sculpt library's shape file: the 106k face's OBJ rest and one shape of it, written once.
 struct ShapeFiles {

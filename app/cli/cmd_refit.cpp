@@ -1,11 +1,10 @@
 // sculptkit-cli refit: move every sculpt of a character onto its edited neutral.
-#include <algorithm>
 #include <cstdio>
 #include <utility>
-#include <vector>
 
 #include "app/cli/commands.h"
 #include "app/cli/shape_output.h"
+#include "app/cli/transfer_blocks.h"
 #include "app/cli/tool_options.h"
 #include "core/base/error.h"
 #include "core/io/io.h"
@@ -28,23 +27,15 @@ const char* const kRefitUsage =
 
 namespace {
 
-// Makes `new_rest` the rest of `doc` and transfers every sculpt onto it (`target`, its precompute).
-// The sculpts go in the blocks of sculpts_per_solve that transfer_sculpts solves per pass, one call
-// per block, so only one block's full source and refitted positions are held and the results are
-// those of one call for all; each refitted sculpt is stored at once against the new rest.
+// Makes `new_rest` the rest of `doc` and transfers every sculpt onto it (`target`, its precompute),
+// one solve block at a time (transfer_in_blocks), each result stored at once against the new rest.
 void refit_sculpts(Document& doc, const Positions& new_rest, const TransferTarget& target,
                    const TransferOptions& options) {
   const Positions source_rest = std::exchange(doc.rest, new_rest);
-  const int count = static_cast<int>(doc.sculpts.size()), block = std::max(1, options.sculpts_per_solve);
-  for (int first = 0; first < count; first += block) {
-    const int end = std::min(first + block, count);
-    std::vector<Positions> sources;
-    for (int s = first; s < end; ++s) sources.push_back(doc.sculpts[s].shape.positions(source_rest));
-    std::vector<const Positions*> pointers;
-    for (const Positions& s : sources) pointers.push_back(&s);
-    const TransferResult result = transfer_sculpts(target, source_rest, pointers, options);
-    for (int s = first; s < end; ++s) doc.set_sculpt_positions(s, result.sculpts[s - first]);
-  }
+  double seconds = 0;
+  transfer_in_blocks(target, source_rest, static_cast<int>(doc.sculpts.size()), options,
+                     [&](int s) { return doc.sculpts[s].shape.positions(source_rest); },
+                     [&](int s, Positions refitted) { doc.set_sculpt_positions(s, refitted); }, seconds);
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "core/mesh/selection.h"
 #include "app/cli/shape_output.h"
 #include "app/cli/tool_options.h"
+#include "app/cli/transfer_blocks.h"
 #include "core/tools/transfer/transfer.h"
 
 namespace sk::cli {
@@ -148,14 +149,9 @@ class BatchProgress {
   Clock::time_point start_ = Clock::now();
 };
 
-// Source sculpt `index` (full positions), and where a transferred one goes.
-using SourceSculpt = std::function<Positions(int index)>;
-using TakeSculpt = std::function<void(int index, Positions sculpt)>;
-
-// Transfers the source's `shape_names.size()` sculpts onto one target document: factor, solve,
-// one report row per sculpt. The sculpts are solved in the blocks of sculpts_per_solve the solve
-// takes anyway, one call per block, so that only one block's full positions are held; each
-// result goes to `take` as soon as its block is solved. Output: how many sculpts were transferred.
+// Transfers the source's `shape_names.size()` sculpts onto one target document: factor, solve
+// (transfer_in_blocks: each result goes to `take` as soon as its block is solved), one report row
+// per sculpt. Output: how many sculpts were transferred.
 int transfer_onto(const Document& target, const Positions& source_rest, const SourceSculpt& source_sculpt,
                   const std::vector<std::string>& shape_names, TransferOptions options,
                   const std::optional<std::string>& mask, BatchProgress& progress, BatchRecord& record,
@@ -164,30 +160,17 @@ int transfer_onto(const Document& target, const Positions& source_rest, const So
   const auto start = Clock::now();
   const TransferTarget pre = precompute_transfer_target(target.topology, target.rest, target.path);
   const double factor_seconds = seconds_since(start);
-  const int count = static_cast<int>(shape_names.size()), block = std::max(1, options.sculpts_per_solve);
-  const TransferProgress whole = progress.for_target(count);
+  const int count = static_cast<int>(shape_names.size());
   const size_t first_row = record.rows.size();
   double seconds = 0;
-  TransferResult result;
-  for (int first = 0; first < count; first += block) {
-    std::vector<Positions> sources;
-    for (int k = first; k < std::min(first + block, count); ++k) sources.push_back(source_sculpt(k));
-    std::vector<const Positions*> pointers;
-    for (const Positions& s : sources) pointers.push_back(&s);
-    const double done = first, size = static_cast<double>(sources.size());
-    const TransferProgress part_progress =
-        whole ? TransferProgress([&](double f) { return whole((done + f * size) / count); }) : TransferProgress();
-    const auto solve_start = Clock::now();
-    result = transfer_sculpts(pre, source_rest, pointers, options, part_progress);
-    seconds += seconds_since(solve_start);
-    for (size_t i = 0; i < result.sculpts.size(); ++i) {
-      ReportRow row = measure_report_row(result.sculpts[i], target.rest);
-      row.target = target.path;
-      row.shape = shape_names[first + i];
-      record.rows.push_back(std::move(row));
-      take(first + static_cast<int>(i), std::move(result.sculpts[i]));
-    }
-  }
+  const TransferResult result = transfer_in_blocks(pre, source_rest, count, options, source_sculpt,
+                                                   [&](int k, Positions sculpt) {
+    ReportRow row = measure_report_row(sculpt, target.rest);
+    row.target = target.path;
+    row.shape = shape_names[k];
+    record.rows.push_back(std::move(row));
+    take(k, std::move(sculpt));
+  }, seconds, progress.for_target(count));
   const size_t transferred = record.rows.size() - first_row;
   for (size_t i = first_row; i < record.rows.size(); ++i) {
     ReportRow& row = record.rows[i];
