@@ -6,6 +6,8 @@
 #include <new>
 #include <limits>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "core/base/atomic_file.h"
 #include "core/base/error.h"
@@ -16,55 +18,130 @@ namespace {
 static_assert(std::endian::native == std::endian::little, "the recovery format is little-endian");
 
 constexpr std::string_view kMagic{"SKRECOV\n", 8};
-constexpr std::uint32_t kVersion = 1;
+// Version 2 checksums words (Checksum); version 1 files, checksummed bytewise, are still read.
+constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kBytewiseChecksumVersion = 1;
 constexpr size_t kChunkHeader = 4 + 8;
 constexpr size_t kXyz = 3 * sizeof(double);
+constexpr std::uint64_t kFnvOffset = 0xcbf29ce484222325ull, kFnvPrime = 0x100000001b3ull;
 
-std::uint64_t fnv1a(std::string_view data) {
-  std::uint64_t hash = 0xcbf29ce484222325ull;
-  for (unsigned char c : data) hash = (hash ^ c) * 0x100000001b3ull;
+std::uint64_t fnv1a_bytewise(std::string_view data) {
+  std::uint64_t hash = kFnvOffset;
+  for (unsigned char c : data) hash = (hash ^ c) * kFnvPrime;
   return hash;
 }
 
-// Appends chunks; sizes are patched in when a chunk ends.
+// FNV-1a over 8-byte little-endian words (the last one zero-padded), then the byte count: eight
+// times fewer steps than bytewise FNV-1a. Each step is a bijection of the state, so a change
+// confined to one word always changes the checksum.
+class Checksum {
+ public:
+  void add(std::string_view data) {
+    length_ += data.size();
+    while (!data.empty() && partial_size_ > 0) take_partial(data);
+    for (; data.size() >= 8; data.remove_prefix(8)) {
+      std::uint64_t word;
+      std::memcpy(&word, data.data(), 8);
+      mix(word);
+    }
+    while (!data.empty()) take_partial(data);
+  }
+  std::uint64_t value() const {
+    Checksum end = *this;
+    if (end.partial_size_ > 0) end.mix(end.partial_);
+    end.mix(length_);
+    return end.hash_;
+  }
+
+ private:
+  void mix(std::uint64_t word) { hash_ = (hash_ ^ word) * kFnvPrime; }
+  void take_partial(std::string_view& data) {
+    partial_ |= std::uint64_t{static_cast<unsigned char>(data[0])} << (8 * partial_size_);
+    data.remove_prefix(1);
+    if (++partial_size_ == 8) {
+      mix(partial_);
+      partial_ = 0;
+      partial_size_ = 0;
+    }
+  }
+  std::uint64_t hash_ = kFnvOffset, length_ = 0, partial_ = 0;
+  size_t partial_size_ = 0;
+};
+
+// A recovery file as pieces to write one after another: the writer's own small buffers and views
+// of the document's big arrays (rest, moved rows), which must outlive it.
+struct RecoveryPieces {
+  std::vector<std::string> owned;
+  std::vector<std::string_view> pieces;
+};
+
+// Appends chunks; sizes are patched in when a chunk ends. Big arrays are kept as views (put_view),
+// so a file is never joined in memory.
 class ChunkWriter {
  public:
   ChunkWriter() {
-    bytes_.append(kMagic);
+    start_owned();
+    put_bytes(kMagic.data(), kMagic.size());
     put(kVersion);
   }
   void begin(const char (&tag)[5]) {
-    bytes_.append(tag, 4);
-    size_at_ = bytes_.size();
+    put_bytes(tag, 4);
+    size_at_ = {owned_.size() - 1, owned_.back().size()};
     put(std::uint64_t{0});
+    chunk_start_ = length_;
   }
   void end() {
-    const std::uint64_t size = bytes_.size() - size_at_ - sizeof(std::uint64_t);
-    std::memcpy(&bytes_[size_at_], &size, sizeof size);
+    const std::uint64_t size = length_ - chunk_start_;
+    std::memcpy(&owned_[size_at_.first][size_at_.second], &size, sizeof size);
   }
   template <class T>
   void put(T value) {
-    bytes_.append(reinterpret_cast<const char*>(&value), sizeof value);
+    put_bytes(&value, sizeof value);
   }
   void put_bytes(const void* data, size_t size) {
-    bytes_.append(static_cast<const char*>(data), size);
+    owned_.back().append(static_cast<const char*>(data), size);
+    length_ += size;
+  }
+  // Bytes that stay valid and unchanged until the pieces are written.
+  void put_view(const void* data, size_t size) {
+    order_.push_back({-1, std::string_view(static_cast<const char*>(data), size)});
+    length_ += size;
+    start_owned();
   }
   void put_string(const std::string& text) {
     put(static_cast<std::uint32_t>(text.size()));
     put_bytes(text.data(), text.size());
   }
-  void put_row(const Positions& x, int row) { put_bytes(x.row(row).data(), kXyz); }
-  std::string finish() {
-    const std::uint64_t hash = fnv1a(bytes_);
+  RecoveryPieces finish() {
+    Checksum checksum;
+    for (std::string_view piece : views()) checksum.add(piece);
     begin("END ");
-    put(hash);
+    put(checksum.value());
     end();
-    return std::move(bytes_);
+    RecoveryPieces out{std::move(owned_), {}};
+    for (const Piece& piece : order_)
+      out.pieces.push_back(piece.owned >= 0 ? std::string_view(out.owned[piece.owned]) : piece.external);
+    return out;
   }
 
  private:
-  std::string bytes_;
-  size_t size_at_ = 0;
+  struct Piece {
+    int owned = -1;  // index into owned_, or −1 for `external`
+    std::string_view external;
+  };
+  void start_owned() {
+    owned_.emplace_back();
+    order_.push_back({static_cast<int>(owned_.size() - 1), {}});
+  }
+  std::vector<std::string_view> views() const {
+    std::vector<std::string_view> out;
+    for (const Piece& piece : order_) out.push_back(piece.owned >= 0 ? std::string_view(owned_[piece.owned]) : piece.external);
+    return out;
+  }
+  std::vector<std::string> owned_;
+  std::vector<Piece> order_;
+  std::pair<size_t, size_t> size_at_{0, 0};  // where the open chunk's size goes: owned_ index, offset
+  std::uint64_t length_ = 0, chunk_start_ = 0;
 };
 
 // Bounds-checked reads from one chunk's payload.
@@ -134,7 +211,7 @@ std::vector<Chunk> split_chunks(std::string_view bytes, const std::string& where
     throw Error(where, "truncated recovery file (" + std::to_string(bytes.size()) + " bytes)");
   std::uint32_t version;
   std::memcpy(&version, bytes.data() + kMagic.size(), sizeof version);
-  if (version != kVersion)
+  if (version != kVersion && version != kBytewiseChecksumVersion)
     throw Error(where, "recovery file version " + std::to_string(version) +
                            " is not supported (expected " + std::to_string(kVersion) + ")");
   std::vector<Chunk> chunks;
@@ -156,7 +233,12 @@ std::vector<Chunk> split_chunks(std::string_view bytes, const std::string& where
   ChunkReader end(chunks.back().payload, where, "END");
   const std::uint64_t stored = end.get<std::uint64_t>();
   end.finish();
-  if (stored != fnv1a(bytes.substr(0, chunks.back().offset)))
+  const std::string_view checked = bytes.substr(0, chunks.back().offset);
+  if (version == kBytewiseChecksumVersion ? stored != fnv1a_bytewise(checked) : [&] {
+        Checksum checksum;
+        checksum.add(checked);
+        return stored != checksum.value();
+      }())
     throw Error(where, "corrupt recovery file: checksum mismatch");
   return chunks;
 }
@@ -211,8 +293,10 @@ void get_part(ChunkReader& in, int n, RecoveryParts& parts) {
 
 }  // namespace
 
-std::string encode_recovery(const Document& doc, const VertexWeights& selection, int active_sculpt,
-                            const std::string& where, const RecoveryParts& parts) {
+namespace {
+
+RecoveryPieces encode_pieces(const Document& doc, const VertexWeights& selection, int active_sculpt,
+                             const std::string& where, const RecoveryParts& parts) {
   if (!doc.topology) throw Error(where, "cannot write recovery: the document has no mesh");
   const Topology& topology = *doc.topology;
   const int n = topology.num_vertices();
@@ -251,7 +335,7 @@ std::string encode_recovery(const Document& doc, const VertexWeights& selection,
   for (int v : topology.face_vertices()) out.put(static_cast<std::uint32_t>(v));
   out.end();
   out.begin("REST");
-  out.put_bytes(doc.rest.data(), n * kXyz);
+  out.put_view(doc.rest.data(), n * kXyz);
   out.end();
   for (const Sculpt& sculpt : doc.sculpts) {
     const std::vector<int>& moved = sculpt.shape.moved_rows();
@@ -259,8 +343,9 @@ std::string encode_recovery(const Document& doc, const VertexWeights& selection,
     out.put(static_cast<std::uint32_t>(sculpt.name.size()));
     out.put_bytes(sculpt.name.data(), sculpt.name.size());
     out.put(static_cast<std::uint32_t>(moved.size()));
-    for (int v : moved) out.put(static_cast<std::uint32_t>(v));
-    for (size_t k = 0; k < moved.size(); ++k) out.put_row(sculpt.shape.moved_positions(), static_cast<int>(k));
+    static_assert(sizeof(int) == sizeof(std::uint32_t));  // moved rows are ≥ 0: their bytes are the u32 indices
+    out.put_view(moved.data(), moved.size() * sizeof(int));
+    out.put_view(sculpt.shape.moved_positions().data(), moved.size() * kXyz);
     out.end();
   }
   const std::vector<int> selected = selection.size() ? selected_vertices(selection) : std::vector<int>{};
@@ -274,6 +359,15 @@ std::string encode_recovery(const Document& doc, const VertexWeights& selection,
   out.end();
   put_parts(out, parts);
   return out.finish();
+}
+
+}  // namespace
+
+std::string encode_recovery(const Document& doc, const VertexWeights& selection, int active_sculpt,
+                            const std::string& where, const RecoveryParts& parts) {
+  std::string bytes;
+  for (std::string_view piece : encode_pieces(doc, selection, active_sculpt, where, parts).pieces) bytes += piece;
+  return bytes;
 }
 
 RecoveryState decode_recovery(const std::string& bytes, const std::string& where) {
@@ -379,7 +473,8 @@ RecoveryState decode_recovery(const std::string& bytes, const std::string& where
 
 void write_recovery(const std::string& path, const Document& doc, const VertexWeights& selection,
                     int active_sculpt, const RecoveryParts& parts) {
-  write_file_atomic(path, encode_recovery(doc, selection, active_sculpt, path, parts));
+  const RecoveryPieces file = encode_pieces(doc, selection, active_sculpt, path, parts);
+  write_file_atomic(path, file.pieces);
 }
 
 RecoveryState read_recovery(const std::string& path) {

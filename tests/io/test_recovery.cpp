@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <limits>
 #include <map>
 #include <random>
+#include <string_view>
 
 #include "core/base/atomic_file.h"
 #include "core/base/error.h"
@@ -159,12 +161,44 @@ TEST(Recovery, EverySingleByteCorruptionIsAnError) {
 }
 
 // Crafted files with a valid checksum: the content checks must catch them on their own.
-// (FNV-1a 64, written again here; the END chunk is the file's last 20 bytes.)
+// Resealed as version 1 files, which the reader still takes: bytewise FNV-1a 64, written again
+// here; the END chunk is the file's last 20 bytes.
 void reseal(std::string& bytes) {
+  bytes[8] = 1;
   std::uint64_t hash = 0xcbf29ce484222325ull;
   for (size_t i = 0; i + 20 < bytes.size(); ++i)
     hash = (hash ^ static_cast<unsigned char>(bytes[i])) * 0x100000001b3ull;
   std::memcpy(&bytes[bytes.size() - 8], &hash, 8);
+}
+
+// Version 2's checksum, written again here: FNV-1a over 8-byte little-endian words, the last one
+// zero-padded, then the byte count.
+std::uint64_t word_checksum(std::string_view bytes) {
+  std::uint64_t hash = 0xcbf29ce484222325ull;
+  for (size_t i = 0; i < bytes.size(); i += 8) {
+    std::uint64_t word = 0;
+    std::memcpy(&word, bytes.data() + i, std::min<size_t>(8, bytes.size() - i));
+    hash = (hash ^ word) * 0x100000001b3ull;
+  }
+  return (hash ^ bytes.size()) * 0x100000001b3ull;
+}
+
+TEST(Recovery, FilesAreVersionTwoAndVersionOneFilesAreStillRead) {
+  const Sample s = make_sample();
+  std::string bytes = encode_recovery(s.doc, s.selection, s.active, "memory");
+  ASSERT_EQ(bytes[8], 2);
+  std::uint64_t stored;
+  std::memcpy(&stored, &bytes[bytes.size() - 8], 8);
+  EXPECT_EQ(stored, word_checksum(std::string_view(bytes).substr(0, bytes.size() - 20)));
+  const RecoveryState current = decode_recovery(bytes, "v2.skr");
+  reseal(bytes);
+  const RecoveryState old = decode_recovery(bytes, "v1.skr");
+  EXPECT_TRUE(old.document.rest == current.document.rest);
+  ASSERT_EQ(old.document.sculpts.size(), current.document.sculpts.size());
+  for (size_t k = 0; k < old.document.sculpts.size(); ++k)
+    EXPECT_TRUE(old.document.sculpt_positions(k) == current.document.sculpt_positions(k));
+  bytes[bytes.size() - 8] ^= 1;
+  EXPECT_THROW(decode_recovery(bytes, "v1.skr"), Error);
 }
 
 // Payload offset of the first chunk with this tag.
@@ -210,9 +244,9 @@ TEST(Recovery, ContentChecksCatchCraftedFiles) {
       {"selection weight 2", patched(good, "SELW", 4 + 3 * 4, 2.0)},
       {"selection weight -1", patched(good, "SELW", 4 + 3 * 4 + 8, -1.0)},
       {"selection indices not ascending", patched(good, "SELW", 4, std::uint32_t{5})},
-      {"version 2", [&] {
+      {"version 3", [&] {
          std::string b = good;
-         b[8] = 2;
+         b[8] = 3;
          return b;
        }()},
   };
