@@ -273,16 +273,22 @@ TEST(GltfRoundTrip, UneditedDeltasAreWrittenBackBitForBit) {
   }
 }
 
+// A quad sphere as a document whose rest is exact in float, so that a glTF round trip keeps it.
+Document float_sphere_document(int resolution) {
+  const Mesh sphere = make_quad_sphere(resolution);
+  Document doc;
+  doc.topology = sphere.topology;
+  doc.rest = sphere.positions.cast<float>().cast<double>();
+  return doc;
+}
+
 // A rig's worth of targets (more than the cores that decode them): each of 300 shapes moves its
 // own band of a quad sphere by its own delta. Floats throughout (rest and deltas), so each read is
 // exact: the names and order of the targets, and every sculpt bit for bit, after a write and
 // after a second write with one sculpt edited.
 TEST(GltfRoundTrip, ThreeHundredShapesKeepOrderNamesAndEveryBit) {
   const std::string dir = test::make_temp_dir("gltf-300");
-  const Mesh sphere = make_quad_sphere(6);
-  Document doc;
-  doc.topology = sphere.topology;
-  doc.rest = sphere.positions.cast<float>().cast<double>();
+  Document doc = float_sphere_document(6);
   for (int k = 0; k < 300; ++k) {
     Positions x = doc.rest;
     for (int v = k % 50; v < doc.num_vertices(); v += 50)
@@ -313,10 +319,7 @@ TEST(GltfRoundTrip, ThreeHundredShapesKeepOrderNamesAndEveryBit) {
 // reads), and both give the same document.
 TEST(GltfRead, GlbBinaryChunkIsTheFirstBufferWhetherOrNotItWasStoodIn) {
   const std::string dir = test::make_temp_dir("gltf-stand-in");
-  const Mesh sphere = make_quad_sphere(4);
-  Document doc;
-  doc.topology = sphere.topology;
-  doc.rest = sphere.positions.cast<float>().cast<double>();
+  Document doc = float_sphere_document(4);
   Positions x = doc.rest;
   x.row(5) += Eigen::RowVector3d(0.125, -0.5, 0.25);
   doc.add_sculpt("bulge", x);
