@@ -114,13 +114,12 @@ class ChunkWriter {
   }
   RecoveryPieces finish() {
     Checksum checksum;
-    for (std::string_view piece : views()) checksum.add(piece);
+    for (std::string_view piece : views(owned_)) checksum.add(piece);
     begin("END ");
     put(checksum.value());
     end();
     RecoveryPieces out{std::move(owned_), {}};
-    for (const Piece& piece : order_)
-      out.pieces.push_back(piece.owned >= 0 ? std::string_view(out.owned[piece.owned]) : piece.external);
+    out.pieces = views(out.owned);
     return out;
   }
 
@@ -133,9 +132,10 @@ class ChunkWriter {
     owned_.emplace_back();
     order_.push_back({static_cast<int>(owned_.size() - 1), {}});
   }
-  std::vector<std::string_view> views() const {
+  // The pieces in order, the owned ones viewed in `owned` (owned_, or where it was moved to).
+  std::vector<std::string_view> views(const std::vector<std::string>& owned) const {
     std::vector<std::string_view> out;
-    for (const Piece& piece : order_) out.push_back(piece.owned >= 0 ? std::string_view(owned_[piece.owned]) : piece.external);
+    for (const Piece& piece : order_) out.push_back(piece.owned >= 0 ? std::string_view(owned[piece.owned]) : piece.external);
     return out;
   }
   std::vector<std::string> owned_;

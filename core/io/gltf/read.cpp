@@ -453,17 +453,16 @@ void restore_face_order(const tinygltf::Mesh& mesh, std::vector<std::vector<int>
 class TargetDeltas {
  public:
   TargetDeltas() = default;
-  explicit TargetDeltas(FloatElements rows) : rows_(std::move(rows)), moves_(true) {}
-  // Row i's delta (zero for a target without POSITION).
+  explicit TargetDeltas(FloatElements rows) : rows_(std::move(rows)) {}
+  // Row i's delta (zero for a target without POSITION, which has no rows).
   Eigen::Vector3f row(int i) const {
     Eigen::Vector3f d = Eigen::Vector3f::Zero();
-    if (moves_) rows_.get(i, d.data());
+    if (rows_.count() > 0) rows_.get(i, d.data());
     return d;
   }
 
  private:
   FloatElements rows_;
-  bool moves_ = false;
 };
 
 struct ReadPrimitive {
